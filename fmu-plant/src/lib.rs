@@ -1,0 +1,1 @@
+//! CableRobotPlant FMU (under construction).

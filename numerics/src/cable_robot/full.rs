@@ -1,0 +1,156 @@
+//! The full planar cable robot, `y = [s, l1, l2, x_p, z_p, delta_p]`
+//! (paper Eq. 20), with two cable constraints `c_i = l_i - |P_i - A_i|`
+//! whose multipliers are the cable tensions.
+
+use nalgebra::{DMatrix, DVector};
+
+use super::params::CableRobotParams;
+use crate::model::{cst, MultibodyModel, Scalar};
+
+/// Indices into `y` of the full model.
+pub mod idx {
+    pub const S: usize = 0;
+    pub const L1: usize = 1;
+    pub const L2: usize = 2;
+    pub const XP: usize = 3;
+    pub const ZP: usize = 4;
+    pub const DELTA: usize = 5;
+}
+
+/// Geometry of one cable at a configuration.
+#[derive(Clone, Copy, Debug)]
+pub struct Cable<T: Scalar> {
+    /// `d = P_i - A_i`, from the trolley exit to the platform attachment.
+    pub d: [T; 2],
+    /// `|d|`.
+    pub len: T,
+    /// Body coordinates `(xi, zeta)` of the attachment point, rotated: `R(delta)(xi, zeta)`.
+    pub arm: [T; 2],
+}
+
+/// The full cable robot model.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CableRobot {
+    pub p: CableRobotParams,
+}
+
+impl CableRobot {
+    pub fn new(p: CableRobotParams) -> Self {
+        Self { p }
+    }
+
+    /// Both cables at `(s, x_p, z_p, delta_p)`.
+    pub fn cables<T: Scalar>(&self, s: T, xp: T, zp: T, delta: T) -> [Cable<T>; 2] {
+        let (a, b, h) = (cst::<T>(self.p.a), cst::<T>(self.p.b), cst::<T>(self.p.h));
+        let (sd, cd) = (delta.sin(), delta.cos());
+        let make = |sign: T| {
+            // R(delta) (sign b, -h)
+            let xi = sign * b;
+            let zeta = -h;
+            let arm = [cd * xi - sd * zeta, sd * xi + cd * zeta];
+            let d = [xp + arm[0] - (s + sign * a), zp + arm[1]];
+            let len = (d[0] * d[0] + d[1] * d[1]).sqrt();
+            Cable { d, len, arm }
+        };
+        [make(cst(-1.0)), make(cst(1.0))]
+    }
+
+    fn cables_of<T: Scalar>(&self, y: &DVector<T>) -> [Cable<T>; 2] {
+        self.cables(y[idx::S], y[idx::XP], y[idx::ZP], y[idx::DELTA])
+    }
+}
+
+impl MultibodyModel for CableRobot {
+    fn n_coords(&self) -> usize {
+        6
+    }
+    fn n_constraints(&self) -> usize {
+        2
+    }
+    fn n_inputs(&self) -> usize {
+        3
+    }
+
+    fn mass_matrix<T: Scalar>(&self, _y: &DVector<T>) -> DMatrix<T> {
+        let p = &self.p;
+        DMatrix::from_diagonal(&DVector::from_vec(
+            [p.m_s, p.m_w, p.m_w, p.m_p, p.m_p, p.i_p]
+                .iter()
+                .map(|&v| cst(v))
+                .collect(),
+        ))
+    }
+
+    fn forces<T: Scalar>(&self, _y: &DVector<T>, yd: &DVector<T>) -> DVector<T> {
+        let p = &self.p;
+        DVector::from_vec(vec![
+            -cst::<T>(p.k_s) * yd[0],
+            -cst::<T>(p.k_w) * yd[1],
+            -cst::<T>(p.k_w) * yd[2],
+            -cst::<T>(p.d_x) * yd[3],
+            cst::<T>(p.m_p * p.g) - cst::<T>(p.d_z) * yd[4],
+            -cst::<T>(p.d_delta) * yd[5],
+        ])
+    }
+
+    fn input_matrix<T: Scalar>(&self, _y: &DVector<T>) -> DMatrix<T> {
+        let mut b = DMatrix::zeros(6, 3);
+        b[(0, 0)] = cst(self.p.k_s);
+        b[(1, 1)] = cst(self.p.k_w);
+        b[(2, 2)] = cst(self.p.k_w);
+        b
+    }
+
+    fn constraints<T: Scalar>(&self, y: &DVector<T>) -> DVector<T> {
+        let cab = self.cables_of(y);
+        DVector::from_vec(vec![y[idx::L1] - cab[0].len, y[idx::L2] - cab[1].len])
+    }
+
+    fn constraint_jacobian<T: Scalar>(&self, y: &DVector<T>) -> DMatrix<T> {
+        let cab = self.cables_of(y);
+        let mut c = DMatrix::zeros(2, 6);
+        for (i, k) in cab.iter().enumerate() {
+            let e = [k.d[0] / k.len, k.d[1] / k.len];
+            // dP/d delta = R'(delta)(xi, zeta) = (-arm_z, arm_x)
+            let dp_dd = [-k.arm[1], k.arm[0]];
+            c[(i, idx::S)] = e[0];
+            c[(i, idx::L1 + i)] = T::one();
+            c[(i, idx::XP)] = -e[0];
+            c[(i, idx::ZP)] = -e[1];
+            c[(i, idx::DELTA)] = -(e[0] * dp_dd[0] + e[1] * dp_dd[1]);
+        }
+        c
+    }
+
+    fn convective<T: Scalar>(&self, y: &DVector<T>, yd: &DVector<T>) -> DVector<T> {
+        // c_i = l_i - |d_i|: the second derivative of |d| along y' gives
+        // Cdot y' = -e . (Ddot y') - (|d'|^2 - (e . d')^2) / |d|,
+        // with Ddot y' = -delta'^2 R(delta)(xi, zeta).
+        let cab = self.cables_of(y);
+        let om = yd[idx::DELTA];
+        let mut out = DVector::zeros(2);
+        for (i, k) in cab.iter().enumerate() {
+            let e = [k.d[0] / k.len, k.d[1] / k.len];
+            let dd = [
+                yd[idx::XP] - om * k.arm[1] - yd[idx::S],
+                yd[idx::ZP] + om * k.arm[0],
+            ];
+            let ed = e[0] * dd[0] + e[1] * dd[1];
+            let dd2 = dd[0] * dd[0] + dd[1] * dd[1];
+            out[i] = om * om * (e[0] * k.arm[0] + e[1] * k.arm[1]) - (dd2 - ed * ed) / k.len;
+        }
+        out
+    }
+
+    fn energy(&self, y: &DVector<f64>, yd: &DVector<f64>) -> f64 {
+        let kinetic = 0.5 * yd.dot(&(self.mass_matrix(y) * yd));
+        // z points down, so the potential is -m g z.
+        kinetic - self.p.m_p * self.p.g * y[idx::ZP]
+    }
+
+    fn actuator_power(&self, _y: &DVector<f64>, yd: &DVector<f64>, u: &DVector<f64>) -> f64 {
+        self.p.k_s * (u[0] - yd[0]) * yd[0]
+            + self.p.k_w * (u[1] - yd[1]) * yd[1]
+            + self.p.k_w * (u[2] - yd[2]) * yd[2]
+    }
+}

@@ -1,0 +1,315 @@
+//! Explicit Runge-Kutta integration with error control: the Dormand-Prince
+//! 5(4) pair (Dormand and Prince 1980; Hairer, Nørsett, Wanner, "Solving
+//! Ordinary Differential Equations I", sec. II.5), order 5 with a 4th-order
+//! embedded error estimate, used for the Maggi ODE (Eq. 9).
+
+use nalgebra::DVector;
+
+/// Step-size controller settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tolerances {
+    /// Relative tolerance per component.
+    pub rtol: f64,
+    /// Absolute tolerance per component.
+    pub atol: f64,
+    /// Largest internal step (s).
+    pub h_max: f64,
+}
+
+impl Default for Tolerances {
+    fn default() -> Self {
+        Self {
+            rtol: 1e-10,
+            atol: 1e-12,
+            h_max: 0.01,
+        }
+    }
+}
+
+/// Why an integration failed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum IntegrationError {
+    /// The step size fell below the round-off limit at time `t`.
+    StepTooSmall { t: f64 },
+    /// The right-hand side returned NaN or infinity at time `t`.
+    NonFinite { t: f64 },
+    /// More than the allowed number of steps.
+    TooManySteps { t: f64 },
+}
+
+impl std::fmt::Display for IntegrationError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            IntegrationError::StepTooSmall { t } => {
+                write!(f, "integration step size underflow at t = {t} s")
+            }
+            IntegrationError::NonFinite { t } => {
+                write!(f, "the equations of motion are not finite at t = {t} s")
+            }
+            IntegrationError::TooManySteps { t } => {
+                write!(f, "too many integration steps before t = {t} s")
+            }
+        }
+    }
+}
+
+/// Counters of one call, for benchmarks and diagnostics.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct StepStats {
+    pub accepted: usize,
+    pub rejected: usize,
+    pub evaluations: usize,
+}
+
+const C: [f64; 7] = [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
+const A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
+];
+/// 5th-order weights minus 4th-order weights.
+const E: [f64; 7] = [
+    71.0 / 57600.0,
+    0.0,
+    -71.0 / 16695.0,
+    71.0 / 1920.0,
+    -17253.0 / 339200.0,
+    22.0 / 525.0,
+    -1.0 / 40.0,
+];
+
+/// Dormand-Prince 5(4) integrator that remembers its step size between calls.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Dopri5 {
+    pub tol: Tolerances,
+    /// Step size proposed for the next call (0 = choose automatically).
+    pub h_next: f64,
+}
+
+impl Dopri5 {
+    pub fn new(tol: Tolerances) -> Self {
+        Self { tol, h_next: 0.0 }
+    }
+
+    /// Integrate `x' = f(t, x)` from `t0` to `t1`, landing exactly on `t1`.
+    pub fn integrate<F>(
+        &mut self,
+        mut f: F,
+        t0: f64,
+        x0: &DVector<f64>,
+        t1: f64,
+    ) -> Result<(DVector<f64>, StepStats), IntegrationError>
+    where
+        F: FnMut(f64, &DVector<f64>) -> DVector<f64>,
+    {
+        let mut stats = StepStats::default();
+        let mut t = t0;
+        let mut x = x0.clone();
+        let span = t1 - t0;
+        if span <= 0.0 {
+            return Ok((x, stats));
+        }
+        let mut k0 = f(t, &x);
+        stats.evaluations += 1;
+        if !k0.iter().all(|v| v.is_finite()) {
+            return Err(IntegrationError::NonFinite { t });
+        }
+        let mut h = if self.h_next > 0.0 {
+            self.h_next
+        } else {
+            self.initial_step(&x, &k0, span)
+        };
+        h = h.min(self.tol.h_max);
+        let mut last_rejected = false;
+        let max_steps = 1_000_000;
+        while t < t1 {
+            if stats.accepted + stats.rejected > max_steps {
+                return Err(IntegrationError::TooManySteps { t });
+            }
+            // Land exactly on t1 without leaving a sliver step.
+            let remaining = t1 - t;
+            let mut hs = h;
+            let mut last = false;
+            if hs >= remaining * (1.0 - 1e-12) {
+                hs = remaining;
+                last = true;
+            } else if hs > 0.5 * remaining {
+                hs = 0.5 * remaining;
+            }
+            if hs <= 1e-14 * t.abs().max(1.0) {
+                return Err(IntegrationError::StepTooSmall { t });
+            }
+            let mut k: Vec<DVector<f64>> = Vec::with_capacity(7);
+            k.push(k0.clone());
+            for s in 1..7 {
+                let mut xs = x.clone();
+                for (j, kj) in k.iter().enumerate().take(s) {
+                    let a = A[s][j];
+                    if a != 0.0 {
+                        xs.axpy(hs * a, kj, 1.0);
+                    }
+                }
+                let ks = f(t + C[s] * hs, &xs);
+                stats.evaluations += 1;
+                k.push(ks);
+            }
+            // Stage 7 is evaluated at the 5th-order solution (FSAL).
+            let mut x_new = x.clone();
+            for (j, kj) in k.iter().enumerate().take(6) {
+                let a = A[6][j];
+                if a != 0.0 {
+                    x_new.axpy(hs * a, kj, 1.0);
+                }
+            }
+            let mut err2 = 0.0;
+            let mut finite = true;
+            for i in 0..x.len() {
+                let mut e = 0.0;
+                for (j, kj) in k.iter().enumerate() {
+                    e += E[j] * kj[i];
+                }
+                e *= hs;
+                let sc = self.tol.atol + self.tol.rtol * x[i].abs().max(x_new[i].abs());
+                let r = e / sc;
+                if !r.is_finite() {
+                    finite = false;
+                }
+                err2 += r * r;
+            }
+            let err = if finite {
+                (err2 / x.len() as f64).sqrt()
+            } else {
+                f64::INFINITY
+            };
+            if err <= 1.0 {
+                stats.accepted += 1;
+                t = if last { t1 } else { t + hs };
+                x = x_new;
+                k0 = k.pop().expect("seven stages");
+                let fac = if err == 0.0 {
+                    5.0
+                } else {
+                    (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+                };
+                let fac = if last_rejected { fac.min(1.0) } else { fac };
+                // Keep the proposal of the full step when the last one was cut.
+                h = (if last { h.max(hs) } else { hs } * fac).min(self.tol.h_max);
+                last_rejected = false;
+            } else {
+                stats.rejected += 1;
+                let fac = if err.is_finite() {
+                    (0.9 * err.powf(-0.2)).clamp(0.1, 1.0)
+                } else {
+                    0.1
+                };
+                h = hs * fac;
+                last_rejected = true;
+            }
+        }
+        self.h_next = h;
+        if !x.iter().all(|v| v.is_finite()) {
+            return Err(IntegrationError::NonFinite { t });
+        }
+        Ok((x, stats))
+    }
+
+    /// Starting step after Hairer, Nørsett, Wanner (II.4), simplified.
+    fn initial_step(&self, x: &DVector<f64>, k0: &DVector<f64>, span: f64) -> f64 {
+        let mut d0 = 0.0;
+        let mut d1 = 0.0;
+        for i in 0..x.len() {
+            let sc = self.tol.atol + self.tol.rtol * x[i].abs();
+            d0 += (x[i] / sc).powi(2);
+            d1 += (k0[i] / sc).powi(2);
+        }
+        let n = x.len() as f64;
+        let (d0, d1) = ((d0 / n).sqrt(), (d1 / n).sqrt());
+        let h = if d0 < 1e-5 || d1 < 1e-5 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        };
+        h.min(span).min(self.tol.h_max)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn harmonic_oscillator_matches_closed_form() {
+        let mut rk = Dopri5::new(Tolerances {
+            rtol: 1e-11,
+            atol: 1e-13,
+            h_max: 1.0,
+        });
+        let x0 = DVector::from_vec(vec![1.0, 0.0]);
+        let (x, stats) = rk
+            .integrate(|_, x| DVector::from_vec(vec![x[1], -x[0]]), 0.0, &x0, 10.0)
+            .unwrap();
+        assert!((x[0] - 10f64.cos()).abs() < 1e-9, "{}", x[0] - 10f64.cos());
+        assert!((x[1] + 10f64.sin()).abs() < 1e-9);
+        assert!(stats.accepted > 10);
+    }
+
+    #[test]
+    fn fifth_order_convergence_with_fixed_steps() {
+        // y' = y cos t, y = exp(sin t); halving h must cut the error ~32x.
+        let run = |h: f64| {
+            let mut rk = Dopri5::new(Tolerances {
+                rtol: 1.0,
+                atol: 1.0,
+                h_max: h,
+            });
+            rk.h_next = h;
+            let x0 = DVector::from_vec(vec![1.0]);
+            let (x, _) = rk
+                .integrate(|t, x| x * t.cos(), 0.0, &x0, 2.0)
+                .unwrap();
+            (x[0] - 2f64.sin().exp()).abs()
+        };
+        let (e1, e2) = (run(0.1), run(0.05));
+        let order = (e1 / e2).log2();
+        assert!(order > 4.5 && order < 6.5, "observed order {order}");
+    }
+
+    #[test]
+    fn lands_exactly_on_end_point_and_reports_nan() {
+        let mut rk = Dopri5::new(Tolerances::default());
+        let x0 = DVector::from_vec(vec![0.0]);
+        let (x, _) = rk
+            .integrate(|_, _| DVector::from_vec(vec![1.0]), 0.0, &x0, 0.0137)
+            .unwrap();
+        assert!((x[0] - 0.0137).abs() < 1e-15);
+        let err = rk
+            .integrate(|_, _| DVector::from_vec(vec![f64::NAN]), 0.0, &x0, 1.0)
+            .unwrap_err();
+        assert_eq!(err, IntegrationError::NonFinite { t: 0.0 });
+    }
+}

@@ -1,0 +1,11 @@
+//! Numerics for multibody systems in DAE form, after Otto, Rückwald and
+//! Seifried, "Control of Multibody Systems in DAE Form Applied to a Cable
+//! Robot". Nothing in this crate knows about FMI.
+
+pub mod cable_robot;
+pub mod integrate;
+pub mod maggi;
+pub mod model;
+pub mod riccati;
+pub mod simulate;
+pub mod ukf;

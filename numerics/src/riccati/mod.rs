@@ -1,0 +1,1 @@
+//! Riccati solvers (under construction).

@@ -1,0 +1,1 @@
+//! Unscented Kalman filter (under construction).

@@ -1,0 +1,1 @@
+//! Checks run from tests/.
