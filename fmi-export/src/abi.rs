@@ -1,0 +1,703 @@
+//! The FMI 2.0 C functions as generic Rust functions: [`export_fmu!`]
+//! forwards each exported symbol to the function of the same name here.
+//!
+//! Every function checks its pointers, runs the call under
+//! `catch_unwind`, logs failures and applies the state-machine rules; no
+//! panic crosses the C boundary. A failure with status Error moves the
+//! instance to the Error state (FMI 2.0: only Reset, FreeInstance, Get*,
+//! SetFMUstate and the like remain possible), Fatal to Fatal.
+//!
+//! # Safety
+//!
+//! The functions are `unsafe` because they dereference the host's pointers;
+//! the host must follow the FMI 2.0 calling conventions (a component from
+//! `fmi2Instantiate` of the same FMU, arrays of the given lengths).
+
+use std::any::Any;
+use std::ffi::{c_char, c_int, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use crate::instance::{category_for, Failure, Instance, Outcome, SavedState, INSTANCE_MAGIC, SAVED_STATE_MAGIC};
+use crate::logger::{Logger, CAT_ERROR};
+use crate::model::{CoSimModel, InstanceContext, Status};
+use crate::state_machine::{allowed, Call, State};
+use crate::types::*;
+use crate::{validate_model, xml};
+
+fn panic_message(p: &(dyn Any + Send)) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| (*s).to_owned())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic payload".to_owned())
+}
+
+/// The instance behind `c`, if `c` is non-NULL and carries the instance tag.
+unsafe fn instance_mut<'a, M: CoSimModel>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
+    if c.is_null() {
+        return None;
+    }
+    // SAFETY: non-NULL components come from `instantiate::<M>` (host contract).
+    let inst = unsafe { &mut *(c as *mut Instance<M>) };
+    (inst.magic == INSTANCE_MAGIC).then_some(inst)
+}
+
+/// Turns the outcome of a call into its status: logs failures, applies the
+/// state transitions for Error/Fatal, and contains panics.
+fn conclude<M: CoSimModel>(inst: &mut Instance<M>, func: &str, result: std::thread::Result<Outcome>) -> fmi2Status {
+    match result {
+        Ok(Ok(status)) => status.to_fmi2(),
+        Ok(Err(f)) => {
+            let status = f.status.max(Status::Warning);
+            inst.log.log(status, category_for(status), format!("{func}: {}", f.message));
+            match status {
+                Status::Fatal => inst.state = State::Fatal,
+                Status::Error if inst.state != State::Fatal => inst.state = State::Error,
+                _ => {}
+            }
+            status.to_fmi2()
+        }
+        Err(payload) => {
+            inst.poisoned = true;
+            if inst.state != State::Fatal {
+                inst.state = State::Error;
+            }
+            let msg = format!("{func}: internal error (panic): {}", panic_message(payload.as_ref()));
+            let _ = catch_unwind(AssertUnwindSafe(|| inst.log.error(CAT_ERROR, msg)));
+            fmi2Status::fmi2Error
+        }
+    }
+}
+
+/// Runs `f` on the instance if `call` is allowed in its state.
+unsafe fn guarded<M: CoSimModel>(
+    c: fmi2Component,
+    func: &'static str,
+    call: Option<Call>,
+    f: impl FnOnce(&mut Instance<M>) -> Outcome,
+) -> fmi2Status {
+    // SAFETY: forwarded host contract.
+    let Some(inst) = (unsafe { instance_mut::<M>(c) }) else {
+        return fmi2Status::fmi2Error;
+    };
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        inst.log.trace(|| func.to_owned());
+        if let Some(call) = call {
+            if !allowed(call, inst.state) {
+                return Err(Failure::error(format!("not allowed in state {:?}", inst.state)));
+            }
+        }
+        f(&mut *inst)
+    }));
+    conclude(inst, func, result)
+}
+
+/// A host array of `n` elements as a slice (NULL is fine only for `n == 0`).
+unsafe fn slice_in<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(Failure::error(format!("{what} is NULL (length {n})")));
+    }
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(Failure::error(format!("{what}: length {n} is impossible")));
+    }
+    // SAFETY: the host passes an array of n elements (FMI contract).
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+unsafe fn slice_out<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(Failure::error(format!("{what} is NULL (length {n})")));
+    }
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(Failure::error(format!("{what}: length {n} is impossible")));
+    }
+    // SAFETY: as in slice_in, writable.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+fn non_null<T>(p: *const T, what: &str) -> Result<(), Failure> {
+    if p.is_null() {
+        Err(Failure::error(format!("{what} is NULL")))
+    } else {
+        Ok(())
+    }
+}
+
+pub fn get_types_platform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+pub fn get_version() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+// ---- instantiation ----------------------------------------------------------
+
+/// `fmi2Instantiate`: NULL (after a log message, if a logger is given) on
+/// any problem.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn instantiate<M: CoSimModel>(
+    instance_name: fmi2String,
+    fmu_type: c_int,
+    fmu_guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    if functions.is_null() {
+        return std::ptr::null_mut();
+    }
+    // SAFETY: non-NULL, points to the host's callback struct.
+    let cb = unsafe { *functions };
+    // SAFETY: the strings are NUL-terminated when non-NULL (FMI contract).
+    let text = |p: fmi2String| (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned());
+    let name = text(instance_name);
+    let guid = text(fmu_guid);
+    let resources = text(resource_location);
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        let info = M::info();
+        let categories = info.log_categories.iter().map(|c| c.name.clone()).collect();
+        let log =
+            Logger::new(cb.logger, cb.componentEnvironment, name.as_deref().unwrap_or(""), categories, logging_on != 0);
+        let refuse = |log: &Logger, msg: String| {
+            log.error(CAT_ERROR, format!("fmi2Instantiate: {msg}"));
+            Err(())
+        };
+        let Some(name) = name.clone() else {
+            return refuse(&log, "instanceName is NULL".to_owned());
+        };
+        if fmu_type != fmi2CoSimulation {
+            return refuse(
+                &log,
+                format!("fmuType = {fmu_type} requested, but {} supports Co-Simulation only", info.model_identifier),
+            );
+        }
+        let vars = M::variables();
+        if let Err(problems) = validate_model(&info, &vars) {
+            return refuse(&log, format!("invalid variable table: {}", problems.join("; ")));
+        }
+        let expected = xml::guid(&info, &vars);
+        match guid.as_deref() {
+            None => return refuse(&log, "fmuGUID is NULL".to_owned()),
+            Some(g) if g != expected => {
+                return refuse(
+                    &log,
+                    format!("fmuGUID {g} does not match {} (GUID {expected})", info.model_identifier),
+                )
+            }
+            Some(_) => {}
+        }
+        let ctx = InstanceContext { instance_name: name, resource_location: resources.clone(), visible: visible != 0 };
+        let model = M::instantiate(&ctx);
+        let start = info.default_experiment.as_ref().map_or(0.0, |e| e.start_time);
+        log.trace(|| format!("fmi2Instantiate: instance created, resources at {:?}", ctx.resource_location));
+        Ok(Box::new(Instance::new(model, vars, info.model_identifier.clone(), expected, log, ctx, start)))
+    }));
+    match result {
+        Ok(Ok(inst)) => Box::into_raw(inst).cast(),
+        Ok(Err(())) => std::ptr::null_mut(),
+        Err(payload) => {
+            let msg = format!("fmi2Instantiate: internal error (panic): {}", panic_message(payload.as_ref()));
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                let log = Logger::new(
+                    cb.logger,
+                    cb.componentEnvironment,
+                    name.as_deref().unwrap_or(""),
+                    vec![CAT_ERROR.to_owned()],
+                    true,
+                );
+                log.error(CAT_ERROR, msg);
+            }));
+            std::ptr::null_mut()
+        }
+    }
+}
+
+/// `fmi2FreeInstance`: frees the instance and any FMU states it still owns.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn free_instance<M: CoSimModel>(c: fmi2Component) {
+    // SAFETY: forwarded host contract.
+    let Some(inst) = (unsafe { instance_mut::<M>(c) }) else { return };
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        inst.log.trace(|| "fmi2FreeInstance".to_owned());
+        inst.magic = 0;
+        for p in inst.fmu_states.drain() {
+            // SAFETY: the registry only holds boxes this instance created.
+            drop(unsafe { Box::from_raw(p as *mut SavedState) });
+        }
+        // SAFETY: created by Box::into_raw in `instantiate`.
+        drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
+    }));
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_debug_logging<M: CoSimModel>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2SetDebugLogging", Some(Call::SetDebugLogging), |inst| {
+            let cats = slice_in(categories, n, "categories")?;
+            let mut names = Vec::with_capacity(n);
+            for (i, &p) in cats.iter().enumerate() {
+                non_null(p, &format!("categories[{i}]"))?;
+                names.push(CStr::from_ptr(p).to_string_lossy().into_owned());
+            }
+            inst.log.set_debug_logging(logging_on != 0, &names).map_err(Failure::error)?;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn setup_experiment<M: CoSimModel>(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2SetupExperiment", Some(Call::SetupExperiment), |inst| {
+            inst.setup_experiment(
+                (tolerance_defined != 0).then_some(tolerance),
+                start_time,
+                (stop_time_defined != 0).then_some(stop_time),
+            )
+        })
+    }
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn enter_initialization_mode<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
+    unsafe { guarded::<M>(c, "fmi2EnterInitializationMode", Some(Call::EnterInitializationMode), Instance::enter_initialization) }
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn exit_initialization_mode<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
+    unsafe { guarded::<M>(c, "fmi2ExitInitializationMode", Some(Call::ExitInitializationMode), Instance::exit_initialization) }
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn terminate<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
+    unsafe { guarded::<M>(c, "fmi2Terminate", Some(Call::Terminate), Instance::terminate) }
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn reset<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
+    unsafe { guarded::<M>(c, "fmi2Reset", Some(Call::Reset), Instance::reset) }
+}
+
+// ---- get / set ------------------------------------------------------------------
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_real<M: CoSimModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2GetReal", Some(Call::Get), |inst| {
+            inst.get_real(slice_in(vr, nvr, "vr")?, slice_out(value, nvr, "value")?)
+        })
+    }
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_integer<M: CoSimModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2GetInteger", Some(Call::Get), |inst| {
+            inst.get_integer(slice_in(vr, nvr, "vr")?, slice_out(value, nvr, "value")?)
+        })
+    }
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_boolean<M: CoSimModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2GetBoolean", Some(Call::Get), |inst| {
+            inst.get_boolean(slice_in(vr, nvr, "vr")?, slice_out(value, nvr, "value")?)
+        })
+    }
+}
+
+/// The returned strings stay valid until the next `fmi2GetString` call on
+/// the instance (or its end).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_string<M: CoSimModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2GetString", Some(Call::Get), |inst| {
+            let vrs = slice_in(vr, nvr, "vr")?;
+            let out = slice_out(value, nvr, "value")?;
+            let status = inst.get_string(vrs)?;
+            for (o, s) in out.iter_mut().zip(&inst.string_buf) {
+                *o = s.as_ptr();
+            }
+            Ok(status)
+        })
+    }
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_real<M: CoSimModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2SetReal", Some(Call::Set), |inst| {
+            inst.set_real(slice_in(vr, nvr, "vr")?, slice_in(value, nvr, "value")?)
+        })
+    }
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_integer<M: CoSimModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2SetInteger", Some(Call::Set), |inst| {
+            inst.set_integer(slice_in(vr, nvr, "vr")?, slice_in(value, nvr, "value")?)
+        })
+    }
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_boolean<M: CoSimModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2SetBoolean", Some(Call::Set), |inst| {
+            inst.set_boolean(slice_in(vr, nvr, "vr")?, slice_in(value, nvr, "value")?)
+        })
+    }
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_string<M: CoSimModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2SetString", Some(Call::Set), |inst| {
+            let vrs = slice_in(vr, nvr, "vr")?;
+            let ptrs = slice_in(value, nvr, "value")?;
+            let mut values = Vec::with_capacity(nvr);
+            for (i, &p) in ptrs.iter().enumerate() {
+                non_null(p, &format!("value[{i}]"))?;
+                let s = CStr::from_ptr(p).to_str().map_err(|_| Failure::error(format!("value[{i}] is not UTF-8")))?;
+                values.push(s.to_owned());
+            }
+            inst.set_string(vrs, values)
+        })
+    }
+}
+
+// ---- FMU state ------------------------------------------------------------------
+
+/// The boxed state behind `s`, if this instance created it.
+unsafe fn saved_state<'a, M: CoSimModel>(inst: &Instance<M>, s: fmi2FMUstate) -> Result<&'a mut SavedState, Failure> {
+    if s.is_null() {
+        return Err(Failure::error("FMUstate is NULL"));
+    }
+    if !inst.fmu_states.contains(&(s as usize)) {
+        return Err(Failure::error(format!("FMUstate {s:p} was not created by this instance (or was freed)")));
+    }
+    // SAFETY: registered pointers are live boxes created by this instance.
+    let saved = unsafe { &mut *(s as *mut SavedState) };
+    if saved.magic != SAVED_STATE_MAGIC {
+        return Err(Failure::error(format!("FMUstate {s:p} is damaged")));
+    }
+    Ok(saved)
+}
+
+fn register<M: CoSimModel>(inst: &mut Instance<M>, bytes: Vec<u8>) -> fmi2FMUstate {
+    let p = Box::into_raw(Box::new(SavedState { magic: SAVED_STATE_MAGIC, bytes }));
+    inst.fmu_states.insert(p as usize);
+    p.cast()
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_fmu_state<M: CoSimModel>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2GetFMUstate", Some(Call::FmuState), |inst| {
+            non_null(state, "FMUstate")?;
+            let bytes = inst.snapshot();
+            if (*state).is_null() {
+                *state = register(inst, bytes);
+            } else {
+                // FMI 2.0: a non-NULL *FMUstate is overwritten in place.
+                saved_state(inst, *state)?.bytes = bytes;
+            }
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_fmu_state<M: CoSimModel>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2SetFMUstate", Some(Call::FmuState), |inst| {
+            let bytes = std::mem::take(&mut saved_state(inst, state)?.bytes);
+            let result = inst.restore(&bytes);
+            saved_state(inst, state)?.bytes = bytes;
+            result
+        })
+    }
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn free_fmu_state<M: CoSimModel>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2FreeFMUstate", Some(Call::FmuState), |inst| {
+            non_null(state, "FMUstate")?;
+            if (*state).is_null() {
+                return Ok(Status::Ok); // FMI 2.0: freeing NULL is ignored
+            }
+            saved_state(inst, *state)?;
+            inst.fmu_states.remove(&(*state as usize));
+            drop(Box::from_raw((*state).cast::<SavedState>()));
+            *state = std::ptr::null_mut();
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn serialized_fmu_state_size<M: CoSimModel>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2SerializedFMUstateSize", Some(Call::FmuState), |inst| {
+            non_null(size, "size")?;
+            *size = saved_state(inst, state)?.bytes.len();
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn serialize_fmu_state<M: CoSimModel>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2SerializeFMUstate", Some(Call::FmuState), |inst| {
+            let saved = saved_state(inst, state)?;
+            let n = saved.bytes.len();
+            if size < n {
+                return Err(Failure::error(format!("buffer of {size} bytes is too small, {n} needed")));
+            }
+            let out = slice_out(bytes.cast::<u8>(), n, "serializedState")?;
+            out.copy_from_slice(&saved.bytes);
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn de_serialize_fmu_state<M: CoSimModel>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2DeSerializeFMUstate", Some(Call::FmuState), |inst| {
+            non_null(state, "FMUstate")?;
+            let data = slice_in(bytes.cast::<u8>(), size, "serializedState")?;
+            inst.check_snapshot(data)?;
+            let current = *state;
+            if !current.is_null() && inst.fmu_states.contains(&(current as usize)) {
+                saved_state(inst, current)?.bytes = data.to_vec();
+            } else {
+                *state = register(inst, data.to_vec());
+            }
+            Ok(Status::Ok)
+        })
+    }
+}
+
+// ---- stepping and status --------------------------------------------------------
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn do_step<M: CoSimModel>(
+    c: fmi2Component,
+    current_communication_point: fmi2Real,
+    communication_step_size: fmi2Real,
+    _no_set_fmu_state_prior: fmi2Boolean,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2DoStep", Some(Call::DoStep), |inst| {
+            inst.log.trace(|| format!("fmi2DoStep(t = {current_communication_point}, h = {communication_step_size})"));
+            inst.do_step(current_communication_point, communication_step_size)
+        })
+    }
+}
+
+#[allow(non_upper_case_globals)] // the FMI names of the status kinds
+fn status_kind_name(kind: c_int) -> Result<&'static str, Failure> {
+    match kind {
+        fmi2DoStepStatus => Ok("fmi2DoStepStatus"),
+        fmi2PendingStatus => Ok("fmi2PendingStatus"),
+        fmi2LastSuccessfulTime => Ok("fmi2LastSuccessfulTime"),
+        fmi2Terminated => Ok("fmi2Terminated"),
+        k => Err(Failure::error(format!("{k} is not an fmi2StatusKind"))),
+    }
+}
+
+fn no_such_status(kind: c_int) -> Outcome {
+    let name = status_kind_name(kind)?;
+    Err(Failure::discard(format!("{name} is not available (this FMU never returns fmi2Pending)")))
+}
+
+/// `fmi2GetStatus`: no status kind applies to a synchronous slave.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_status<M: CoSimModel>(c: fmi2Component, kind: c_int, value: *mut c_int) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2GetStatus", Some(Call::GetStatus), |_| {
+            non_null(value, "value")?;
+            no_such_status(kind)
+        })
+    }
+}
+
+/// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` is the current time.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_real_status<M: CoSimModel>(c: fmi2Component, kind: c_int, value: *mut fmi2Real) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2GetRealStatus", Some(Call::GetStatus), |inst| {
+            non_null(value, "value")?;
+            if kind == fmi2LastSuccessfulTime {
+                *value = inst.last_successful_time();
+                return Ok(Status::Ok);
+            }
+            no_such_status(kind)
+        })
+    }
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_integer_status<M: CoSimModel>(c: fmi2Component, kind: c_int, value: *mut fmi2Integer) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2GetIntegerStatus", Some(Call::GetStatus), |_| {
+            non_null(value, "value")?;
+            no_such_status(kind)
+        })
+    }
+}
+
+/// `fmi2GetBooleanStatus`: `fmi2Terminated` is false (the slave never asks
+/// to end the simulation).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_boolean_status<M: CoSimModel>(c: fmi2Component, kind: c_int, value: *mut fmi2Boolean) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2GetBooleanStatus", Some(Call::GetStatus), |_| {
+            non_null(value, "value")?;
+            if kind == fmi2Terminated {
+                *value = fmi2False;
+                return Ok(Status::Ok);
+            }
+            no_such_status(kind)
+        })
+    }
+}
+
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_string_status<M: CoSimModel>(c: fmi2Component, kind: c_int, value: *mut fmi2String) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, "fmi2GetStringStatus", Some(Call::GetStatus), |_| {
+            non_null(value, "value")?;
+            no_such_status(kind)
+        })
+    }
+}
+
+/// Functions this FMU does not provide: `fmi2Error` and a log message
+/// naming the function and the reason.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn unsupported<M: CoSimModel>(c: fmi2Component, func: &'static str, reason: &'static str) -> fmi2Status {
+    unsafe { guarded::<M>(c, func, None, |_| Err(Failure::error(format!("not supported ({reason})")))) }
+}
+
+/// Reason text for the Model-Exchange functions.
+pub const REASON_ME: &str = "this FMU implements Co-Simulation only";
+pub const REASON_DIRECTIONAL: &str = "providesDirectionalDerivative=\"false\"";
+pub const REASON_INPUT_DERIVATIVES: &str = "canInterpolateInputs=\"false\"";
+pub const REASON_OUTPUT_DERIVATIVES: &str = "maxOutputDerivativeOrder=\"0\"";
+pub const REASON_CANCEL: &str = "canRunAsynchronuously=\"false\": fmi2DoStep never returns fmi2Pending";
+

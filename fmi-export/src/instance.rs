@@ -1,0 +1,513 @@
+//! One FMU instance: the model, its store, logger, state machine and FMU
+//! states. Everything here is ordinary safe Rust on slices; the pointer
+//! handling lives in [`abi`](crate::abi).
+
+use std::collections::{HashMap, HashSet};
+use std::ffi::CString;
+
+use crate::fmu_state::{self, StateReader, StateWriter};
+use crate::logger::{Logger, CAT_DISCARD, CAT_ERROR, CAT_FATAL, CAT_WARNING};
+use crate::model::{CoSimModel, InstanceContext, ModelError, Status};
+use crate::state_machine::State;
+use crate::store::{Experiment, Store};
+use crate::variables::{index_by_vr, Causality, Initial, Kind, VarType, Variability, Variable};
+use crate::xml::causality_str;
+
+/// Tag at the start of every instance, checked on each call.
+pub(crate) const INSTANCE_MAGIC: u64 = 0x5453_4e49_3249_4d46;
+/// Tag of every boxed in-memory FMU state.
+pub(crate) const SAVED_STATE_MAGIC: u64 = 0x5453_4154_5332_4946;
+
+/// A failed call: what to return and what to log.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Failure {
+    pub status: Status,
+    pub message: String,
+}
+
+impl Failure {
+    pub fn error(message: impl Into<String>) -> Self {
+        Failure { status: Status::Error, message: message.into() }
+    }
+    pub fn discard(message: impl Into<String>) -> Self {
+        Failure { status: Status::Discard, message: message.into() }
+    }
+}
+
+impl From<ModelError> for Failure {
+    fn from(e: ModelError) -> Self {
+        Failure { status: e.status, message: e.message }
+    }
+}
+
+pub(crate) type Outcome = Result<Status, Failure>;
+
+/// Category for a message of a given status.
+pub(crate) fn category_for(status: Status) -> &'static str {
+    match status {
+        Status::Ok | Status::Warning => CAT_WARNING,
+        Status::Discard => CAT_DISCARD,
+        Status::Error => CAT_ERROR,
+        Status::Fatal => CAT_FATAL,
+    }
+}
+
+/// A boxed in-memory FMU state (what `fmi2FMUstate` points to).
+pub(crate) struct SavedState {
+    pub magic: u64,
+    pub bytes: Vec<u8>,
+}
+
+/// Layer-side content of a state, parsed before anything is applied.
+struct Snapshot<'a> {
+    time: f64,
+    state: State,
+    init_dirty: bool,
+    store: Store,
+    model_bytes: &'a [u8],
+}
+
+pub(crate) struct Instance<M: CoSimModel> {
+    pub magic: u64,
+    pub model: M,
+    pub store: Store,
+    start_store: Store,
+    vars: Vec<Variable>,
+    index: HashMap<(Kind, u32), usize>,
+    pub model_identifier: String,
+    pub guid: String,
+    pub log: Logger,
+    pub state: State,
+    pub time: f64,
+    ctx: InstanceContext,
+    /// A panic left the model in an unknown state: rebuild it on reset.
+    pub poisoned: bool,
+    /// A value was set in initialization mode since the model last updated.
+    init_dirty: bool,
+    /// In-memory FMU states created by this instance (addresses).
+    pub fmu_states: HashSet<usize>,
+    /// Keeps the strings returned by `fmi2GetString` alive until the next call.
+    pub string_buf: Vec<CString>,
+}
+
+impl<M: CoSimModel> Instance<M> {
+    pub fn new(
+        model: M,
+        vars: Vec<Variable>,
+        model_identifier: String,
+        guid: String,
+        log: Logger,
+        ctx: InstanceContext,
+        default_start: f64,
+    ) -> Self {
+        let mut store = Store::from_table(&vars);
+        store.experiment = Experiment { start_time: default_start, stop_time: None, tolerance: None };
+        Instance {
+            magic: INSTANCE_MAGIC,
+            model,
+            start_store: store.clone(),
+            store,
+            index: index_by_vr(&vars),
+            vars,
+            model_identifier,
+            guid,
+            log,
+            state: State::Instantiated,
+            time: default_start,
+            ctx,
+            poisoned: false,
+            init_dirty: false,
+            fmu_states: HashSet::new(),
+            string_buf: Vec::new(),
+        }
+    }
+
+    fn lookup(&self, kind: Kind, vr: u32) -> Result<&Variable, Failure> {
+        self.index.get(&(kind, vr)).map(|&i| &self.vars[i]).ok_or_else(|| {
+            Failure::error(format!("value reference {vr} is not a {kind:?} variable of {}", self.model_identifier))
+        })
+    }
+
+    // ---- life cycle -------------------------------------------------------
+
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Outcome {
+        if !start.is_finite() {
+            return Err(Failure::error(format!("startTime = {start} is not a finite number")));
+        }
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0) {
+                return Err(Failure::error(format!("tolerance = {tol} must be positive and finite")));
+            }
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return Err(Failure::error(format!("stopTime = {stop} must be finite and not before startTime = {start}")));
+            }
+        }
+        self.store.experiment = Experiment { start_time: start, stop_time: stop, tolerance };
+        self.time = start;
+        Ok(Status::Ok)
+    }
+
+    pub fn enter_initialization(&mut self) -> Outcome {
+        self.time = self.store.experiment.start_time;
+        self.state = State::InitializationMode;
+        self.init_dirty = true;
+        Ok(Status::Ok)
+    }
+
+    pub fn exit_initialization(&mut self) -> Outcome {
+        let status = match self.model.exit_initialization(&mut self.store, &self.log) {
+            Ok(()) => Status::Ok,
+            Err(e) if e.status <= Status::Warning => {
+                self.log.warning(CAT_WARNING, format!("fmi2ExitInitializationMode: {}", e.message));
+                Status::Warning
+            }
+            Err(e) => return Err(e.into()),
+        };
+        self.check_finite("after initialisation")?;
+        self.init_dirty = false;
+        self.state = State::StepComplete;
+        Ok(status)
+    }
+
+    pub fn terminate(&mut self) -> Outcome {
+        self.state = State::Terminated;
+        Ok(Status::Ok)
+    }
+
+    pub fn reset(&mut self) -> Outcome {
+        if self.poisoned {
+            self.model = M::instantiate(&self.ctx);
+            self.poisoned = false;
+        } else {
+            self.model.reset();
+        }
+        self.store = self.start_store.clone();
+        self.time = self.store.experiment.start_time;
+        self.init_dirty = false;
+        self.state = State::Instantiated;
+        Ok(Status::Ok)
+    }
+
+    /// In initialization mode, lets the model update calculated values
+    /// before they are read.
+    fn refresh_initialization(&mut self) -> Result<(), Failure> {
+        if self.state == State::InitializationMode && self.init_dirty {
+            self.model.update_in_initialization(&mut self.store, &self.log)?;
+            self.init_dirty = false;
+        }
+        Ok(())
+    }
+
+    fn check_finite(&self, when: &str) -> Result<(), Failure> {
+        if let Some((vr, x)) = self.store.reals.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+            let name = self.lookup(Kind::Real, vr as u32).map(|v| v.name.clone()).unwrap_or_default();
+            return Err(Failure::error(format!(
+                "the model left a non-finite value {when}: '{name}' = {x} (t = {})",
+                self.time
+            )));
+        }
+        Ok(())
+    }
+
+    // ---- get / set --------------------------------------------------------
+
+    /// Looks every value reference up first, so a bad one fails the whole call.
+    fn lookup_all(&self, kind: Kind, vrs: &[u32]) -> Result<Vec<usize>, Failure> {
+        vrs.iter()
+            .map(|&vr| {
+                self.lookup(kind, vr)?;
+                Ok(vr as usize)
+            })
+            .collect()
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome {
+        self.refresh_initialization()?;
+        for (o, i) in out.iter_mut().zip(self.lookup_all(Kind::Real, vrs)?) {
+            *o = self.store.reals[i];
+        }
+        Ok(Status::Ok)
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome {
+        self.refresh_initialization()?;
+        for (o, i) in out.iter_mut().zip(self.lookup_all(Kind::Integer, vrs)?) {
+            *o = self.store.integers[i];
+        }
+        Ok(Status::Ok)
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome {
+        self.refresh_initialization()?;
+        for (o, i) in out.iter_mut().zip(self.lookup_all(Kind::Boolean, vrs)?) {
+            *o = i32::from(self.store.booleans[i]);
+        }
+        Ok(Status::Ok)
+    }
+
+    /// Fills `string_buf` with copies of the requested strings.
+    pub fn get_string(&mut self, vrs: &[u32]) -> Outcome {
+        self.refresh_initialization()?;
+        let idx = self.lookup_all(Kind::String, vrs)?;
+        self.string_buf = idx
+            .into_iter()
+            .map(|i| CString::new(self.store.strings[i].replace('\0', "\u{fffd}")).expect("NULs replaced"))
+            .collect();
+        Ok(Status::Ok)
+    }
+
+    /// Whether variable `v` may be set in the current state (FMI 2.0 CS
+    /// table, section 4.2.4). Inputs count as settable before
+    /// initialisation too: they have a start value like initial=exact.
+    fn check_settable(&self, v: &Variable) -> Result<(), Failure> {
+        let n = &v.name;
+        if v.variability == Variability::Constant {
+            return Err(Failure::error(format!("'{n}' is a constant and cannot be set")));
+        }
+        let is_input = v.causality == Causality::Input;
+        let ok = match self.state {
+            State::Instantiated | State::InitializationMode => {
+                is_input || matches!(v.effective_initial(), Initial::Exact | Initial::Approx)
+            }
+            State::StepComplete => {
+                is_input || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
+            }
+            _ => false,
+        };
+        if ok {
+            return Ok(());
+        }
+        let after = !matches!(self.state, State::Instantiated | State::InitializationMode);
+        Err(Failure::error(match v.causality {
+            Causality::Output => format!("'{n}' is an output and cannot be set"),
+            Causality::Parameter if after => {
+                format!("'{n}' is a fixed parameter and cannot be set after initialisation")
+            }
+            c if after => format!("'{n}' ({} variable) cannot be set after initialisation", causality_str(c)),
+            c => format!("'{n}' ({} variable, initial calculated) cannot be set", causality_str(c)),
+        }))
+    }
+
+    /// Checks every value first and writes only if all are acceptable.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Outcome {
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let v = self.lookup(Kind::Real, vr)?;
+            self.check_settable(v)?;
+            let n = &v.name;
+            if !x.is_finite() {
+                return Err(Failure::error(format!("'{n}' = {x} is not a finite number")));
+            }
+            if let VarType::Real { min, max, .. } = v.ty {
+                if let Some(lo) = min.filter(|&lo| x < lo) {
+                    return Err(Failure::error(format!("'{n}' = {x} is below its minimum {lo}")));
+                }
+                if let Some(hi) = max.filter(|&hi| x > hi) {
+                    return Err(Failure::error(format!("'{n}' = {x} is above its maximum {hi}")));
+                }
+            }
+        }
+        for (&vr, &x) in vrs.iter().zip(values) {
+            self.store.reals[vr as usize] = x;
+        }
+        self.mark_set();
+        Ok(Status::Ok)
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Outcome {
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let v = self.lookup(Kind::Integer, vr)?;
+            self.check_settable(v)?;
+            if let VarType::Integer { min, max, .. } = v.ty {
+                if min.is_some_and(|lo| x < lo) || max.is_some_and(|hi| x > hi) {
+                    let range = |b: Option<i32>| b.map_or("-".to_owned(), |b| b.to_string());
+                    return Err(Failure::error(format!(
+                        "'{}' = {x} is outside its range [{}, {}]",
+                        v.name,
+                        range(min),
+                        range(max)
+                    )));
+                }
+            }
+        }
+        for (&vr, &x) in vrs.iter().zip(values) {
+            self.store.integers[vr as usize] = x;
+        }
+        self.mark_set();
+        Ok(Status::Ok)
+    }
+
+    /// Any non-zero value is true.
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Outcome {
+        for &vr in vrs {
+            self.check_settable(self.lookup(Kind::Boolean, vr)?)?;
+        }
+        for (&vr, &x) in vrs.iter().zip(values) {
+            self.store.booleans[vr as usize] = x != 0;
+        }
+        self.mark_set();
+        Ok(Status::Ok)
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32], values: Vec<String>) -> Outcome {
+        for &vr in vrs {
+            self.check_settable(self.lookup(Kind::String, vr)?)?;
+        }
+        for (&vr, x) in vrs.iter().zip(values) {
+            self.store.strings[vr as usize] = x;
+        }
+        self.mark_set();
+        Ok(Status::Ok)
+    }
+
+    fn mark_set(&mut self) {
+        if self.state == State::InitializationMode {
+            self.init_dirty = true;
+        }
+    }
+
+    // ---- stepping ---------------------------------------------------------
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> Outcome {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(Failure::error(format!("communicationStepSize = {h} must be positive and finite")));
+        }
+        let tol = 1e-9 * self.time.abs().max(t.abs()).max(1.0);
+        if !t.is_finite() || (t - self.time).abs() > tol {
+            return Err(Failure::error(format!(
+                "currentCommunicationPoint = {t} does not match the current time {} of the FMU",
+                self.time
+            )));
+        }
+        if let Some(stop) = self.store.experiment.stop_time {
+            if t + h > stop + 1e-9 * stop.abs().max(1.0) {
+                return Err(Failure::error(format!("a step to t = {} would pass stopTime = {stop}", t + h)));
+            }
+        }
+        let status = match self.model.do_step(&mut self.store, t, h, &self.log) {
+            Ok(()) => Status::Ok,
+            Err(e) if e.status <= Status::Warning => {
+                self.log.warning(CAT_WARNING, format!("fmi2DoStep: {}", e.message));
+                Status::Warning
+            }
+            Err(e) if e.status == Status::Discard => {
+                self.state = State::StepFailed;
+                return Err(e.into());
+            }
+            Err(e) => return Err(e.into()),
+        };
+        self.check_finite(&format!("in the step from t = {t}"))?;
+        self.time = t + h;
+        Ok(status)
+    }
+
+    // ---- FMU state ----------------------------------------------------------
+
+    /// The whole instance state, sealed in the checked envelope.
+    pub fn snapshot(&self) -> Vec<u8> {
+        let mut w = StateWriter::new();
+        w.put_f64(self.time);
+        w.put_u8(self.state as u8);
+        w.put_bool(self.init_dirty);
+        let e = self.store.experiment;
+        w.put_f64(e.start_time);
+        w.put_bool(e.stop_time.is_some());
+        w.put_f64(e.stop_time.unwrap_or(0.0));
+        w.put_bool(e.tolerance.is_some());
+        w.put_f64(e.tolerance.unwrap_or(0.0));
+        w.put_f64s(&self.store.reals);
+        w.put_u64(self.store.integers.len() as u64);
+        self.store.integers.iter().for_each(|x| w.put_i32(*x));
+        w.put_u64(self.store.booleans.len() as u64);
+        self.store.booleans.iter().for_each(|x| w.put_bool(*x));
+        w.put_u64(self.store.strings.len() as u64);
+        self.store.strings.iter().for_each(|x| w.put_str(x));
+        let mut m = StateWriter::new();
+        self.model.save_state(&mut m);
+        w.put_bytes(&m.into_bytes());
+        fmu_state::seal(&self.guid, &w.into_bytes())
+    }
+
+    /// Parses and checks a sealed state without applying it.
+    fn parse<'a>(&self, bytes: &'a [u8]) -> Result<Snapshot<'a>, Failure> {
+        let payload = fmu_state::open(&self.guid, bytes).map_err(Failure::error)?;
+        let malformed = |e: ModelError| Failure::error(format!("serialized state is malformed: {}", e.message));
+        let mut r = StateReader::new(payload);
+        let time = r.get_f64().map_err(malformed)?;
+        let state = State::from_u8(r.get_u8().map_err(malformed)?)
+            .ok_or_else(|| Failure::error("serialized state is malformed: unknown state-machine state"))?;
+        let init_dirty = r.get_bool().map_err(malformed)?;
+        let start_time = r.get_f64().map_err(malformed)?;
+        let stop_defined = r.get_bool().map_err(malformed)?;
+        let stop = r.get_f64().map_err(malformed)?;
+        let tol_defined = r.get_bool().map_err(malformed)?;
+        let tol = r.get_f64().map_err(malformed)?;
+        let mut store = self.start_store.clone();
+        store.experiment = Experiment {
+            start_time,
+            stop_time: stop_defined.then_some(stop),
+            tolerance: tol_defined.then_some(tol),
+        };
+        let count = |r: &mut StateReader, what: &str, expected: usize| -> Result<(), Failure> {
+            let n = r.get_u64().map_err(malformed)?;
+            if n != expected as u64 {
+                return Err(Failure::error(format!(
+                    "serialized state is malformed: {n} {what} values, this FMU has {expected}"
+                )));
+            }
+            Ok(())
+        };
+        let reals = r.get_f64s().map_err(malformed)?;
+        if reals.len() != store.reals.len() {
+            return Err(Failure::error(format!(
+                "serialized state is malformed: {} Real values, this FMU has {}",
+                reals.len(),
+                store.reals.len()
+            )));
+        }
+        store.reals = reals;
+        count(&mut r, "Integer", store.integers.len())?;
+        for x in store.integers.iter_mut() {
+            *x = r.get_i32().map_err(malformed)?;
+        }
+        count(&mut r, "Boolean", store.booleans.len())?;
+        for x in store.booleans.iter_mut() {
+            *x = r.get_bool().map_err(malformed)?;
+        }
+        count(&mut r, "String", store.strings.len())?;
+        for x in store.strings.iter_mut() {
+            *x = r.get_string().map_err(malformed)?;
+        }
+        let model_bytes = r.get_bytes().map_err(malformed)?;
+        r.finish().map_err(malformed)?;
+        Ok(Snapshot { time, state, init_dirty, store, model_bytes })
+    }
+
+    /// Checks a sealed state (for `fmi2DeSerializeFMUstate`).
+    pub fn check_snapshot(&self, bytes: &[u8]) -> Result<(), Failure> {
+        self.parse(bytes).map(|_| ())
+    }
+
+    /// Applies a sealed state (for `fmi2SetFMUstate`).
+    pub fn restore(&mut self, bytes: &[u8]) -> Outcome {
+        let s = self.parse(bytes)?;
+        let mut r = StateReader::new(s.model_bytes);
+        self.model.load_state(&mut r).map_err(|e| Failure {
+            status: e.status.max(Status::Error),
+            message: format!("the model refused the saved state: {}", e.message),
+        })?;
+        self.poisoned = false;
+        self.time = s.time;
+        self.state = s.state;
+        self.init_dirty = s.init_dirty;
+        self.store = s.store;
+        Ok(Status::Ok)
+    }
+
+    // ---- status -------------------------------------------------------------
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.time
+    }
+}

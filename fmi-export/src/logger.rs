@@ -1,0 +1,177 @@
+//! Logging through the host's `fmi2CallbackLogger`.
+//!
+//! House rules: the message is passed as data (`"%s"` format, message as the
+//! vararg), the category is never NULL, the instance name is the instance's
+//! own copy, interior NULs are replaced.
+//!
+//! Filtering: debug messages (status OK/Warning/Discard) are emitted only
+//! when their category is enabled (`loggingOn` at instantiation and
+//! `fmi2SetDebugLogging`). Messages with status Error or Fatal are always
+//! passed to the host, even with logging off, because they explain a failed
+//! call the host must react to (the reading most exporters follow).
+
+use std::ffi::CString;
+
+use crate::model::Status;
+use crate::types::{fmi2CallbackLogger, fmi2ComponentEnvironment};
+
+/// Category used for every message whose status is Error.
+pub const CAT_ERROR: &str = "logStatusError";
+pub const CAT_WARNING: &str = "logStatusWarning";
+pub const CAT_DISCARD: &str = "logStatusDiscard";
+pub const CAT_FATAL: &str = "logStatusFatal";
+pub const CAT_CALLS: &str = "logCalls";
+pub const CAT_ALL: &str = "logAll";
+
+/// Logger of one instance, handed to the model.
+pub struct Logger {
+    callback: fmi2CallbackLogger,
+    env: fmi2ComponentEnvironment,
+    instance_name: CString,
+    categories: Vec<String>,
+    enabled: Vec<bool>,
+}
+
+// SAFETY: the host's callback and environment pointer are only used from the
+// thread that currently drives the instance; FMI forbids concurrent calls on
+// one instance.
+unsafe impl Send for Logger {}
+
+fn to_cstring(s: &str) -> CString {
+    CString::new(s.replace('\0', "\u{fffd}")).expect("NULs were replaced")
+}
+
+impl Logger {
+    /// `logging_on` enables every declared category.
+    pub(crate) fn new(
+        callback: fmi2CallbackLogger,
+        env: fmi2ComponentEnvironment,
+        instance_name: &str,
+        categories: Vec<String>,
+        logging_on: bool,
+    ) -> Logger {
+        let enabled = vec![logging_on; categories.len()];
+        Logger { callback, env, instance_name: to_cstring(instance_name), categories, enabled }
+    }
+
+    /// A logger that drops everything (for tests of models).
+    pub fn silent() -> Logger {
+        Logger::new(None, std::ptr::null_mut(), "", Vec::new(), false)
+    }
+
+    /// The instance name as given to `fmi2Instantiate` (our own copy).
+    pub fn instance_name(&self) -> &str {
+        self.instance_name.to_str().unwrap_or("")
+    }
+
+    /// Whether a debug message of `category` would be emitted.
+    pub fn enabled(&self, category: &str) -> bool {
+        let on = |name: &str| self.categories.iter().position(|c| c == name).is_some_and(|i| self.enabled[i]);
+        on(category) || on(CAT_ALL)
+    }
+
+    /// `fmi2SetDebugLogging`: with no categories, `on` applies to all;
+    /// otherwise `on` enables exactly the listed ones (others off), and
+    /// `!on` disables the listed ones. Unknown names are an error.
+    pub(crate) fn set_debug_logging(&mut self, on: bool, names: &[String]) -> Result<(), String> {
+        for n in names {
+            if !self.categories.contains(n) {
+                return Err(format!(
+                    "unknown log category '{n}' (declared: {})",
+                    self.categories.join(", ")
+                ));
+            }
+        }
+        if names.is_empty() {
+            self.enabled.iter_mut().for_each(|e| *e = on);
+        } else {
+            if on {
+                self.enabled.iter_mut().for_each(|e| *e = false);
+            }
+            for n in names {
+                let i = self.categories.iter().position(|c| c == n).expect("checked above");
+                self.enabled[i] = on;
+            }
+        }
+        Ok(())
+    }
+
+    /// Logs `message` under `category` with `status`, subject to filtering.
+    pub fn log(&self, status: Status, category: &str, message: impl AsRef<str>) {
+        let always = matches!(status, Status::Error | Status::Fatal);
+        if !(always || self.enabled(category)) {
+            return;
+        }
+        self.emit(status, category, message.as_ref());
+    }
+
+    /// Informational message (status OK).
+    pub fn info(&self, category: &str, message: impl AsRef<str>) {
+        self.log(Status::Ok, category, message);
+    }
+    /// Warning (status fmi2Warning).
+    pub fn warning(&self, category: &str, message: impl AsRef<str>) {
+        self.log(Status::Warning, category, message);
+    }
+    /// Error (status fmi2Error); always emitted.
+    pub fn error(&self, category: &str, message: impl AsRef<str>) {
+        self.log(Status::Error, category, message);
+    }
+
+    /// Logs with a message built only when it will be emitted (`logCalls`).
+    pub(crate) fn trace(&self, message: impl FnOnce() -> String) {
+        if self.callback.is_some() && self.enabled(CAT_CALLS) {
+            self.emit(Status::Ok, CAT_CALLS, &message());
+        }
+    }
+
+    fn emit(&self, status: Status, category: &str, message: &str) {
+        let Some(cb) = self.callback else { return };
+        let category = to_cstring(category);
+        let message = to_cstring(message);
+        // SAFETY: the callback is the host's logger; every pointer passed is
+        // a valid NUL-terminated string that outlives the call.
+        unsafe {
+            cb(
+                self.env,
+                self.instance_name.as_ptr(),
+                status.to_fmi2() as i32,
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            );
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cats() -> Vec<String> {
+        ["logStatusError", "logCalls", "logAll"].iter().map(|s| s.to_string()).collect()
+    }
+
+    #[test]
+    fn debug_logging_rules() {
+        let mut l = Logger::new(None, std::ptr::null_mut(), "x", cats(), false);
+        assert!(!l.enabled("logCalls"));
+        l.set_debug_logging(true, &[]).unwrap();
+        assert!(l.enabled("logCalls") && l.enabled("logStatusError"));
+        l.set_debug_logging(true, &["logCalls".into()]).unwrap();
+        assert!(l.enabled("logCalls") && !l.enabled("logStatusError"));
+        l.set_debug_logging(false, &["logCalls".into()]).unwrap();
+        assert!(!l.enabled("logCalls"));
+        l.set_debug_logging(true, &["logAll".into()]).unwrap();
+        assert!(l.enabled("logStatusError"), "logAll enables everything");
+        let e = l.set_debug_logging(true, &["nope".into()]).unwrap_err();
+        assert!(e.contains("unknown log category 'nope'"));
+    }
+
+    #[test]
+    fn interior_nul_replaced() {
+        assert_eq!(to_cstring("a\0b").to_str().unwrap(), "a\u{fffd}b");
+        let l = Logger::new(None, std::ptr::null_mut(), "in\0st", cats(), true);
+        assert_eq!(l.instance_name(), "in\u{fffd}st");
+    }
+}
