@@ -3,7 +3,10 @@
 //! Robot". Nothing in this crate knows about FMI.
 
 pub mod cable_robot;
+pub mod dual;
+pub mod equilibrium;
 pub mod integrate;
+pub mod linearise;
 pub mod maggi;
 pub mod model;
 pub mod riccati;

@@ -25,6 +25,14 @@ impl<T: Scalar> QrProjection<T> {
     /// reflectors to the identity, since nalgebra returns only the thin factor.
     pub fn new(c: &DMatrix<T>) -> Self {
         let (nc, ny) = c.shape();
+        if nc == 0 {
+            // An ODE model: the whole space is tangent.
+            return Self {
+                q1: DMatrix::zeros(ny, 0),
+                r1: DMatrix::zeros(0, 0),
+                j: DMatrix::identity(ny, ny),
+            };
+        }
         let qr = c.transpose().qr();
         let mut qt = DMatrix::<T>::identity(ny, ny);
         qr.q_tr_mul(&mut qt);

@@ -54,3 +54,11 @@ pub trait MultibodyModel {
         0.0
     }
 }
+
+/// A model with a controlled output `z = h(y)` (paper Eq. 4).
+pub trait OutputModel: MultibodyModel {
+    /// Number of outputs (equal to the number of inputs for the inverse model).
+    fn n_outputs(&self) -> usize;
+    /// `z = h(y)`.
+    fn outputs<T: Scalar>(&self, y: &DVector<T>) -> DVector<T>;
+}

@@ -154,3 +154,13 @@ impl MultibodyModel for CableRobot {
             + self.p.k_w * (u[2] - yd[2]) * yd[2]
     }
 }
+
+impl crate::model::OutputModel for CableRobot {
+    fn n_outputs(&self) -> usize {
+        3
+    }
+    /// `z = [x_p, z_p, delta_p]` (paper Eq. 21).
+    fn outputs<T: Scalar>(&self, y: &DVector<T>) -> DVector<T> {
+        DVector::from_vec(vec![y[idx::XP], y[idx::ZP], y[idx::DELTA]])
+    }
+}
