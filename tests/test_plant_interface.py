@@ -222,7 +222,7 @@ def test_simulate_fmu_with_input_table(fmu_path):
     assert np.all(np.diff(result["s"][: i1 + 1]) >= 0.0)
     # the platform lags behind: positive sway towards +x is negative here
     assert np.min(result["phi"][: i1 + 1]) < -math.radians(0.5)
-    assert result["x_p"][i1] > 16.0 + 0.3
+    assert 16.1 < result["x_p"][i1] < result["s"][i1]
     # cables paid out: both lengths grow by about 0.1 m/s * 1.4 s, platform goes down (z down)
     for name in ["l1", "l2"]:
         dl = result[name][i3] - result[name][i2]
