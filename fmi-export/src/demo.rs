@@ -5,7 +5,8 @@
 //! The layer's own tests and the packaging check use it.
 //!
 //! Test hooks on the input `F`: 4242 panics, 777 discards the step,
-//! 555 fails with an error, 666 writes NaN into `a`, 111 warns.
+//! 555 fails with an error, 666 writes NaN into `a`, 111 warns; the
+//! instance name "panic in instantiate" panics in `instantiate`.
 
 use crate::model_info::{ModelInfo, Unit};
 use crate::variables::*;
@@ -134,7 +135,10 @@ impl CoSimModel for Oscillator {
         ]
     }
 
-    fn instantiate(_ctx: &InstanceContext) -> Self {
+    fn instantiate(ctx: &InstanceContext) -> Self {
+        if ctx.instance_name == "panic in instantiate" {
+            panic!("demo model panics when instantiated under this name (test hook)");
+        }
         Oscillator { x: 0.0, v: 0.0, rng: 0, steps: 0 }
     }
 

@@ -4,11 +4,12 @@
 //! vararg), the category is never NULL, the instance name is the instance's
 //! own copy, interior NULs are replaced.
 //!
-//! Filtering: debug messages (status OK/Warning/Discard) are emitted only
+//! Filtering: informational (debug) messages, status OK, are emitted only
 //! when their category is enabled (`loggingOn` at instantiation and
-//! `fmi2SetDebugLogging`). Messages with status Error or Fatal are always
-//! passed to the host, even with logging off, because they explain a failed
-//! call the host must react to (the reading most exporters follow).
+//! `fmi2SetDebugLogging`). Messages with status Warning, Discard, Error or
+//! Fatal always reach the host, even with logging off: they explain a
+//! status other than fmi2OK that the host has to react to (the reading most
+//! exporters follow; `loggingOn` switches *debug* logging).
 
 use std::ffi::CString;
 
@@ -98,7 +99,7 @@ impl Logger {
 
     /// Logs `message` under `category` with `status`, subject to filtering.
     pub fn log(&self, status: Status, category: &str, message: impl AsRef<str>) {
-        let always = matches!(status, Status::Error | Status::Fatal);
+        let always = status >= Status::Warning;
         if !(always || self.enabled(category)) {
             return;
         }
@@ -113,7 +114,7 @@ impl Logger {
     pub fn warning(&self, category: &str, message: impl AsRef<str>) {
         self.log(Status::Warning, category, message);
     }
-    /// Error (status fmi2Error); always emitted.
+    /// Error (status fmi2Error). Warnings and errors are always emitted.
     pub fn error(&self, category: &str, message: impl AsRef<str>) {
         self.log(Status::Error, category, message);
     }
