@@ -57,14 +57,22 @@ def test_unknown_value_reference_refused(new_plant, plant_alive):
     plant_alive()
 
 
-def test_wrong_type_refused(new_plant, plant_alive):
-    """noise_seed is an Integer: fmi2SetReal on it is an error."""
+def test_value_reference_of_another_type_refused(new_plant, plant_alive):
+    """fmi2SetInteger / fmi2GetBoolean on a value reference that is no variable of that type."""
     p = new_plant()
     p.fmu.setupExperiment(startTime=0.0)
     p.fmu.enterInitializationMode()
-    vr = p.var("noise_seed").valueReference
-    expect_fmi_error(lambda: p.fmu.setReal([vr], [2.0]), "fmi2SetReal on the Integer noise_seed")
-    assert_logged(p, ["noise_seed", str(vr), "fmi2SetReal"], "fmi2SetReal on noise_seed")
+    md = p.md
+    integer_vrs = {v.valueReference for v in md.modelVariables if v.type == "Integer"}
+    vr = next(v.valueReference for v in md.modelVariables
+              if v.type == "Real" and v.valueReference not in integer_vrs)
+    expect_fmi_error(lambda: p.fmu.setInteger([vr], [2]), f"fmi2SetInteger on value reference {vr}")
+    assert_logged(p, [f"reference {vr}", f"vr {vr}", "fmi2SetInteger"], f"fmi2SetInteger on value reference {vr}")
+    q = new_plant().initialize(NO_NOISE)
+    boolean_vrs = {v.valueReference for v in md.modelVariables if v.type == "Boolean"}
+    vr = max(boolean_vrs) + 1
+    expect_fmi_error(lambda: q.fmu.getBoolean([vr]), f"fmi2GetBoolean on value reference {vr}")
+    assert_logged(q, [f"reference {vr}", f"vr {vr}", "fmi2GetBoolean"], f"fmi2GetBoolean on value reference {vr}")
     plant_alive()
 
 
