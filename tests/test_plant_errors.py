@@ -15,13 +15,11 @@ import numpy as np
 import pytest
 
 from conftest import (
-    FMI2_ERROR,
     FMI2_WARNING,
     H,
     NO_NOISE,
     assert_logged,
     expect_fmi_error,
-    run_zoh,
 )
 
 
