@@ -1,1 +1,9 @@
-//! CableRobotPlant FMU (under construction).
+//! CableRobotPlant: the planar cable robot of Otto, Rückwald and Seifried as
+//! an FMI 2.0 co-simulation FMU. The physics lives in `mbs-numerics`, the
+//! FMI machinery in `fmi-export`; this crate declares the variables
+//! ([`variables`]) and maps them onto the model ([`plant`]).
+
+pub mod plant;
+pub mod variables;
+
+fmi_export::export_fmu!(plant::Plant);

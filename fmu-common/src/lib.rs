@@ -1,0 +1,9 @@
+//! Declarations the two cable-robot FMUs share, so that a model parameter
+//! has the same name, unit, default and check in the plant and in the
+//! controller's internal model (a model error is one changed parameter).
+
+pub mod blocks;
+pub mod units;
+
+pub use blocks::{ModelParameterBlock, SigmaBlock, StartPoseBlock};
+pub use units::units;
