@@ -17,7 +17,9 @@ use std::any::Any;
 use std::ffi::{c_char, c_int, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use crate::instance::{category_for, Failure, Instance, Outcome, SavedState, INSTANCE_MAGIC, SAVED_STATE_MAGIC};
+use crate::instance::{
+    category_for, Failure, Instance, Outcome, SavedState, INSTANCE_MAGIC, SAVED_STATE_MAGIC,
+};
 use crate::logger::{Logger, CAT_ERROR};
 use crate::model::{CoSimModel, InstanceContext, Status};
 use crate::state_machine::{allowed, Call, State};
@@ -43,12 +45,20 @@ unsafe fn instance_mut<'a, M: CoSimModel>(c: fmi2Component) -> Option<&'a mut In
 
 /// Turns the outcome of a call into its status: logs failures, applies the
 /// state transitions for Error/Fatal, and contains panics.
-fn conclude<M: CoSimModel>(inst: &mut Instance<M>, func: &str, result: std::thread::Result<Outcome>) -> fmi2Status {
+fn conclude<M: CoSimModel>(
+    inst: &mut Instance<M>,
+    func: &str,
+    result: std::thread::Result<Outcome>,
+) -> fmi2Status {
     match result {
         Ok(Ok(status)) => status.to_fmi2(),
         Ok(Err(f)) => {
             let status = f.status.max(Status::Warning);
-            inst.log.log(status, category_for(status), format!("{func}: {}", f.message));
+            inst.log.log(
+                status,
+                category_for(status),
+                format!("{func}: {}", f.message),
+            );
             match status {
                 Status::Fatal => inst.state = State::Fatal,
                 Status::Error if inst.state != State::Fatal => inst.state = State::Error,
@@ -61,7 +71,10 @@ fn conclude<M: CoSimModel>(inst: &mut Instance<M>, func: &str, result: std::thre
             if inst.state != State::Fatal {
                 inst.state = State::Error;
             }
-            let msg = format!("{func}: internal error (panic): {}", panic_message(payload.as_ref()));
+            let msg = format!(
+                "{func}: internal error (panic): {}",
+                panic_message(payload.as_ref())
+            );
             let _ = catch_unwind(AssertUnwindSafe(|| inst.log.error(CAT_ERROR, msg)));
             fmi2Status::fmi2Error
         }
@@ -75,15 +88,29 @@ unsafe fn guarded<M: CoSimModel>(
     call: Option<Call>,
     f: impl FnOnce(&mut Instance<M>) -> Outcome,
 ) -> fmi2Status {
+    unsafe { guarded_traced(c, func, || func.to_owned(), call, f) }
+}
+
+/// [`guarded`] with the `logCalls` message (e.g. with the arguments).
+unsafe fn guarded_traced<M: CoSimModel>(
+    c: fmi2Component,
+    func: &'static str,
+    trace: impl FnOnce() -> String,
+    call: Option<Call>,
+    f: impl FnOnce(&mut Instance<M>) -> Outcome,
+) -> fmi2Status {
     // SAFETY: forwarded host contract.
     let Some(inst) = (unsafe { instance_mut::<M>(c) }) else {
         return fmi2Status::fmi2Error;
     };
     let result = catch_unwind(AssertUnwindSafe(|| {
-        inst.log.trace(|| func.to_owned());
+        inst.log.trace(trace);
         if let Some(call) = call {
             if !allowed(call, inst.state) {
-                return Err(Failure::error(format!("not allowed in state {:?}", inst.state)));
+                return Err(Failure::error(format!(
+                    "not allowed in state {:?}",
+                    inst.state
+                )));
             }
         }
         f(&mut *inst)
@@ -158,15 +185,22 @@ pub unsafe fn instantiate<M: CoSimModel>(
     // SAFETY: non-NULL, points to the host's callback struct.
     let cb = unsafe { *functions };
     // SAFETY: the strings are NUL-terminated when non-NULL (FMI contract).
-    let text = |p: fmi2String| (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned());
+    let text = |p: fmi2String| {
+        (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+    };
     let name = text(instance_name);
     let guid = text(fmu_guid);
     let resources = text(resource_location);
     let result = catch_unwind(AssertUnwindSafe(|| {
         let info = M::info();
         let categories = info.log_categories.iter().map(|c| c.name.clone()).collect();
-        let log =
-            Logger::new(cb.logger, cb.componentEnvironment, name.as_deref().unwrap_or(""), categories, logging_on != 0);
+        let log = Logger::new(
+            cb.logger,
+            cb.componentEnvironment,
+            name.as_deref().unwrap_or(""),
+            categories,
+            logging_on != 0,
+        );
         let refuse = |log: &Logger, msg: String| {
             log.error(CAT_ERROR, format!("fmi2Instantiate: {msg}"));
             Err(())
@@ -177,12 +211,18 @@ pub unsafe fn instantiate<M: CoSimModel>(
         if fmu_type != fmi2CoSimulation {
             return refuse(
                 &log,
-                format!("fmuType = {fmu_type} requested, but {} supports Co-Simulation only", info.model_identifier),
+                format!(
+                    "fmuType = {fmu_type} requested, but {} supports Co-Simulation only",
+                    info.model_identifier
+                ),
             );
         }
         let vars = M::variables();
         if let Err(problems) = validate_model(&info, &vars) {
-            return refuse(&log, format!("invalid variable table: {}", problems.join("; ")));
+            return refuse(
+                &log,
+                format!("invalid variable table: {}", problems.join("; ")),
+            );
         }
         let expected = xml::guid(&info, &vars);
         match guid.as_deref() {
@@ -190,22 +230,46 @@ pub unsafe fn instantiate<M: CoSimModel>(
             Some(g) if g != expected => {
                 return refuse(
                     &log,
-                    format!("fmuGUID {g} does not match {} (GUID {expected})", info.model_identifier),
+                    format!(
+                        "fmuGUID {g} does not match {} (GUID {expected})",
+                        info.model_identifier
+                    ),
                 )
             }
             Some(_) => {}
         }
-        let ctx = InstanceContext { instance_name: name, resource_location: resources.clone(), visible: visible != 0 };
+        let ctx = InstanceContext {
+            instance_name: name,
+            resource_location: resources.clone(),
+            visible: visible != 0,
+        };
         let model = M::instantiate(&ctx);
-        let start = info.default_experiment.as_ref().map_or(0.0, |e| e.start_time);
-        log.trace(|| format!("fmi2Instantiate: instance created, resources at {:?}", ctx.resource_location));
-        Ok(Box::new(Instance::new(model, vars, info.model_identifier.clone(), expected, log, ctx, start)))
+        let start = info
+            .default_experiment
+            .as_ref()
+            .map_or(0.0, |e| e.start_time);
+        log.trace(|| {
+            let res = ctx.resource_location.as_deref().unwrap_or("(none)");
+            format!("fmi2Instantiate: instance created, resources at {res}")
+        });
+        Ok(Box::new(Instance::new(
+            model,
+            vars,
+            info.model_identifier.clone(),
+            expected,
+            log,
+            ctx,
+            start,
+        )))
     }));
     match result {
         Ok(Ok(inst)) => Box::into_raw(inst).cast(),
         Ok(Err(())) => std::ptr::null_mut(),
         Err(payload) => {
-            let msg = format!("fmi2Instantiate: internal error (panic): {}", panic_message(payload.as_ref()));
+            let msg = format!(
+                "fmi2Instantiate: internal error (panic): {}",
+                panic_message(payload.as_ref())
+            );
             let _ = catch_unwind(AssertUnwindSafe(|| {
                 let log = Logger::new(
                     cb.logger,
@@ -227,7 +291,9 @@ pub unsafe fn instantiate<M: CoSimModel>(
 /// See the module documentation.
 pub unsafe fn free_instance<M: CoSimModel>(c: fmi2Component) {
     // SAFETY: forwarded host contract.
-    let Some(inst) = (unsafe { instance_mut::<M>(c) }) else { return };
+    let Some(inst) = (unsafe { instance_mut::<M>(c) }) else {
+        return;
+    };
     let _ = catch_unwind(AssertUnwindSafe(|| {
         inst.log.trace(|| "fmi2FreeInstance".to_owned());
         inst.magic = 0;
@@ -249,16 +315,23 @@ pub unsafe fn set_debug_logging<M: CoSimModel>(
     categories: *const fmi2String,
 ) -> fmi2Status {
     unsafe {
-        guarded::<M>(c, "fmi2SetDebugLogging", Some(Call::SetDebugLogging), |inst| {
-            let cats = slice_in(categories, n, "categories")?;
-            let mut names = Vec::with_capacity(n);
-            for (i, &p) in cats.iter().enumerate() {
-                non_null(p, &format!("categories[{i}]"))?;
-                names.push(CStr::from_ptr(p).to_string_lossy().into_owned());
-            }
-            inst.log.set_debug_logging(logging_on != 0, &names).map_err(Failure::error)?;
-            Ok(Status::Ok)
-        })
+        guarded::<M>(
+            c,
+            "fmi2SetDebugLogging",
+            Some(Call::SetDebugLogging),
+            |inst| {
+                let cats = slice_in(categories, n, "categories")?;
+                let mut names = Vec::with_capacity(n);
+                for (i, &p) in cats.iter().enumerate() {
+                    non_null(p, &format!("categories[{i}]"))?;
+                    names.push(CStr::from_ptr(p).to_string_lossy().into_owned());
+                }
+                inst.log
+                    .set_debug_logging(logging_on != 0, &names)
+                    .map_err(Failure::error)?;
+                Ok(Status::Ok)
+            },
+        )
     }
 }
 
@@ -273,32 +346,58 @@ pub unsafe fn setup_experiment<M: CoSimModel>(
     stop_time: fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        guarded::<M>(c, "fmi2SetupExperiment", Some(Call::SetupExperiment), |inst| {
-            inst.setup_experiment(
-                (tolerance_defined != 0).then_some(tolerance),
-                start_time,
-                (stop_time_defined != 0).then_some(stop_time),
-            )
-        })
+        guarded::<M>(
+            c,
+            "fmi2SetupExperiment",
+            Some(Call::SetupExperiment),
+            |inst| {
+                inst.setup_experiment(
+                    (tolerance_defined != 0).then_some(tolerance),
+                    start_time,
+                    (stop_time_defined != 0).then_some(stop_time),
+                )
+            },
+        )
     }
 }
 
 /// # Safety
 /// See the module documentation.
 pub unsafe fn enter_initialization_mode<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
-    unsafe { guarded::<M>(c, "fmi2EnterInitializationMode", Some(Call::EnterInitializationMode), Instance::enter_initialization) }
+    unsafe {
+        guarded::<M>(
+            c,
+            "fmi2EnterInitializationMode",
+            Some(Call::EnterInitializationMode),
+            Instance::enter_initialization,
+        )
+    }
 }
 
 /// # Safety
 /// See the module documentation.
 pub unsafe fn exit_initialization_mode<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
-    unsafe { guarded::<M>(c, "fmi2ExitInitializationMode", Some(Call::ExitInitializationMode), Instance::exit_initialization) }
+    unsafe {
+        guarded::<M>(
+            c,
+            "fmi2ExitInitializationMode",
+            Some(Call::ExitInitializationMode),
+            Instance::exit_initialization,
+        )
+    }
 }
 
 /// # Safety
 /// See the module documentation.
 pub unsafe fn terminate<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
-    unsafe { guarded::<M>(c, "fmi2Terminate", Some(Call::Terminate), Instance::terminate) }
+    unsafe {
+        guarded::<M>(
+            c,
+            "fmi2Terminate",
+            Some(Call::Terminate),
+            Instance::terminate,
+        )
+    }
 }
 
 /// # Safety
@@ -438,7 +537,9 @@ pub unsafe fn set_string<M: CoSimModel>(
             let mut values = Vec::with_capacity(nvr);
             for (i, &p) in ptrs.iter().enumerate() {
                 non_null(p, &format!("value[{i}]"))?;
-                let s = CStr::from_ptr(p).to_str().map_err(|_| Failure::error(format!("value[{i}] is not UTF-8")))?;
+                let s = CStr::from_ptr(p)
+                    .to_str()
+                    .map_err(|_| Failure::error(format!("value[{i}] is not UTF-8")))?;
                 values.push(s.to_owned());
             }
             inst.set_string(vrs, values)
@@ -449,12 +550,17 @@ pub unsafe fn set_string<M: CoSimModel>(
 // ---- FMU state ------------------------------------------------------------------
 
 /// The boxed state behind `s`, if this instance created it.
-unsafe fn saved_state<'a, M: CoSimModel>(inst: &Instance<M>, s: fmi2FMUstate) -> Result<&'a mut SavedState, Failure> {
+unsafe fn saved_state<'a, M: CoSimModel>(
+    inst: &Instance<M>,
+    s: fmi2FMUstate,
+) -> Result<&'a mut SavedState, Failure> {
     if s.is_null() {
         return Err(Failure::error("FMUstate is NULL"));
     }
     if !inst.fmu_states.contains(&(s as usize)) {
-        return Err(Failure::error(format!("FMUstate {s:p} was not created by this instance (or was freed)")));
+        return Err(Failure::error(format!(
+            "FMUstate {s:p} was not created by this instance (or was freed)"
+        )));
     }
     // SAFETY: registered pointers are live boxes created by this instance.
     let saved = unsafe { &mut *(s as *mut SavedState) };
@@ -465,14 +571,20 @@ unsafe fn saved_state<'a, M: CoSimModel>(inst: &Instance<M>, s: fmi2FMUstate) ->
 }
 
 fn register<M: CoSimModel>(inst: &mut Instance<M>, bytes: Vec<u8>) -> fmi2FMUstate {
-    let p = Box::into_raw(Box::new(SavedState { magic: SAVED_STATE_MAGIC, bytes }));
+    let p = Box::into_raw(Box::new(SavedState {
+        magic: SAVED_STATE_MAGIC,
+        bytes,
+    }));
     inst.fmu_states.insert(p as usize);
     p.cast()
 }
 
 /// # Safety
 /// See the module documentation.
-pub unsafe fn get_fmu_state<M: CoSimModel>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn get_fmu_state<M: CoSimModel>(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     unsafe {
         guarded::<M>(c, "fmi2GetFMUstate", Some(Call::FmuState), |inst| {
             non_null(state, "FMUstate")?;
@@ -503,7 +615,10 @@ pub unsafe fn set_fmu_state<M: CoSimModel>(c: fmi2Component, state: fmi2FMUstate
 
 /// # Safety
 /// See the module documentation.
-pub unsafe fn free_fmu_state<M: CoSimModel>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn free_fmu_state<M: CoSimModel>(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     unsafe {
         guarded::<M>(c, "fmi2FreeFMUstate", Some(Call::FmuState), |inst| {
             non_null(state, "FMUstate")?;
@@ -527,11 +642,16 @@ pub unsafe fn serialized_fmu_state_size<M: CoSimModel>(
     size: *mut usize,
 ) -> fmi2Status {
     unsafe {
-        guarded::<M>(c, "fmi2SerializedFMUstateSize", Some(Call::FmuState), |inst| {
-            non_null(size, "size")?;
-            *size = saved_state(inst, state)?.bytes.len();
-            Ok(Status::Ok)
-        })
+        guarded::<M>(
+            c,
+            "fmi2SerializedFMUstateSize",
+            Some(Call::FmuState),
+            |inst| {
+                non_null(size, "size")?;
+                *size = saved_state(inst, state)?.bytes.len();
+                Ok(Status::Ok)
+            },
+        )
     }
 }
 
@@ -548,7 +668,9 @@ pub unsafe fn serialize_fmu_state<M: CoSimModel>(
             let saved = saved_state(inst, state)?;
             let n = saved.bytes.len();
             if size < n {
-                return Err(Failure::error(format!("buffer of {size} bytes is too small, {n} needed")));
+                return Err(Failure::error(format!(
+                    "buffer of {size} bytes is too small, {n} needed"
+                )));
             }
             let out = slice_out(bytes.cast::<u8>(), n, "serializedState")?;
             out.copy_from_slice(&saved.bytes);
@@ -592,10 +714,17 @@ pub unsafe fn do_step<M: CoSimModel>(
     _no_set_fmu_state_prior: fmi2Boolean,
 ) -> fmi2Status {
     unsafe {
-        guarded::<M>(c, "fmi2DoStep", Some(Call::DoStep), |inst| {
-            inst.log.trace(|| format!("fmi2DoStep(t = {current_communication_point}, h = {communication_step_size})"));
-            inst.do_step(current_communication_point, communication_step_size)
-        })
+        guarded_traced::<M>(
+            c,
+            "fmi2DoStep",
+            || {
+                format!(
+                    "fmi2DoStep(t = {current_communication_point}, h = {communication_step_size})"
+                )
+            },
+            Some(Call::DoStep),
+            |inst| inst.do_step(current_communication_point, communication_step_size),
+        )
     }
 }
 
@@ -612,14 +741,20 @@ fn status_kind_name(kind: c_int) -> Result<&'static str, Failure> {
 
 fn no_such_status(kind: c_int) -> Outcome {
     let name = status_kind_name(kind)?;
-    Err(Failure::discard(format!("{name} is not available (this FMU never returns fmi2Pending)")))
+    Err(Failure::discard(format!(
+        "{name} is not available (this FMU never returns fmi2Pending)"
+    )))
 }
 
 /// `fmi2GetStatus`: no status kind applies to a synchronous slave.
 ///
 /// # Safety
 /// See the module documentation.
-pub unsafe fn get_status<M: CoSimModel>(c: fmi2Component, kind: c_int, value: *mut c_int) -> fmi2Status {
+pub unsafe fn get_status<M: CoSimModel>(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut c_int,
+) -> fmi2Status {
     unsafe {
         guarded::<M>(c, "fmi2GetStatus", Some(Call::GetStatus), |_| {
             non_null(value, "value")?;
@@ -632,7 +767,11 @@ pub unsafe fn get_status<M: CoSimModel>(c: fmi2Component, kind: c_int, value: *m
 ///
 /// # Safety
 /// See the module documentation.
-pub unsafe fn get_real_status<M: CoSimModel>(c: fmi2Component, kind: c_int, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe fn get_real_status<M: CoSimModel>(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     unsafe {
         guarded::<M>(c, "fmi2GetRealStatus", Some(Call::GetStatus), |inst| {
             non_null(value, "value")?;
@@ -647,7 +786,11 @@ pub unsafe fn get_real_status<M: CoSimModel>(c: fmi2Component, kind: c_int, valu
 
 /// # Safety
 /// See the module documentation.
-pub unsafe fn get_integer_status<M: CoSimModel>(c: fmi2Component, kind: c_int, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe fn get_integer_status<M: CoSimModel>(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     unsafe {
         guarded::<M>(c, "fmi2GetIntegerStatus", Some(Call::GetStatus), |_| {
             non_null(value, "value")?;
@@ -661,7 +804,11 @@ pub unsafe fn get_integer_status<M: CoSimModel>(c: fmi2Component, kind: c_int, v
 ///
 /// # Safety
 /// See the module documentation.
-pub unsafe fn get_boolean_status<M: CoSimModel>(c: fmi2Component, kind: c_int, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe fn get_boolean_status<M: CoSimModel>(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     unsafe {
         guarded::<M>(c, "fmi2GetBooleanStatus", Some(Call::GetStatus), |_| {
             non_null(value, "value")?;
@@ -676,7 +823,11 @@ pub unsafe fn get_boolean_status<M: CoSimModel>(c: fmi2Component, kind: c_int, v
 
 /// # Safety
 /// See the module documentation.
-pub unsafe fn get_string_status<M: CoSimModel>(c: fmi2Component, kind: c_int, value: *mut fmi2String) -> fmi2Status {
+pub unsafe fn get_string_status<M: CoSimModel>(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut fmi2String,
+) -> fmi2Status {
     unsafe {
         guarded::<M>(c, "fmi2GetStringStatus", Some(Call::GetStatus), |_| {
             non_null(value, "value")?;
@@ -690,8 +841,16 @@ pub unsafe fn get_string_status<M: CoSimModel>(c: fmi2Component, kind: c_int, va
 ///
 /// # Safety
 /// See the module documentation.
-pub unsafe fn unsupported<M: CoSimModel>(c: fmi2Component, func: &'static str, reason: &'static str) -> fmi2Status {
-    unsafe { guarded::<M>(c, func, None, |_| Err(Failure::error(format!("not supported ({reason})")))) }
+pub unsafe fn unsupported<M: CoSimModel>(
+    c: fmi2Component,
+    func: &'static str,
+    reason: &'static str,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, func, None, |_| {
+            Err(Failure::error(format!("not supported ({reason})")))
+        })
+    }
 }
 
 /// Reason text for the Model-Exchange functions.
@@ -699,5 +858,5 @@ pub const REASON_ME: &str = "this FMU implements Co-Simulation only";
 pub const REASON_DIRECTIONAL: &str = "providesDirectionalDerivative=\"false\"";
 pub const REASON_INPUT_DERIVATIVES: &str = "canInterpolateInputs=\"false\"";
 pub const REASON_OUTPUT_DERIVATIVES: &str = "maxOutputDerivativeOrder=\"0\"";
-pub const REASON_CANCEL: &str = "canRunAsynchronuously=\"false\": fmi2DoStep never returns fmi2Pending";
-
+pub const REASON_CANCEL: &str =
+    "canRunAsynchronuously=\"false\": fmi2DoStep never returns fmi2Pending";

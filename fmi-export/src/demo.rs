@@ -69,7 +69,11 @@ impl Oscillator {
 
     fn write_outputs(&mut self, store: &mut Store) {
         let a = self.accel(store, self.x, self.v);
-        let n = if store.boolean(NOISE_ON) { store.real(NOISE) * self.noise() } else { 0.0 };
+        let n = if store.boolean(NOISE_ON) {
+            store.real(NOISE) * self.noise()
+        } else {
+            0.0
+        };
         store.set_real(X, self.x);
         store.set_real(V, self.v);
         store.set_real(A, a);
@@ -85,7 +89,9 @@ impl Oscillator {
 impl CoSimModel for Oscillator {
     fn info() -> ModelInfo {
         ModelInfo::new("DemoOscillator", "DemoOscillator")
-            .describe("Damped oscillator m x'' + c x' + k x = F (reference model of the export layer)")
+            .describe(
+                "Damped oscillator m x'' + c x' + k x = F (reference model of the export layer)",
+            )
             .version("1.0")
             .default_experiment(0.0, Some(10.0), None, Some(0.01))
             .units([
@@ -96,42 +102,103 @@ impl CoSimModel for Oscillator {
                 Unit::new("kg").kg(1),
                 Unit::new("N/m").kg(1).s(-2),
                 Unit::new("N.s/m").kg(1).s(-1),
-                Unit::new("rad/s").rad(1).s(-1).display("deg/s", 57.29577951308232, 0.0),
+                Unit::new("rad/s")
+                    .rad(1)
+                    .s(-1)
+                    .display("deg/s", 57.29577951308232, 0.0),
             ])
     }
 
     fn variables() -> Vec<Variable> {
         vec![
-            real("F", F).input().unit("N").start(0.0).describe("External force"),
+            real("F", F)
+                .input()
+                .unit("N")
+                .start(0.0)
+                .describe("External force"),
             real("x", X).output().unit("m").describe("Position"),
             real("v", V).output().unit("m/s").describe("Velocity"),
-            real("a", A).output().unit("m/s2").depends_on(&["F"]).describe("Acceleration (direct feedthrough of F)"),
-            real("x_meas", X_MEAS).output().unit("m").describe("Position with uniform noise"),
-            real("m", M).parameter().unit("kg").start(1.0).describe("Mass"),
-            real("k", K).parameter().unit("N/m").start(4.0).describe("Stiffness"),
-            real("c", C).tunable_parameter().unit("N.s/m").start(0.5).min(0.0).describe("Damping"),
-            real("x0", X0).parameter().unit("m").start(1.0).describe("Initial position"),
-            real("v0", V0).parameter().unit("m/s").start(0.0).describe("Initial velocity"),
-            real("noise", NOISE).tunable_parameter().unit("m").start(0.001).min(0.0).describe("Noise amplitude"),
+            real("a", A)
+                .output()
+                .unit("m/s2")
+                .depends_on(&["F"])
+                .describe("Acceleration (direct feedthrough of F)"),
+            real("x_meas", X_MEAS)
+                .output()
+                .unit("m")
+                .describe("Position with uniform noise"),
+            real("m", M)
+                .parameter()
+                .unit("kg")
+                .start(1.0)
+                .describe("Mass"),
+            real("k", K)
+                .parameter()
+                .unit("N/m")
+                .start(4.0)
+                .describe("Stiffness"),
+            real("c", C)
+                .tunable_parameter()
+                .unit("N.s/m")
+                .start(0.5)
+                .min(0.0)
+                .describe("Damping"),
+            real("x0", X0)
+                .parameter()
+                .unit("m")
+                .start(1.0)
+                .describe("Initial position"),
+            real("v0", V0)
+                .parameter()
+                .unit("m/s")
+                .start(0.0)
+                .describe("Initial velocity"),
+            real("noise", NOISE)
+                .tunable_parameter()
+                .unit("m")
+                .start(0.001)
+                .min(0.0)
+                .describe("Noise amplitude"),
             real("omega0", OMEGA0)
                 .calculated_parameter()
                 .unit("rad/s")
                 .display_unit("deg/s")
                 .describe("Undamped natural frequency sqrt(k/m)"),
-            integer("substeps", SUBSTEPS).parameter().start(10).min(1).max(1000).describe("RK4 steps per communication step"),
-            integer("seed", SEED).parameter().start(42).describe("Noise seed"),
+            integer("substeps", SUBSTEPS)
+                .parameter()
+                .start(10)
+                .min(1)
+                .max(1000)
+                .describe("RK4 steps per communication step"),
+            integer("seed", SEED)
+                .parameter()
+                .start(42)
+                .describe("Noise seed"),
             integer("mode", MODE)
                 .tunable_parameter()
                 .start(0)
                 .min(0)
                 .max(2)
                 .describe("Force mode: 0 as given, 1 doubled, 2 ignored"),
-            integer("steps", STEPS).output().describe("Communication steps taken"),
-            boolean("noise_on", NOISE_ON).parameter().start(true).describe("Add noise to x_meas"),
+            integer("steps", STEPS)
+                .output()
+                .describe("Communication steps taken"),
+            boolean("noise_on", NOISE_ON)
+                .parameter()
+                .start(true)
+                .describe("Add noise to x_meas"),
             boolean("moving", MOVING).output().describe("|v| > 1 mm/s"),
-            boolean("brake", BRAKE).input().start(false).describe("Extra damping of 10 N.s/m"),
-            string("label", LABEL).parameter().start("demo").describe("Label used in summary"),
-            string("summary", SUMMARY).output().describe("Label and step count"),
+            boolean("brake", BRAKE)
+                .input()
+                .start(false)
+                .describe("Extra damping of 10 N.s/m"),
+            string("label", LABEL)
+                .parameter()
+                .start("demo")
+                .describe("Label used in summary"),
+            string("summary", SUMMARY)
+                .output()
+                .describe("Label and step count"),
         ]
     }
 
@@ -139,12 +206,17 @@ impl CoSimModel for Oscillator {
         if ctx.instance_name == "panic in instantiate" {
             panic!("demo model panics when instantiated under this name (test hook)");
         }
-        Oscillator { x: 0.0, v: 0.0, rng: 0, steps: 0 }
+        Oscillator {
+            x: 0.0,
+            v: 0.0,
+            rng: 0,
+            steps: 0,
+        }
     }
 
     fn exit_initialization(&mut self, store: &mut Store, _log: &Logger) -> Result<(), ModelError> {
         let m = store.real(M);
-        if !(m > 0.0) {
+        if m.is_nan() || m <= 0.0 {
             return Err(ModelError::new(format!("'m' = {m} must be positive")));
         }
         let k = store.real(K);
@@ -160,7 +232,11 @@ impl CoSimModel for Oscillator {
         Ok(())
     }
 
-    fn update_in_initialization(&mut self, store: &mut Store, _log: &Logger) -> Result<(), ModelError> {
+    fn update_in_initialization(
+        &mut self,
+        store: &mut Store,
+        _log: &Logger,
+    ) -> Result<(), ModelError> {
         if store.real(M) > 0.0 {
             self.x = store.real(X0);
             self.v = store.real(V0);
@@ -174,13 +250,21 @@ impl CoSimModel for Oscillator {
         Ok(())
     }
 
-    fn do_step(&mut self, store: &mut Store, t: f64, h: f64, log: &Logger) -> Result<(), ModelError> {
+    fn do_step(
+        &mut self,
+        store: &mut Store,
+        t: f64,
+        h: f64,
+        log: &Logger,
+    ) -> Result<(), ModelError> {
         let f = store.real(F);
         if f == 4242.0 {
             panic!("demo model panics on F = 4242 (test hook)");
         }
         if f == 777.0 {
-            return Err(ModelError::discard(format!("F = 777 at t = {t}: step discarded (test hook)")));
+            return Err(ModelError::discard(format!(
+                "F = 777 at t = {t}: step discarded (test hook)"
+            )));
         }
         if f == 555.0 {
             return Err(ModelError::new("F = 555: model error (test hook)"));
@@ -190,9 +274,18 @@ impl CoSimModel for Oscillator {
         for _ in 0..n {
             let (x, v) = (self.x, self.v);
             let k1 = (v, self.accel(store, x, v));
-            let k2 = (v + 0.5 * dt * k1.1, self.accel(store, x + 0.5 * dt * k1.0, v + 0.5 * dt * k1.1));
-            let k3 = (v + 0.5 * dt * k2.1, self.accel(store, x + 0.5 * dt * k2.0, v + 0.5 * dt * k2.1));
-            let k4 = (v + dt * k3.1, self.accel(store, x + dt * k3.0, v + dt * k3.1));
+            let k2 = (
+                v + 0.5 * dt * k1.1,
+                self.accel(store, x + 0.5 * dt * k1.0, v + 0.5 * dt * k1.1),
+            );
+            let k3 = (
+                v + 0.5 * dt * k2.1,
+                self.accel(store, x + 0.5 * dt * k2.0, v + 0.5 * dt * k2.1),
+            );
+            let k4 = (
+                v + dt * k3.1,
+                self.accel(store, x + dt * k3.0, v + dt * k3.1),
+            );
             self.x += dt / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
             self.v += dt / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
         }
@@ -209,7 +302,12 @@ impl CoSimModel for Oscillator {
     }
 
     fn reset(&mut self) {
-        *self = Oscillator { x: 0.0, v: 0.0, rng: 0, steps: 0 };
+        *self = Oscillator {
+            x: 0.0,
+            v: 0.0,
+            rng: 0,
+            steps: 0,
+        };
     }
 
     fn save_state(&self, w: &mut StateWriter) {

@@ -45,7 +45,11 @@ pub fn documentation(info: &ModelInfo, vars: &[Variable]) -> String {
         escape(&info.model_identifier)
     );
     if let Some(e) = &info.default_experiment {
-        let _ = write!(o, "<p>Default experiment: start {} s", fmt_f64(e.start_time));
+        let _ = write!(
+            o,
+            "<p>Default experiment: start {} s",
+            fmt_f64(e.start_time)
+        );
         if let Some(t) = e.stop_time {
             let _ = write!(o, ", stop {} s", fmt_f64(t));
         }
@@ -88,7 +92,11 @@ mod tests {
     fn lists_every_variable() {
         let info = ModelInfo::new("Demo <1>", "Demo");
         let vars = vec![
-            real("u_s", 0).input().unit("m/s").start(0.0).describe("Trolley setpoint velocity"),
+            real("u_s", 0)
+                .input()
+                .unit("m/s")
+                .start(0.0)
+                .describe("Trolley setpoint velocity"),
             boolean("slack", 0).output(),
         ];
         let h = documentation(&info, &vars);

@@ -30,9 +30,9 @@ macro_rules! export_fmu {
         pub mod __fmi2_exports {
             #[allow(unused_imports)]
             use super::*;
+            use ::std::ffi::{c_char, c_int};
             use $crate::abi;
             use $crate::types::*;
-            use ::std::ffi::{c_char, c_int};
             type M = $model;
 
             #[unsafe(no_mangle)]
@@ -62,7 +62,17 @@ macro_rules! export_fmu {
                 visible: fmi2Boolean,
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
-                unsafe { abi::instantiate::<M>(instance_name, fmu_type, guid, resources, functions, visible, logging_on) }
+                unsafe {
+                    abi::instantiate::<M>(
+                        instance_name,
+                        fmu_type,
+                        guid,
+                        resources,
+                        functions,
+                        visible,
+                        logging_on,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
@@ -78,7 +88,14 @@ macro_rules! export_fmu {
                 stop_time: fmi2Real,
             ) -> fmi2Status {
                 unsafe {
-                    abi::setup_experiment::<M>(c, tolerance_defined, tolerance, start_time, stop_time_defined, stop_time)
+                    abi::setup_experiment::<M>(
+                        c,
+                        tolerance_defined,
+                        tolerance,
+                        start_time,
+                        stop_time_defined,
+                        stop_time,
+                    )
                 }
             }
             #[unsafe(no_mangle)]
@@ -170,15 +187,24 @@ macro_rules! export_fmu {
                 unsafe { abi::set_string::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: fmi2Component,
+                state: *mut fmi2FMUstate,
+            ) -> fmi2Status {
                 unsafe { abi::get_fmu_state::<M>(c, state) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: fmi2Component,
+                state: fmi2FMUstate,
+            ) -> fmi2Status {
                 unsafe { abi::set_fmu_state::<M>(c, state) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: fmi2Component,
+                state: *mut fmi2FMUstate,
+            ) -> fmi2Status {
                 unsafe { abi::free_fmu_state::<M>(c, state) }
             }
             #[unsafe(no_mangle)]
@@ -217,14 +243,23 @@ macro_rules! export_fmu {
                 _dv_known: *const fmi2Real,
                 _dv_unknown: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe { abi::unsupported::<M>(c, "fmi2GetDirectionalDerivative", abi::REASON_DIRECTIONAL) }
+                unsafe {
+                    abi::unsupported::<M>(
+                        c,
+                        "fmi2GetDirectionalDerivative",
+                        abi::REASON_DIRECTIONAL,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
                 unsafe { abi::unsupported::<M>(c, "fmi2EnterEventMode", abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, _info: *mut fmi2EventInfo) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(
+                c: fmi2Component,
+                _info: *mut fmi2EventInfo,
+            ) -> fmi2Status {
                 unsafe { abi::unsupported::<M>(c, "fmi2NewDiscreteStates", abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
@@ -245,19 +280,35 @@ macro_rules! export_fmu {
                 unsafe { abi::unsupported::<M>(c, "fmi2SetTime", abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, _x: *const fmi2Real, _nx: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: fmi2Component,
+                _x: *const fmi2Real,
+                _nx: usize,
+            ) -> fmi2Status {
                 unsafe { abi::unsupported::<M>(c, "fmi2SetContinuousStates", abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, _dx: *mut fmi2Real, _nx: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetDerivatives(
+                c: fmi2Component,
+                _dx: *mut fmi2Real,
+                _nx: usize,
+            ) -> fmi2Status {
                 unsafe { abi::unsupported::<M>(c, "fmi2GetDerivatives", abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, _z: *mut fmi2Real, _nz: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: fmi2Component,
+                _z: *mut fmi2Real,
+                _nz: usize,
+            ) -> fmi2Status {
                 unsafe { abi::unsupported::<M>(c, "fmi2GetEventIndicators", abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, _x: *mut fmi2Real, _nx: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: fmi2Component,
+                _x: *mut fmi2Real,
+                _nx: usize,
+            ) -> fmi2Status {
                 unsafe { abi::unsupported::<M>(c, "fmi2GetContinuousStates", abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
@@ -266,7 +317,9 @@ macro_rules! export_fmu {
                 _x: *mut fmi2Real,
                 _nx: usize,
             ) -> fmi2Status {
-                unsafe { abi::unsupported::<M>(c, "fmi2GetNominalsOfContinuousStates", abi::REASON_ME) }
+                unsafe {
+                    abi::unsupported::<M>(c, "fmi2GetNominalsOfContinuousStates", abi::REASON_ME)
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
@@ -276,7 +329,13 @@ macro_rules! export_fmu {
                 _order: *const fmi2Integer,
                 _value: *const fmi2Real,
             ) -> fmi2Status {
-                unsafe { abi::unsupported::<M>(c, "fmi2SetRealInputDerivatives", abi::REASON_INPUT_DERIVATIVES) }
+                unsafe {
+                    abi::unsupported::<M>(
+                        c,
+                        "fmi2SetRealInputDerivatives",
+                        abi::REASON_INPUT_DERIVATIVES,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
@@ -286,7 +345,13 @@ macro_rules! export_fmu {
                 _order: *const fmi2Integer,
                 _value: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe { abi::unsupported::<M>(c, "fmi2GetRealOutputDerivatives", abi::REASON_OUTPUT_DERIVATIVES) }
+                unsafe {
+                    abi::unsupported::<M>(
+                        c,
+                        "fmi2GetRealOutputDerivatives",
+                        abi::REASON_OUTPUT_DERIVATIVES,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2DoStep(
@@ -302,11 +367,19 @@ macro_rules! export_fmu {
                 unsafe { abi::unsupported::<M>(c, "fmi2CancelStep", abi::REASON_CANCEL) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, kind: c_int, value: *mut c_int) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                kind: c_int,
+                value: *mut c_int,
+            ) -> fmi2Status {
                 unsafe { abi::get_status::<M>(c, kind, value) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, kind: c_int, value: *mut fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                kind: c_int,
+                value: *mut fmi2Real,
+            ) -> fmi2Status {
                 unsafe { abi::get_real_status::<M>(c, kind, value) }
             }
             #[unsafe(no_mangle)]

@@ -86,13 +86,17 @@ impl<'a> StateReader<'a> {
         StateReader { buf, pos: 0 }
     }
     fn take(&mut self, n: usize) -> Result<&'a [u8], ModelError> {
-        let end = self.pos.checked_add(n).filter(|&e| e <= self.buf.len()).ok_or_else(|| {
-            ModelError::new(format!(
-                "state data truncated: needed {n} bytes at offset {}, {} left",
-                self.pos,
-                self.buf.len() - self.pos
-            ))
-        })?;
+        let end = self
+            .pos
+            .checked_add(n)
+            .filter(|&e| e <= self.buf.len())
+            .ok_or_else(|| {
+                ModelError::new(format!(
+                    "state data truncated: needed {n} bytes at offset {}, {} left",
+                    self.pos,
+                    self.buf.len() - self.pos
+                ))
+            })?;
         let s = &self.buf[self.pos..end];
         self.pos = end;
         Ok(s)
@@ -107,7 +111,9 @@ impl<'a> StateReader<'a> {
         match self.get_u8()? {
             0 => Ok(false),
             1 => Ok(true),
-            b => Err(ModelError::new(format!("state data malformed: {b} is not a Boolean"))),
+            b => Err(ModelError::new(format!(
+                "state data malformed: {b} is not a Boolean"
+            ))),
         }
     }
     pub fn get_i32(&mut self) -> Result<i32, ModelError> {
@@ -130,7 +136,9 @@ impl<'a> StateReader<'a> {
         // Refuse lengths that cannot fit in what is left before allocating.
         let left = (self.buf.len() - self.pos) as u64;
         if n.checked_mul(elem as u64).is_none_or(|b| b > left) {
-            return Err(ModelError::new(format!("state data truncated: length {n} exceeds the {left} bytes left")));
+            return Err(ModelError::new(format!(
+                "state data truncated: length {n} exceeds the {left} bytes left"
+            )));
         }
         Ok(n as usize)
     }
@@ -140,7 +148,8 @@ impl<'a> StateReader<'a> {
     }
     pub fn get_string(&mut self) -> Result<String, ModelError> {
         let b = self.get_bytes()?;
-        String::from_utf8(b.to_vec()).map_err(|_| ModelError::new("state data malformed: string is not UTF-8"))
+        String::from_utf8(b.to_vec())
+            .map_err(|_| ModelError::new("state data malformed: string is not UTF-8"))
     }
     pub fn get_f64s(&mut self) -> Result<Vec<f64>, ModelError> {
         let n = self.get_len(8)?;
@@ -155,7 +164,10 @@ impl<'a> StateReader<'a> {
         if self.remaining() == 0 {
             Ok(())
         } else {
-            Err(ModelError::new(format!("state data malformed: {} unread bytes", self.remaining())))
+            Err(ModelError::new(format!(
+                "state data malformed: {} unread bytes",
+                self.remaining()
+            )))
         }
     }
 }
@@ -199,13 +211,22 @@ pub(crate) fn open<'a>(guid: &str, bytes: &'a [u8]) -> Result<&'a [u8], String> 
     }
     let plen = r.get_u64().map_err(|_| trunc())?;
     let header = n - r.remaining();
-    let expected_total = (header as u64).checked_add(plen).and_then(|t| t.checked_add(8));
+    let expected_total = (header as u64)
+        .checked_add(plen)
+        .and_then(|t| t.checked_add(8));
     match expected_total {
         Some(t) if t == n as u64 => {}
         Some(t) if t > n as u64 => {
-            return Err(format!("serialized state is truncated ({n} bytes, header announces {t})"))
+            return Err(format!(
+                "serialized state is truncated ({n} bytes, header announces {t})"
+            ))
         }
-        Some(t) => return Err(format!("serialized state has {} trailing bytes", n as u64 - t)),
+        Some(t) => {
+            return Err(format!(
+                "serialized state has {} trailing bytes",
+                n as u64 - t
+            ))
+        }
         None => return Err(trunc()),
     }
     let body_end = n - 8;
@@ -250,8 +271,16 @@ mod tests {
         let mut w = StateWriter::new();
         w.put_u64(u64::MAX / 2);
         let b = w.into_bytes();
-        assert!(StateReader::new(&b).get_f64s().unwrap_err().message.contains("exceeds"));
-        assert!(StateReader::new(&[2]).get_bool().unwrap_err().message.contains("not a Boolean"));
+        assert!(StateReader::new(&b)
+            .get_f64s()
+            .unwrap_err()
+            .message
+            .contains("exceeds"));
+        assert!(StateReader::new(&[2])
+            .get_bool()
+            .unwrap_err()
+            .message
+            .contains("not a Boolean"));
     }
 
     #[test]
@@ -259,10 +288,16 @@ mod tests {
         let g = "{guid}";
         let sealed = seal(g, b"payload");
         assert_eq!(open(g, &sealed).unwrap(), b"payload");
-        assert!(open("{other}", &sealed).unwrap_err().contains("different FMU"));
-        assert!(open(g, b"garbage garbage garbage").unwrap_err().contains("bad magic"));
+        assert!(open("{other}", &sealed)
+            .unwrap_err()
+            .contains("different FMU"));
+        assert!(open(g, b"garbage garbage garbage")
+            .unwrap_err()
+            .contains("bad magic"));
         assert!(open(g, b"RSF").unwrap_err().contains("truncated"));
-        assert!(open(g, &sealed[..sealed.len() - 3]).unwrap_err().contains("truncated"));
+        assert!(open(g, &sealed[..sealed.len() - 3])
+            .unwrap_err()
+            .contains("truncated"));
         assert!(open(g, &sealed[..14]).unwrap_err().contains("truncated"));
         let mut extra = sealed.clone();
         extra.push(0);

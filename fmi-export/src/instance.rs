@@ -27,16 +27,25 @@ pub(crate) struct Failure {
 
 impl Failure {
     pub fn error(message: impl Into<String>) -> Self {
-        Failure { status: Status::Error, message: message.into() }
+        Failure {
+            status: Status::Error,
+            message: message.into(),
+        }
     }
     pub fn discard(message: impl Into<String>) -> Self {
-        Failure { status: Status::Discard, message: message.into() }
+        Failure {
+            status: Status::Discard,
+            message: message.into(),
+        }
     }
 }
 
 impl From<ModelError> for Failure {
     fn from(e: ModelError) -> Self {
-        Failure { status: e.status, message: e.message }
+        Failure {
+            status: e.status,
+            message: e.message,
+        }
     }
 }
 
@@ -101,7 +110,11 @@ impl<M: CoSimModel> Instance<M> {
         default_start: f64,
     ) -> Self {
         let mut store = Store::from_table(&vars);
-        store.experiment = Experiment { start_time: default_start, stop_time: None, tolerance: None };
+        store.experiment = Experiment {
+            start_time: default_start,
+            stop_time: None,
+            tolerance: None,
+        };
         Instance {
             magic: INSTANCE_MAGIC,
             model,
@@ -123,28 +136,49 @@ impl<M: CoSimModel> Instance<M> {
     }
 
     fn lookup(&self, kind: Kind, vr: u32) -> Result<&Variable, Failure> {
-        self.index.get(&(kind, vr)).map(|&i| &self.vars[i]).ok_or_else(|| {
-            Failure::error(format!("value reference {vr} is not a {kind:?} variable of {}", self.model_identifier))
-        })
+        self.index
+            .get(&(kind, vr))
+            .map(|&i| &self.vars[i])
+            .ok_or_else(|| {
+                Failure::error(format!(
+                    "value reference {vr} is not a {kind:?} variable of {}",
+                    self.model_identifier
+                ))
+            })
     }
 
     // ---- life cycle -------------------------------------------------------
 
-    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Outcome {
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Outcome {
         if !start.is_finite() {
-            return Err(Failure::error(format!("startTime = {start} is not a finite number")));
+            return Err(Failure::error(format!(
+                "startTime = {start} is not a finite number"
+            )));
         }
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0) {
-                return Err(Failure::error(format!("tolerance = {tol} must be positive and finite")));
+                return Err(Failure::error(format!(
+                    "tolerance = {tol} must be positive and finite"
+                )));
             }
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
-                return Err(Failure::error(format!("stopTime = {stop} must be finite and not before startTime = {start}")));
+                return Err(Failure::error(format!(
+                    "stopTime = {stop} must be finite and not before startTime = {start}"
+                )));
             }
         }
-        self.store.experiment = Experiment { start_time: start, stop_time: stop, tolerance };
+        self.store.experiment = Experiment {
+            start_time: start,
+            stop_time: stop,
+            tolerance,
+        };
         self.time = start;
         Ok(Status::Ok)
     }
@@ -160,7 +194,10 @@ impl<M: CoSimModel> Instance<M> {
         let status = match self.model.exit_initialization(&mut self.store, &self.log) {
             Ok(()) => Status::Ok,
             Err(e) if e.status <= Status::Warning => {
-                self.log.warning(CAT_WARNING, format!("fmi2ExitInitializationMode: {}", e.message));
+                self.log.warning(
+                    CAT_WARNING,
+                    format!("fmi2ExitInitializationMode: {}", e.message),
+                );
                 Status::Warning
             }
             Err(e) => return Err(e.into()),
@@ -194,15 +231,25 @@ impl<M: CoSimModel> Instance<M> {
     /// before they are read.
     fn refresh_initialization(&mut self) -> Result<(), Failure> {
         if self.state == State::InitializationMode && self.init_dirty {
-            self.model.update_in_initialization(&mut self.store, &self.log)?;
+            self.model
+                .update_in_initialization(&mut self.store, &self.log)?;
             self.init_dirty = false;
         }
         Ok(())
     }
 
     fn check_finite(&self, when: &str) -> Result<(), Failure> {
-        if let Some((vr, x)) = self.store.reals.iter().enumerate().find(|(_, x)| !x.is_finite()) {
-            let name = self.lookup(Kind::Real, vr as u32).map(|v| v.name.clone()).unwrap_or_default();
+        if let Some((vr, x)) = self
+            .store
+            .reals
+            .iter()
+            .enumerate()
+            .find(|(_, x)| !x.is_finite())
+        {
+            let name = self
+                .lookup(Kind::Real, vr as u32)
+                .map(|v| v.name.clone())
+                .unwrap_or_default();
             return Err(Failure::error(format!(
                 "the model left a non-finite value {when}: '{name}' = {x} (t = {})",
                 self.time
@@ -253,7 +300,10 @@ impl<M: CoSimModel> Instance<M> {
         let idx = self.lookup_all(Kind::String, vrs)?;
         self.string_buf = idx
             .into_iter()
-            .map(|i| CString::new(self.store.strings[i].replace('\0', "\u{fffd}")).expect("NULs replaced"))
+            .map(|i| {
+                CString::new(self.store.strings[i].replace('\0', "\u{fffd}"))
+                    .expect("NULs replaced")
+            })
             .collect();
         Ok(Status::Ok)
     }
@@ -264,7 +314,9 @@ impl<M: CoSimModel> Instance<M> {
     fn check_settable(&self, v: &Variable) -> Result<(), Failure> {
         let n = &v.name;
         if v.variability == Variability::Constant {
-            return Err(Failure::error(format!("'{n}' is a constant and cannot be set")));
+            return Err(Failure::error(format!(
+                "'{n}' is a constant and cannot be set"
+            )));
         }
         let is_input = v.causality == Causality::Input;
         let ok = match self.state {
@@ -272,7 +324,9 @@ impl<M: CoSimModel> Instance<M> {
                 is_input || matches!(v.effective_initial(), Initial::Exact | Initial::Approx)
             }
             State::StepComplete => {
-                is_input || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
+                is_input
+                    || (v.causality == Causality::Parameter
+                        && v.variability == Variability::Tunable)
             }
             _ => false,
         };
@@ -285,8 +339,14 @@ impl<M: CoSimModel> Instance<M> {
             Causality::Parameter if after => {
                 format!("'{n}' is a fixed parameter and cannot be set after initialisation")
             }
-            c if after => format!("'{n}' ({} variable) cannot be set after initialisation", causality_str(c)),
-            c => format!("'{n}' ({} variable, initial calculated) cannot be set", causality_str(c)),
+            c if after => format!(
+                "'{n}' ({} variable) cannot be set after initialisation",
+                causality_str(c)
+            ),
+            c => format!(
+                "'{n}' ({} variable, initial calculated) cannot be set",
+                causality_str(c)
+            ),
         }))
     }
 
@@ -297,14 +357,20 @@ impl<M: CoSimModel> Instance<M> {
             self.check_settable(v)?;
             let n = &v.name;
             if !x.is_finite() {
-                return Err(Failure::error(format!("'{n}' = {x} is not a finite number")));
+                return Err(Failure::error(format!(
+                    "'{n}' = {x} is not a finite number"
+                )));
             }
             if let VarType::Real { min, max, .. } = v.ty {
                 if let Some(lo) = min.filter(|&lo| x < lo) {
-                    return Err(Failure::error(format!("'{n}' = {x} is below its minimum {lo}")));
+                    return Err(Failure::error(format!(
+                        "'{n}' = {x} is below its minimum {lo}"
+                    )));
                 }
                 if let Some(hi) = max.filter(|&hi| x > hi) {
-                    return Err(Failure::error(format!("'{n}' = {x} is above its maximum {hi}")));
+                    return Err(Failure::error(format!(
+                        "'{n}' = {x} is above its maximum {hi}"
+                    )));
                 }
             }
         }
@@ -371,7 +437,9 @@ impl<M: CoSimModel> Instance<M> {
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Outcome {
         if !(h.is_finite() && h > 0.0) {
-            return Err(Failure::error(format!("communicationStepSize = {h} must be positive and finite")));
+            return Err(Failure::error(format!(
+                "communicationStepSize = {h} must be positive and finite"
+            )));
         }
         let tol = 1e-9 * self.time.abs().max(t.abs()).max(1.0);
         if !t.is_finite() || (t - self.time).abs() > tol {
@@ -382,13 +450,17 @@ impl<M: CoSimModel> Instance<M> {
         }
         if let Some(stop) = self.store.experiment.stop_time {
             if t + h > stop + 1e-9 * stop.abs().max(1.0) {
-                return Err(Failure::error(format!("a step to t = {} would pass stopTime = {stop}", t + h)));
+                return Err(Failure::error(format!(
+                    "a step to t = {} would pass stopTime = {stop}",
+                    t + h
+                )));
             }
         }
         let status = match self.model.do_step(&mut self.store, t, h, &self.log) {
             Ok(()) => Status::Ok,
             Err(e) if e.status <= Status::Warning => {
-                self.log.warning(CAT_WARNING, format!("fmi2DoStep: {}", e.message));
+                self.log
+                    .warning(CAT_WARNING, format!("fmi2DoStep: {}", e.message));
                 Status::Warning
             }
             Err(e) if e.status == Status::Discard => {
@@ -432,11 +504,13 @@ impl<M: CoSimModel> Instance<M> {
     /// Parses and checks a sealed state without applying it.
     fn parse<'a>(&self, bytes: &'a [u8]) -> Result<Snapshot<'a>, Failure> {
         let payload = fmu_state::open(&self.guid, bytes).map_err(Failure::error)?;
-        let malformed = |e: ModelError| Failure::error(format!("serialized state is malformed: {}", e.message));
+        let malformed =
+            |e: ModelError| Failure::error(format!("serialized state is malformed: {}", e.message));
         let mut r = StateReader::new(payload);
         let time = r.get_f64().map_err(malformed)?;
-        let state = State::from_u8(r.get_u8().map_err(malformed)?)
-            .ok_or_else(|| Failure::error("serialized state is malformed: unknown state-machine state"))?;
+        let state = State::from_u8(r.get_u8().map_err(malformed)?).ok_or_else(|| {
+            Failure::error("serialized state is malformed: unknown state-machine state")
+        })?;
         let init_dirty = r.get_bool().map_err(malformed)?;
         let start_time = r.get_f64().map_err(malformed)?;
         let stop_defined = r.get_bool().map_err(malformed)?;
@@ -481,7 +555,13 @@ impl<M: CoSimModel> Instance<M> {
         }
         let model_bytes = r.get_bytes().map_err(malformed)?;
         r.finish().map_err(malformed)?;
-        Ok(Snapshot { time, state, init_dirty, store, model_bytes })
+        Ok(Snapshot {
+            time,
+            state,
+            init_dirty,
+            store,
+            model_bytes,
+        })
     }
 
     /// Checks a sealed state (for `fmi2DeSerializeFMUstate`).

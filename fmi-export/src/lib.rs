@@ -31,7 +31,8 @@ pub use model::{CoSimModel, InstanceContext, ModelError, Status};
 pub use model_info::{DefaultExperiment, DisplayUnit, LogCategory, ModelInfo, Unit};
 pub use store::{Experiment, Store};
 pub use variables::{
-    boolean, integer, real, string, validate_table, Causality, Initial, Kind, Value, VarType, Variability, Variable,
+    boolean, integer, real, string, validate_table, Causality, Initial, Kind, Value, VarType,
+    Variability, Variable,
 };
 
 /// `modelDescription.xml` of a model type.
@@ -56,7 +57,9 @@ pub fn validate_model(info: &ModelInfo, vars: &[Variable]) -> Result<(), Vec<Str
     let mut problems = validate_table(vars).err().unwrap_or_default();
     let id = &info.model_identifier;
     let mut chars = id.chars();
-    if !chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+    if !chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
         || !chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
     {
         problems.push(format!("modelIdentifier '{id}' must be a C identifier"));
@@ -72,10 +75,16 @@ pub fn validate_model(info: &ModelInfo, vars: &[Variable]) -> Result<(), Vec<Str
         }
     }
     for v in vars {
-        if let VarType::Real { unit, display_unit, .. } = &v.ty {
+        if let VarType::Real {
+            unit, display_unit, ..
+        } = &v.ty
+        {
             let Some(unit) = unit else { continue };
             match info.unit_definitions.iter().find(|u| &u.name == unit) {
-                None => problems.push(format!("variable '{}': unit '{unit}' is not in the unit definitions", v.name)),
+                None => problems.push(format!(
+                    "variable '{}': unit '{unit}' is not in the unit definitions",
+                    v.name
+                )),
                 Some(u) => {
                     if let Some(d) = display_unit {
                         if !u.display_units.iter().any(|x| &x.name == d) {

@@ -52,7 +52,13 @@ impl Logger {
         logging_on: bool,
     ) -> Logger {
         let enabled = vec![logging_on; categories.len()];
-        Logger { callback, env, instance_name: to_cstring(instance_name), categories, enabled }
+        Logger {
+            callback,
+            env,
+            instance_name: to_cstring(instance_name),
+            categories,
+            enabled,
+        }
     }
 
     /// A logger that drops everything (for tests of models).
@@ -67,7 +73,12 @@ impl Logger {
 
     /// Whether a debug message of `category` would be emitted.
     pub fn enabled(&self, category: &str) -> bool {
-        let on = |name: &str| self.categories.iter().position(|c| c == name).is_some_and(|i| self.enabled[i]);
+        let on = |name: &str| {
+            self.categories
+                .iter()
+                .position(|c| c == name)
+                .is_some_and(|i| self.enabled[i])
+        };
         on(category) || on(CAT_ALL)
     }
 
@@ -90,7 +101,11 @@ impl Logger {
                 self.enabled.iter_mut().for_each(|e| *e = false);
             }
             for n in names {
-                let i = self.categories.iter().position(|c| c == n).expect("checked above");
+                let i = self
+                    .categories
+                    .iter()
+                    .position(|c| c == n)
+                    .expect("checked above");
                 self.enabled[i] = on;
             }
         }
@@ -150,7 +165,10 @@ mod tests {
     use super::*;
 
     fn cats() -> Vec<String> {
-        ["logStatusError", "logCalls", "logAll"].iter().map(|s| s.to_string()).collect()
+        ["logStatusError", "logCalls", "logAll"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect()
     }
 
     #[test]

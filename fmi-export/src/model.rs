@@ -47,10 +47,16 @@ pub struct ModelError {
 
 impl ModelError {
     pub fn new(message: impl Into<String>) -> Self {
-        ModelError { status: Status::Error, message: message.into() }
+        ModelError {
+            status: Status::Error,
+            message: message.into(),
+        }
     }
     pub fn with_status(status: Status, message: impl Into<String>) -> Self {
-        ModelError { status, message: message.into() }
+        ModelError {
+            status,
+            message: message.into(),
+        }
     }
     pub fn warning(message: impl Into<String>) -> Self {
         Self::with_status(Status::Warning, message)
@@ -150,13 +156,23 @@ pub trait CoSimModel: Send + Sized + 'static {
 
     /// In initialization mode, before values are read after a set: update
     /// calculated outputs so `fmi2GetXXX` returns consistent values.
-    fn update_in_initialization(&mut self, _store: &mut Store, _log: &Logger) -> Result<(), ModelError> {
+    fn update_in_initialization(
+        &mut self,
+        _store: &mut Store,
+        _log: &Logger,
+    ) -> Result<(), ModelError> {
         Ok(())
     }
 
     /// One communication step from `t` to `t + h`; the inputs are in the
     /// store; must write the outputs.
-    fn do_step(&mut self, store: &mut Store, t: f64, h: f64, log: &Logger) -> Result<(), ModelError>;
+    fn do_step(
+        &mut self,
+        store: &mut Store,
+        t: f64,
+        h: f64,
+        log: &Logger,
+    ) -> Result<(), ModelError>;
 
     /// Back to the just-instantiated state (the layer resets the store).
     fn reset(&mut self);
@@ -174,14 +190,27 @@ mod tests {
     use super::*;
 
     fn ctx(loc: Option<&str>) -> InstanceContext {
-        InstanceContext { instance_name: "i".into(), resource_location: loc.map(Into::into), visible: false }
+        InstanceContext {
+            instance_name: "i".into(),
+            resource_location: loc.map(Into::into),
+            visible: false,
+        }
     }
 
     #[test]
     fn resource_uri_to_path() {
-        assert_eq!(ctx(Some("file:///a/b%20c/")).resource_dir(), Some(PathBuf::from("/a/b c/")));
-        assert_eq!(ctx(Some("file:/a/b")).resource_dir(), Some(PathBuf::from("/a/b")));
-        assert_eq!(ctx(Some("file://localhost/a")).resource_dir(), Some(PathBuf::from("/a")));
+        assert_eq!(
+            ctx(Some("file:///a/b%20c/")).resource_dir(),
+            Some(PathBuf::from("/a/b c/"))
+        );
+        assert_eq!(
+            ctx(Some("file:/a/b")).resource_dir(),
+            Some(PathBuf::from("/a/b"))
+        );
+        assert_eq!(
+            ctx(Some("file://localhost/a")).resource_dir(),
+            Some(PathBuf::from("/a"))
+        );
         assert_eq!(ctx(Some("file://host/a")).resource_dir(), None);
         assert_eq!(ctx(Some("http://x/a")).resource_dir(), None);
         assert_eq!(ctx(None).resource_dir(), None);

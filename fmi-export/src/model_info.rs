@@ -7,7 +7,10 @@ pub const LAYER_LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logStatusDiscard", "Messages with status fmi2Discard"),
     ("logStatusError", "Messages with status fmi2Error"),
     ("logStatusFatal", "Messages with status fmi2Fatal"),
-    ("logCalls", "Every call of an FMI function, with its arguments"),
+    (
+        "logCalls",
+        "Every call of an FMI function, with its arguments",
+    ),
     ("logAll", "All messages"),
 ];
 
@@ -44,7 +47,18 @@ pub struct BaseUnit {
 
 impl Default for BaseUnit {
     fn default() -> Self {
-        BaseUnit { kg: 0, m: 0, s: 0, a: 0, k: 0, mol: 0, cd: 0, rad: 0, factor: 1.0, offset: 0.0 }
+        BaseUnit {
+            kg: 0,
+            m: 0,
+            s: 0,
+            a: 0,
+            k: 0,
+            mol: 0,
+            cd: 0,
+            rad: 0,
+            factor: 1.0,
+            offset: 0.0,
+        }
     }
 }
 
@@ -78,7 +92,11 @@ pub struct Unit {
 
 impl Unit {
     pub fn new(name: impl Into<String>) -> Self {
-        Unit { name: name.into(), base: BaseUnit::default(), display_units: Vec::new() }
+        Unit {
+            name: name.into(),
+            base: BaseUnit::default(),
+            display_units: Vec::new(),
+        }
     }
     pub fn kg(mut self, e: i32) -> Self {
         self.base.kg = e;
@@ -119,7 +137,11 @@ impl Unit {
         self
     }
     pub fn display(mut self, name: impl Into<String>, factor: f64, offset: f64) -> Self {
-        self.display_units.push(DisplayUnit { name: name.into(), factor, offset });
+        self.display_units.push(DisplayUnit {
+            name: name.into(),
+            factor,
+            offset,
+        });
         self
     }
 }
@@ -156,7 +178,10 @@ impl ModelInfo {
             default_experiment: None,
             log_categories: LAYER_LOG_CATEGORIES
                 .iter()
-                .map(|(n, d)| LogCategory { name: (*n).to_owned(), description: (*d).to_owned() })
+                .map(|(n, d)| LogCategory {
+                    name: (*n).to_owned(),
+                    description: (*d).to_owned(),
+                })
                 .collect(),
             unit_definitions: Vec::new(),
         }
@@ -193,12 +218,20 @@ impl ModelInfo {
         tolerance: Option<f64>,
         step_size: Option<f64>,
     ) -> Self {
-        self.default_experiment = Some(DefaultExperiment { start_time, stop_time, tolerance, step_size });
+        self.default_experiment = Some(DefaultExperiment {
+            start_time,
+            stop_time,
+            tolerance,
+            step_size,
+        });
         self
     }
     /// Adds a log category (in addition to the layer's own).
     pub fn log_category(mut self, name: impl Into<String>, description: impl Into<String>) -> Self {
-        self.log_categories.push(LogCategory { name: name.into(), description: description.into() });
+        self.log_categories.push(LogCategory {
+            name: name.into(),
+            description: description.into(),
+        });
         self
     }
     pub fn unit(mut self, u: Unit) -> Self {

@@ -20,9 +20,18 @@ pub enum State {
 impl State {
     pub(crate) fn from_u8(b: u8) -> Option<State> {
         use State::*;
-        [Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error, Fatal]
-            .get(usize::from(b))
-            .copied()
+        [
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepFailed,
+            StepCanceled,
+            Terminated,
+            Error,
+            Fatal,
+        ]
+        .get(usize::from(b))
+        .copied()
     }
     const fn bit(self) -> u8 {
         1 << self as u8
@@ -67,9 +76,24 @@ const fn mask(states: &[State]) -> u8 {
 use State::*;
 
 /// Every state but Fatal.
-const ALIVE: u8 = mask(&[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]);
+const ALIVE: u8 = mask(&[
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    StepCanceled,
+    Terminated,
+    Error,
+]);
 /// States where values may be inspected.
-const INSPECT: u8 = mask(&[InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]);
+const INSPECT: u8 = mask(&[
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    StepCanceled,
+    Terminated,
+    Error,
+]);
 
 /// `(call, states in which it is allowed)`.
 pub const ALLOWED: &[(Call, u8)] = &[
@@ -79,23 +103,41 @@ pub const ALLOWED: &[(Call, u8)] = &[
     (Call::SetupExperiment, mask(&[Instantiated])),
     (Call::EnterInitializationMode, mask(&[Instantiated])),
     (Call::ExitInitializationMode, mask(&[InitializationMode])),
-    (Call::Terminate, mask(&[StepComplete, StepFailed, StepCanceled])),
+    (
+        Call::Terminate,
+        mask(&[StepComplete, StepFailed, StepCanceled]),
+    ),
     (Call::Reset, ALIVE),
     (Call::Get, INSPECT),
-    (Call::Set, mask(&[Instantiated, InitializationMode, StepComplete])),
+    (
+        Call::Set,
+        mask(&[Instantiated, InitializationMode, StepComplete]),
+    ),
     (Call::FmuState, ALIVE),
     (Call::GetDirectionalDerivative, INSPECT),
-    (Call::SetRealInputDerivatives, mask(&[Instantiated, InitializationMode, StepComplete])),
-    (Call::GetRealOutputDerivatives, mask(&[StepComplete, StepFailed, StepCanceled, Terminated, Error])),
+    (
+        Call::SetRealInputDerivatives,
+        mask(&[Instantiated, InitializationMode, StepComplete]),
+    ),
+    (
+        Call::GetRealOutputDerivatives,
+        mask(&[StepComplete, StepFailed, StepCanceled, Terminated, Error]),
+    ),
     (Call::DoStep, mask(&[StepComplete])),
     // Only meaningful while an asynchronous step runs, which never happens.
     (Call::CancelStep, 0),
-    (Call::GetStatus, mask(&[StepComplete, StepFailed, StepCanceled, Terminated, Error])),
+    (
+        Call::GetStatus,
+        mask(&[StepComplete, StepFailed, StepCanceled, Terminated, Error]),
+    ),
 ];
 
 /// Whether `call` is allowed in `state`.
 pub fn allowed(call: Call, state: State) -> bool {
-    ALLOWED.iter().find(|(c, _)| *c == call).is_some_and(|(_, m)| m & state.bit() != 0)
+    ALLOWED
+        .iter()
+        .find(|(c, _)| *c == call)
+        .is_some_and(|(_, m)| m & state.bit() != 0)
 }
 
 #[cfg(test)]

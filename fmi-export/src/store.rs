@@ -33,7 +33,11 @@ impl Store {
             integers: Vec::new(),
             booleans: Vec::new(),
             strings: Vec::new(),
-            experiment: Experiment { start_time: 0.0, stop_time: None, tolerance: None },
+            experiment: Experiment {
+                start_time: 0.0,
+                stop_time: None,
+                tolerance: None,
+            },
         };
         fn put<T: Clone>(v: &mut Vec<T>, vr: u32, x: T, fill: T) {
             let i = vr as usize;
@@ -45,11 +49,18 @@ impl Store {
         for var in vars {
             match &var.ty {
                 VarType::Real { start, .. } => put(&mut s.reals, var.vr, start.unwrap_or(0.0), 0.0),
-                VarType::Integer { start, .. } => put(&mut s.integers, var.vr, start.unwrap_or(0), 0),
-                VarType::Boolean { start } => put(&mut s.booleans, var.vr, start.unwrap_or(false), false),
-                VarType::String { start } => {
-                    put(&mut s.strings, var.vr, start.clone().unwrap_or_default(), String::new())
+                VarType::Integer { start, .. } => {
+                    put(&mut s.integers, var.vr, start.unwrap_or(0), 0)
                 }
+                VarType::Boolean { start } => {
+                    put(&mut s.booleans, var.vr, start.unwrap_or(false), false)
+                }
+                VarType::String { start } => put(
+                    &mut s.strings,
+                    var.vr,
+                    start.clone().unwrap_or_default(),
+                    String::new(),
+                ),
             }
         }
         s
@@ -125,6 +136,9 @@ mod tests {
         s.set_integer(0, 4);
         s.set_boolean(0, false);
         s.set_string(0, "ho");
-        assert_eq!((s.real(0), s.integer(0), s.boolean(0), s.string(0)), (7.0, 4, false, "ho"));
+        assert_eq!(
+            (s.real(0), s.integer(0), s.boolean(0), s.string(0)),
+            (7.0, 4, false, "ho")
+        );
     }
 }

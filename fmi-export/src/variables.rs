@@ -138,24 +138,50 @@ pub fn real(name: impl Into<String>, vr: u32) -> Variable {
     Variable::new(
         name,
         vr,
-        VarType::Real { start: None, unit: None, display_unit: None, min: None, max: None, nominal: None },
+        VarType::Real {
+            start: None,
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            nominal: None,
+        },
         Variability::Continuous,
     )
 }
 
 /// An Integer variable (local, discrete until told otherwise).
 pub fn integer(name: impl Into<String>, vr: u32) -> Variable {
-    Variable::new(name, vr, VarType::Integer { start: None, min: None, max: None }, Variability::Discrete)
+    Variable::new(
+        name,
+        vr,
+        VarType::Integer {
+            start: None,
+            min: None,
+            max: None,
+        },
+        Variability::Discrete,
+    )
 }
 
 /// A Boolean variable (local, discrete until told otherwise).
 pub fn boolean(name: impl Into<String>, vr: u32) -> Variable {
-    Variable::new(name, vr, VarType::Boolean { start: None }, Variability::Discrete)
+    Variable::new(
+        name,
+        vr,
+        VarType::Boolean { start: None },
+        Variability::Discrete,
+    )
 }
 
 /// A String variable (local, discrete until told otherwise).
 pub fn string(name: impl Into<String>, vr: u32) -> Variable {
-    Variable::new(name, vr, VarType::String { start: None }, Variability::Discrete)
+    Variable::new(
+        name,
+        vr,
+        VarType::String { start: None },
+        Variability::Discrete,
+    )
 }
 
 impl Variable {
@@ -318,7 +344,10 @@ impl Variable {
     pub fn display_unit(mut self, u: impl Into<String>) -> Self {
         match &mut self.ty {
             VarType::Real { display_unit, .. } => *display_unit = Some(u.into()),
-            _ => panic!("variable '{}': only Real variables have a display unit", self.name),
+            _ => panic!(
+                "variable '{}': only Real variables have a display unit",
+                self.name
+            ),
         }
         self
     }
@@ -326,7 +355,10 @@ impl Variable {
     pub fn nominal(mut self, n: f64) -> Self {
         match &mut self.ty {
             VarType::Real { nominal, .. } => *nominal = Some(n),
-            _ => panic!("variable '{}': only Real variables have a nominal value", self.name),
+            _ => panic!(
+                "variable '{}': only Real variables have a nominal value",
+                self.name
+            ),
         }
         self
     }
@@ -397,7 +429,10 @@ pub fn allowed_initials(c: Causality, v: Variability) -> &'static [Initial] {
 
 /// Index from `(kind, value reference)` to the position in the table.
 pub(crate) fn index_by_vr(vars: &[Variable]) -> HashMap<(Kind, u32), usize> {
-    vars.iter().enumerate().map(|(i, v)| ((v.kind(), v.vr), i)).collect()
+    vars.iter()
+        .enumerate()
+        .map(|(i, v)| ((v.kind(), v.vr), i))
+        .collect()
 }
 
 /// Checks a variable table; returns every problem found, one line each.
@@ -410,7 +445,9 @@ pub fn validate_table(vars: &[Variable]) -> Result<(), Vec<String>> {
     for v in vars {
         let n = &v.name;
         if n.is_empty() || n.chars().any(char::is_control) {
-            problems.push(format!("variable {n:?}: name must be non-empty without control characters"));
+            problems.push(format!(
+                "variable {n:?}: name must be non-empty without control characters"
+            ));
         }
         if !names.insert(n.as_str()) {
             problems.push(format!("variable '{n}': name declared twice"));
@@ -426,7 +463,9 @@ pub fn validate_table(vars: &[Variable]) -> Result<(), Vec<String>> {
             ));
         }
         if v.variability == Variability::Continuous && v.kind() != Kind::Real {
-            problems.push(format!("variable '{n}': only Real variables can be continuous"));
+            problems.push(format!(
+                "variable '{n}': only Real variables can be continuous"
+            ));
         }
         let initial = v.effective_initial();
         if !allowed_initials(v.causality, v.variability).contains(&initial) {
@@ -438,23 +477,42 @@ pub fn validate_table(vars: &[Variable]) -> Result<(), Vec<String>> {
         if v.requires_start() && !v.has_start() {
             problems.push(format!("variable '{n}': a start value is required"));
         }
-        if (initial == Initial::Calculated || v.causality == Causality::Independent) && v.has_start() {
-            problems.push(format!("variable '{n}': must not have a start value (initial {initial:?})"));
+        if (initial == Initial::Calculated || v.causality == Causality::Independent)
+            && v.has_start()
+        {
+            problems.push(format!(
+                "variable '{n}': must not have a start value (initial {initial:?})"
+            ));
         }
         match &v.ty {
-            VarType::Real { start, min, max, display_unit, unit, nominal } => {
+            VarType::Real {
+                start,
+                min,
+                max,
+                display_unit,
+                unit,
+                nominal,
+            } => {
                 if let Some(s) = start {
                     if !s.is_finite() {
                         problems.push(format!("variable '{n}': start value {s} is not finite"));
                     }
                 }
-                check_bounds(&mut problems, n, start.map(Into::into), min.map(Into::into), max.map(Into::into));
+                check_bounds(
+                    &mut problems,
+                    n,
+                    start.map(Into::into),
+                    min.map(Into::into),
+                    max.map(Into::into),
+                );
                 if display_unit.is_some() && unit.is_none() {
                     problems.push(format!("variable '{n}': a display unit needs a unit"));
                 }
                 if let Some(x) = nominal {
                     if !(x.is_finite() && *x > 0.0) {
-                        problems.push(format!("variable '{n}': nominal {x} must be positive and finite"));
+                        problems.push(format!(
+                            "variable '{n}': nominal {x} must be positive and finite"
+                        ));
                     }
                 }
             }
@@ -480,7 +538,10 @@ pub fn validate_table(vars: &[Variable]) -> Result<(), Vec<String>> {
     for v in vars {
         for dep in v.depends_on.iter().flatten() {
             match vars.iter().find(|w| &w.name == dep) {
-                None => problems.push(format!("variable '{}': depends on unknown variable '{dep}'", v.name)),
+                None => problems.push(format!(
+                    "variable '{}': depends on unknown variable '{dep}'",
+                    v.name
+                )),
                 Some(w) if w.causality != Causality::Input => problems.push(format!(
                     "variable '{}': depends on '{dep}', which is not an input",
                     v.name
@@ -508,7 +569,13 @@ pub fn validate_table(vars: &[Variable]) -> Result<(), Vec<String>> {
     }
 }
 
-fn check_bounds(problems: &mut Vec<String>, n: &str, start: Option<f64>, min: Option<f64>, max: Option<f64>) {
+fn check_bounds(
+    problems: &mut Vec<String>,
+    n: &str,
+    start: Option<f64>,
+    min: Option<f64>,
+    max: Option<f64>,
+) {
     if let (Some(lo), Some(hi)) = (min, max) {
         if lo > hi {
             problems.push(format!("variable '{n}': min {lo} is greater than max {hi}"));
@@ -516,7 +583,9 @@ fn check_bounds(problems: &mut Vec<String>, n: &str, start: Option<f64>, min: Op
     }
     if let Some(s) = start {
         if min.is_some_and(|lo| s < lo) || max.is_some_and(|hi| s > hi) {
-            problems.push(format!("variable '{n}': start value {s} is outside [min, max]"));
+            problems.push(format!(
+                "variable '{n}': start value {s} is outside [min, max]"
+            ));
         }
     }
 }
@@ -544,7 +613,11 @@ mod tests {
 
     #[test]
     fn builder_sets_fields() {
-        let v = real("u_s", 3).input().unit("m/s").start(0.0).describe("Trolley setpoint velocity");
+        let v = real("u_s", 3)
+            .input()
+            .unit("m/s")
+            .start(0.0)
+            .describe("Trolley setpoint velocity");
         assert_eq!(v.causality, Causality::Input);
         assert_eq!(v.variability, Variability::Continuous);
         assert_eq!(v.effective_initial(), Initial::None);
@@ -556,7 +629,10 @@ mod tests {
             }
             _ => panic!("not real"),
         }
-        assert_eq!(real("y", 0).output().effective_initial(), Initial::Calculated);
+        assert_eq!(
+            real("y", 0).output().effective_initial(),
+            Initial::Calculated
+        );
         assert_eq!(real("p", 0).parameter().effective_initial(), Initial::Exact);
     }
 
@@ -620,9 +696,15 @@ mod tests {
 
     #[test]
     fn dependencies_checked() {
-        let t = vec![real("u", 0).input().start(0.0), real("y", 1).output().depends_on(&["nope"])];
+        let t = vec![
+            real("u", 0).input().start(0.0),
+            real("y", 1).output().depends_on(&["nope"]),
+        ];
         assert!(problems(&t).contains("depends on unknown variable 'nope'"));
-        let t = vec![real("p", 0).parameter().start(0.0), real("y", 1).output().depends_on(&["p"])];
+        let t = vec![
+            real("p", 0).parameter().start(0.0),
+            real("y", 1).output().depends_on(&["p"]),
+        ];
         assert!(problems(&t).contains("not an input"));
         let t = vec![real("u", 0).input().start(0.0).depends_on(&["u"])];
         assert!(problems(&t).contains("only outputs declare dependencies"));

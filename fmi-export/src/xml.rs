@@ -139,9 +139,16 @@ fn write_document(info: &ModelInfo, vars: &[Variable], guid: &str) -> String {
             let b = &u.base;
             if !b.is_default() {
                 o.push_str("      <BaseUnit");
-                for (n, e) in
-                    [("kg", b.kg), ("m", b.m), ("s", b.s), ("A", b.a), ("K", b.k), ("mol", b.mol), ("cd", b.cd), ("rad", b.rad)]
-                {
+                for (n, e) in [
+                    ("kg", b.kg),
+                    ("m", b.m),
+                    ("s", b.s),
+                    ("A", b.a),
+                    ("K", b.k),
+                    ("mol", b.mol),
+                    ("cd", b.cd),
+                    ("rad", b.rad),
+                ] {
                     if e != 0 {
                         attr(&mut o, n, Some(&e.to_string()));
                     }
@@ -208,7 +215,14 @@ fn write_variable(o: &mut String, v: &Variable) {
     attr(o, "initial", initial_str(v.effective_initial()));
     o.push_str(">\n      ");
     match &v.ty {
-        VarType::Real { start, unit, display_unit, min, max, nominal } => {
+        VarType::Real {
+            start,
+            unit,
+            display_unit,
+            min,
+            max,
+            nominal,
+        } => {
             o.push_str("<Real");
             attr(o, "unit", unit.as_deref());
             attr(o, "displayUnit", display_unit.as_deref());
@@ -239,13 +253,18 @@ fn write_variable(o: &mut String, v: &Variable) {
 /// unknowns (outputs with initial approx/calculated, calculated parameters).
 fn write_model_structure(o: &mut String, vars: &[Variable]) {
     let index_of = |name: &str| vars.iter().position(|v| v.name == name).map(|i| i + 1);
-    let outputs: Vec<(usize, &Variable)> =
-        vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).map(|(i, v)| (i + 1, v)).collect();
+    let outputs: Vec<(usize, &Variable)> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, v)| (i + 1, v))
+        .collect();
     let initial_unknowns: Vec<usize> = vars
         .iter()
         .enumerate()
         .filter(|(_, v)| {
-            (v.causality == Causality::Output && matches!(v.effective_initial(), Initial::Approx | Initial::Calculated))
+            (v.causality == Causality::Output
+                && matches!(v.effective_initial(), Initial::Approx | Initial::Calculated))
                 || v.causality == Causality::CalculatedParameter
         })
         .map(|(i, _)| i + 1)
@@ -255,11 +274,20 @@ fn write_model_structure(o: &mut String, vars: &[Variable]) {
     if !outputs.is_empty() {
         o.push_str("    <Outputs>\n");
         for (i, v) in outputs {
-            let mut deps: Vec<usize> = v.depends_on.iter().flatten().filter_map(|n| index_of(n)).collect();
+            let mut deps: Vec<usize> = v
+                .depends_on
+                .iter()
+                .flatten()
+                .filter_map(|n| index_of(n))
+                .collect();
             deps.sort_unstable();
             deps.dedup();
             let deps: Vec<String> = deps.iter().map(usize::to_string).collect();
-            let _ = writeln!(o, "      <Unknown index=\"{i}\" dependencies=\"{}\"/>", deps.join(" "));
+            let _ = writeln!(
+                o,
+                "      <Unknown index=\"{i}\" dependencies=\"{}\"/>",
+                deps.join(" ")
+            );
         }
         o.push_str("    </Outputs>\n");
     }
@@ -283,10 +311,18 @@ mod tests {
         let info = ModelInfo::new("M & <N>", "M")
             .describe("a \"quoted\" model")
             .default_experiment(0.0, Some(1.0), None, Some(0.01))
-            .unit(Unit::new("rad").rad(1).display("deg", 57.29577951308232, 0.0))
+            .unit(
+                Unit::new("rad")
+                    .rad(1)
+                    .display("deg", 57.29577951308232, 0.0),
+            )
             .unit(Unit::new("1"));
         let vars = vec![
-            real("u", 0).input().start(0.0).unit("rad").display_unit("deg"),
+            real("u", 0)
+                .input()
+                .start(0.0)
+                .unit("rad")
+                .display_unit("deg"),
             real("y", 1).output().depends_on(&["u"]),
             real("z", 2).output(),
             real("p", 3).parameter().start(0.1),
@@ -301,7 +337,17 @@ mod tests {
 
     #[test]
     fn floats_round_trip() {
-        for x in [0.1, 1.0 / 3.0, 1e-300, -2.5e20, 57.29577951308232, 5e-324, f64::MAX, 0.0, -0.0] {
+        for x in [
+            0.1,
+            1.0 / 3.0,
+            1e-300,
+            -2.5e20,
+            57.29577951308232,
+            5e-324,
+            f64::MAX,
+            0.0,
+            -0.0,
+        ] {
             let s = fmt_f64(x);
             assert_eq!(s.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{s}");
         }
@@ -317,16 +363,22 @@ mod tests {
         let x = model_description(&info, &vars);
         assert!(x.contains("modelName=\"M &amp; &lt;N&gt;\""));
         assert!(x.contains("description=\"a &quot;quoted&quot; model\""));
-        assert!(x.contains("<DisplayUnit name=\"deg\" factor=\"57.29577951308232\" offset=\"0.0\"/>"));
+        assert!(
+            x.contains("<DisplayUnit name=\"deg\" factor=\"57.29577951308232\" offset=\"0.0\"/>")
+        );
         assert!(x.contains("<BaseUnit rad=\"1\"/>"));
-        assert!(x.contains("<DefaultExperiment startTime=\"0.0\" stopTime=\"1.0\" stepSize=\"0.01\"/>"));
+        assert!(
+            x.contains("<DefaultExperiment startTime=\"0.0\" stopTime=\"1.0\" stepSize=\"0.01\"/>")
+        );
         assert!(x.contains("canGetAndSetFMUstate=\"true\""));
         assert!(x.contains("canBeInstantiatedOnlyOncePerProcess=\"false\""));
         assert!(x.contains("start=\"&lt;a&amp;b&gt;\""));
         assert!(x.contains("description=\"tab&#9;here\""));
         assert!(x.contains("<Integer min=\"0\" max=\"3\" start=\"1\"/>"));
         // Inputs carry no initial attribute; parameters are exact.
-        assert!(x.contains("name=\"u\" valueReference=\"0\" causality=\"input\" variability=\"continuous\">"));
+        assert!(x.contains(
+            "name=\"u\" valueReference=\"0\" causality=\"input\" variability=\"continuous\">"
+        ));
         assert!(x.contains("name=\"p\" valueReference=\"3\" causality=\"parameter\" variability=\"fixed\" initial=\"exact\">"));
         // Outputs y (2, depends on u = 1), z (3, none), w (6), flag (8).
         assert!(x.contains("<Unknown index=\"2\" dependencies=\"1\"/>"));
@@ -334,7 +386,10 @@ mod tests {
         assert!(x.contains("<Unknown index=\"6\" dependencies=\"\"/>"));
         // Initial unknowns: y, z, q (calculated parameter), flag; not w (exact).
         let iu = &x[x.find("<InitialUnknowns>").unwrap()..];
-        let idx: Vec<&str> = iu.match_indices("index=\"").map(|(p, _)| &iu[p + 7..p + 8]).collect();
+        let idx: Vec<&str> = iu
+            .match_indices("index=\"")
+            .map(|(p, _)| &iu[p + 7..p + 8])
+            .collect();
         assert_eq!(idx, ["2", "3", "5", "8"]);
     }
 
@@ -354,7 +409,13 @@ mod tests {
         info.log_categories.clear();
         let vars = vec![real("p", 0).parameter().start(1.0)];
         let x = model_description(&info, &vars);
-        for s in ["<UnitDefinitions", "<LogCategories", "<Outputs", "<InitialUnknowns", "<DefaultExperiment"] {
+        for s in [
+            "<UnitDefinitions",
+            "<LogCategories",
+            "<Outputs",
+            "<InitialUnknowns",
+            "<DefaultExperiment",
+        ] {
             assert!(!x.contains(s), "{s}");
         }
         assert!(x.contains("<ModelStructure>\n  </ModelStructure>"));

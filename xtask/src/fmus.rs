@@ -15,19 +15,32 @@ pub struct Fmu {
 impl Fmu {
     /// A workspace member.
     pub const fn member(package: &'static str, xml: fn() -> String, docs: fn() -> String) -> Fmu {
-        Fmu { package, manifest: None, xml, docs }
+        Fmu {
+            package,
+            manifest: None,
+            xml,
+            docs,
+        }
     }
 
     /// The shared library's file name as Cargo writes it (`lib<name>.so`).
     pub fn library_file(&self) -> String {
         let name = self.package.replace('-', "_");
-        format!("{}{name}{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX)
+        format!(
+            "{}{name}{}",
+            std::env::consts::DLL_PREFIX,
+            std::env::consts::DLL_SUFFIX
+        )
     }
 
     /// `modelIdentifier` as written in the XML.
     pub fn model_identifier(&self) -> Result<String, String> {
-        attribute(&(self.xml)(), "modelIdentifier")
-            .ok_or_else(|| format!("{}: no modelIdentifier in its modelDescription.xml", self.package))
+        attribute(&(self.xml)(), "modelIdentifier").ok_or_else(|| {
+            format!(
+                "{}: no modelIdentifier in its modelDescription.xml",
+                self.package
+            )
+        })
     }
 }
 
@@ -43,7 +56,11 @@ pub fn attribute(xml: &str, name: &str) -> Option<String> {
 /// `modelDescription/`. Add an FMU here (and its crate to Cargo.toml).
 pub fn shipped() -> Vec<Fmu> {
     vec![
-        Fmu::member("fmu-plant", fmu_plant::model_description_xml, fmu_plant::documentation_html),
+        Fmu::member(
+            "fmu-plant",
+            fmu_plant::model_description_xml,
+            fmu_plant::documentation_html,
+        ),
         // Fmu::member("fmu-controller", fmu_controller::model_description_xml, fmu_controller::documentation_html),
     ]
 }

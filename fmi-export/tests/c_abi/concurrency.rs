@@ -40,7 +40,9 @@ fn a_hundred_interleaved_instances() {
 #[test]
 fn instances_on_their_own_threads() {
     let expected: Vec<_> = (0..8).map(|i| trajectory(f64::from(i), 300)).collect();
-    let handles: Vec<_> = (0..8).map(|i| std::thread::spawn(move || trajectory(f64::from(i), 300))).collect();
+    let handles: Vec<_> = (0..8)
+        .map(|i| std::thread::spawn(move || trajectory(f64::from(i), 300)))
+        .collect();
     for (i, handle) in handles.into_iter().enumerate() {
         assert_eq!(handle.join().unwrap(), expected[i], "thread {i}");
     }

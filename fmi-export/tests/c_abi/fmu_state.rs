@@ -54,7 +54,11 @@ fn get_fmu_state_overwrites_a_given_state() {
     assert_eq!(s, first, "the memory is reused");
     run(&h, 0.1, 10, 0.01);
     assert_eq!(unsafe { fmi2SetFMUstate(h.c, s) }, fmi2OK);
-    assert_eq!(h.time(), 9.0 * 0.01 + 0.01, "the state of the second fmi2GetFMUstate");
+    assert_eq!(
+        h.time(),
+        9.0 * 0.01 + 0.01,
+        "the state of the second fmi2GetFMUstate"
+    );
 }
 
 #[test]
@@ -69,7 +73,12 @@ fn serialized_state_continues_in_a_fresh_instance() {
     let q = Host::named("other");
     let (st, r) = q.deserialize(&bytes);
     assert_eq!(st, fmi2OK, "{}", q.log_text());
-    assert_eq!(unsafe { fmi2SetFMUstate(q.c, r) }, fmi2OK, "{}", q.log_text());
+    assert_eq!(
+        unsafe { fmi2SetFMUstate(q.c, r) },
+        fmi2OK,
+        "{}",
+        q.log_text()
+    );
     assert_eq!(q.time(), 0.3);
     assert_eq!(run(&q, 0.3, 30, 0.01), a);
     // Two instances in the same state serialize to the same bytes.
@@ -80,7 +89,9 @@ fn serialized_state_continues_in_a_fresh_instance() {
 
 /// FNV-1a 64, the documented checksum of the format.
 fn fnv(b: &[u8]) -> u64 {
-    b.iter().fold(0xcbf29ce484222325u64, |h, &x| (h ^ u64::from(x)).wrapping_mul(0x100000001b3))
+    b.iter().fold(0xcbf29ce484222325u64, |h, &x| {
+        (h ^ u64::from(x)).wrapping_mul(0x100000001b3)
+    })
 }
 
 fn reseal(mut b: Vec<u8>) -> Vec<u8> {
@@ -96,15 +107,30 @@ fn bad_bytes_refused_saying_why() {
     run(&h, 0.0, 5, 0.01);
     let good = h.serialize(h.get_state());
     assert_eq!(&good[..8], b"RSFMI2ST");
-    assert_eq!(fnv(&good[..good.len() - 8]).to_le_bytes(), good[good.len() - 8..]);
+    assert_eq!(
+        fnv(&good[..good.len() - 8]).to_le_bytes(),
+        good[good.len() - 8..]
+    );
 
     let mut cases: Vec<(&str, Vec<u8>, &str)> = vec![
-        ("garbage", (0..good.len()).map(|i| (i * 37 % 251) as u8).collect(), "bad magic"),
+        (
+            "garbage",
+            (0..good.len()).map(|i| (i * 37 % 251) as u8).collect(),
+            "bad magic",
+        ),
         ("empty", Vec::new(), "truncated"),
         ("one byte", b"R".to_vec(), "truncated"),
         ("half", good[..good.len() / 2].to_vec(), "truncated"),
-        ("last byte missing", good[..good.len() - 1].to_vec(), "truncated"),
-        ("trailing bytes", [good.clone(), vec![0; 8]].concat(), "trailing bytes"),
+        (
+            "last byte missing",
+            good[..good.len() - 1].to_vec(),
+            "truncated",
+        ),
+        (
+            "trailing bytes",
+            [good.clone(), vec![0; 8]].concat(),
+            "trailing bytes",
+        ),
     ];
     let mut flipped = good.clone();
     let mid = good.len() / 2;
@@ -112,7 +138,11 @@ fn bad_bytes_refused_saying_why() {
     cases.push(("flipped bit", flipped, "checksum mismatch"));
     let mut v2 = good.clone();
     v2[8] = 2;
-    cases.push(("version 2", reseal(v2), "format version 2, this FMU reads version 1"));
+    cases.push((
+        "version 2",
+        reseal(v2),
+        "format version 2, this FMU reads version 1",
+    ));
     let mut other = good.clone();
     other[17] = if other[17] == b'a' { b'b' } else { b'a' }; // first GUID digit, after "{"
     cases.push(("other GUID", reseal(other), "belongs to a different FMU"));
@@ -147,24 +177,42 @@ fn foreign_and_freed_state_pointers_refused() {
     let b = Host::new();
     b.init();
     let sa = a.get_state();
-    assert_eq!(unsafe { fmi2SetFMUstate(b.c, sa) }, fmi2Error, "a state of another instance");
+    assert_eq!(
+        unsafe { fmi2SetFMUstate(b.c, sa) },
+        fmi2Error,
+        "a state of another instance"
+    );
     let mut n = 0usize;
-    assert_eq!(unsafe { fmi2SerializedFMUstateSize(b.c, foreign, &mut n) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2SerializedFMUstateSize(b.c, foreign, &mut n) },
+        fmi2Error
+    );
 
     let c = Host::new();
     c.init();
     let mut s = c.get_state();
     let copy = s;
     assert_eq!(unsafe { fmi2FreeFMUstate(c.c, &mut s) }, fmi2OK);
-    assert_eq!(unsafe { fmi2FreeFMUstate(c.c, &mut s) }, fmi2OK, "freeing NULL is ignored");
+    assert_eq!(
+        unsafe { fmi2FreeFMUstate(c.c, &mut s) },
+        fmi2OK,
+        "freeing NULL is ignored"
+    );
     assert_eq!(unsafe { fmi2SetFMUstate(c.c, copy) }, fmi2Error);
     c.assert_error_logged("was not created by this instance (or was freed)");
 
     let d = Host::new();
     d.init();
     let mut s = foreign;
-    assert_eq!(unsafe { fmi2GetFMUstate(d.c, &mut s) }, fmi2Error, "a non-NULL *FMUstate must be ours");
-    assert_eq!(unsafe { fmi2SetFMUstate(Host::new().c, std::ptr::null_mut()) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2GetFMUstate(d.c, &mut s) },
+        fmi2Error,
+        "a non-NULL *FMUstate must be ours"
+    );
+    assert_eq!(
+        unsafe { fmi2SetFMUstate(Host::new().c, std::ptr::null_mut()) },
+        fmi2Error
+    );
 }
 
 #[test]
@@ -173,10 +221,19 @@ fn serialize_checks_the_buffer() {
     h.init();
     let s = h.get_state();
     let mut n = 0usize;
-    assert_eq!(unsafe { fmi2SerializedFMUstateSize(h.c, s, &mut n) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2SerializedFMUstateSize(h.c, s, &mut n) },
+        fmi2OK
+    );
     let mut buf = vec![0u8; n - 1];
-    assert_eq!(unsafe { fmi2SerializeFMUstate(h.c, s, buf.as_mut_ptr().cast(), n - 1) }, fmi2Error);
-    h.assert_error_logged(&format!("buffer of {} bytes is too small, {n} needed", n - 1));
+    assert_eq!(
+        unsafe { fmi2SerializeFMUstate(h.c, s, buf.as_mut_ptr().cast(), n - 1) },
+        fmi2Error
+    );
+    h.assert_error_logged(&format!(
+        "buffer of {} bytes is too small, {n} needed",
+        n - 1
+    ));
 }
 
 #[test]

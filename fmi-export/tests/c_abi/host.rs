@@ -46,7 +46,11 @@ unsafe extern "C" fn record(
     let format = text(format).unwrap_or_default();
     // The recorder only understands "%s": anything else is recorded as is,
     // and the tests then fail on the format.
-    let message = if format == "%s" { text(arg).unwrap_or_default() } else { format.clone() };
+    let message = if format == "%s" {
+        text(arg).unwrap_or_default()
+    } else {
+        format.clone()
+    };
     log.lock().unwrap().push(Rec {
         instance_ptr: instance as usize,
         instance: text(instance).unwrap_or_default(),
@@ -57,7 +61,14 @@ unsafe extern "C" fn record(
     });
 }
 
-type Recorder = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, c_int, fmi2String, fmi2String, *const c_char);
+type Recorder = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    c_int,
+    fmi2String,
+    fmi2String,
+    *const c_char,
+);
 
 pub fn recorder() -> fmi2CallbackLogger {
     // SAFETY: see the module documentation (ABI-compatible on the targets
@@ -65,7 +76,14 @@ pub fn recorder() -> fmi2CallbackLogger {
     Some(unsafe {
         std::mem::transmute::<
             Recorder,
-            unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, c_int, fmi2String, fmi2String, ...),
+            unsafe extern "C" fn(
+                fmi2ComponentEnvironment,
+                fmi2String,
+                c_int,
+                fmi2String,
+                fmi2String,
+                ...
+            ),
         >(record)
     })
 }
@@ -109,7 +127,10 @@ impl Host {
     }
 
     pub fn named(name: &str) -> Host {
-        Host::with(Options { name: Some(name), ..Options::default() })
+        Host::with(Options {
+            name: Some(name),
+            ..Options::default()
+        })
     }
 
     /// Instantiates; `c` is NULL if refused.
@@ -126,7 +147,11 @@ impl Host {
         let res = o.resources.map(|r| CString::new(r).unwrap());
         let c = unsafe {
             fmi2Instantiate(
-                if o.name.is_some() { name.as_ptr() } else { std::ptr::null() },
+                if o.name.is_some() {
+                    name.as_ptr()
+                } else {
+                    std::ptr::null()
+                },
                 o.fmu_type,
                 o.guid.as_ref().map_or(std::ptr::null(), |g| g.as_ptr()),
                 res.as_ref().map_or(std::ptr::null(), |r| r.as_ptr()),
@@ -148,7 +173,11 @@ impl Host {
 
     /// All messages, one per line.
     pub fn log_text(&self) -> String {
-        self.logs().iter().map(|r| r.message.clone()).collect::<Vec<_>>().join("\n")
+        self.logs()
+            .iter()
+            .map(|r| r.message.clone())
+            .collect::<Vec<_>>()
+            .join("\n")
     }
 
     /// Panics unless some error message contains `needle`.
@@ -156,14 +185,24 @@ impl Host {
     pub fn assert_error_logged(&self, needle: &str) {
         let logs = self.logs();
         assert!(
-            logs.iter().any(|r| r.status == fmi2Error as c_int && r.message.contains(needle)),
+            logs.iter()
+                .any(|r| r.status == fmi2Error as c_int && r.message.contains(needle)),
             "no error message containing {needle:?}; logged:\n{}",
             self.log_text()
         );
     }
 
     pub fn setup(&self, stop: Option<f64>) -> fmi2Status {
-        unsafe { fmi2SetupExperiment(self.c, fmi2False, 0.0, 0.0, i32::from(stop.is_some()), stop.unwrap_or(0.0)) }
+        unsafe {
+            fmi2SetupExperiment(
+                self.c,
+                fmi2False,
+                0.0,
+                0.0,
+                i32::from(stop.is_some()),
+                stop.unwrap_or(0.0),
+            )
+        }
     }
 
     /// Setup, initialization with noise off, ready to step at t = 0.
@@ -171,7 +210,12 @@ impl Host {
         assert_eq!(self.setup(None), fmi2OK);
         assert_eq!(unsafe { fmi2EnterInitializationMode(self.c) }, fmi2OK);
         assert_eq!(self.set_bool(demo::NOISE_ON, false), fmi2OK);
-        assert_eq!(unsafe { fmi2ExitInitializationMode(self.c) }, fmi2OK, "{}", self.log_text());
+        assert_eq!(
+            unsafe { fmi2ExitInitializationMode(self.c) },
+            fmi2OK,
+            "{}",
+            self.log_text()
+        );
         self
     }
 
@@ -192,27 +236,50 @@ impl Host {
     }
     pub fn real(&self, vr: u32) -> f64 {
         let mut v = f64::NAN;
-        assert_eq!(unsafe { fmi2GetReal(self.c, &vr, 1, &mut v) }, fmi2OK, "{}", self.log_text());
+        assert_eq!(
+            unsafe { fmi2GetReal(self.c, &vr, 1, &mut v) },
+            fmi2OK,
+            "{}",
+            self.log_text()
+        );
         v
     }
     pub fn reals(&self, vrs: &[u32]) -> Vec<f64> {
         let mut v = vec![f64::NAN; vrs.len()];
-        assert_eq!(unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) }, fmi2OK);
+        assert_eq!(
+            unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) },
+            fmi2OK
+        );
         v
     }
     pub fn int(&self, vr: u32) -> i32 {
         let mut v = -1;
-        assert_eq!(unsafe { fmi2GetInteger(self.c, &vr, 1, &mut v) }, fmi2OK, "{}", self.log_text());
+        assert_eq!(
+            unsafe { fmi2GetInteger(self.c, &vr, 1, &mut v) },
+            fmi2OK,
+            "{}",
+            self.log_text()
+        );
         v
     }
     pub fn bool(&self, vr: u32) -> i32 {
         let mut v = -1;
-        assert_eq!(unsafe { fmi2GetBoolean(self.c, &vr, 1, &mut v) }, fmi2OK, "{}", self.log_text());
+        assert_eq!(
+            unsafe { fmi2GetBoolean(self.c, &vr, 1, &mut v) },
+            fmi2OK,
+            "{}",
+            self.log_text()
+        );
         v
     }
     pub fn string(&self, vr: u32) -> String {
         let mut p: fmi2String = std::ptr::null();
-        assert_eq!(unsafe { fmi2GetString(self.c, &vr, 1, &mut p) }, fmi2OK, "{}", self.log_text());
+        assert_eq!(
+            unsafe { fmi2GetString(self.c, &vr, 1, &mut p) },
+            fmi2OK,
+            "{}",
+            self.log_text()
+        );
         text(p).expect("non-NULL string")
     }
     pub fn step(&self, t: f64, h: f64) -> fmi2Status {
@@ -220,29 +287,47 @@ impl Host {
     }
     pub fn time(&self) -> f64 {
         let mut t = f64::NAN;
-        assert_eq!(unsafe { fmi2GetRealStatus(self.c, fmi2LastSuccessfulTime, &mut t) }, fmi2OK);
+        assert_eq!(
+            unsafe { fmi2GetRealStatus(self.c, fmi2LastSuccessfulTime, &mut t) },
+            fmi2OK
+        );
         t
     }
     /// The Real outputs, compared bit for bit by several tests.
     pub fn outputs(&self) -> Vec<u64> {
-        self.reals(&[demo::X, demo::V, demo::A, demo::X_MEAS]).iter().map(|x| x.to_bits()).collect()
+        self.reals(&[demo::X, demo::V, demo::A, demo::X_MEAS])
+            .iter()
+            .map(|x| x.to_bits())
+            .collect()
     }
     pub fn get_state(&self) -> fmi2FMUstate {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(unsafe { fmi2GetFMUstate(self.c, &mut s) }, fmi2OK, "{}", self.log_text());
+        assert_eq!(
+            unsafe { fmi2GetFMUstate(self.c, &mut s) },
+            fmi2OK,
+            "{}",
+            self.log_text()
+        );
         assert!(!s.is_null());
         s
     }
     pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
         let mut n = 0usize;
-        assert_eq!(unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut n) }, fmi2OK);
+        assert_eq!(
+            unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut n) },
+            fmi2OK
+        );
         let mut buf = vec![0u8; n];
-        assert_eq!(unsafe { fmi2SerializeFMUstate(self.c, s, buf.as_mut_ptr().cast(), n) }, fmi2OK);
+        assert_eq!(
+            unsafe { fmi2SerializeFMUstate(self.c, s, buf.as_mut_ptr().cast(), n) },
+            fmi2OK
+        );
         buf
     }
     pub fn deserialize(&self, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
-        let st = unsafe { fmi2DeSerializeFMUstate(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s) };
+        let st =
+            unsafe { fmi2DeSerializeFMUstate(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s) };
         (st, s)
     }
 }

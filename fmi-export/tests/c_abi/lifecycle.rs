@@ -6,8 +6,18 @@ use crate::host::*;
 
 #[test]
 fn version_and_platform() {
-    assert_eq!(unsafe { CStr::from_ptr(fmi2GetVersion()) }.to_str().unwrap(), "2.0");
-    assert_eq!(unsafe { CStr::from_ptr(fmi2GetTypesPlatform()) }.to_str().unwrap(), "default");
+    assert_eq!(
+        unsafe { CStr::from_ptr(fmi2GetVersion()) }
+            .to_str()
+            .unwrap(),
+        "2.0"
+    );
+    assert_eq!(
+        unsafe { CStr::from_ptr(fmi2GetTypesPlatform()) }
+            .to_str()
+            .unwrap(),
+        "default"
+    );
 }
 
 #[test]
@@ -23,7 +33,11 @@ fn a_full_run_matches_the_analytic_solution() {
     for k in 0..100 {
         assert_eq!(h.step(k as f64 * dt, dt), fmi2OK);
     }
-    assert!((h.real(demo::X) - 2f64.cos()).abs() < 1e-8, "{}", h.real(demo::X));
+    assert!(
+        (h.real(demo::X) - 2f64.cos()).abs() < 1e-8,
+        "{}",
+        h.real(demo::X)
+    );
     assert!((h.real(demo::V) + 2.0 * 2f64.sin()).abs() < 1e-8);
     assert_eq!(h.int(demo::STEPS), 100);
     assert_eq!(h.string(demo::SUMMARY), "demo: step 100");
@@ -35,39 +49,69 @@ fn a_full_run_matches_the_analytic_solution() {
 
 #[test]
 fn wrong_guid_refused() {
-    let h = Host::with(Options { guid: Some(c"{00000000-0000-0000-0000-000000000000}".into()), ..Options::default() });
+    let h = Host::with(Options {
+        guid: Some(c"{00000000-0000-0000-0000-000000000000}".into()),
+        ..Options::default()
+    });
     assert!(h.c.is_null());
-    h.assert_error_logged("fmi2Instantiate: fmuGUID {00000000-0000-0000-0000-000000000000} does not match");
-    let h = Host::with(Options { guid: None, ..Options::default() });
+    h.assert_error_logged(
+        "fmi2Instantiate: fmuGUID {00000000-0000-0000-0000-000000000000} does not match",
+    );
+    let h = Host::with(Options {
+        guid: None,
+        ..Options::default()
+    });
     assert!(h.c.is_null());
     h.assert_error_logged("fmuGUID is NULL");
 }
 
 #[test]
 fn model_exchange_refused() {
-    let h = Host::with(Options { fmu_type: fmi2ModelExchange, ..Options::default() });
+    let h = Host::with(Options {
+        fmu_type: fmi2ModelExchange,
+        ..Options::default()
+    });
     assert!(h.c.is_null());
     h.assert_error_logged("supports Co-Simulation only");
-    let h = Host::with(Options { fmu_type: 7, ..Options::default() });
+    let h = Host::with(Options {
+        fmu_type: 7,
+        ..Options::default()
+    });
     assert!(h.c.is_null());
 }
 
 #[test]
 fn null_arguments_of_instantiate() {
-    let h = Host::with(Options { name: None, ..Options::default() });
+    let h = Host::with(Options {
+        name: None,
+        ..Options::default()
+    });
     assert!(h.c.is_null());
     h.assert_error_logged("instanceName is NULL");
     // No callbacks at all: refused without crashing.
     let g = guid();
     let c = unsafe {
-        fmi2Instantiate(c"x".as_ptr(), fmi2CoSimulation, g.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0)
+        fmi2Instantiate(
+            c"x".as_ptr(),
+            fmi2CoSimulation,
+            g.as_ptr(),
+            std::ptr::null(),
+            std::ptr::null(),
+            0,
+            0,
+        )
     };
     assert!(c.is_null());
 }
 
 #[test]
 fn null_logger_and_null_resource_location_work() {
-    let h = Host::with(Options { with_logger: false, resources: None, logging_on: true, ..Options::default() });
+    let h = Host::with(Options {
+        with_logger: false,
+        resources: None,
+        logging_on: true,
+        ..Options::default()
+    });
     assert!(!h.c.is_null());
     h.init();
     assert_eq!(h.step(0.0, 0.1), fmi2OK);
@@ -101,7 +145,10 @@ fn null_component_is_an_error_everywhere() {
         assert_eq!(fmi2GetFMUstate(n, &mut s), fmi2Error);
         assert_eq!(fmi2Terminate(n), fmi2Error);
         assert_eq!(fmi2Reset(n), fmi2Error);
-        assert_eq!(fmi2GetRealStatus(n, fmi2LastSuccessfulTime, &mut x), fmi2Error);
+        assert_eq!(
+            fmi2GetRealStatus(n, fmi2LastSuccessfulTime, &mut x),
+            fmi2Error
+        );
         assert_eq!(fmi2EnterEventMode(n), fmi2Error);
         assert_eq!(fmi2SetDebugLogging(n, 1, 0, std::ptr::null()), fmi2Error);
         fmi2FreeInstance(n);
@@ -147,26 +194,41 @@ fn illegal_call_sequences_refused_and_lead_to_the_error_state() {
 #[test]
 fn setup_experiment_arguments_checked() {
     let h = Host::new();
-    assert_eq!(unsafe { fmi2SetupExperiment(h.c, 0, 0.0, 2.0, 1, 1.0) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2SetupExperiment(h.c, 0, 0.0, 2.0, 1, 1.0) },
+        fmi2Error
+    );
     h.assert_error_logged("stopTime = 1 must be finite and not before startTime = 2");
     let h = Host::new();
-    assert_eq!(unsafe { fmi2SetupExperiment(h.c, 1, -1.0, 0.0, 0, 0.0) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2SetupExperiment(h.c, 1, -1.0, 0.0, 0, 0.0) },
+        fmi2Error
+    );
     h.assert_error_logged("tolerance = -1 must be positive");
     let h = Host::new();
-    assert_eq!(unsafe { fmi2SetupExperiment(h.c, 0, 0.0, f64::NAN, 0, 0.0) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2SetupExperiment(h.c, 0, 0.0, f64::NAN, 0, 0.0) },
+        fmi2Error
+    );
     h.assert_error_logged("startTime = NaN");
 }
 
 #[test]
 fn start_time_is_honoured() {
     let h = Host::new();
-    assert_eq!(unsafe { fmi2SetupExperiment(h.c, 0, 0.0, 3.5, 0, 0.0) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2SetupExperiment(h.c, 0, 0.0, 3.5, 0, 0.0) },
+        fmi2OK
+    );
     assert_eq!(unsafe { fmi2EnterInitializationMode(h.c) }, fmi2OK);
     assert_eq!(unsafe { fmi2ExitInitializationMode(h.c) }, fmi2OK);
     assert_eq!(h.time(), 3.5);
     assert_eq!(h.step(0.0, 0.1), fmi2Error);
     let h = Host::new();
-    assert_eq!(unsafe { fmi2SetupExperiment(h.c, 0, 0.0, 3.5, 0, 0.0) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2SetupExperiment(h.c, 0, 0.0, 3.5, 0, 0.0) },
+        fmi2OK
+    );
     assert_eq!(unsafe { fmi2EnterInitializationMode(h.c) }, fmi2OK);
     assert_eq!(unsafe { fmi2ExitInitializationMode(h.c) }, fmi2OK);
     assert_eq!(h.step(3.5, 0.1), fmi2OK);
@@ -180,7 +242,11 @@ fn exit_initialization_refuses_bad_parameters_naming_them() {
     assert_eq!(h.set_real(demo::M, -1.0), fmi2OK);
     assert_eq!(unsafe { fmi2ExitInitializationMode(h.c) }, fmi2Error);
     h.assert_error_logged("fmi2ExitInitializationMode: 'm' = -1 must be positive");
-    assert_eq!(h.step(0.0, 0.1), fmi2Error, "an instance that failed to initialise cannot step");
+    assert_eq!(
+        h.step(0.0, 0.1),
+        fmi2Error,
+        "an instance that failed to initialise cannot step"
+    );
 }
 
 #[test]
@@ -222,7 +288,11 @@ fn reset_returns_to_start_values() {
     for k in 0..10 {
         assert_eq!(h.step(k as f64 * 0.1, 0.1), fmi2OK);
     }
-    assert_eq!(h.outputs(), first_run, "the run after reset repeats the first one");
+    assert_eq!(
+        h.outputs(),
+        first_run,
+        "the run after reset repeats the first one"
+    );
 }
 
 #[test]
@@ -242,22 +312,59 @@ fn unsupported_functions_refuse_naming_themselves() {
         nextEventTime: 0.0,
     };
     let (xp, bp, evp): (*mut f64, *mut i32, *mut fmi2EventInfo) = (&mut x, &mut b, &mut ev);
-    let calls: Vec<(&str, Box<dyn Fn() -> fmi2Status>)> = unsafe {
+    type Call = Box<dyn Fn() -> fmi2Status>;
+    let calls: Vec<(&str, Call)> = unsafe {
         let c = h.c;
         vec![
-            ("fmi2GetDirectionalDerivative", Box::new(move || fmi2GetDirectionalDerivative(c, &vr, 1, &vr, 1, xp, xp))),
-            ("fmi2EnterEventMode", Box::new(move || fmi2EnterEventMode(c))),
-            ("fmi2NewDiscreteStates", Box::new(move || fmi2NewDiscreteStates(c, evp))),
-            ("fmi2EnterContinuousTimeMode", Box::new(move || fmi2EnterContinuousTimeMode(c))),
-            ("fmi2CompletedIntegratorStep", Box::new(move || fmi2CompletedIntegratorStep(c, 0, bp, bp))),
+            (
+                "fmi2GetDirectionalDerivative",
+                Box::new(move || fmi2GetDirectionalDerivative(c, &vr, 1, &vr, 1, xp, xp)),
+            ),
+            (
+                "fmi2EnterEventMode",
+                Box::new(move || fmi2EnterEventMode(c)),
+            ),
+            (
+                "fmi2NewDiscreteStates",
+                Box::new(move || fmi2NewDiscreteStates(c, evp)),
+            ),
+            (
+                "fmi2EnterContinuousTimeMode",
+                Box::new(move || fmi2EnterContinuousTimeMode(c)),
+            ),
+            (
+                "fmi2CompletedIntegratorStep",
+                Box::new(move || fmi2CompletedIntegratorStep(c, 0, bp, bp)),
+            ),
             ("fmi2SetTime", Box::new(move || fmi2SetTime(c, 1.0))),
-            ("fmi2SetContinuousStates", Box::new(move || fmi2SetContinuousStates(c, xp, 1))),
-            ("fmi2GetDerivatives", Box::new(move || fmi2GetDerivatives(c, xp, 1))),
-            ("fmi2GetEventIndicators", Box::new(move || fmi2GetEventIndicators(c, xp, 1))),
-            ("fmi2GetContinuousStates", Box::new(move || fmi2GetContinuousStates(c, xp, 1))),
-            ("fmi2GetNominalsOfContinuousStates", Box::new(move || fmi2GetNominalsOfContinuousStates(c, xp, 1))),
-            ("fmi2SetRealInputDerivatives", Box::new(move || fmi2SetRealInputDerivatives(c, &vr, 1, &order, xp))),
-            ("fmi2GetRealOutputDerivatives", Box::new(move || fmi2GetRealOutputDerivatives(c, &vr, 1, &order, xp))),
+            (
+                "fmi2SetContinuousStates",
+                Box::new(move || fmi2SetContinuousStates(c, xp, 1)),
+            ),
+            (
+                "fmi2GetDerivatives",
+                Box::new(move || fmi2GetDerivatives(c, xp, 1)),
+            ),
+            (
+                "fmi2GetEventIndicators",
+                Box::new(move || fmi2GetEventIndicators(c, xp, 1)),
+            ),
+            (
+                "fmi2GetContinuousStates",
+                Box::new(move || fmi2GetContinuousStates(c, xp, 1)),
+            ),
+            (
+                "fmi2GetNominalsOfContinuousStates",
+                Box::new(move || fmi2GetNominalsOfContinuousStates(c, xp, 1)),
+            ),
+            (
+                "fmi2SetRealInputDerivatives",
+                Box::new(move || fmi2SetRealInputDerivatives(c, &vr, 1, &order, xp)),
+            ),
+            (
+                "fmi2GetRealOutputDerivatives",
+                Box::new(move || fmi2GetRealOutputDerivatives(c, &vr, 1, &order, xp)),
+            ),
             ("fmi2CancelStep", Box::new(move || fmi2CancelStep(c))),
         ]
     };
@@ -279,17 +386,29 @@ fn status_queries() {
     let mut s: fmi2String = std::ptr::null();
     let mut st = 0;
     unsafe {
-        assert_eq!(fmi2GetRealStatus(h.c, fmi2LastSuccessfulTime, &mut t), fmi2OK);
+        assert_eq!(
+            fmi2GetRealStatus(h.c, fmi2LastSuccessfulTime, &mut t),
+            fmi2OK
+        );
         assert_eq!(t, 0.25);
         assert_eq!(fmi2GetBooleanStatus(h.c, fmi2Terminated, &mut b), fmi2OK);
         assert_eq!(b, fmi2False);
         assert_eq!(fmi2GetStatus(h.c, fmi2DoStepStatus, &mut st), fmi2Discard);
-        assert_eq!(fmi2GetIntegerStatus(h.c, fmi2DoStepStatus, &mut i), fmi2Discard);
-        assert_eq!(fmi2GetStringStatus(h.c, fmi2PendingStatus, &mut s), fmi2Discard);
+        assert_eq!(
+            fmi2GetIntegerStatus(h.c, fmi2DoStepStatus, &mut i),
+            fmi2Discard
+        );
+        assert_eq!(
+            fmi2GetStringStatus(h.c, fmi2PendingStatus, &mut s),
+            fmi2Discard
+        );
         assert_eq!(fmi2GetRealStatus(h.c, fmi2Terminated, &mut t), fmi2Discard);
         // Discard does not break the instance.
         assert_eq!(h.step(0.25, 0.25), fmi2OK);
-        assert_eq!(fmi2GetRealStatus(h.c, fmi2LastSuccessfulTime, std::ptr::null_mut()), fmi2Error);
+        assert_eq!(
+            fmi2GetRealStatus(h.c, fmi2LastSuccessfulTime, std::ptr::null_mut()),
+            fmi2Error
+        );
         h.assert_error_logged("fmi2GetRealStatus: value is NULL");
     }
     let h = Host::new();

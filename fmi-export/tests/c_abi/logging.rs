@@ -4,8 +4,14 @@ use std::ffi::CString;
 
 use crate::host::*;
 
-const CATEGORIES: &[&str] =
-    &["logStatusWarning", "logStatusDiscard", "logStatusError", "logStatusFatal", "logCalls", "logAll"];
+const CATEGORIES: &[&str] = &[
+    "logStatusWarning",
+    "logStatusDiscard",
+    "logStatusError",
+    "logStatusFatal",
+    "logCalls",
+    "logAll",
+];
 
 #[test]
 fn messages_are_passed_as_data_with_our_own_name_copy() {
@@ -17,17 +23,27 @@ fn messages_are_passed_as_data_with_our_own_name_copy() {
     for r in &logs {
         assert_eq!(r.format, "%s", "format string");
         assert_eq!(r.instance, "name with %s and %n");
-        assert_ne!(r.instance_ptr, h.name.as_ptr() as usize, "the instance name must be the FMU's own copy");
+        assert_ne!(
+            r.instance_ptr,
+            h.name.as_ptr() as usize,
+            "the instance name must be the FMU's own copy"
+        );
         let cat = r.category.as_deref().expect("category is never NULL");
         assert!(CATEGORIES.contains(&cat), "undeclared category {cat}");
     }
-    assert_eq!(logs.last().unwrap().category.as_deref(), Some("logStatusError"));
+    assert_eq!(
+        logs.last().unwrap().category.as_deref(),
+        Some("logStatusError")
+    );
 }
 
 #[test]
 fn the_name_copy_outlives_the_hosts_string() {
     let name = CString::new("short-lived").unwrap();
-    let h = Host::with(Options { name: Some(name.to_str().unwrap()), ..Options::default() });
+    let h = Host::with(Options {
+        name: Some(name.to_str().unwrap()),
+        ..Options::default()
+    });
     drop(name);
     h.init();
     assert_eq!(h.step(0.0, -1.0), fmi2Error);
@@ -39,7 +55,11 @@ fn logging_off_passes_warnings_and_errors_only() {
     let h = Host::new(); // loggingOn = false
     h.init();
     assert_eq!(h.step(0.0, 0.1), fmi2OK);
-    assert!(h.logs().is_empty(), "no debug messages with logging off: {}", h.log_text());
+    assert!(
+        h.logs().is_empty(),
+        "no debug messages with logging off: {}",
+        h.log_text()
+    );
     assert_eq!(h.set_real(demo::F, 111.0), fmi2OK);
     assert_eq!(h.step(0.1, 0.1), fmi2Warning);
     assert!(!h.logs().is_empty(), "warnings always go through");
@@ -51,12 +71,27 @@ fn logging_off_passes_warnings_and_errors_only() {
 
 #[test]
 fn logging_on_enables_every_category() {
-    let h = Host::with(Options { logging_on: true, ..Options::default() });
+    let h = Host::with(Options {
+        logging_on: true,
+        ..Options::default()
+    });
     h.init();
     assert_eq!(h.step(0.0, 0.1), fmi2OK);
-    let calls: Vec<_> = h.logs().into_iter().filter(|r| r.category.as_deref() == Some("logCalls")).collect();
-    assert!(calls.iter().any(|r| r.message == "fmi2DoStep(t = 0, h = 0.1)"), "{}", h.log_text());
-    assert!(calls.iter().any(|r| r.message == "fmi2ExitInitializationMode"));
+    let calls: Vec<_> = h
+        .logs()
+        .into_iter()
+        .filter(|r| r.category.as_deref() == Some("logCalls"))
+        .collect();
+    assert!(
+        calls
+            .iter()
+            .any(|r| r.message == "fmi2DoStep(t = 0, h = 0.1)"),
+        "{}",
+        h.log_text()
+    );
+    assert!(calls
+        .iter()
+        .any(|r| r.message == "fmi2ExitInitializationMode"));
     assert!(calls.iter().all(|r| r.status == fmi2OK as i32));
 }
 
@@ -71,17 +106,29 @@ fn set_debug_logging_selects_categories() {
     let h = Host::new();
     assert_eq!(set_debug(&h, true, &["logCalls"]), fmi2OK);
     h.init();
-    assert!(h.logs().iter().any(|r| r.category.as_deref() == Some("logCalls")));
+    assert!(h
+        .logs()
+        .iter()
+        .any(|r| r.category.as_deref() == Some("logCalls")));
     assert_eq!(set_debug(&h, false, &[]), fmi2OK);
     h.clear_log();
     assert_eq!(h.step(0.0, 0.1), fmi2OK);
     assert!(h.logs().is_empty());
     assert_eq!(set_debug(&h, true, &["logStatusWarning"]), fmi2OK);
     assert_eq!(h.step(0.1, 0.1), fmi2OK);
-    assert!(h.logs().is_empty(), "logCalls is off again: {}", h.log_text());
+    assert!(
+        h.logs().is_empty(),
+        "logCalls is off again: {}",
+        h.log_text()
+    );
     assert_eq!(set_debug(&h, true, &["logAll"]), fmi2OK);
     assert_eq!(h.step(0.2, 0.1), fmi2OK);
-    assert!(h.logs().iter().any(|r| r.category.as_deref() == Some("logCalls")), "logAll enables logCalls");
+    assert!(
+        h.logs()
+            .iter()
+            .any(|r| r.category.as_deref() == Some("logCalls")),
+        "logAll enables logCalls"
+    );
 }
 
 #[test]
@@ -90,7 +137,10 @@ fn unknown_debug_category_refused() {
     assert_eq!(set_debug(&h, true, &["logNonsense"]), fmi2Error);
     h.assert_error_logged("fmi2SetDebugLogging: unknown log category 'logNonsense'");
     let h = Host::new();
-    assert_eq!(unsafe { fmi2SetDebugLogging(h.c, 1, 2, std::ptr::null()) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(h.c, 1, 2, std::ptr::null()) },
+        fmi2Error
+    );
     h.assert_error_logged("categories is NULL");
 }
 

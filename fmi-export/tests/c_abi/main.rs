@@ -1,5 +1,8 @@
 //! The demo FMU driven through its C ABI, as a host would.
-#![cfg(all(target_os = "linux", any(target_arch = "x86_64", target_arch = "aarch64")))]
+#![cfg(all(
+    target_os = "linux",
+    any(target_arch = "x86_64", target_arch = "aarch64")
+))]
 
 fmi_export::export_fmu!(fmi_export::demo::Oscillator);
 

@@ -8,7 +8,9 @@ fn unknown_value_reference_refused() {
     let h = Host::new();
     h.init();
     assert_eq!(h.set_real(999, 1.0), fmi2Error);
-    h.assert_error_logged("fmi2SetReal: value reference 999 is not a Real variable of DemoOscillator");
+    h.assert_error_logged(
+        "fmi2SetReal: value reference 999 is not a Real variable of DemoOscillator",
+    );
     let h = Host::new();
     h.init();
     let mut x = 0.0;
@@ -22,11 +24,17 @@ fn unknown_value_reference_refused() {
 
 #[test]
 fn non_finite_reals_refused() {
-    for (v, shown) in [(f64::NAN, "NaN"), (f64::INFINITY, "inf"), (f64::NEG_INFINITY, "-inf")] {
+    for (v, shown) in [
+        (f64::NAN, "NaN"),
+        (f64::INFINITY, "inf"),
+        (f64::NEG_INFINITY, "-inf"),
+    ] {
         let h = Host::new();
         h.init();
         assert_eq!(h.set_real(demo::F, v), fmi2Error);
-        h.assert_error_logged(&format!("fmi2SetReal: 'F' = {shown} is not a finite number"));
+        h.assert_error_logged(&format!(
+            "fmi2SetReal: 'F' = {shown} is not a finite number"
+        ));
         assert_eq!(h.real(demo::F), 0.0, "the refused value was not stored");
     }
 }
@@ -37,7 +45,10 @@ fn a_refused_element_refuses_the_whole_call() {
     h.init();
     let vrs = [demo::F, demo::X];
     let vals = [5.0, 1.0];
-    assert_eq!(unsafe { fmi2SetReal(h.c, vrs.as_ptr(), 2, vals.as_ptr()) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2SetReal(h.c, vrs.as_ptr(), 2, vals.as_ptr()) },
+        fmi2Error
+    );
     assert_eq!(h.real(demo::F), 0.0);
 }
 
@@ -48,10 +59,16 @@ fn outputs_and_calculated_parameters_cannot_be_set() {
     assert_eq!(h.set_real(demo::X, 1.0), fmi2Error);
     h.assert_error_logged("fmi2SetReal: 'x' is an output and cannot be set");
     let h = Host::new();
-    assert_eq!(h.set_real(demo::A, 1.0), fmi2Error, "not even before initialisation");
+    assert_eq!(
+        h.set_real(demo::A, 1.0),
+        fmi2Error,
+        "not even before initialisation"
+    );
     let h = Host::new();
     assert_eq!(h.set_real(demo::OMEGA0, 1.0), fmi2Error);
-    h.assert_error_logged("'omega0' (calculatedParameter variable, initial calculated) cannot be set");
+    h.assert_error_logged(
+        "'omega0' (calculatedParameter variable, initial calculated) cannot be set",
+    );
     let h = Host::new();
     assert_eq!(h.set_bool(demo::MOVING, true), fmi2Error);
     h.assert_error_logged("fmi2SetBoolean: 'moving' is an output");
@@ -67,7 +84,9 @@ fn fixed_parameters_only_before_initialisation_end() {
     assert_eq!(unsafe { fmi2ExitInitializationMode(h.c) }, fmi2OK);
     assert_eq!(h.real(demo::OMEGA0), 1.0);
     assert_eq!(h.set_real(demo::M, 1.0), fmi2Error);
-    h.assert_error_logged("fmi2SetReal: 'm' is a fixed parameter and cannot be set after initialisation");
+    h.assert_error_logged(
+        "fmi2SetReal: 'm' is a fixed parameter and cannot be set after initialisation",
+    );
     let h = Host::new();
     h.init();
     assert_eq!(h.set_int(demo::SEED, 1), fmi2Error);
@@ -87,7 +106,10 @@ fn tunable_parameters_and_inputs_after_initialisation() {
     assert_eq!(h.set_real(demo::F, 1.0), fmi2OK);
     assert_eq!(h.set_bool(demo::BRAKE, true), fmi2OK);
     assert_eq!(h.step(0.0, 0.1), fmi2OK);
-    assert_eq!((h.real(demo::C), h.int(demo::MODE), h.real(demo::F)), (3.0, 2, 1.0));
+    assert_eq!(
+        (h.real(demo::C), h.int(demo::MODE), h.real(demo::F)),
+        (3.0, 2, 1.0)
+    );
 }
 
 #[test]
@@ -130,13 +152,26 @@ fn strings_round_trip() {
     // Several at once; the pointers stay valid until the next call.
     let vrs = [demo::LABEL, demo::SUMMARY];
     let mut out: [fmi2String; 2] = [std::ptr::null(); 2];
-    assert_eq!(unsafe { fmi2GetString(h.c, vrs.as_ptr(), 2, out.as_mut_ptr()) }, fmi2OK);
-    let s: Vec<String> =
-        out.iter().map(|p| unsafe { std::ffi::CStr::from_ptr(*p) }.to_str().unwrap().to_owned()).collect();
+    assert_eq!(
+        unsafe { fmi2GetString(h.c, vrs.as_ptr(), 2, out.as_mut_ptr()) },
+        fmi2OK
+    );
+    let s: Vec<String> = out
+        .iter()
+        .map(|p| {
+            unsafe { std::ffi::CStr::from_ptr(*p) }
+                .to_str()
+                .unwrap()
+                .to_owned()
+        })
+        .collect();
     assert_eq!(s, ["osc ünï", "osc ünï: step 1"]);
     let p: fmi2String = std::ptr::null();
     let h = Host::new();
-    assert_eq!(unsafe { fmi2SetString(h.c, &demo::LABEL, 1, &p) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2SetString(h.c, &demo::LABEL, 1, &p) },
+        fmi2Error
+    );
     h.assert_error_logged("fmi2SetString: value[0] is NULL");
 }
 
@@ -147,27 +182,42 @@ fn null_arrays() {
     let mut x = 0.0;
     unsafe {
         // nvr = 0: nothing to read, NULL is fine.
-        assert_eq!(fmi2GetReal(h.c, std::ptr::null(), 0, std::ptr::null_mut()), fmi2OK);
-        assert_eq!(fmi2SetReal(h.c, std::ptr::null(), 0, std::ptr::null()), fmi2OK);
+        assert_eq!(
+            fmi2GetReal(h.c, std::ptr::null(), 0, std::ptr::null_mut()),
+            fmi2OK
+        );
+        assert_eq!(
+            fmi2SetReal(h.c, std::ptr::null(), 0, std::ptr::null()),
+            fmi2OK
+        );
         assert_eq!(fmi2GetReal(h.c, std::ptr::null(), 1, &mut x), fmi2Error);
     }
     h.assert_error_logged("fmi2GetReal: vr is NULL (length 1)");
     let h = Host::new();
     h.init();
     unsafe {
-        assert_eq!(fmi2GetReal(h.c, &demo::X, 1, std::ptr::null_mut()), fmi2Error);
+        assert_eq!(
+            fmi2GetReal(h.c, &demo::X, 1, std::ptr::null_mut()),
+            fmi2Error
+        );
     }
     h.assert_error_logged("fmi2GetReal: value is NULL");
     let h = Host::new();
     h.init();
     unsafe {
-        assert_eq!(fmi2SetInteger(h.c, &demo::MODE, 1, std::ptr::null()), fmi2Error);
+        assert_eq!(
+            fmi2SetInteger(h.c, &demo::MODE, 1, std::ptr::null()),
+            fmi2Error
+        );
     }
     h.assert_error_logged("fmi2SetInteger: value is NULL");
     let h = Host::new();
     h.init();
     unsafe {
-        assert_eq!(fmi2GetBoolean(h.c, std::ptr::null(), 2, std::ptr::null_mut()), fmi2Error);
+        assert_eq!(
+            fmi2GetBoolean(h.c, std::ptr::null(), 2, std::ptr::null_mut()),
+            fmi2Error
+        );
     }
 }
 
@@ -178,5 +228,7 @@ fn wrong_type_refused() {
     // SEED is Integer 1; Real 1 is 'x', an output; Boolean 5 does not exist.
     let v = 1;
     assert_eq!(unsafe { fmi2SetBoolean(h.c, &5, 1, &v) }, fmi2Error);
-    h.assert_error_logged("fmi2SetBoolean: value reference 5 is not a Boolean variable of DemoOscillator");
+    h.assert_error_logged(
+        "fmi2SetBoolean: value reference 5 is not a Boolean variable of DemoOscillator",
+    );
 }

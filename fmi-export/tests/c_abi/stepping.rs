@@ -4,11 +4,18 @@ use crate::host::*;
 
 #[test]
 fn step_size_must_be_positive_and_finite() {
-    for (h_bad, shown) in [(0.0, "0"), (-0.01, "-0.01"), (f64::NAN, "NaN"), (f64::INFINITY, "inf")] {
+    for (h_bad, shown) in [
+        (0.0, "0"),
+        (-0.01, "-0.01"),
+        (f64::NAN, "NaN"),
+        (f64::INFINITY, "inf"),
+    ] {
         let h = Host::new();
         h.init();
         assert_eq!(h.step(0.0, h_bad), fmi2Error, "h = {h_bad}");
-        h.assert_error_logged(&format!("fmi2DoStep: communicationStepSize = {shown} must be positive and finite"));
+        h.assert_error_logged(&format!(
+            "fmi2DoStep: communicationStepSize = {shown} must be positive and finite"
+        ));
         assert_eq!(h.time(), 0.0);
     }
 }
@@ -19,7 +26,9 @@ fn communication_point_must_match() {
     h.init();
     assert_eq!(h.step(0.0, 0.01), fmi2OK);
     assert_eq!(h.step(0.5, 0.01), fmi2Error);
-    h.assert_error_logged("fmi2DoStep: currentCommunicationPoint = 0.5 does not match the current time 0.01");
+    h.assert_error_logged(
+        "fmi2DoStep: currentCommunicationPoint = 0.5 does not match the current time 0.01",
+    );
     // Within round-off is fine: 0.1 + 0.2 != 0.3 exactly.
     let h = Host::new();
     h.init();
@@ -50,7 +59,9 @@ fn stop_time_is_honoured() {
         assert_eq!(h.step(k as f64 * 0.01, 0.01), fmi2OK, "step {k}");
     }
     assert_eq!(h.step(0.05, 0.01), fmi2Error);
-    h.assert_error_logged("fmi2DoStep: a step to t = 0.060000000000000005 would pass stopTime = 0.05");
+    h.assert_error_logged(
+        "fmi2DoStep: a step to t = 0.060000000000000005 would pass stopTime = 0.05",
+    );
 }
 
 #[test]
@@ -101,7 +112,10 @@ fn warning_still_advances() {
     assert_eq!(h.set_real(demo::F, 111.0), fmi2OK);
     assert_eq!(h.step(0.0, 0.1), fmi2Warning);
     assert_eq!(h.time(), 0.1);
-    assert!(h.logs().iter().any(|r| r.status == fmi2Warning as i32 && r.message.contains("F = 111")));
+    assert!(h
+        .logs()
+        .iter()
+        .any(|r| r.status == fmi2Warning as i32 && r.message.contains("F = 111")));
     assert_eq!(h.set_real(demo::F, 0.0), fmi2OK);
     assert_eq!(h.step(0.1, 0.1), fmi2OK);
 }
@@ -113,12 +127,20 @@ fn panic_in_the_model_is_caught_and_reset_recovers() {
     assert_eq!(h.set_real(demo::F, 4242.0), fmi2OK);
     assert_eq!(h.step(0.0, 0.1), fmi2Error);
     h.assert_error_logged("fmi2DoStep: internal error (panic): demo model panics on F = 4242");
-    assert_eq!(h.step(0.0, 0.1), fmi2Error, "the instance is in the Error state");
+    assert_eq!(
+        h.step(0.0, 0.1),
+        fmi2Error,
+        "the instance is in the Error state"
+    );
     assert_eq!(unsafe { fmi2Reset(h.c) }, fmi2OK);
     h.init();
     assert_eq!(h.step(0.0, 0.1), fmi2OK);
     let fresh = Host::new();
     fresh.init();
     assert_eq!(fresh.step(0.0, 0.1), fmi2OK);
-    assert_eq!(h.outputs(), fresh.outputs(), "after reset the instance behaves like a new one");
+    assert_eq!(
+        h.outputs(),
+        fresh.outputs(),
+        "after reset the instance behaves like a new one"
+    );
 }
