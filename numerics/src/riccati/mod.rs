@@ -1,1 +1,32 @@
-//! Riccati solvers (under construction).
+//! Riccati solvers for the LQR designs of Otto, Rückwald and Seifried,
+//! "Control of Multibody Systems in DAE Form Applied to a Cable Robot":
+//! the feedback law `u = -K x` (the paper's Eq. 11 writes `u = K (x - x_d)`,
+//! i.e. its `K` is our `-K`) minimising the quadratic cost of Eq. 12.
+//!
+//! * [`care`](care::care): continuous algebraic Riccati equation for the LTI
+//!   case (Maggi-projected ODE, Eq. 9, at a stationary reference point), by
+//!   the scaled matrix sign function of the Hamiltonian plus Newton-Kleinman
+//!   refinement;
+//! * [`dre`]: backward differential Riccati equation for the LTV case
+//!   (linearisation along `z_d(t)`), exact per step for piecewise-constant
+//!   coefficients via the Hamiltonian exponential;
+//! * [`generalized`]: CARE for descriptor systems with nonsingular `E`;
+//! * [`descriptor`]: LQR for regular descriptor systems with singular `E`
+//!   (the linearised DAE of Eq. 5), after Bender and Laub (1987), by
+//!   restriction to the finite deflating subspace.
+//!
+//! All solvers check their inputs and their results and return a
+//! [`RiccatiError`] rather than a gain that fails verification.
+
+pub mod care;
+mod dense;
+pub mod dre;
+pub mod error;
+pub mod lyapunov;
+pub mod sign;
+
+pub use care::{care, care_residual, care_with_options, CareOptions, CareSolution};
+pub use dre::{dre_backward, dre_backward_grid, DreOptions, DreSolution};
+pub use error::RiccatiError;
+pub use lyapunov::{lyapunov_kronecker, lyapunov_sign, solve_lyapunov};
+pub use sign::{matrix_sign, SignOptions, SignResult};
