@@ -250,6 +250,13 @@ impl CoSimModel for Oscillator {
         Ok(())
     }
 
+    fn update_outputs(&mut self, store: &mut Store, _log: &Logger) -> Result<(), ModelError> {
+        // Only `a` depends on the inputs directly.
+        let a = self.accel(store, self.x, self.v);
+        store.set_real(A, a);
+        Ok(())
+    }
+
     fn do_step(
         &mut self,
         store: &mut Store,

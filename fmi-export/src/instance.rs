@@ -71,7 +71,7 @@ pub(crate) struct SavedState {
 struct Snapshot<'a> {
     time: f64,
     state: State,
-    init_dirty: bool,
+    dirty: bool,
     store: Store,
     model_bytes: &'a [u8],
 }
@@ -91,8 +91,8 @@ pub(crate) struct Instance<M: CoSimModel> {
     ctx: InstanceContext,
     /// A panic left the model in an unknown state: rebuild it on reset.
     pub poisoned: bool,
-    /// A value was set in initialization mode since the model last updated.
-    init_dirty: bool,
+    /// A value was set since the model last computed its outputs.
+    dirty: bool,
     /// In-memory FMU states created by this instance (addresses).
     pub fmu_states: HashSet<usize>,
     /// Keeps the strings returned by `fmi2GetString` alive until the next call.
@@ -129,7 +129,7 @@ impl<M: CoSimModel> Instance<M> {
             time: default_start,
             ctx,
             poisoned: false,
-            init_dirty: false,
+            dirty: false,
             fmu_states: HashSet::new(),
             string_buf: Vec::new(),
         }
@@ -186,7 +186,7 @@ impl<M: CoSimModel> Instance<M> {
     pub fn enter_initialization(&mut self) -> Outcome {
         self.time = self.store.experiment.start_time;
         self.state = State::InitializationMode;
-        self.init_dirty = true;
+        self.dirty = true;
         Ok(Status::Ok)
     }
 
@@ -203,7 +203,7 @@ impl<M: CoSimModel> Instance<M> {
             Err(e) => return Err(e.into()),
         };
         self.check_finite("after initialisation")?;
-        self.init_dirty = false;
+        self.dirty = false;
         self.state = State::StepComplete;
         Ok(status)
     }
@@ -222,20 +222,27 @@ impl<M: CoSimModel> Instance<M> {
         }
         self.store = self.start_store.clone();
         self.time = self.store.experiment.start_time;
-        self.init_dirty = false;
+        self.dirty = false;
         self.state = State::Instantiated;
         Ok(Status::Ok)
     }
 
-    /// In initialization mode, lets the model update calculated values
-    /// before they are read.
-    fn refresh_initialization(&mut self) -> Result<(), Failure> {
-        if self.state == State::InitializationMode && self.init_dirty {
-            self.model
-                .update_in_initialization(&mut self.store, &self.log)?;
-            self.init_dirty = false;
+    /// Lets the model update calculated values (initialization mode) or
+    /// direct-feedthrough outputs (at a communication point) before values
+    /// are read after a set.
+    fn refresh(&mut self) -> Result<(), Failure> {
+        if !self.dirty {
+            return Ok(());
         }
-        Ok(())
+        match self.state {
+            State::InitializationMode => self
+                .model
+                .update_in_initialization(&mut self.store, &self.log)?,
+            State::StepComplete => self.model.update_outputs(&mut self.store, &self.log)?,
+            _ => return Ok(()),
+        }
+        self.dirty = false;
+        self.check_finite("while updating outputs after a set")
     }
 
     fn check_finite(&self, when: &str) -> Result<(), Failure> {
@@ -271,7 +278,7 @@ impl<M: CoSimModel> Instance<M> {
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome {
-        self.refresh_initialization()?;
+        self.refresh()?;
         for (o, i) in out.iter_mut().zip(self.lookup_all(Kind::Real, vrs)?) {
             *o = self.store.reals[i];
         }
@@ -279,7 +286,7 @@ impl<M: CoSimModel> Instance<M> {
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome {
-        self.refresh_initialization()?;
+        self.refresh()?;
         for (o, i) in out.iter_mut().zip(self.lookup_all(Kind::Integer, vrs)?) {
             *o = self.store.integers[i];
         }
@@ -287,7 +294,7 @@ impl<M: CoSimModel> Instance<M> {
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome {
-        self.refresh_initialization()?;
+        self.refresh()?;
         for (o, i) in out.iter_mut().zip(self.lookup_all(Kind::Boolean, vrs)?) {
             *o = i32::from(self.store.booleans[i]);
         }
@@ -296,7 +303,7 @@ impl<M: CoSimModel> Instance<M> {
 
     /// Fills `string_buf` with copies of the requested strings.
     pub fn get_string(&mut self, vrs: &[u32]) -> Outcome {
-        self.refresh_initialization()?;
+        self.refresh()?;
         let idx = self.lookup_all(Kind::String, vrs)?;
         self.string_buf = idx
             .into_iter()
@@ -428,8 +435,8 @@ impl<M: CoSimModel> Instance<M> {
     }
 
     fn mark_set(&mut self) {
-        if self.state == State::InitializationMode {
-            self.init_dirty = true;
+        if matches!(self.state, State::InitializationMode | State::StepComplete) {
+            self.dirty = true;
         }
     }
 
@@ -470,6 +477,7 @@ impl<M: CoSimModel> Instance<M> {
             Err(e) => return Err(e.into()),
         };
         self.check_finite(&format!("in the step from t = {t}"))?;
+        self.dirty = false;
         self.time = t + h;
         Ok(status)
     }
@@ -481,7 +489,7 @@ impl<M: CoSimModel> Instance<M> {
         let mut w = StateWriter::new();
         w.put_f64(self.time);
         w.put_u8(self.state as u8);
-        w.put_bool(self.init_dirty);
+        w.put_bool(self.dirty);
         let e = self.store.experiment;
         w.put_f64(e.start_time);
         w.put_bool(e.stop_time.is_some());
@@ -511,7 +519,7 @@ impl<M: CoSimModel> Instance<M> {
         let state = State::from_u8(r.get_u8().map_err(malformed)?).ok_or_else(|| {
             Failure::error("serialized state is malformed: unknown state-machine state")
         })?;
-        let init_dirty = r.get_bool().map_err(malformed)?;
+        let dirty = r.get_bool().map_err(malformed)?;
         let start_time = r.get_f64().map_err(malformed)?;
         let stop_defined = r.get_bool().map_err(malformed)?;
         let stop = r.get_f64().map_err(malformed)?;
@@ -558,7 +566,7 @@ impl<M: CoSimModel> Instance<M> {
         Ok(Snapshot {
             time,
             state,
-            init_dirty,
+            dirty,
             store,
             model_bytes,
         })
@@ -580,7 +588,7 @@ impl<M: CoSimModel> Instance<M> {
         self.poisoned = false;
         self.time = s.time;
         self.state = s.state;
-        self.init_dirty = s.init_dirty;
+        self.dirty = s.dirty;
         self.store = s.store;
         Ok(Status::Ok)
     }

@@ -164,6 +164,15 @@ pub trait CoSimModel: Send + Sized + 'static {
         Ok(())
     }
 
+    /// After initialisation, before values are read when inputs or tunable
+    /// parameters were set since the last step: recompute the outputs that
+    /// depend on them directly (those declared with `depends_on`), so that
+    /// `fmi2GetXXX` at a communication point returns outputs consistent
+    /// with the inputs just set. Must not advance the model's state.
+    fn update_outputs(&mut self, _store: &mut Store, _log: &Logger) -> Result<(), ModelError> {
+        Ok(())
+    }
+
     /// One communication step from `t` to `t + h`; the inputs are in the
     /// store; must write the outputs.
     fn do_step(

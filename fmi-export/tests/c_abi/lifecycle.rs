@@ -416,3 +416,25 @@ fn status_queries() {
     assert_eq!(unsafe { fmi2GetBooleanStatus(h.c, 42, &mut b) }, fmi2Error);
     h.assert_error_logged("42 is not an fmi2StatusKind");
 }
+
+#[test]
+fn direct_feedthrough_outputs_follow_inputs_at_a_communication_point() {
+    let h = Host::new();
+    h.init();
+    assert_eq!(h.step(0.0, 0.1), fmi2OK);
+    let (x, v) = (h.real(demo::X), h.real(demo::V));
+    assert_eq!(h.set_real(demo::F, 2.0), fmi2OK);
+    assert_eq!(
+        h.real(demo::A),
+        2.0 - 0.5 * v - 4.0 * x,
+        "a uses the F just set"
+    );
+    assert_eq!(
+        (h.real(demo::X), h.real(demo::V)),
+        (x, v),
+        "the state did not move"
+    );
+    assert_eq!(h.set_bool(demo::BRAKE, true), fmi2OK);
+    assert_eq!(h.real(demo::A), 2.0 - 10.5 * v - 4.0 * x);
+    assert_eq!(h.step(0.1, 0.1), fmi2OK);
+}
