@@ -96,7 +96,7 @@ pub enum RiccatiError {
     /// The descriptor system has impulsive modes excited by the input: the
     /// algebraic part depends on derivatives of `u`.
     ImpulsiveInput {
-        /// `||N A_inf^{-1} B_inf|| / ||A_inf^{-1} B_inf||` (should be zero).
+        /// `||E_inf A_inf^{-1} B_inf|| / (||E|| ||A_inf^{-1}|| ||B||)` (zero when impulse free).
         relative_size: f64,
     },
     /// An argument is out of its admissible range.

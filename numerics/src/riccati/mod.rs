@@ -20,13 +20,20 @@
 
 pub mod care;
 mod dense;
+pub mod descriptor;
 pub mod dre;
 pub mod error;
+pub mod generalized;
 pub mod lyapunov;
 pub mod sign;
 
 pub use care::{care, care_residual, care_with_options, CareOptions, CareSolution};
+pub use descriptor::{
+    deflating_subspaces, descriptor_lqr, descriptor_lqr_with_options, finite_eigenvalues,
+    DeflatingSubspaces, DescriptorLqr, DescriptorOptions, ReducedSystem,
+};
 pub use dre::{dre_backward, dre_backward_grid, DreOptions, DreSolution};
 pub use error::RiccatiError;
+pub use generalized::{gcare, gcare_residual, gcare_with_options, GcareSolution};
 pub use lyapunov::{lyapunov_kronecker, lyapunov_sign, solve_lyapunov};
 pub use sign::{matrix_sign, SignOptions, SignResult};
