@@ -1,0 +1,48 @@
+//! Why a filter step failed.
+
+use crate::maggi::ProjectionError;
+
+/// Failure of a prediction or an update.
+#[derive(Clone, Debug, PartialEq)]
+pub enum UkfError {
+    /// A covariance that must be positive definite is not (named by `what`).
+    NotPositiveDefinite { what: &'static str },
+    /// A sigma point could not be brought back onto the constraints.
+    Projection(ProjectionError),
+    /// The model or measurement function returned NaN or infinity.
+    NonFinite { what: &'static str },
+    /// Vectors or matrices of the wrong size.
+    Dimension {
+        what: &'static str,
+        expected: usize,
+        got: usize,
+    },
+    /// A setting that cannot work.
+    InvalidSetting { name: &'static str, reason: String },
+}
+
+impl std::fmt::Display for UkfError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            UkfError::NotPositiveDefinite { what } => {
+                write!(f, "the {what} is not positive definite")
+            }
+            UkfError::Projection(e) => e.fmt(f),
+            UkfError::NonFinite { what } => write!(f, "the {what} is not finite"),
+            UkfError::Dimension {
+                what,
+                expected,
+                got,
+            } => write!(f, "{what} has dimension {got}, expected {expected}"),
+            UkfError::InvalidSetting { name, reason } => write!(f, "setting '{name}': {reason}"),
+        }
+    }
+}
+
+impl std::error::Error for UkfError {}
+
+impl From<ProjectionError> for UkfError {
+    fn from(e: ProjectionError) -> Self {
+        UkfError::Projection(e)
+    }
+}

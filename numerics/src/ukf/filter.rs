@@ -1,0 +1,293 @@
+//! The unscented Kalman filter on a [`StateSpace`]: the unscented forms of
+//! the paper's prediction (Eqs. 13-14) and correction (Eqs. 15-17).
+//!
+//! Prediction: sigma points `X_i = retract(x, o_i)` from the offsets `o_i` of
+//! the covariance's square root ([`SigmaWeights::offsets`]), propagated
+//! through the model, `Y_i = f(X_i)`. Their mean is found on the space by
+//! iterating `x <- retract(x, sum_i W_i^m difference(x, Y_i))` from the
+//! propagated central point, and the covariance
+//! `Sigma_- = sum_i W_i^c d_i d_i^T + Q` with `d_i = difference(x, Y_i)`
+//! replaces `A Sigma A^T + Q` of Eq. 14.
+//!
+//! Correction: fresh sigma points around the prediction, `Z_i = h(X_i)`,
+//! `z_hat = sum W_i^m Z_i`, `S = sum W_i^c (Z_i - z_hat)(Z_i - z_hat)^T + R`
+//! (the `H Sigma H^T + R` of Eq. 15), `P_xz = sum W_i^c o_i (Z_i - z_hat)^T`
+//! (the `Sigma H^T`), `K = P_xz S^{-1}` (Eq. 15),
+//! `x_+ = retract(x_-, K (z - z_hat))` (Eq. 16) and
+//! `Sigma_+ = Sigma_- - K S K^T` (Eq. 17: `(I - K H) Sigma = Sigma - K S K^T`).
+//! Every covariance is symmetrised after it is formed and carried to the
+//! tangent coordinates of the new mean ([`StateSpace::transport`]).
+
+use nalgebra::{DMatrix, DVector};
+
+use super::error::UkfError;
+use super::state_space::StateSpace;
+use super::unscented::{cholesky_lower, symmetrise, SigmaParams, SigmaWeights};
+
+/// Innovation of one correction, for consistency checks (NIS).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Innovation {
+    /// `z - z_hat`.
+    pub residual: DVector<f64>,
+    /// Its predicted covariance `S`.
+    pub covariance: DMatrix<f64>,
+}
+
+impl Innovation {
+    /// Normalised innovation squared `nu^T S^{-1} nu`.
+    pub fn nis(&self) -> f64 {
+        match self.covariance.clone().cholesky() {
+            Some(c) => self.residual.dot(&c.solve(&self.residual)),
+            None => f64::NAN,
+        }
+    }
+}
+
+/// An unscented Kalman filter with mean `x` on the space `S` and covariance
+/// `P` in the tangent coordinates at `x`.
+#[derive(Clone, Debug)]
+pub struct Ukf<S: StateSpace> {
+    pub space: S,
+    params: SigmaParams,
+    weights: SigmaWeights,
+    x: DVector<f64>,
+    p: DMatrix<f64>,
+}
+
+/// Iterations of the mean on a curved space; the second one already moves
+/// the mean by the square of the first correction.
+const MEAN_ITERATIONS: usize = 3;
+
+impl<S: StateSpace> Ukf<S> {
+    /// Start from the mean `x0` with covariance `p0` (tangent coordinates at
+    /// `x0`, symmetric positive definite).
+    pub fn new(
+        space: S,
+        params: SigmaParams,
+        x0: DVector<f64>,
+        p0: DMatrix<f64>,
+    ) -> Result<Self, UkfError> {
+        let n = space.tangent_dim();
+        let weights = SigmaWeights::new(n, &params)?;
+        let mut f = Self {
+            space,
+            params,
+            weights,
+            x: DVector::zeros(0),
+            p: DMatrix::zeros(0, 0),
+        };
+        f.set_state(x0, p0)?;
+        Ok(f)
+    }
+
+    /// The sigma-point parameters.
+    pub fn params(&self) -> &SigmaParams {
+        &self.params
+    }
+
+    /// The weights in use.
+    pub fn weights(&self) -> &SigmaWeights {
+        &self.weights
+    }
+
+    /// The mean.
+    pub fn mean(&self) -> &DVector<f64> {
+        &self.x
+    }
+
+    /// The covariance in tangent coordinates at the mean.
+    pub fn covariance(&self) -> &DMatrix<f64> {
+        &self.p
+    }
+
+    /// Replace mean and covariance (e.g. to restore a saved state); the
+    /// covariance must be symmetric positive definite.
+    pub fn set_state(&mut self, x: DVector<f64>, p: DMatrix<f64>) -> Result<(), UkfError> {
+        let n = self.space.tangent_dim();
+        if x.len() != self.space.point_dim() {
+            return Err(UkfError::Dimension {
+                what: "mean",
+                expected: self.space.point_dim(),
+                got: x.len(),
+            });
+        }
+        if p.nrows() != n || p.ncols() != n {
+            return Err(UkfError::Dimension {
+                what: "covariance",
+                expected: n,
+                got: p.nrows(),
+            });
+        }
+        if !x.iter().all(|v| v.is_finite()) {
+            return Err(UkfError::NonFinite { what: "mean" });
+        }
+        cholesky_lower(&p).ok_or(UkfError::NotPositiveDefinite { what: "covariance" })?;
+        self.x = x;
+        self.p = p;
+        Ok(())
+    }
+
+    /// Sigma offsets (tangent, columns) and points of the current state.
+    fn sigma_points(&self) -> Result<(DMatrix<f64>, Vec<DVector<f64>>), UkfError> {
+        let l = cholesky_lower(&self.p).ok_or(UkfError::NotPositiveDefinite {
+            what: "state covariance",
+        })?;
+        let off = self.weights.offsets(&l);
+        let mut pts = Vec::with_capacity(self.weights.count());
+        pts.push(self.x.clone());
+        for i in 1..self.weights.count() {
+            pts.push(self.space.retract(&self.x, &off.column(i).into_owned())?);
+        }
+        Ok((off, pts))
+    }
+
+    /// Prediction (unscented Eqs. 13-14): propagate the sigma points by `f`
+    /// and add the process noise `q` (tangent coordinates at the new mean).
+    pub fn predict<F>(&mut self, mut f: F, q: &DMatrix<f64>) -> Result<(), UkfError>
+    where
+        F: FnMut(&DVector<f64>) -> Result<DVector<f64>, UkfError>,
+    {
+        let n = self.space.tangent_dim();
+        if q.nrows() != n || q.ncols() != n {
+            return Err(UkfError::Dimension {
+                what: "process noise covariance",
+                expected: n,
+                got: q.nrows(),
+            });
+        }
+        let (_, pts) = self.sigma_points()?;
+        let mut ys = Vec::with_capacity(pts.len());
+        for x in &pts {
+            let y = f(x)?;
+            if !y.iter().all(|v| v.is_finite()) {
+                return Err(UkfError::NonFinite {
+                    what: "propagated sigma point",
+                });
+            }
+            ys.push(y);
+        }
+        let (mean, ds, dm) = self.mean_of(&ys[0], &ys)?;
+        let mut p = q.clone();
+        for (d, &wc) in ds.iter().zip(&self.weights.wc) {
+            let c = d - &dm;
+            p.ger(wc, &c, &c, 1.0);
+        }
+        symmetrise(&mut p);
+        if !p.iter().all(|v| v.is_finite()) {
+            return Err(UkfError::NonFinite {
+                what: "predicted covariance",
+            });
+        }
+        self.x = mean;
+        self.p = p;
+        Ok(())
+    }
+
+    /// Weighted mean of points on the space, with the tangent differences
+    /// from it and their remaining weighted mean.
+    #[allow(clippy::type_complexity)]
+    fn mean_of(
+        &self,
+        start: &DVector<f64>,
+        ys: &[DVector<f64>],
+    ) -> Result<(DVector<f64>, Vec<DVector<f64>>, DVector<f64>), UkfError> {
+        let mut m = start.clone();
+        let mut ds = self.space.differences(&m, ys);
+        let mut dm = self.weighted_mean(&ds);
+        for _ in 0..MEAN_ITERATIONS {
+            let scale = ds.iter().map(|d| d.amax()).fold(0.0, f64::max);
+            if dm.amax() <= 1e-14 * scale.max(f64::MIN_POSITIVE) {
+                break;
+            }
+            m = self.space.retract(&m, &dm)?;
+            ds = self.space.differences(&m, ys);
+            dm = self.weighted_mean(&ds);
+        }
+        Ok((m, ds, dm))
+    }
+
+    fn weighted_mean(&self, ds: &[DVector<f64>]) -> DVector<f64> {
+        let mut s = DVector::zeros(ds[0].len());
+        for (d, &w) in ds.iter().zip(&self.weights.wm) {
+            s.axpy(w, d, 1.0);
+        }
+        s
+    }
+
+    /// Correction (unscented Eqs. 15-17) with the measurement `z`, the
+    /// measurement function `h` and the measurement noise covariance `r`.
+    pub fn update<H>(
+        &mut self,
+        mut h: H,
+        z: &DVector<f64>,
+        r: &DMatrix<f64>,
+    ) -> Result<Innovation, UkfError>
+    where
+        H: FnMut(&DVector<f64>) -> Result<DVector<f64>, UkfError>,
+    {
+        let m = z.len();
+        if r.nrows() != m || r.ncols() != m {
+            return Err(UkfError::Dimension {
+                what: "measurement noise covariance",
+                expected: m,
+                got: r.nrows(),
+            });
+        }
+        let (off, pts) = self.sigma_points()?;
+        let mut zs = Vec::with_capacity(pts.len());
+        for x in &pts {
+            let zi = h(x)?;
+            if zi.len() != m {
+                return Err(UkfError::Dimension {
+                    what: "predicted measurement",
+                    expected: m,
+                    got: zi.len(),
+                });
+            }
+            if !zi.iter().all(|v| v.is_finite()) {
+                return Err(UkfError::NonFinite {
+                    what: "predicted measurement",
+                });
+            }
+            zs.push(zi);
+        }
+        let mut zm = DVector::zeros(m);
+        for (zi, &w) in zs.iter().zip(&self.weights.wm) {
+            zm.axpy(w, zi, 1.0);
+        }
+        let n = self.space.tangent_dim();
+        let mut s = r.clone();
+        let mut pxz = DMatrix::zeros(n, m);
+        for (i, (zi, &wc)) in zs.iter().zip(&self.weights.wc).enumerate() {
+            let dz = zi - &zm;
+            s.ger(wc, &dz, &dz, 1.0);
+            if i > 0 {
+                pxz.ger(wc, &off.column(i).into_owned(), &dz, 1.0);
+            }
+        }
+        symmetrise(&mut s);
+        let chol = s.clone().cholesky().ok_or(UkfError::NotPositiveDefinite {
+            what: "innovation covariance",
+        })?;
+        // K = P_xz S^{-1}, i.e. K^T = S^{-1} P_xz^T (Eq. 15).
+        let k = chol.solve(&pxz.transpose()).transpose();
+        let nu = z - &zm;
+        let dx = &k * &nu;
+        let x_new = self.space.retract(&self.x, &dx)?;
+        // Eq. 17 in the form Sigma - K S K^T = Sigma - K P_xz^T.
+        let p = &self.p - &k * pxz.transpose();
+        let mut p = self.space.transport(&self.x, &x_new, p);
+        symmetrise(&mut p);
+        if !p.iter().all(|v| v.is_finite()) {
+            return Err(UkfError::NonFinite {
+                what: "corrected covariance",
+            });
+        }
+        self.x = x_new;
+        self.p = p;
+        Ok(Innovation {
+            residual: nu,
+            covariance: s,
+        })
+    }
+}
