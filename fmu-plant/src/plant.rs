@@ -206,6 +206,14 @@ impl CoSimModel for Plant {
         Ok(())
     }
 
+    fn update_outputs(&mut self, store: &mut Store, _log: &Logger) -> Result<(), ModelError> {
+        // Tensions and accelerations respond at once to new drive commands.
+        if let Some(run) = &self.run {
+            run.write_outputs(store);
+        }
+        Ok(())
+    }
+
     fn do_step(
         &mut self,
         store: &mut Store,
