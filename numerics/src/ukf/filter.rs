@@ -58,6 +58,10 @@ pub struct Ukf<S: StateSpace> {
 /// the mean by the square of the first correction.
 const MEAN_ITERATIONS: usize = 3;
 
+/// The mean is accepted when its correction is below this fraction of the
+/// spread of the points.
+const MEAN_TOLERANCE: f64 = 1e-10;
+
 impl<S: StateSpace> Ukf<S> {
     /// Start from the mean `x0` with covariance `p0` (tangent coordinates at
     /// `x0`, symmetric positive definite).
@@ -196,7 +200,7 @@ impl<S: StateSpace> Ukf<S> {
         let mut dm = self.weighted_mean(&ds);
         for _ in 0..MEAN_ITERATIONS {
             let scale = ds.iter().map(|d| d.amax()).fold(0.0, f64::max);
-            if dm.amax() <= 1e-14 * scale.max(f64::MIN_POSITIVE) {
+            if dm.amax() <= MEAN_TOLERANCE * scale.max(f64::MIN_POSITIVE) {
                 break;
             }
             m = self.space.retract(&m, &dm)?;

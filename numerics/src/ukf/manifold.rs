@@ -19,8 +19,17 @@
 //!   new mean (the Householder basis `J` is only determined up to a rotation
 //!   and may change sign between nearby points).
 //!
+//! The positions are first brought back by chord iterations with the QR
+//! factors of the base point (cheap: no new factorisation), then
+//! `project_onto_manifold` finishes (usually with the velocity projection
+//! alone). The QR factors of the last few points are kept, since the
+//! filter asks for the basis at its mean many times per step.
+//!
 //! The covariance is `2n x 2n` and positive definite, and every point the
 //! filter produces satisfies the constraints to the projection tolerance.
+
+use std::cell::RefCell;
+use std::sync::Arc;
 
 use nalgebra::{DMatrix, DVector};
 
@@ -29,12 +38,20 @@ use super::state_space::StateSpace;
 use crate::maggi::{project_onto_manifold, QrProjection};
 use crate::model::MultibodyModel;
 
+/// Number of QR factorisations kept.
+const CACHE: usize = 4;
+
+/// Chord iterations before the full projection.
+const CHORD_ITERATIONS: usize = 12;
+
 /// `[y, y']` on the constraint manifold of `model`.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct ConstraintManifold<M> {
     pub model: M,
     /// Target of the position projection, `max |c_i(y)|` (m).
     pub projection_tol: f64,
+    /// QR factors at recently used positions, newest last.
+    cache: RefCell<Vec<(DVector<f64>, Arc<QrProjection<f64>>)>>,
 }
 
 impl<M: MultibodyModel> ConstraintManifold<M> {
@@ -43,12 +60,33 @@ impl<M: MultibodyModel> ConstraintManifold<M> {
         Self {
             model,
             projection_tol,
+            cache: RefCell::new(Vec::with_capacity(CACHE)),
         }
+    }
+
+    /// The QR split of `C(y)^T` (Eq. 6), from the cache when `y` was seen
+    /// recently (bit-identical positions give bit-identical factors).
+    pub fn qr_at(&self, y: &DVector<f64>) -> Arc<QrProjection<f64>> {
+        let mut cache = self.cache.borrow_mut();
+        if let Some(i) = cache.iter().position(|(k, _)| k == y) {
+            let qr = cache[i].1.clone();
+            if i + 1 != cache.len() {
+                let hit = cache.remove(i);
+                cache.push(hit);
+            }
+            return qr;
+        }
+        let qr = Arc::new(QrProjection::new(&self.model.constraint_jacobian(y)));
+        if cache.len() == CACHE {
+            cache.remove(0);
+        }
+        cache.push((y.clone(), qr.clone()));
+        qr
     }
 
     /// `J = Q_2` at the positions `y` (Eq. 6).
     pub fn tangent_basis(&self, y: &DVector<f64>) -> DMatrix<f64> {
-        QrProjection::new(&self.model.constraint_jacobian(y)).j
+        self.qr_at(y).j.clone()
     }
 
     fn n_coords(&self) -> usize {
@@ -85,11 +123,21 @@ impl<M: MultibodyModel> StateSpace for ConstraintManifold<M> {
     fn retract(&self, x: &DVector<f64>, delta: &DVector<f64>) -> Result<DVector<f64>, UkfError> {
         let ny = self.n_coords();
         let n = self.model.dof();
-        let j = self.tangent_basis(&x.rows(0, ny).into_owned());
         let mut y = x.rows(0, ny).into_owned();
         let mut yd = x.rows(ny, ny).into_owned();
-        y.gemv(1.0, &j, &delta.rows(0, n), 1.0);
-        yd.gemv(1.0, &j, &delta.rows(n, n), 1.0);
+        let qr = self.qr_at(&y);
+        y.gemv(1.0, &qr.j, &delta.rows(0, n), 1.0);
+        yd.gemv(1.0, &qr.j, &delta.rows(n, n), 1.0);
+        // Chord iterations: Newton's minimum-norm step with the factors of
+        // the base point.
+        for _ in 0..CHORD_ITERATIONS {
+            let c = self.model.constraints(&y);
+            let res = c.amax();
+            if res <= self.projection_tol || !res.is_finite() {
+                break;
+            }
+            y += qr.min_norm(&c);
+        }
         project_onto_manifold(&self.model, &mut y, &mut yd, self.projection_tol)?;
         let mut out = DVector::zeros(2 * ny);
         out.rows_mut(0, ny).copy_from(&y);
@@ -98,22 +146,26 @@ impl<M: MultibodyModel> StateSpace for ConstraintManifold<M> {
     }
 
     fn difference(&self, x_ref: &DVector<f64>, x: &DVector<f64>) -> DVector<f64> {
-        let j = self.tangent_basis(&x_ref.rows(0, self.n_coords()).into_owned());
-        self.difference_with(&j, x_ref, x)
+        let j_qr = self.qr_at(&x_ref.rows(0, self.n_coords()).into_owned());
+        let j = &j_qr.j;
+        self.difference_with(j, x_ref, x)
     }
 
     fn differences(&self, x_ref: &DVector<f64>, xs: &[DVector<f64>]) -> Vec<DVector<f64>> {
-        let j = self.tangent_basis(&x_ref.rows(0, self.n_coords()).into_owned());
+        let j_qr = self.qr_at(&x_ref.rows(0, self.n_coords()).into_owned());
+        let j = &j_qr.j;
         xs.iter()
-            .map(|x| self.difference_with(&j, x_ref, x))
+            .map(|x| self.difference_with(j, x_ref, x))
             .collect()
     }
 
     fn transport(&self, from: &DVector<f64>, to: &DVector<f64>, p: DMatrix<f64>) -> DMatrix<f64> {
         let ny = self.n_coords();
         let n = self.model.dof();
-        let j_from = self.tangent_basis(&from.rows(0, ny).into_owned());
-        let j_to = self.tangent_basis(&to.rows(0, ny).into_owned());
+        let j_from_qr = self.qr_at(&from.rows(0, ny).into_owned());
+        let j_from = &j_from_qr.j;
+        let j_to_qr = self.qr_at(&to.rows(0, ny).into_owned());
+        let j_to = &j_to_qr.j;
         // The rotation nearest to J_to^T J_from (its polar factor), so
         // the transport neither adds nor removes spread.
         let svd = (j_to.transpose() * j_from).svd(true, true);

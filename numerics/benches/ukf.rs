@@ -1,0 +1,51 @@
+//! One predict-and-update of the cable robot's DAE unscented Kalman filter
+//! (full model, 12 states, 8 tangent coordinates, all eight sensors).
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use mbs_numerics::cable_robot::observer::{CableRobotObserver, ObserverSettings};
+use mbs_numerics::cable_robot::{
+    consistent_state, measure, CableRobot, CableRobotParams, SensorReadings, StartPose,
+};
+use mbs_numerics::maggi;
+use nalgebra::DVector;
+use std::hint::black_box;
+
+fn bench(c: &mut Criterion) {
+    let model = CableRobot::new(CableRobotParams::default());
+    let pose = StartPose {
+        x_p: 16.2,
+        v_x_p: 0.1,
+        ..StartPose::default()
+    };
+    let (y, yd) = consistent_state(&model, &pose).unwrap();
+    let u = DVector::from_vec(vec![0.1, 0.0, 0.0]);
+    let r = maggi::rhs(&model, &y, &yd, &u, 0.0);
+    let z: SensorReadings = measure::exact_readings(&model.p, &y, &yd, &r.ydd, &r.lambda);
+    let obs = CableRobotObserver::new(model, &y, &yd, ObserverSettings::default()).unwrap();
+    let mut group = c.benchmark_group("ukf");
+    group.bench_function("cable_robot_predict_and_update", |b| {
+        b.iter_batched_ref(
+            || obs.clone(),
+            |o| o.step(black_box(&u), black_box(&z)).unwrap(),
+            criterion::BatchSize::SmallInput,
+        )
+    });
+    group.bench_function("cable_robot_predict", |b| {
+        b.iter_batched_ref(
+            || obs.clone(),
+            |o| o.predict(black_box(&u)).unwrap(),
+            criterion::BatchSize::SmallInput,
+        )
+    });
+    let mut o = obs.clone();
+    group.bench_function("cable_robot_update", |b| {
+        b.iter(|| o.update(black_box(&u), black_box(&z)).unwrap())
+    });
+    group.bench_function("maggi_rhs", |b| {
+        b.iter(|| maggi::rhs(&model, black_box(&y), black_box(&yd), &u, 0.0))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

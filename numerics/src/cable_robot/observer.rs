@@ -1,0 +1,398 @@
+//! The cable robot's observer: the DAE unscented Kalman filter
+//! ([`crate::ukf::DaeObserver`], paper Eqs. 13-19) on the full model with
+//! the eight sensors of the model specification.
+//!
+//! Measurement model, in [`SensorReadings`] order:
+//! `z = [s, l1, l2, lambda_1, lambda_2, acc_x, acc_z, omega]`, with the
+//! tensions from Eq. 19, `lambda = R_1^{-1} Q_1^T (M y'' - q - B u)`, and
+//! the IMU's specific force from the accelerations of Eq. 9
+//! ([`measure::imu`]); `R = diag(sigma^2)` from [`SensorSigmas`]. The force
+//! sensors can be left out (`use_force_sensors = false`) to show their value.
+//!
+//! Timing: `step(u, z)` predicts over one sample with the command `u` held
+//! during it and then corrects with the readings taken at the end of the
+//! sample, evaluated with the same `u` (the plant's outputs at that instant
+//! are computed with the input held over the step that ends there).
+
+use nalgebra::{DMatrix, DVector};
+
+use super::full::CableRobot;
+use super::measure::{self, SensorReadings, SensorSigmas};
+use crate::maggi;
+use crate::model::MultibodyModel;
+use crate::ukf::{
+    DaeObserver, DaeObserverSettings, Innovation, MeasurementPoint, ProcessNoise, SigmaParams,
+    UkfError,
+};
+
+/// Number of tangent coordinates of the full model, `2 n` with `n = 4`.
+pub const TANGENT_DIM: usize = 8;
+/// Length of `[y, y']`.
+pub const STATE_DIM: usize = 12;
+
+/// Tuning of the cable robot's observer.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObserverSettings {
+    /// Sample time `Ts` (s).
+    pub ts: f64,
+    /// RK4 steps per sample.
+    pub substeps: usize,
+    /// Sigma-point spread (see [`SigmaParams`]).
+    pub alpha: f64,
+    /// Distribution parameter (2 for a Gaussian).
+    pub beta: f64,
+    /// Secondary scaling.
+    pub kappa: f64,
+    /// Spectral density `q` of the white acceleration noise in each tangent
+    /// direction (m^2/s^3, [`ProcessNoise::WhiteAcceleration`]).
+    pub process_noise: f64,
+    /// The sensors' noise model.
+    pub sigmas: SensorSigmas,
+    /// Use the cable force sensors.
+    pub use_force_sensors: bool,
+    /// Initial standard deviation of each tangent position coordinate (m).
+    pub init_sigma_position: f64,
+    /// Initial standard deviation of each tangent velocity coordinate (m/s).
+    pub init_sigma_velocity: f64,
+}
+
+impl Default for ObserverSettings {
+    fn default() -> Self {
+        let sigma = SigmaParams::default();
+        Self {
+            ts: 0.01,
+            substeps: 1,
+            alpha: sigma.alpha,
+            beta: sigma.beta,
+            kappa: sigma.kappa,
+            process_noise: 1e-3,
+            sigmas: SensorSigmas::default(),
+            use_force_sensors: true,
+            init_sigma_position: 0.1,
+            init_sigma_velocity: 0.1,
+        }
+    }
+}
+
+impl ObserverSettings {
+    /// Refuse settings that cannot work, naming the setting.
+    pub fn validate(&self) -> Result<(), UkfError> {
+        let s = &self.sigmas;
+        let positive: [(&'static str, f64); 7] = [
+            ("Ts", self.ts),
+            ("sigma_encoder", s.encoder),
+            ("sigma_acc", s.acc),
+            ("sigma_gyro", s.gyro),
+            ("init_sigma_position", self.init_sigma_position),
+            ("init_sigma_velocity", self.init_sigma_velocity),
+            (
+                "sigma_force",
+                if self.use_force_sensors { s.force } else { 1.0 },
+            ),
+        ];
+        for (name, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(UkfError::InvalidSetting {
+                    name,
+                    reason: format!("must be a positive finite number, got {v}"),
+                });
+            }
+        }
+        if !(self.process_noise.is_finite() && self.process_noise >= 0.0) {
+            return Err(UkfError::InvalidSetting {
+                name: "process_noise",
+                reason: format!("must be a finite number >= 0, got {}", self.process_noise),
+            });
+        }
+        if self.substeps == 0 {
+            return Err(UkfError::InvalidSetting {
+                name: "substeps",
+                reason: "must be at least 1".into(),
+            });
+        }
+        Ok(())
+    }
+
+    /// The sigma-point parameters.
+    pub fn sigma_params(&self) -> SigmaParams {
+        SigmaParams {
+            alpha: self.alpha,
+            beta: self.beta,
+            kappa: self.kappa,
+        }
+    }
+
+    /// Indices into [`SensorReadings::to_array`] of the sensors in use.
+    pub fn sensor_indices(&self) -> &'static [usize] {
+        if self.use_force_sensors {
+            &[0, 1, 2, 3, 4, 5, 6, 7]
+        } else {
+            &[0, 1, 2, 5, 6, 7]
+        }
+    }
+
+    /// Measurement noise covariance `R` of the sensors in use.
+    pub fn measurement_noise(&self) -> DMatrix<f64> {
+        let s = &self.sigmas;
+        let all = [
+            s.encoder, s.encoder, s.encoder, s.force, s.force, s.acc, s.acc, s.gyro,
+        ];
+        let d: Vec<f64> = self
+            .sensor_indices()
+            .iter()
+            .map(|&i| all[i] * all[i])
+            .collect();
+        DMatrix::from_diagonal(&DVector::from_vec(d))
+    }
+
+    /// Initial covariance, isotropic in the position and in the velocity
+    /// tangent coordinates.
+    pub fn initial_covariance(&self) -> DMatrix<f64> {
+        let n = TANGENT_DIM / 2;
+        let mut p = DMatrix::zeros(TANGENT_DIM, TANGENT_DIM);
+        for i in 0..n {
+            p[(i, i)] = self.init_sigma_position.powi(2);
+            p[(n + i, n + i)] = self.init_sigma_velocity.powi(2);
+        }
+        p
+    }
+}
+
+/// Everything that determines the observer's future, as plain numbers.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ObserverState {
+    /// The estimate `[y, y']` (12).
+    pub mean: Vec<f64>,
+    /// The covariance in tangent coordinates, column major (8 x 8).
+    pub covariance: Vec<f64>,
+    /// The last command applied (3), used for the estimated tensions.
+    pub u_last: Vec<f64>,
+    /// Samples processed.
+    pub steps: u64,
+}
+
+impl ObserverState {
+    /// Length of [`ObserverState::to_vec`].
+    pub const LEN: usize = STATE_DIM + TANGENT_DIM * TANGENT_DIM + 3 + 1;
+
+    /// All numbers in one vector (`steps` stored exactly as an `f64`).
+    pub fn to_vec(&self) -> Vec<f64> {
+        let mut v = Vec::with_capacity(Self::LEN);
+        v.extend_from_slice(&self.mean);
+        v.extend_from_slice(&self.covariance);
+        v.extend_from_slice(&self.u_last);
+        v.push(self.steps as f64);
+        v
+    }
+
+    /// Inverse of [`ObserverState::to_vec`].
+    pub fn from_slice(v: &[f64]) -> Result<Self, UkfError> {
+        if v.len() != Self::LEN {
+            return Err(UkfError::Dimension {
+                what: "serialised observer state",
+                expected: Self::LEN,
+                got: v.len(),
+            });
+        }
+        let (a, rest) = v.split_at(STATE_DIM);
+        let (b, rest) = rest.split_at(TANGENT_DIM * TANGENT_DIM);
+        let (c, d) = rest.split_at(3);
+        let steps = d[0];
+        if !(steps >= 0.0 && steps.fract() == 0.0 && steps < 9.0e15) {
+            return Err(UkfError::InvalidSetting {
+                name: "steps",
+                reason: format!("must be a non-negative integer, got {steps}"),
+            });
+        }
+        Ok(Self {
+            mean: a.to_vec(),
+            covariance: b.to_vec(),
+            u_last: c.to_vec(),
+            steps: steps as u64,
+        })
+    }
+}
+
+/// The DAE unscented Kalman filter of the full cable robot with its sensors.
+#[derive(Clone, Debug)]
+pub struct CableRobotObserver {
+    settings: ObserverSettings,
+    r: DMatrix<f64>,
+    dae: DaeObserver<CableRobot>,
+    u_last: DVector<f64>,
+    steps: u64,
+    last_innovation: Option<Innovation>,
+}
+
+impl CableRobotObserver {
+    /// Start at the estimate `(y0, y0')` (projected onto the constraints)
+    /// with the initial covariance of `settings`.
+    pub fn new(
+        model: CableRobot,
+        y0: &DVector<f64>,
+        yd0: &DVector<f64>,
+        settings: ObserverSettings,
+    ) -> Result<Self, UkfError> {
+        settings.validate()?;
+        let dae_settings = DaeObserverSettings {
+            ts: settings.ts,
+            substeps: settings.substeps,
+            sigma: settings.sigma_params(),
+            process_noise: ProcessNoise::WhiteAcceleration(settings.process_noise),
+            projection_tol: 1e-12,
+        };
+        let dae = DaeObserver::new(model, y0, yd0, settings.initial_covariance(), dae_settings)?;
+        Ok(Self {
+            r: settings.measurement_noise(),
+            settings,
+            dae,
+            u_last: DVector::zeros(model.n_inputs()),
+            steps: 0,
+            last_innovation: None,
+        })
+    }
+
+    /// The settings.
+    pub fn settings(&self) -> &ObserverSettings {
+        &self.settings
+    }
+
+    /// The model the observer runs on.
+    pub fn model(&self) -> &CableRobot {
+        self.dae.model()
+    }
+
+    /// The underlying DAE observer.
+    pub fn dae(&self) -> &DaeObserver<CableRobot> {
+        &self.dae
+    }
+
+    /// Measurement function: the sensors in use at one sigma point.
+    fn measure(
+        settings: &ObserverSettings,
+        model: &CableRobot,
+        pt: &MeasurementPoint,
+    ) -> DVector<f64> {
+        let all = measure::exact_readings(&model.p, pt.y, pt.yd, pt.ydd, pt.lambda).to_array();
+        DVector::from_iterator(
+            settings.sensor_indices().len(),
+            settings.sensor_indices().iter().map(|&i| all[i]),
+        )
+    }
+
+    /// The readings as the filter's measurement vector.
+    pub fn measurement_vector(&self, z: &SensorReadings) -> DVector<f64> {
+        let a = z.to_array();
+        DVector::from_iterator(
+            self.settings.sensor_indices().len(),
+            self.settings.sensor_indices().iter().map(|&i| a[i]),
+        )
+    }
+
+    /// Predict over one sample with the command `u_applied` held during it,
+    /// then correct with the readings at its end.
+    pub fn step(&mut self, u_applied: &DVector<f64>, z: &SensorReadings) -> Result<(), UkfError> {
+        self.predict(u_applied)?;
+        self.update(u_applied, z)?;
+        self.steps += 1;
+        Ok(())
+    }
+
+    /// Prediction alone (Eqs. 13-14 in unscented form).
+    pub fn predict(&mut self, u_applied: &DVector<f64>) -> Result<(), UkfError> {
+        self.dae.predict(u_applied)?;
+        self.u_last.copy_from(u_applied);
+        Ok(())
+    }
+
+    /// Correction alone (Eqs. 15-17) with the readings `z` taken while `u`
+    /// acts.
+    pub fn update(&mut self, u: &DVector<f64>, z: &SensorReadings) -> Result<(), UkfError> {
+        let zv = self.measurement_vector(z);
+        if !zv.iter().all(|v| v.is_finite()) {
+            return Err(UkfError::NonFinite {
+                what: "sensor reading",
+            });
+        }
+        let settings = self.settings;
+        let model = *self.dae.model();
+        let inn = self
+            .dae
+            .update(u, &zv, &self.r, |pt| Self::measure(&settings, &model, pt))?;
+        self.u_last.copy_from(u);
+        self.last_innovation = Some(inn);
+        Ok(())
+    }
+
+    /// The estimate `(y, y')`.
+    pub fn estimate(&self) -> (DVector<f64>, DVector<f64>) {
+        self.dae.estimate()
+    }
+
+    /// The covariance in tangent coordinates at the estimate (8 x 8).
+    pub fn covariance(&self) -> &DMatrix<f64> {
+        self.dae.covariance()
+    }
+
+    /// Estimated cable tensions (Eq. 19 at the estimate under the last
+    /// command).
+    pub fn tensions(&self) -> [f64; 2] {
+        let (y, yd) = self.estimate();
+        let r = maggi::rhs(self.dae.model(), &y, &yd, &self.u_last, 0.0);
+        [r.lambda[0], r.lambda[1]]
+    }
+
+    /// Estimated sway angle (rad, [`measure::sway_angle`]).
+    pub fn sway(&self) -> f64 {
+        measure::sway_angle(
+            &self.dae.model().p,
+            &self.dae.mean().rows(0, 6).into_owned(),
+        )
+    }
+
+    /// The innovation of the last correction.
+    pub fn last_innovation(&self) -> Option<&Innovation> {
+        self.last_innovation.as_ref()
+    }
+
+    /// Samples processed by [`CableRobotObserver::step`].
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// The complete state, for saving.
+    pub fn save_state(&self) -> ObserverState {
+        ObserverState {
+            mean: self.dae.mean().as_slice().to_vec(),
+            covariance: self.dae.covariance().as_slice().to_vec(),
+            u_last: self.u_last.as_slice().to_vec(),
+            steps: self.steps,
+        }
+    }
+
+    /// Restore a state saved by [`CableRobotObserver::save_state`]; the
+    /// observer then continues bit for bit as the saved one would have.
+    pub fn restore_state(&mut self, s: &ObserverState) -> Result<(), UkfError> {
+        if s.u_last.len() != 3 {
+            return Err(UkfError::Dimension {
+                what: "saved command",
+                expected: 3,
+                got: s.u_last.len(),
+            });
+        }
+        if s.covariance.len() != TANGENT_DIM * TANGENT_DIM {
+            return Err(UkfError::Dimension {
+                what: "saved covariance",
+                expected: TANGENT_DIM * TANGENT_DIM,
+                got: s.covariance.len(),
+            });
+        }
+        let x = DVector::from_column_slice(&s.mean);
+        let p = DMatrix::from_column_slice(TANGENT_DIM, TANGENT_DIM, &s.covariance);
+        self.dae.set_state(x, p)?;
+        self.u_last = DVector::from_column_slice(&s.u_last);
+        self.steps = s.steps;
+        self.last_innovation = None;
+        Ok(())
+    }
+}

@@ -1,0 +1,238 @@
+//! Numerical robustness of the filter on the constraint manifold: the
+//! covariance in tangent coordinates stays symmetric positive definite and
+//! the estimate stays on the constraints, over 10^6 steps of a planar
+//! pendulum in Cartesian coordinates and 10^4 samples of the cable robot;
+//! and the fixed-step propagation of the observer against the
+//! error-controlled simulator.
+
+use mbs_numerics::cable_robot::observer::{CableRobotObserver, ObserverSettings};
+use mbs_numerics::cable_robot::{
+    consistent_state, measure, CableRobot, CableRobotParams, SensorNoise, SensorReadings, StartPose,
+};
+use mbs_numerics::maggi;
+use mbs_numerics::model::{cst, MultibodyModel, Scalar};
+use mbs_numerics::simulate::{SimSettings, Simulator};
+use mbs_numerics::ukf::{
+    ConstraintManifold, DaeObserver, DaeObserverSettings, ProcessNoise, SigmaParams, StateSpace,
+    Ukf,
+};
+use nalgebra::{DMatrix, DVector};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rand_distr::StandardNormal;
+
+/// A point mass on a massless rod of length `l` about the origin,
+/// `y = [x, z]` (z down), `c = (x^2 + z^2 - l^2) / 2`, a horizontal force.
+#[derive(Clone, Copy, Debug)]
+struct Pendulum {
+    m: f64,
+    l: f64,
+    g: f64,
+}
+
+impl MultibodyModel for Pendulum {
+    fn n_coords(&self) -> usize {
+        2
+    }
+    fn n_constraints(&self) -> usize {
+        1
+    }
+    fn n_inputs(&self) -> usize {
+        1
+    }
+    fn mass_matrix<T: Scalar>(&self, _y: &DVector<T>) -> DMatrix<T> {
+        DMatrix::identity(2, 2) * cst::<T>(self.m)
+    }
+    fn forces<T: Scalar>(&self, _y: &DVector<T>, _yd: &DVector<T>) -> DVector<T> {
+        DVector::from_vec(vec![T::zero(), cst(self.m * self.g)])
+    }
+    fn input_matrix<T: Scalar>(&self, _y: &DVector<T>) -> DMatrix<T> {
+        DMatrix::from_vec(2, 1, vec![T::one(), T::zero()])
+    }
+    fn constraints<T: Scalar>(&self, y: &DVector<T>) -> DVector<T> {
+        let half: T = cst(0.5);
+        DVector::from_vec(vec![
+            half * (y[0] * y[0] + y[1] * y[1] - cst(self.l * self.l)),
+        ])
+    }
+    fn constraint_jacobian<T: Scalar>(&self, y: &DVector<T>) -> DMatrix<T> {
+        DMatrix::from_vec(1, 2, vec![y[0], y[1]])
+    }
+    fn convective<T: Scalar>(&self, _y: &DVector<T>, yd: &DVector<T>) -> DVector<T> {
+        DVector::from_vec(vec![yd[0] * yd[0] + yd[1] * yd[1]])
+    }
+}
+
+fn is_spd(p: &DMatrix<f64>) -> bool {
+    p.clone().cholesky().is_some()
+}
+
+fn asymmetry(p: &DMatrix<f64>) -> f64 {
+    (p - p.transpose()).amax()
+}
+
+/// 10^6 predict-and-update steps of the generic filter on the pendulum's
+/// manifold. The propagation is the exact motion of a uniform rotation (the
+/// pendulum without gravity), so the steps are cheap and the manifold is
+/// curved; the measurement is the horizontal position. The covariance must
+/// stay symmetric positive definite, the estimate on `c = 0` and
+/// `C y' = 0`, and the filter must keep tracking.
+#[test]
+fn a_million_steps_on_the_pendulum_manifold_stay_spd_and_consistent() {
+    let model = Pendulum {
+        m: 1.0,
+        l: 1.0,
+        g: 0.0,
+    };
+    let space = ConstraintManifold::new(model, 1e-12);
+    let dt = 0.01;
+    // Rotation about the origin by omega dt: positions and velocities.
+    let rotate = |x: &DVector<f64>| {
+        let (x0, z0, vx, vz) = (x[0], x[1], x[2], x[3]);
+        let om = (x0 * vz - z0 * vx) / (x0 * x0 + z0 * z0);
+        let (s, c) = (om * dt).sin_cos();
+        DVector::from_vec(vec![
+            c * x0 - s * z0,
+            s * x0 + c * z0,
+            c * vx - s * vz,
+            s * vx + c * vz,
+        ])
+    };
+    let x0 = DVector::from_vec(vec![0.0, 1.0, -1.0, 0.0]);
+    let p0 = DMatrix::from_diagonal(&DVector::from_vec(vec![0.05, 0.05]));
+    let mut ukf = Ukf::new(space.clone(), SigmaParams::default(), x0.clone(), p0).unwrap();
+    let q = ProcessNoise::WhiteAcceleration(1e-4).covariance(dt, 1);
+    let r = DMatrix::from_element(1, 1, 1e-4);
+    let mut truth = x0;
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    let (mut worst_c, mut worst_v, mut worst_asym): (f64, f64, f64) = (0.0, 0.0, 0.0);
+    let (mut min_eig, mut max_eig) = (f64::INFINITY, 0.0f64);
+    let mut err_sum = 0.0;
+    let steps = 1_000_000;
+    for k in 0..steps {
+        truth = rotate(&truth);
+        let z = DVector::from_element(1, truth[0] + 1e-2 * rng.sample::<f64, _>(StandardNormal));
+        ukf.predict(|x| Ok(rotate(x)), &q).unwrap();
+        ukf.update(|x| Ok(DVector::from_element(1, x[0])), &z, &r)
+            .unwrap();
+        if k % 97 == 0 || k == steps - 1 {
+            let x = ukf.mean();
+            let y = x.rows(0, 2).into_owned();
+            let yd = x.rows(2, 2).into_owned();
+            worst_c = worst_c.max(model.constraints(&y).amax());
+            worst_v = worst_v.max((model.constraint_jacobian(&y) * &yd).amax());
+            let p = ukf.covariance();
+            worst_asym = worst_asym.max(asymmetry(p) / p.amax());
+            assert!(
+                is_spd(p),
+                "covariance not positive definite at step {k}: {p}"
+            );
+            let e = p.clone().symmetric_eigen().eigenvalues;
+            min_eig = min_eig.min(e.min());
+            max_eig = max_eig.max(e.max());
+            err_sum += space.difference(x, &truth).norm();
+        }
+    }
+    let checks = (steps / 97 + 1) as f64;
+    println!(
+        "10^6 steps: max |c| = {worst_c:.1e} m^2, max |C y'| = {worst_v:.1e}, \
+         relative asymmetry {worst_asym:.1e}, eigenvalues in [{min_eig:.2e}, {max_eig:.2e}], \
+         mean tangent error {:.2e}",
+        err_sum / checks
+    );
+    assert!(worst_c < 1e-9 && worst_v < 1e-9);
+    assert!(worst_asym == 0.0);
+    assert!(min_eig > 0.0);
+    assert!(err_sum / checks < 0.05, "the filter lost track");
+}
+
+/// The observer's fixed-step propagation (one RK4 step per 10 ms) against
+/// the error-controlled simulator over 2 s of a swinging cable robot.
+#[test]
+fn rk4_propagation_matches_the_simulator() {
+    let model = CableRobot::new(CableRobotParams::default());
+    let pose = StartPose {
+        s: 16.0,
+        x_p: 16.4,
+        z_p: 5.5,
+        delta_p: 0.05,
+        v_s: 0.2,
+        v_x_p: 0.3,
+        v_z_p: 0.0,
+        omega_p: 0.1,
+        ..StartPose::default()
+    };
+    let (y0, yd0) = consistent_state(&model, &pose).unwrap();
+    for substeps in [1, 2] {
+        let settings = DaeObserverSettings {
+            substeps,
+            ..DaeObserverSettings::default()
+        };
+        let obs =
+            DaeObserver::new(model, &y0, &yd0, DMatrix::identity(8, 8) * 1e-4, settings).unwrap();
+        let mut sim = Simulator::new(model, SimSettings::default(), 0.0, y0.clone(), yd0.clone());
+        let mut x = maggi::join(&y0, &yd0);
+        let mut worst_y: f64 = 0.0;
+        let mut worst_v: f64 = 0.0;
+        for k in 0..200 {
+            let t = k as f64 * 0.01;
+            let u = DVector::from_vec(vec![0.5 * (2.0 * t).sin(), 0.1 * t.cos(), -0.1 * t.sin()]);
+            x = obs.propagate(&x, &u).unwrap();
+            sim.advance(&u, 0.01).unwrap();
+            let ey = (x.rows(0, 6) - &sim.y).amax();
+            let ev = (x.rows(6, 6) - &sim.yd).amax();
+            worst_y = worst_y.max(ey);
+            worst_v = worst_v.max(ev);
+        }
+        println!("RK4 with {substeps} step(s) per 10 ms: over 2 s |dy| <= {worst_y:.2e} m, |dy'| <= {worst_v:.2e} m/s");
+        // Far below the encoders' 1e-4 m and the filter's process noise.
+        assert!(worst_y < 1e-6 && worst_v < 1e-5);
+    }
+}
+
+/// 10^4 samples (100 s) of the cable robot's observer on a moving plant
+/// with sensor noise: SPD covariance, estimate on the constraints.
+#[test]
+fn ten_thousand_samples_of_the_cable_robot_stay_spd_and_consistent() {
+    let model = CableRobot::new(CableRobotParams::default());
+    let (y0, yd0) = consistent_state(&model, &StartPose::default()).unwrap();
+    let mut obs = CableRobotObserver::new(model, &y0, &yd0, ObserverSettings::default()).unwrap();
+    let mut sim = Simulator::new(model, SimSettings::default(), 0.0, y0.clone(), yd0.clone());
+    let mut noise = SensorNoise::new(obs.settings().sigmas, 5);
+    let (mut worst_c, mut worst_v, mut worst_rel_asym): (f64, f64, f64) = (0.0, 0.0, 0.0);
+    let mut min_eig = f64::INFINITY;
+    for k in 0..10_000 {
+        let t = k as f64 * 0.01;
+        let u = DVector::from_vec(vec![
+            0.3 * (0.4 * t).sin(),
+            0.05 * (0.3 * t).sin(),
+            0.05 * (0.25 * t).cos(),
+        ]);
+        sim.advance(&u, 0.01).unwrap();
+        let r = sim.evaluate(&u);
+        let exact =
+            measure::exact_readings(&model.p, &sim.y, &sim.yd, &r.ydd, &r.lambda).to_array();
+        let n = noise.sample();
+        let mut z = [0.0; 8];
+        for i in 0..8 {
+            z[i] = exact[i] + n[i];
+        }
+        obs.step(&u, &SensorReadings::from_array(z)).unwrap();
+        let (ye, yde) = obs.estimate();
+        worst_c = worst_c.max(model.constraints(&ye).amax());
+        worst_v = worst_v.max((model.constraint_jacobian(&ye) * &yde).amax());
+        let p = obs.covariance();
+        worst_rel_asym = worst_rel_asym.max(asymmetry(p) / p.amax());
+        if k % 10 == 0 {
+            assert!(is_spd(p), "covariance not positive definite at sample {k}");
+            min_eig = min_eig.min(p.clone().symmetric_eigen().eigenvalues.min());
+        }
+    }
+    println!(
+        "10^4 samples: max |c| = {worst_c:.1e} m, max |C y'| = {worst_v:.1e} m/s, \
+         asymmetry {worst_rel_asym:.1e}, smallest eigenvalue {min_eig:.2e}"
+    );
+    assert!(worst_c < 1e-9 && worst_v < 1e-9);
+    assert!(worst_rel_asym == 0.0);
+    assert!(min_eig > 0.0);
+}
