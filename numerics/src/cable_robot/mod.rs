@@ -6,6 +6,7 @@ pub mod full;
 pub mod initial;
 pub mod measure;
 pub mod minimal;
+pub mod observer;
 pub mod params;
 pub mod synchronous;
 
