@@ -2,6 +2,9 @@
 //! has the same name, unit, default and check in the plant and in the
 //! controller's internal model (a model error is one changed parameter).
 
+// `!(x >= y)` refuses NaN along with a value out of range.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod blocks;
 pub mod units;
 

@@ -3,6 +3,9 @@
 //! FMI machinery in `fmi-export`; this crate declares the variables
 //! ([`variables`]) and maps them onto the model ([`plant`]).
 
+// `!(x >= y)` refuses NaN along with a value out of range.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod plant;
 pub mod variables;
 

@@ -2,6 +2,9 @@
 //! Seifried, "Control of Multibody Systems in DAE Form Applied to a Cable
 //! Robot". Nothing in this crate knows about FMI.
 
+// `!(x > 0.0)` is how this crate refuses NaN along with the wrong sign.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod cable_robot;
 pub mod dual;
 pub mod equilibrium;
