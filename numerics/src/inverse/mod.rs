@@ -14,8 +14,11 @@
 //! Kołodziejczyk, "A geometric approach to solving problems of control
 //! constraints: theory and a DAE framework", Multibody Syst. Dyn. 11, 2004;
 //! Otto and Seifried 2018): `u` follows from the fourth derivative of
-//! `z_d`. The cable robot has no internal dynamics: `s, lambda` follow
-//! algebraically from the platform's pose and acceleration.
+//! `z_d`. The full cable robot and the synchronous-cables variant have no
+//! internal dynamics: `s, lambda` follow algebraically from the platform's
+//! pose and acceleration. The fixed-trolley variant (outputs `z_p, delta_p`)
+//! has one: the platform can swing sideways at fixed height and tilt, an
+//! undamped oscillation that a move excites.
 //!
 //! # Method: index reduction by projection, then BDF with Newton
 //!
@@ -47,8 +50,17 @@
 //! needs only two numerical differentiations (of the one tangential
 //! coordinate), and the Newton matrix, once its rows and columns are
 //! equilibrated, stays well conditioned. The scheme is also valid for
-//! models with stable internal dynamics (then the tangential part is a
-//! genuine ODE integrated by BDF, zero-stable up to order 6).
+//! models with stable or marginally stable internal dynamics: the
+//! tangential part is then a genuine ODE, integrated by BDF (zero-stable up
+//! to order 6; order 4 at 2.5 ms damps the fixed trolley's 4.5 s swing by
+//! far less than 0.1 % per period). Unstable internal dynamics (non-minimum
+//! phase outputs) would need a boundary-value formulation instead.
+//!
+//! Defaults ([`InverseSettings`]): BDF order 4, four internal steps per
+//! 10 ms grid step. At the ends of a move the fifth derivative of the law
+//! jumps; the backward formula smears that over `order` internal steps, and
+//! with the finer step this stays below 1e-5 m/s in `u_d` without the
+//! alternating ringing a 10 ms BDF step shows.
 //!
 //! Newton uses exact Jacobians (dual numbers through the whole residual,
 //! hyper-dual numbers for the output map's derivatives, [`output_jets`]),
