@@ -44,7 +44,11 @@ impl std::fmt::Display for EquilibriumError {
 
 impl std::error::Error for EquilibriumError {}
 
-fn residual<M: OutputModel, T: Scalar>(model: &M, w: &DVector<T>, z_d: &DVector<f64>) -> DVector<T> {
+fn residual<M: OutputModel, T: Scalar>(
+    model: &M,
+    w: &DVector<T>,
+    z_d: &DVector<f64>,
+) -> DVector<T> {
     let (ny, nc, nu) = (model.n_coords(), model.n_constraints(), model.n_inputs());
     let y = w.rows(0, ny).into_owned();
     let lambda = w.rows(ny, nc).into_owned();

@@ -289,9 +289,7 @@ mod tests {
             });
             rk.h_next = h;
             let x0 = DVector::from_vec(vec![1.0]);
-            let (x, _) = rk
-                .integrate(|t, x| x * t.cos(), 0.0, &x0, 2.0)
-                .unwrap();
+            let (x, _) = rk.integrate(|t, x| x * t.cos(), 0.0, &x0, 2.0).unwrap();
             (x[0] - 2f64.sin().exp()).abs()
         };
         let (e1, e2) = (run(0.1), run(0.05));

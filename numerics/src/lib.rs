@@ -6,6 +6,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod cable_robot;
+pub mod control;
 pub mod dual;
 pub mod equilibrium;
 pub mod integrate;

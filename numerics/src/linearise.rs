@@ -93,3 +93,65 @@ pub fn restrict(lin: &LinearSystem, j: &DMatrix<f64>) -> TangentSystem {
         t,
     }
 }
+
+/// The linearised DAE of paper Eq. 5, `E x' = A x + B u`, with
+/// `x = [y, y', lambda]` (deviations), `E = blockdiag(I, M, 0)`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DescriptorSystem {
+    pub e: DMatrix<f64>,
+    pub a: DMatrix<f64>,
+    pub b: DMatrix<f64>,
+}
+
+/// Linearise Eqs. 1-2 at `(y, y', y'', lambda, u)` by dual numbers:
+/// `y' = v`, `M(y) v' = q(y, v) + C(y)^T lambda + B(y) u`, `0 = c(y)`.
+pub fn linearise_dae<M: MultibodyModel>(
+    model: &M,
+    y: &DVector<f64>,
+    yd: &DVector<f64>,
+    ydd: &DVector<f64>,
+    lambda: &DVector<f64>,
+    u: &DVector<f64>,
+) -> DescriptorSystem {
+    let (ny, nc, nu) = (model.n_coords(), model.n_constraints(), model.n_inputs());
+    let nx = 2 * ny + nc;
+    let mut w = DVector::zeros(nx + nu);
+    w.rows_mut(0, ny).copy_from(y);
+    w.rows_mut(ny, ny).copy_from(yd);
+    w.rows_mut(2 * ny, nc).copy_from(lambda);
+    w.rows_mut(nx, nu).copy_from(u);
+    let acc = ydd.map(Dual64::from_re);
+    // Residual of the dynamics, M v' - q - C^T lambda - B u, and of c.
+    let f = |w: &DVector<Dual64>| {
+        let yy = w.rows(0, ny).into_owned();
+        let vv = w.rows(ny, ny).into_owned();
+        let ll = w.rows(2 * ny, nc).into_owned();
+        let uu = w.rows(nx, nu).into_owned();
+        let dyn_res = model.mass_matrix(&yy) * &acc
+            - model.forces(&yy, &vv)
+            - model.constraint_jacobian(&yy).transpose() * ll
+            - model.input_matrix(&yy) * uu;
+        let mut r = DVector::zeros(ny + nc);
+        r.rows_mut(0, ny).copy_from(&dyn_res);
+        r.rows_mut(ny, nc).copy_from(&model.constraints(&yy));
+        r
+    };
+    let (_, jac) = jacobian(f, &w);
+    let mut e = DMatrix::zeros(nx, nx);
+    let mut a = DMatrix::zeros(nx, nx);
+    let mut b = DMatrix::zeros(nx, nu);
+    for i in 0..ny {
+        e[(i, i)] = 1.0;
+        a[(i, ny + i)] = 1.0;
+    }
+    e.view_mut((ny, ny), (ny, ny))
+        .copy_from(&model.mass_matrix(y));
+    // M v' = -(dF/dx) x - (dF/du) u for the dynamics rows; 0 = dc/dy y.
+    a.view_mut((ny, 0), (ny, nx))
+        .copy_from(&(-jac.view((0, 0), (ny, nx))));
+    b.view_mut((ny, 0), (ny, nu))
+        .copy_from(&(-jac.view((0, nx), (ny, nu))));
+    a.view_mut((2 * ny, 0), (nc, nx))
+        .copy_from(&jac.view((ny, 0), (nc, nx)));
+    DescriptorSystem { e, a, b }
+}

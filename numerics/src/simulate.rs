@@ -63,7 +63,13 @@ pub struct Simulator<M: MultibodyModel> {
 
 impl<M: MultibodyModel> Simulator<M> {
     /// Start at a consistent `(y, y')`.
-    pub fn new(model: M, settings: SimSettings, t0: f64, y: DVector<f64>, yd: DVector<f64>) -> Self {
+    pub fn new(
+        model: M,
+        settings: SimSettings,
+        t0: f64,
+        y: DVector<f64>,
+        yd: DVector<f64>,
+    ) -> Self {
         Self {
             model,
             settings,

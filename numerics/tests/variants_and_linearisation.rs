@@ -56,7 +56,12 @@ fn unreachable_output_is_refused() {
     assert!(static_equilibrium(&m, &z, &guess).is_err());
 }
 
-fn sway_run<M: MultibodyModel>(m: M, y: DVector<f64>, yd: DVector<f64>, us: impl Fn(f64) -> DVector<f64>) -> Vec<DVector<f64>> {
+fn sway_run<M: MultibodyModel>(
+    m: M,
+    y: DVector<f64>,
+    yd: DVector<f64>,
+    us: impl Fn(f64) -> DVector<f64>,
+) -> Vec<DVector<f64>> {
     let mut sim = Simulator::new(m, SimSettings::default(), 0.0, y, yd);
     let mut out = Vec::new();
     for k in 0..500 {

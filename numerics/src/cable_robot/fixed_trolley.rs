@@ -55,9 +55,7 @@ impl MultibodyModel for FixedTrolley {
             .into_owned()
     }
     fn forces<T: Scalar>(&self, y: &DVector<T>, yd: &DVector<T>) -> DVector<T> {
-        let f = self
-            .full
-            .forces(&self.pos(y), &Self::embed(yd, T::zero()));
+        let f = self.full.forces(&self.pos(y), &Self::embed(yd, T::zero()));
         f.rows(1, 5).into_owned()
     }
     fn input_matrix<T: Scalar>(&self, y: &DVector<T>) -> DMatrix<T> {

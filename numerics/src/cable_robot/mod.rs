@@ -9,11 +9,13 @@ pub mod minimal;
 pub mod observer;
 pub mod params;
 pub mod synchronous;
+pub mod variant;
 
 pub use fixed_trolley::FixedTrolley;
 pub use full::CableRobot;
-pub use minimal::MinimalSway;
-pub use synchronous::SynchronousCables;
 pub use initial::{consistent_state, StartPose};
 pub use measure::{SensorNoise, SensorReadings, SensorSigmas};
+pub use minimal::MinimalSway;
 pub use params::{CableRobotParams, ParamError};
+pub use synchronous::SynchronousCables;
+pub use variant::Variant;

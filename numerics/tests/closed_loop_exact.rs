@@ -1,0 +1,223 @@
+//! The paper's experiments S1 and S2 with exact state feedback: the full
+//! robot (`Simulator`, 10 ms zero-order hold) under the LQR designs of the
+//! reduced variants, against the independent reference numbers of
+//! `scenarios.md`.
+
+use mbs_numerics::cable_robot::{
+    consistent_state, measure, CableRobot, CableRobotParams, FixedTrolley, MinimalSway, StartPose,
+    SynchronousCables, Variant,
+};
+use mbs_numerics::control::{descriptor_lti, maggi_lti};
+use mbs_numerics::equilibrium::static_equilibrium;
+use mbs_numerics::maggi;
+use mbs_numerics::simulate::{SimSettings, Simulator};
+use nalgebra::{DMatrix, DVector};
+
+const TS: f64 = 0.01;
+
+fn diag(v: &[f64]) -> DMatrix<f64> {
+    DMatrix::from_diagonal(&DVector::from_row_slice(v))
+}
+
+fn plant() -> Simulator<CableRobot> {
+    let m = CableRobot::new(CableRobotParams::default());
+    let (y, yd) = consistent_state(&m, &StartPose::default()).unwrap();
+    Simulator::new(m, SimSettings::default(), 0.0, y, yd)
+}
+
+/// `u = u_d - K (x - x_d)` in the variant's coordinates.
+struct Law {
+    variant: Variant,
+    k: DMatrix<f64>,
+    x_d: DVector<f64>,
+    u_d: DVector<f64>,
+}
+
+impl Law {
+    fn command(&self, sim: &Simulator<CableRobot>) -> DVector<f64> {
+        let (y, yd) = self.variant.project(&sim.model.p, &sim.y, &sim.yd);
+        let x = maggi::join(&y, &yd);
+        self.variant
+            .expand_input(&(&self.u_d - &self.k * (x - &self.x_d)))
+    }
+}
+
+fn s1_law(descriptor: bool) -> Law {
+    let p = CableRobotParams::default();
+    let m = FixedTrolley::new(p, 16.0);
+    let guess = DVector::from_vec(vec![5.35, 5.35, 16.0, 5.53, 0.0]);
+    let z = DVector::from_vec(vec![5.53, 5f64.to_radians()]);
+    let eq = static_equilibrium(&m, &z, &guess).unwrap();
+    let q = diag(&[1.87, 7.95, 6.03, 2.58, 2.03, 0.20, 1.59, 6.15, 2.68, 1.23]);
+    let r = diag(&[8000.0, 8000.0]);
+    let rest = DVector::zeros(5);
+    let k = if descriptor {
+        descriptor_lti(&m, &eq.y, &rest, &rest, &eq.lambda, &eq.u, &q, &r).unwrap()
+    } else {
+        maggi_lti(&m, &eq.y, &rest, &eq.u, &q, &r).unwrap()
+    };
+    Law {
+        variant: Variant::FixedTrolley,
+        k,
+        x_d: maggi::join(&eq.y, &rest),
+        u_d: eq.u,
+    }
+}
+
+/// `delta_p(t)` in degrees on the 10 ms grid over 0-90 s.
+fn s1_run(law: &Law) -> Vec<f64> {
+    let mut sim = plant();
+    let mut out = vec![sim.y[5].to_degrees()];
+    for _ in 0..9000 {
+        let u = law.command(&sim);
+        sim.advance(&u, TS).unwrap();
+        out.push(sim.y[5].to_degrees());
+    }
+    out
+}
+
+#[test]
+fn s1_orientation_maggi_and_descriptor_agree_with_the_reference() {
+    let maggi = s1_run(&s1_law(false));
+    let desc = s1_run(&s1_law(true));
+    for (name, d) in [("Maggi/QR", &maggi), ("descriptor", &desc)] {
+        println!(
+            "S1 {name}: delta_p = {:.3} deg at 10 s, {:.3} at 45 s, {:.3} at 80 s, max {:.3}",
+            d[1000],
+            d[4500],
+            d[8000],
+            d.iter().cloned().fold(f64::MIN, f64::max)
+        );
+        // scenarios.md: 1.43 deg at 10 s, 3.87 at 45 s, 4.62 at 80 s.
+        assert!((d[1000] - 1.43).abs() < 0.1, "{name} at 10 s: {}", d[1000]);
+        assert!((d[4500] - 3.87).abs() < 0.1, "{name} at 45 s: {}", d[4500]);
+        assert!((d[8000] - 4.62).abs() < 0.1, "{name} at 80 s: {}", d[8000]);
+        // Rises without overshoot (up to the integration noise floor).
+        assert!(d.iter().all(|&v| v <= 5.0 + 1e-6), "{name} overshoots");
+        assert!(
+            d.windows(2).all(|w| w[1] >= w[0] - 1e-6),
+            "{name} not monotone"
+        );
+    }
+    let worst = maggi
+        .iter()
+        .zip(&desc)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    println!("S1 largest difference Maggi vs descriptor: {worst:.2e} deg");
+    assert!(worst < 0.25, "the two designs differ by {worst} deg");
+}
+
+/// S2: excitation, then the controller from `t_on = 5.5 s`; returns
+/// (largest sway before t_on in deg, E_u, E_phi).
+fn s2_run(ode: bool) -> (f64, f64, f64) {
+    let p = CableRobotParams::default();
+    let mut sim = plant();
+    let t_on = 5.5;
+    let mut law: Option<Law> = None;
+    let (mut sway, mut e_u, mut e_phi) = (0.0f64, 0.0, 0.0);
+    for k in 0..4000 {
+        let t = k as f64 * TS;
+        let phi = measure::sway_angle(&p, &sim.y);
+        if t < t_on - 1e-9 {
+            sway = sway.max(phi.abs().to_degrees());
+        }
+        if law.is_none() && t >= t_on - 1e-9 {
+            // Latch the trolley position and cable length; hang at rest below.
+            let (s_d, l_d) = (sim.y[0], 0.5 * (sim.y[1] + sim.y[2]));
+            let z = DVector::from_vec(vec![s_d, l_d + p.h]);
+            let (variant, eq_y, eq_u, k) = if ode {
+                let m = MinimalSway::new(p);
+                let eq =
+                    static_equilibrium(&m, &z, &DVector::from_vec(vec![s_d, l_d, 0.0])).unwrap();
+                let q = diag(&[0.0025, 2.168, 2.5274, 0.0024, 2.168, 0.0009]);
+                let r = diag(&[0.019, 2.4023]);
+                let k = maggi_lti(&m, &eq.y, &DVector::zeros(3), &eq.u, &q, &r).unwrap();
+                (Variant::Minimal, eq.y, eq.u, k)
+            } else {
+                let m = SynchronousCables::new(p);
+                let guess = DVector::from_vec(vec![s_d, l_d, s_d, l_d + p.h]);
+                let eq = static_equilibrium(&m, &z, &guess).unwrap();
+                let q = diag(&[1.87, 7.95, 6.03, 2.58, 0.2, 1.6, 6.15, 2.69]);
+                let r = diag(&[30.0, 30.0]);
+                let k = maggi_lti(&m, &eq.y, &DVector::zeros(4), &eq.u, &q, &r).unwrap();
+                (Variant::Synchronous, eq.y, eq.u, k)
+            };
+            let rest = DVector::zeros(eq_y.len());
+            law = Some(Law {
+                variant,
+                k,
+                x_d: maggi::join(&eq_y, &rest),
+                u_d: eq_u,
+            });
+        }
+        let u = match &law {
+            Some(l) => l.command(&sim),
+            None => DVector::from_vec(vec![if t < 2.0 { -0.5 } else { 0.0 }, 0.0, 0.0]),
+        };
+        if law.is_some() {
+            // Both integrals over [t_on, 40 s]; the command is held.
+            e_u += u[0] * u[0] * TS;
+            e_phi += phi * phi * TS;
+        }
+        sim.advance(&u, TS).unwrap();
+    }
+    (sway, e_u, e_phi)
+}
+
+#[test]
+fn s2_sway_damping_dae_against_ode_matches_the_reference() {
+    let (sway_dae, eu_dae, ephi_dae) = s2_run(false);
+    let (sway_ode, eu_ode, ephi_ode) = s2_run(true);
+    println!("S2 largest sway before t_on: {sway_dae:.2} deg");
+    println!("S2 DAE: E_u = {eu_dae:.4}, E_phi = {ephi_dae:.5} (reference 0.173, 0.0151)");
+    println!("S2 ODE: E_u = {eu_ode:.4}, E_phi = {ephi_ode:.5} (reference 0.509, 0.0056)");
+    assert_eq!(sway_dae, sway_ode, "same excitation");
+    assert!((sway_dae - 7.7).abs() < 0.3);
+    let within = |x: f64, r: f64| (x - r).abs() <= 0.1 * r;
+    assert!(within(eu_dae, 0.173), "DAE E_u = {eu_dae}");
+    assert!(within(ephi_dae, 0.0151), "DAE E_phi = {ephi_dae}");
+    assert!(within(eu_ode, 0.509), "ODE E_u = {eu_ode}");
+    assert!(within(ephi_ode, 0.0056), "ODE E_phi = {ephi_ode}");
+}
+
+#[test]
+fn ltv_design_on_a_constant_trajectory_is_the_lti_design() {
+    use mbs_numerics::control::maggi_ltv;
+    let p = CableRobotParams::default();
+    let m = CableRobot::new(p);
+    let (y0, _) = consistent_state(&m, &StartPose::default()).unwrap();
+    let z = DVector::from_vec(vec![16.0, 5.53, 0.0]);
+    let eq = static_equilibrium(&m, &z, &y0).unwrap();
+    let q = diag(&[
+        1.0, 1.0, 1.0, 10.0, 10.0, 10.0, 0.1, 0.1, 0.1, 1.0, 1.0, 1.0,
+    ]);
+    let r = diag(&[1.0, 1.0, 1.0]);
+    let rest = DVector::zeros(6);
+    let k_lti = maggi_lti(&m, &eq.y, &rest, &eq.u, &q, &r).unwrap();
+    let traj = vec![(eq.y.clone(), rest.clone(), eq.u.clone()); 201];
+    let table = maggi_ltv(&m, &traj, 0.0, TS, &q, &r).unwrap();
+    for (k, g) in table.k.iter().enumerate() {
+        let rel = (g - &k_lti).amax() / k_lti.amax();
+        assert!(rel < 1e-6, "K({k}) differs from the LTI gain by {rel:e}");
+    }
+    // Along a moving trajectory the gains vary smoothly (continuous basis).
+    let traj: Vec<_> = (0..201)
+        .map(|k| {
+            let pose = StartPose {
+                s: 16.0 + 0.002 * k as f64,
+                x_p: 16.0 + 0.002 * k as f64,
+                ..StartPose::default()
+            };
+            let (y, _) = consistent_state(&m, &pose).unwrap();
+            (y, DVector::zeros(6), eq.u.clone())
+        })
+        .collect();
+    let table = maggi_ltv(&m, &traj, 0.0, TS, &q, &r).unwrap();
+    let jump = table
+        .k
+        .windows(2)
+        .map(|w| (&w[1] - &w[0]).amax())
+        .fold(0.0, f64::max);
+    assert!(jump < 1e-2 * k_lti.amax(), "gain jumps by {jump}");
+}
