@@ -118,16 +118,16 @@ pub fn eigs_faer(m: &DMatrix<f64>) -> Vec<(f64, f64)> {
 
 /// Deterministic pseudo-random numbers in [-1, 1) (xorshift), for tests
 /// that need generic matrices without adding dependencies.
-pub struct Lcg(pub u64);
+pub struct XorShift(pub u64);
 
-impl Lcg {
-    pub fn next(&mut self) -> f64 {
+impl XorShift {
+    pub fn uniform(&mut self) -> f64 {
         self.0 ^= self.0 << 13;
         self.0 ^= self.0 >> 7;
         self.0 ^= self.0 << 17;
         ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
     }
     pub fn matrix(&mut self, r: usize, c: usize) -> DMatrix<f64> {
-        DMatrix::from_fn(r, c, |_, _| self.next())
+        DMatrix::from_fn(r, c, |_, _| self.uniform())
     }
 }

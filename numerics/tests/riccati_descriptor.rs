@@ -6,7 +6,7 @@
 #[path = "riccati_common.rs"]
 mod common;
 
-use common::{eigs_faer, max_real_eig_faer, rel_diff, Lcg};
+use common::{eigs_faer, max_real_eig_faer, rel_diff, XorShift};
 use mbs_numerics::riccati::{
     care, deflating_subspaces, descriptor_lqr, finite_eigenvalues, gcare, RiccatiError,
 };
@@ -29,7 +29,7 @@ fn assert_same_spectrum(a: &[(f64, f64)], b: &[(f64, f64)], tol: f64) {
 
 #[test]
 fn generalized_care_nonsingular_e() {
-    let mut rng = Lcg(12345);
+    let mut rng = XorShift(12345);
     let n = 5;
     let m = 2;
     let e = rng.matrix(n, n) + DMatrix::<f64>::identity(n, n) * 2.0;
@@ -72,7 +72,7 @@ fn generalized_care_nonsingular_e() {
 
 #[test]
 fn index1_against_hand_elimination() {
-    let mut rng = Lcg(777);
+    let mut rng = XorShift(777);
     let (n1, n2, m) = (3, 2, 2);
     let n = n1 + n2;
     let a11 = rng.matrix(n1, n1);
@@ -227,7 +227,7 @@ fn pendulum_index3_against_minimal_model() {
 fn closed_loop_finite_eigs_index1_random() {
     // (c) on a second system: all finite closed-loop eigenvalues in the LHP,
     // computed with the W trick on the full pencil.
-    let mut rng = Lcg(4242);
+    let mut rng = XorShift(4242);
     let n = 6;
     let mut e = rng.matrix(n, n);
     // rank-4 E: last two columns zero after a random orthogonal-ish mix

@@ -5,7 +5,7 @@
 #[path = "riccati_common.rs"]
 mod common;
 
-use common::{parse_cases, rel_diff, Lcg};
+use common::{parse_cases, rel_diff, XorShift};
 use mbs_numerics::riccati::{
     lyapunov_kronecker, lyapunov_sign, matrix_sign, solve_lyapunov, RiccatiError, SignOptions,
 };
@@ -59,7 +59,7 @@ fn kronecker_handles_unstable_a_and_sign_refuses() {
 
 #[test]
 fn sign_of_known_decomposition() {
-    let mut rng = Lcg(0x9e3779b97f4a7c15);
+    let mut rng = XorShift(0x9e3779b97f4a7c15);
     let n = 7;
     let t = rng.matrix(n, n) + DMatrix::<f64>::identity(n, n) * 3.0;
     let tinv = t.clone().try_inverse().unwrap();

@@ -387,7 +387,7 @@ fn finish(
             .solve(&(b.transpose() * &p))
             + &pr.rinv_st;
     let (_, residual_rel) = care_residual(a, b, &pr.q, &pr.r, pr.s.as_ref(), &p);
-    if !(residual_rel <= opts.max_residual_rel) {
+    if residual_rel.is_nan() || residual_rel > opts.max_residual_rel {
         return Err(RiccatiError::ResidualTooLarge {
             residual_rel,
             bound: opts.max_residual_rel,
@@ -397,7 +397,7 @@ fn finish(
     let eigs = eigenvalues("A - B K", &acl)?;
     let maxre = max_real(&eigs);
     let margin = opts.stability_margin_rel * acl.norm().max(1.0);
-    if !(maxre < -margin) {
+    if maxre.is_nan() || maxre >= -margin {
         return Err(RiccatiError::NoStabilisingSolution {
             detail: format!("closed loop A - B K has an eigenvalue with real part {maxre:.3e}"),
         });

@@ -369,7 +369,7 @@ pub fn descriptor_lqr_with_options(
             .solve(&acl_f)
             .ok_or(RiccatiError::Singular { what: "E_f" })?,
     )?;
-    if eigs.iter().any(|z| !(z.re < 0.0)) {
+    if eigs.iter().any(|z| z.re.is_nan() || z.re >= 0.0) {
         return Err(RiccatiError::NoStabilisingSolution {
             detail: "finite closed-loop eigenvalue with non-negative real part".into(),
         });

@@ -255,6 +255,7 @@ where
 /// Backward DRE with coefficients given on the grid: `a[k] = A(t_k)`,
 /// `b[k] = B(t_k)`, `k = 0..=n_steps` (so `a.len() = n_steps + 1`). On each
 /// interval the coefficients are the average of the endpoint values.
+#[allow(clippy::too_many_arguments)]
 pub fn dre_backward_grid(
     a: &[DMatrix<f64>],
     b: &[DMatrix<f64>],

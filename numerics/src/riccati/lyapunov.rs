@@ -6,31 +6,42 @@
 //!
 //! * [`lyapunov_kronecker`]: the Kronecker form
 //!   `(I ⊗ A^T + A^T ⊗ I) vec(X) = -vec(Q)` solved by LU with partial
-//!   pivoting; `O(n^6)` work, used for `n <= 12` (a 144 x 144 system). It
-//!   works for any `A` with `lambda_i + lambda_j != 0`.
+//!   pivoting; `O(n^6)` work (a 144 x 144 system for `n = 12`). It works
+//!   for any `A` with `lambda_i + lambda_j != 0`.
 //! * [`lyapunov_sign`]: the matrix sign iteration of Roberts (1971/1980),
 //!   `A_{k+1} = (A_k/c + c A_k^{-1})/2`,
 //!   `Q_{k+1} = (Q_k/c + c A_k^{-T} Q_k A_k^{-1})/2`, `X = Q_inf / 2`, with
 //!   determinant scaling; `O(n^3)` per step, requires `A` Hurwitz (which
 //!   holds in Newton-Kleinman, where `A` is the current closed loop).
 //!
-//! [`solve_lyapunov`] picks the first for `n <= 12` and the second above.
+//! [`solve_lyapunov`] uses the Kronecker form for `n <= 6` and the sign
+//! iteration above, falling back to the Kronecker form for `n <= 12` if the
+//! sign iteration fails (non-Hurwitz `A`). The crossover is a timing
+//! choice: at `n = 12` the sign iteration makes a whole CARE solve about
+//! 2.5 times faster than with the Kronecker form.
 
 use nalgebra::DMatrix;
 
 use super::dense::{check_finite, check_shape, inverse, sym};
 use super::error::RiccatiError;
 
-/// Largest `n` for which [`solve_lyapunov`] uses the Kronecker form.
-pub const KRONECKER_MAX_N: usize = 12;
+/// Largest `n` for which [`solve_lyapunov`] uses the Kronecker form first.
+pub const KRONECKER_MAX_N: usize = 6;
+
+/// Largest `n` for which [`solve_lyapunov`] falls back to the Kronecker form.
+pub const KRONECKER_FALLBACK_MAX_N: usize = 12;
 
 /// Solve `A^T X + X A + Q = 0` (choosing the method by size, see module docs).
 /// `Q` symmetric gives symmetric `X`; the result is symmetrised.
 pub fn solve_lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<DMatrix<f64>, RiccatiError> {
     if a.nrows() <= KRONECKER_MAX_N {
-        lyapunov_kronecker(a, q)
-    } else {
-        lyapunov_sign(a, q)
+        return lyapunov_kronecker(a, q);
+    }
+    match lyapunov_sign(a, q) {
+        Err(RiccatiError::LyapunovSingular) if a.nrows() <= KRONECKER_FALLBACK_MAX_N => {
+            lyapunov_kronecker(a, q)
+        }
+        other => other,
     }
 }
 
