@@ -250,9 +250,10 @@ fn wrong_initial_estimate_converges() {
             *k as f64 * TS
         );
     }
-    let settle = last_bad.map_or(0, |k| k + 1) as f64 * TS;
+    // First instant from which the errors stay within 1 cm and 0.1 deg.
+    let settle = last_bad.map_or(1, |k| k + 2) as f64 * TS;
     println!(
-        "within 1 cm and 0.1 deg for good after {settle:.2} s; RMS error over the last 10 s: \
+        "within 1 cm and 0.1 deg for good from t = {settle:.2} s; RMS error over the last 10 s: \
          x_p {:.2e} m, sway {:.3} deg",
         (tail_x / (samples / 2) as f64).sqrt(),
         (tail_phi / (samples / 2) as f64).sqrt().to_degrees()

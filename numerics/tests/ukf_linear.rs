@@ -42,7 +42,8 @@ fn unscented_transform_is_exact_for_a_linear_map() {
         let cov = spd(&mut rng, n, 0.7);
         let a = randn(&mut rng, 3, n);
         let b = randn(&mut rng, 3, 1).column(0).into_owned();
-        let (ym, yc, xy) = unscented_transform(&mean, &cov, &params, |x| &a * x + &b).unwrap();
+        let ut = unscented_transform(&mean, &cov, &params, |x| &a * x + &b).unwrap();
+        let (ym, yc, xy) = (ut.mean, ut.covariance, ut.cross_covariance);
         let m_exact = &a * &mean + &b;
         let c_exact = &a * &cov * a.transpose();
         let x_exact = &cov * a.transpose();

@@ -44,6 +44,9 @@ const CACHE: usize = 4;
 /// Chord iterations before the full projection.
 const CHORD_ITERATIONS: usize = 12;
 
+/// Recently used positions with their QR factors.
+type QrCache = Vec<(DVector<f64>, Arc<QrProjection<f64>>)>;
+
 /// `[y, y']` on the constraint manifold of `model`.
 #[derive(Clone, Debug)]
 pub struct ConstraintManifold<M> {
@@ -51,7 +54,7 @@ pub struct ConstraintManifold<M> {
     /// Target of the position projection, `max |c_i(y)|` (m).
     pub projection_tol: f64,
     /// QR factors at recently used positions, newest last.
-    cache: RefCell<Vec<(DVector<f64>, Arc<QrProjection<f64>>)>>,
+    cache: RefCell<QrCache>,
 }
 
 impl<M: MultibodyModel> ConstraintManifold<M> {

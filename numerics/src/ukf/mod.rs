@@ -30,4 +30,4 @@ pub use error::UkfError;
 pub use filter::{Innovation, Ukf};
 pub use manifold::ConstraintManifold;
 pub use state_space::{Euclidean, StateSpace};
-pub use unscented::{unscented_transform, SigmaParams, SigmaWeights};
+pub use unscented::{unscented_transform, Moments, SigmaParams, SigmaWeights};

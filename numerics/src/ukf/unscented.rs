@@ -150,6 +150,17 @@ pub fn cholesky_lower(p: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     p.clone().cholesky().map(|c| c.unpack())
 }
 
+/// Moments from the unscented transform.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Moments {
+    /// Mean of `f(x)`.
+    pub mean: DVector<f64>,
+    /// Covariance of `f(x)`.
+    pub covariance: DMatrix<f64>,
+    /// Cross covariance of `x` and `f(x)`.
+    pub cross_covariance: DMatrix<f64>,
+}
+
 /// The unscented transform of `N(mean, cov)` through `f` in Euclidean
 /// coordinates: mean and covariance of `f(x)` and the cross covariance of
 /// `x` and `f(x)`.
@@ -158,7 +169,7 @@ pub fn unscented_transform<F>(
     cov: &DMatrix<f64>,
     params: &SigmaParams,
     mut f: F,
-) -> Result<(DVector<f64>, DMatrix<f64>, DMatrix<f64>), UkfError>
+) -> Result<Moments, UkfError>
 where
     F: FnMut(&DVector<f64>) -> DVector<f64>,
 {
@@ -182,5 +193,9 @@ where
         pxy.ger(wc, &off.column(i).into_owned(), &dy, 1.0);
     }
     symmetrise(&mut pyy);
-    Ok((ym, pyy, pxy))
+    Ok(Moments {
+        mean: ym,
+        covariance: pyy,
+        cross_covariance: pxy,
+    })
 }
