@@ -19,7 +19,7 @@ use mbs_numerics::cable_robot::{
 use mbs_numerics::maggi::{self, QrProjection};
 use mbs_numerics::model::MultibodyModel;
 use mbs_numerics::simulate::{SimSettings, Simulator};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
@@ -353,5 +353,4 @@ fn saved_state_restores_bit_for_bit() {
     );
     // A wrong length is refused, not misread.
     assert!(mbs_numerics::cable_robot::observer::ObserverState::from_slice(&flat[1..]).is_err());
-    let _ = DMatrix::<f64>::zeros(1, 1);
 }

@@ -160,7 +160,6 @@ fn rk4_propagation_matches_the_simulator() {
         v_x_p: 0.3,
         v_z_p: 0.0,
         omega_p: 0.1,
-        ..StartPose::default()
     };
     let (y0, yd0) = consistent_state(&model, &pose).unwrap();
     for substeps in [1, 2] {
