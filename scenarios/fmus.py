@@ -1,46 +1,133 @@
-"""Thin helpers to drive the packaged FMUs with fmpy's low-level API."""
+"""Thin helpers to drive the packaged FMUs with fmpy's low-level API.
+
+`Fmu` is one instance of an FMU with its variables addressed by name.
+`cosimulate` is the master of the co-simulation scenarios: it couples a
+plant and a controller instance the way `spec/scenarios.md` prescribes
+(controller first, then the plant, both over the same communication step).
+"""
 
 from __future__ import annotations
 
 import shutil
+from ctypes import c_double, c_int, c_uint
 from pathlib import Path
 
+import numpy as np
 from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
 ROOT = Path(__file__).resolve().parents[1]
 FMU_DIR = ROOT / "target" / "fmu"
+PLANT = "CableRobotPlant"
+CONTROLLER = "CableRobotController"
+
+H = 0.01  # communication step of every scenario, s (the controller's Ts)
+
+# The wiring of spec/scenarios.md: plant sensor outputs -> controller inputs
+# of the same names, controller commands -> plant inputs.
+SENSORS = ["s_meas", "l1_meas", "l2_meas", "F1_meas", "F2_meas", "acc_x_meas", "acc_z_meas", "omega_meas"]
+COMMANDS = ["u_s", "u_l1", "u_l2"]
+
+FMI2_WARNING = 1
+
+
+def fmu_path(name: str) -> Path:
+    return FMU_DIR / f"{name}.fmu"
 
 
 class Fmu:
-    """One instance of an FMU, with variables addressed by name."""
+    """One instance of an FMU, with variables addressed by name.
 
-    def __init__(self, name: str, instance: str | None = None, start: dict | None = None):
-        path = FMU_DIR / f"{name}.fmu"
+    `start` values are set in initialisation mode. With `initialize=False`
+    the instance is only instantiated (call `setup()`, `set()`, `enter()`,
+    `exit()` yourself, e.g. to see a refusal at exitInitializationMode).
+    `callbacks` are fmpy's `fmi2CallbackFunctions` (default: fmpy's printer).
+    """
+
+    def __init__(
+        self,
+        name: str,
+        instance: str | None = None,
+        start: dict | None = None,
+        *,
+        path: Path | str | None = None,
+        callbacks=None,
+        logging_on: bool = False,
+        initialize: bool = True,
+        start_time: float = 0.0,
+        unzipdir: str | None = None,
+    ):
+        path = Path(path) if path is not None else fmu_path(name)
         if not path.exists():
             raise SystemExit(f"{path} is missing: build it with `cargo xtask fmu`")
+        self.path = path
         self.md = read_model_description(str(path))
         self.vars = {v.name: v for v in self.md.modelVariables}
-        self.dir = extract(str(path))
+        self._own_dir = unzipdir is None
+        self.dir = unzipdir if unzipdir is not None else extract(str(path))
         self.slave = FMU2Slave(
             guid=self.md.guid,
             unzipDirectory=self.dir,
             modelIdentifier=self.md.coSimulation.modelIdentifier,
             instanceName=instance or name,
         )
-        self.slave.instantiate()
-        self.slave.setupExperiment(startTime=0.0)
+        self.slave.instantiate(callbacks=callbacks, loggingOn=logging_on)
+        self.closed = False
+        self._vr_cache: dict[tuple, list[int]] = {}
+        if initialize:
+            self.setup(start_time)
+            self.enter()
+            if start:
+                self.set(start)
+            self.exit()
+
+    # --- life cycle ------------------------------------------------------------
+
+    def setup(self, start_time: float = 0.0, stop_time: float | None = None) -> None:
+        self.slave.setupExperiment(startTime=start_time, stopTime=stop_time)
+
+    def enter(self) -> None:
         self.slave.enterInitializationMode()
-        if start:
-            self.set(start)
+
+    def exit(self) -> None:
         self.slave.exitInitializationMode()
+
+    def step(self, t: float, h: float) -> None:
+        self.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+
+    def close(self) -> None:
+        if self.closed:
+            return
+        self.closed = True
+        try:
+            self.slave.terminate()
+        except FMICallException:
+            pass  # not allowed after an error; freeing still is
+        self.slave.freeInstance()
+        if self._own_dir:
+            shutil.rmtree(self.dir, ignore_errors=True)
+
+    # --- variables -------------------------------------------------------------
+
+    def var(self, name: str):
+        try:
+            return self.vars[name]
+        except KeyError:
+            raise KeyError(f"{self.md.modelName} has no variable named {name!r}") from None
+
+    def vrs(self, names) -> list[int]:
+        key = tuple(names)
+        if key not in self._vr_cache:
+            self._vr_cache[key] = [self.var(n).valueReference for n in names]
+        return self._vr_cache[key]
 
     def set(self, values: dict) -> None:
         for name, value in values.items():
-            v = self.vars[name]
+            v = self.var(name)
             if v.type == "Real":
                 self.slave.setReal([v.valueReference], [float(value)])
-            elif v.type == "Integer":
+            elif v.type in ("Integer", "Enumeration"):
                 self.slave.setInteger([v.valueReference], [int(value)])
             elif v.type == "Boolean":
                 self.slave.setBoolean([v.valueReference], [bool(value)])
@@ -50,21 +137,167 @@ class Fmu:
     def get(self, names) -> dict:
         out = {}
         for name in names:
-            v = self.vars[name]
+            v = self.var(name)
             if v.type == "Real":
                 out[name] = self.slave.getReal([v.valueReference])[0]
-            elif v.type == "Integer":
+            elif v.type in ("Integer", "Enumeration"):
                 out[name] = self.slave.getInteger([v.valueReference])[0]
             elif v.type == "Boolean":
-                out[name] = self.slave.getBoolean([v.valueReference])[0]
+                out[name] = bool(self.slave.getBoolean([v.valueReference])[0])
             else:
                 out[name] = self.slave.getString([v.valueReference])[0]
         return out
 
-    def step(self, t: float, h: float) -> None:
-        self.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+    def get_reals(self, names) -> np.ndarray:
+        return np.array(self.slave.getReal(self.vrs(names)), dtype=float)
 
-    def close(self) -> None:
-        self.slave.terminate()
-        self.slave.freeInstance()
-        shutil.rmtree(self.dir, ignore_errors=True)
+    def set_reals(self, names, values) -> None:
+        self.slave.setReal(self.vrs(names), [float(x) for x in values])
+
+    def real_outputs(self) -> list[str]:
+        return [v.name for v in self.md.modelVariables if v.causality == "output" and v.type == "Real"]
+
+    # --- raw, low-overhead access for the master loop --------------------------
+
+    def raw(self, fname: str):
+        """The ctypes function `fname` of the loaded library (no Python wrapper)."""
+        return self.slave._functions[fname]
+
+
+class _Block:
+    """A fixed list of Real variables of one FMU with a reusable ctypes buffer."""
+
+    def __init__(self, fmu: Fmu, names, buffer=None):
+        self.fmu = fmu
+        self.names = list(names)
+        self.n = len(self.names)
+        self.vr = (c_uint * self.n)(*fmu.vrs(self.names))
+        self.buf = buffer if buffer is not None else (c_double * self.n)()
+        self.view = np.ctypeslib.as_array(self.buf) if self.n else np.empty(0)
+
+
+def _check(res: int, fname: str) -> None:
+    if res > FMI2_WARNING:
+        raise FMICallException(function=fname, status=res)
+
+
+def cosimulate(
+    plant: Fmu,
+    controller: Fmu,
+    t_end: float,
+    h: float = H,
+    plant_outputs=(),
+    controller_outputs=(),
+    events: dict | None = None,
+    t0: float = 0.0,
+) -> dict:
+    """Run the coupled system from t0 to t_end with communication step h.
+
+    At every communication point t_k the controller's inputs are set from the
+    plant's sensor outputs at t_k, the controller steps doStep(t_k, h), its
+    commands (held from t_k on) become the plant's inputs, the plant steps
+    doStep(t_k, h). So the command of the sample at t_k acts on [t_k, t_k+1)
+    with no extra delay.
+
+    `events` maps a step index k to a list of (fmu, {name: value}) set just
+    before the controller's step at t_k (e.g. manual commands).
+
+    Returns arrays named "t", the plant outputs (read at t_k after its inputs
+    u(t_k) are set, so direct-feedthrough outputs belong to u(t_k)) and the
+    controller outputs (read after its step at t_k: the command held over
+    [t_k, t_k+1) and what the sample at t_k computed); row k is t_k for
+    k = 0 .. n-1, where n = round((t_end - t0) / h).
+    """
+    n = int(round((t_end - t0) / h))
+    events = events or {}
+    # sensors: one buffer read from the plant and written into the controller
+    meas_p = _Block(plant, SENSORS)
+    meas_c = _Block(controller, SENSORS, buffer=meas_p.buf)
+    cmd_c = _Block(controller, COMMANDS)
+    cmd_p = _Block(plant, COMMANDS, buffer=cmd_c.buf)
+    rec_p = _Block(plant, plant_outputs)
+    rec_c = _Block(controller, controller_outputs)
+    out_p = np.empty((n, rec_p.n))
+    out_c = np.empty((n, rec_c.n))
+
+    pc, cc = plant.slave.component, controller.slave.component
+    p_get, p_set, p_step = plant.raw("fmi2GetReal"), plant.raw("fmi2SetReal"), plant.raw("fmi2DoStep")
+    c_get, c_set, c_step = controller.raw("fmi2GetReal"), controller.raw("fmi2SetReal"), controller.raw("fmi2DoStep")
+    yes = c_int(1)
+
+    for k in range(n):
+        t = t0 + k * h
+        for fmu, values in events.get(k, ()):
+            fmu.set(values)
+        _check(p_get(pc, meas_p.vr, 8, meas_p.buf), "fmi2GetReal (plant sensors)")
+        _check(c_set(cc, meas_c.vr, 8, meas_c.buf), "fmi2SetReal (controller sensors)")
+        _check(c_step(cc, c_double(t), c_double(h), yes), f"fmi2DoStep (controller, t = {t:.4f})")
+        _check(c_get(cc, cmd_c.vr, 3, cmd_c.buf), "fmi2GetReal (controller commands)")
+        if rec_c.n:
+            _check(c_get(cc, rec_c.vr, rec_c.n, rec_c.buf), "fmi2GetReal (controller outputs)")
+            out_c[k] = rec_c.view
+        _check(p_set(pc, cmd_p.vr, 3, cmd_p.buf), "fmi2SetReal (plant commands)")
+        if rec_p.n:
+            _check(p_get(pc, rec_p.vr, rec_p.n, rec_p.buf), "fmi2GetReal (plant outputs)")
+            out_p[k] = rec_p.view
+        _check(p_step(pc, c_double(t), c_double(h), yes), f"fmi2DoStep (plant, t = {t:.4f})")
+
+    r = {"t": t0 + h * np.arange(n)}
+    for i, name in enumerate(rec_p.names):
+        r[name] = out_p[:, i].copy()
+    for i, name in enumerate(rec_c.names):
+        key = name if name not in r else f"ctrl.{name}"
+        r[key] = out_c[:, i].copy()
+    return r
+
+
+def q_r_parameters(q, r) -> dict:
+    """The weights as the controller's parameters Q_LQR[i], R_LQR[j] (1-based)."""
+    p = {f"Q_LQR[{i + 1}]": float(v) for i, v in enumerate(q)}
+    p.update({f"R_LQR[{j + 1}]": float(v) for j, v in enumerate(r)})
+    return p
+
+
+def integral(t: np.ndarray, y: np.ndarray, h: float = H) -> float:
+    """Integral of a signal sampled at t_k and held over [t_k, t_k + h)."""
+    return float(np.sum(y) * h)
+
+
+def run_pair(
+    plant_params: dict,
+    controller_params: dict,
+    t_end: float,
+    plant_outputs=(),
+    controller_outputs=(),
+    h: float = H,
+    events=None,
+    callbacks=None,
+) -> dict:
+    """Instantiate plant and controller, couple them with `cosimulate`, free them.
+
+    `events` maps a time (s) to a dict of controller variables set from that
+    communication point on (e.g. `{0.0: {"u_s_manual": -0.5}}`). `callbacks`,
+    if given, is a function role -> fmi2CallbackFunctions ("plant",
+    "controller"), e.g. to capture the log messages.
+    """
+    cb = callbacks or (lambda role: None)
+    plant = Fmu(PLANT, "plant", start=plant_params, callbacks=cb("plant"))
+    try:
+        ctrl = Fmu(CONTROLLER, "controller", start=controller_params, callbacks=cb("controller"))
+        try:
+            ev = {int(round(t / h)): [(ctrl, v)] for t, v in (events or {}).items()}
+            return cosimulate(plant, ctrl, t_end, h, plant_outputs, controller_outputs, ev)
+        finally:
+            ctrl.close()
+    finally:
+        plant.close()
+
+
+def setup_matplotlib():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    plt.rcParams.update({"font.size": 8, "axes.grid": True, "grid.alpha": 0.3, "legend.fontsize": 7})
+    return plt
