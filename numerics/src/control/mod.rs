@@ -4,5 +4,9 @@
 //! `u = u_d - K(t) (x - x_d(t))`.
 
 pub mod lqr;
+pub mod two_dof;
 
 pub use lqr::{descriptor_lti, maggi_lti, maggi_ltv, GainTable, LqrError};
+pub use two_dof::{
+    ConfigError, ControllerConfig, ControllerOutputs, Mode, ReferenceSpec, TwoDofController,
+};
