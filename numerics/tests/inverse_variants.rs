@@ -8,7 +8,7 @@ use mbs_numerics::cable_robot::{
 use mbs_numerics::dual::jacobian;
 use mbs_numerics::equilibrium::static_equilibrium;
 use mbs_numerics::inverse::{solve_inverse, InverseError, InverseSettings, InverseTable};
-use mbs_numerics::model::{MultibodyModel, OutputModel};
+use mbs_numerics::model::OutputModel;
 use mbs_numerics::reference::{OutputTrajectory, RestToRest};
 use mbs_numerics::simulate::{SimSettings, Simulator};
 use nalgebra::DVector;
