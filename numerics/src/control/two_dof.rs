@@ -303,9 +303,16 @@ impl ControllerConfig {
                 ));
             }
         }
-        self.observer
-            .validate()
-            .map_err(|e| err("observer", e.to_string()))?;
+        self.observer.validate().map_err(|e| match e {
+            crate::ukf::UkfError::InvalidSetting { name, reason } => {
+                let name = match name {
+                    "alpha" | "beta" | "kappa" | "substeps" => format!("ukf_{name}"),
+                    other => other.to_string(),
+                };
+                err(name, reason)
+            }
+            other => err("observer", other.to_string()),
+        })?;
         Ok(())
     }
 }

@@ -1,0 +1,564 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="CableRobotController" guid="{25faf9d2-fca0-a341-e000-b331e49d7eb6}" description="Two-degree-of-freedom controller of the planar cable robot: servo-constraint feedforward, LQR on the Maggi/QR projection (LTI or LTV), descriptor LQR after Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman filter that uses the cable-force measurements. Samples at t = k Ts, zero-order hold, no direct feedthrough." version="0.1.0" license="MIT OR Apache-2.0" generationTool="cable-robot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="CableRobotController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" maxOutputDerivativeOrder="0"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232" offset="0.0"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232" offset="0.0"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal"/>
+    <Category name="logCalls" description="Every call of an FMI function, with its arguments"/>
+    <Category name="logAll" description="All messages"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stepSize="0.01"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="s_meas" valueReference="0" description="Sensor signal s_meas of the plant" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="l1_meas" valueReference="1" description="Sensor signal l1_meas of the plant" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="l2_meas" valueReference="2" description="Sensor signal l2_meas of the plant" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="F1_meas" valueReference="3" description="Sensor signal F1_meas of the plant" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="F2_meas" valueReference="4" description="Sensor signal F2_meas of the plant" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="acc_x_meas" valueReference="5" description="Sensor signal acc_x_meas of the plant" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="acc_z_meas" valueReference="6" description="Sensor signal acc_z_meas of the plant" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="omega_meas" valueReference="7" description="Sensor signal omega_meas of the plant" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="u_s_manual" valueReference="8" description="Command u_s applied while the controller is not active" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="u_l1_manual" valueReference="9" description="Command u_l1 applied while the controller is not active" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="u_l2_manual" valueReference="10" description="Command u_l2 applied while the controller is not active" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="u_s" valueReference="11" description="Command u_s actually sent (held between samples)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="u_l1" valueReference="12" description="Command u_l1 actually sent (held between samples)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="u_l2" valueReference="13" description="Command u_l2 actually sent (held between samples)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="u_s_ff" valueReference="14" description="Feedforward part u_d of u_s (servo-constraint inverse model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="u_l1_ff" valueReference="15" description="Feedforward part u_d of u_l1 (servo-constraint inverse model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="u_l2_ff" valueReference="16" description="Feedforward part u_d of u_l2 (servo-constraint inverse model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="s_est" valueReference="17" description="Estimated trolley position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="l1_est" valueReference="18" description="Estimated free length of cable 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="l2_est" valueReference="19" description="Estimated free length of cable 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="x_p_est" valueReference="20" description="Estimated platform centre of gravity, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="z_p_est" valueReference="21" description="Estimated platform centre of gravity, z (down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="delta_p_est" valueReference="22" description="Estimated platform rotation" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="v_s_est" valueReference="23" description="Estimated trolley velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="v_l1_est" valueReference="24" description="Estimated rate of cable length 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="v_l2_est" valueReference="25" description="Estimated rate of cable length 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="v_x_p_est" valueReference="26" description="Estimated platform velocity, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="v_z_p_est" valueReference="27" description="Estimated platform velocity, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="omega_p_est" valueReference="28" description="Estimated platform rotation rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="F1_est" valueReference="29" description="Estimated tension of cable 1 (Eq. 19)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="F2_est" valueReference="30" description="Estimated tension of cable 2 (Eq. 19)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="phi_est" valueReference="31" description="Estimated sway angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="s_d" valueReference="32" description="Desired trolley position (inverse model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="l1_d" valueReference="33" description="Desired free length of cable 1 (inverse model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="l2_d" valueReference="34" description="Desired free length of cable 2 (inverse model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="x_p_d" valueReference="35" description="Desired platform centre of gravity, x (inverse model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="z_p_d" valueReference="36" description="Desired platform centre of gravity, z (down) (inverse model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="delta_p_d" valueReference="37" description="Desired platform rotation (inverse model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="v_s_d" valueReference="38" description="Desired trolley velocity (inverse model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="v_l1_d" valueReference="39" description="Desired rate of cable length 1 (inverse model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="v_l2_d" valueReference="40" description="Desired rate of cable length 2 (inverse model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="v_x_p_d" valueReference="41" description="Desired platform velocity, x (inverse model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="v_z_p_d" valueReference="42" description="Desired platform velocity, z (inverse model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="omega_p_d" valueReference="43" description="Desired platform rotation rate (inverse model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="Ts" valueReference="44" description="Sample time; samples at t = k Ts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="t_on" valueReference="45" description="The controller is active when enable is true and t &gt;= t_on" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="x_p_d_start" valueReference="46" description="Reference start: platform x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="16.0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="z_p_d_start" valueReference="47" description="Reference start: platform z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="5.53"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="delta_p_d_start" valueReference="48" description="Reference start: platform rotation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="x_p_d_end" valueReference="49" description="Reference end: platform x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="16.0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="z_p_d_end" valueReference="50" description="Reference end: platform z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="5.53"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="delta_p_d_end" valueReference="51" description="Reference end: platform rotation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="t_ref_start" valueReference="52" description="Start of the rest-to-rest motion" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="t_ref_duration" valueReference="53" description="Duration of the degree-9 rest-to-rest law; 0: constant reference at the end values" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="ltv_horizon" valueReference="54" description="controller = 2: the differential Riccati equation is solved backwards from here (at least the end of the motion); the gain is held after it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="Q_LQR[1]" valueReference="55" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="Q_LQR[2]" valueReference="56" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="Q_LQR[3]" valueReference="57" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="Q_LQR[4]" valueReference="58" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="Q_LQR[5]" valueReference="59" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="Q_LQR[6]" valueReference="60" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="Q_LQR[7]" valueReference="61" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.1"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="Q_LQR[8]" valueReference="62" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.1"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="Q_LQR[9]" valueReference="63" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.1"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="Q_LQR[10]" valueReference="64" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="Q_LQR[11]" valueReference="65" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="Q_LQR[12]" valueReference="66" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="R_LQR[1]" valueReference="67" description="Diagonal input weight (the first len(u) are used)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="R_LQR[2]" valueReference="68" description="Diagonal input weight (the first len(u) are used)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="R_LQR[3]" valueReference="69" description="Diagonal input weight (the first len(u) are used)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="process_noise" valueReference="70" description="UKF process noise: spectral density of white acceleration noise per tangent coordinate (m2/s3)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.001"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="ukf_alpha" valueReference="71" description="Unscented transform: sigma-point spread alpha" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="ukf_beta" valueReference="72" description="Unscented transform: beta (2 for Gaussian)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.0"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="ukf_kappa" valueReference="73" description="Unscented transform: secondary scaling kappa" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="init_sigma_position" valueReference="74" description="Initial standard deviation of the estimate, tangent positions" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="init_sigma_velocity" valueReference="75" description="Initial standard deviation of the estimate, tangent velocities" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="sigma_encoder" valueReference="76" description="Standard deviation of the trolley and winch encoders (measurement noise model of the observer)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.0001"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="sigma_force" valueReference="77" description="Standard deviation of the cable force sensors (measurement noise model of the observer)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="sigma_acc" valueReference="78" description="Standard deviation of the IMU specific force (measurement noise model of the observer)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="0.02"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="sigma_gyro" valueReference="79" description="Standard deviation of the IMU rate (measurement noise model of the observer)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.002"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="m_p" valueReference="80" description="Platform mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="18.9"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="I_p" valueReference="81" description="Platform inertia about its centre of gravity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="2.5"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="m_s" valueReference="82" description="Trolley equivalent mass (reflected inertia of motor and gearbox)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="1000.0"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="m_w" valueReference="83" description="Equivalent mass of one winch at its cable" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="1000.0"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="k_s" valueReference="84" description="Trolley velocity-loop gain" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="20000.0"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="k_w" valueReference="85" description="Winch velocity-loop gain" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="20000.0"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="a" valueReference="86" description="Half spacing of the cable exits on the trolley" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="b" valueReference="87" description="Half spacing of the attachment points on the platform" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="h" valueReference="88" description="Height of the attachment points above the platform&apos;s centre of gravity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.18"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="g" valueReference="89" description="Gravity (acts in +z, z points down)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="d_x" valueReference="90" description="Viscous damping of the platform in x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="d_z" valueReference="91" description="Viscous damping of the platform in z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="d_delta" valueReference="92" description="Viscous damping of the platform rotation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="s_start" valueReference="93" description="Initial trolley position" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="16.0"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="x_p_start" valueReference="94" description="Initial platform x (centre of gravity)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="16.0"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="z_p_start" valueReference="95" description="Initial platform z (centre of gravity, z down)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="5.53"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="delta_p_start" valueReference="96" description="Initial platform rotation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="v_s_start" valueReference="97" description="Initial trolley velocity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="v_x_p_start" valueReference="98" description="Initial platform velocity in x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="v_z_p_start" valueReference="99" description="Initial platform velocity in z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="omega_p_start" valueReference="100" description="Initial platform rotation rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="controller" valueReference="0" description="0 feedforward only; 1 Maggi/QR LQR, LTI; 2 Maggi/QR LQR, LTV; 3 descriptor LQR (Bender and Laub), LTI; 4 ODE LQR in minimal coordinates (synchronous cables only)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="4" start="1"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="model_variant" valueReference="1" description="0 full model; 1 fixed trolley; 2 synchronous cables" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="ukf_substeps" valueReference="2" description="RK4 steps of the UKF prediction per sample" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="100" start="1"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="enable" valueReference="0" description="The controller may act (with t &gt;= t_on); otherwise the manual inputs are applied" causality="input" variability="discrete">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="hold_at_on" valueReference="1" description="Latch the estimated position at t_on as a constant reference (platform at rest below the trolley)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="use_force_sensors" valueReference="2" description="The observer uses the cable force measurements (algebraic variables)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="active" valueReference="3" description="The controller, not the manual input, set the current command" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="108"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
