@@ -28,7 +28,11 @@ fn outputs_have_no_direct_feedthrough() {
         .expect("an Outputs section");
     let unknowns = outputs.matches("<Unknown ").count();
     let independent = outputs.matches("dependencies=\"\"").count();
-    assert!(unknowns >= 42, "only {unknowns} outputs listed");
+    let declared = Controller::variables()
+        .iter()
+        .filter(|v| v.causality == fmi_export::Causality::Output)
+        .count();
+    assert_eq!(unknowns, declared, "every output is listed");
     assert_eq!(
         unknowns, independent,
         "every output is held between samples"
