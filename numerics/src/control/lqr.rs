@@ -207,6 +207,7 @@ fn riccati_gain(b: &DMatrix<f64>, r: &DMatrix<f64>, p: &DMatrix<f64>) -> DMatrix
 /// The design acts on the finite dynamics `xi` of the pencil, with
 /// consistent states `x = V xi + F u`; restricted to the `[y, y']` rows,
 /// `u = -K_r xi` becomes `u = -(I - G F_yv)^{-1} G x_yv`, `G = K_r V_yv^+`.
+#[allow(clippy::too_many_arguments)] // the reference point is five vectors
 pub fn descriptor_lti<M: MultibodyModel>(
     model: &M,
     y: &DVector<f64>,
