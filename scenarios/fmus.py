@@ -176,6 +176,15 @@ class _Block:
         self.view = np.ctypeslib.as_array(self.buf) if self.n else np.empty(0)
 
 
+def _slave(x) -> FMU2Slave:
+    """The FMU2Slave of an `Fmu` (or of any wrapper that keeps it as `.fmu`)."""
+    return x.slave if hasattr(x, "slave") else x.fmu
+
+
+def _raw(x, fname: str):
+    return _slave(x)._functions[fname]
+
+
 def _check(res: int, fname: str) -> None:
     if res > FMI2_WARNING:
         raise FMICallException(function=fname, status=res)
@@ -190,8 +199,12 @@ def cosimulate(
     controller_outputs=(),
     events: dict | None = None,
     t0: float = 0.0,
+    record_fed: bool = False,
 ) -> dict:
     """Run the coupled system from t0 to t_end with communication step h.
+
+    `plant` and `controller` are initialised instances (`Fmu`, or any object
+    with `vrs(names)`, `set(dict)` and the FMU2Slave as `.slave` or `.fmu`).
 
     At every communication point t_k the controller's inputs are set from the
     plant's sensor outputs at t_k, the controller steps doStep(t_k, h), its
@@ -206,7 +219,8 @@ def cosimulate(
     u(t_k) are set, so direct-feedthrough outputs belong to u(t_k)) and the
     controller outputs (read after its step at t_k: the command held over
     [t_k, t_k+1) and what the sample at t_k computed); row k is t_k for
-    k = 0 .. n-1, where n = round((t_end - t0) / h).
+    k = 0 .. n-1, where n = round((t_end - t0) / h). With `record_fed`, also
+    "fed" (n x 8): the sensor values exactly as set into the controller.
     """
     n = int(round((t_end - t0) / h))
     events = events or {}
@@ -219,10 +233,11 @@ def cosimulate(
     rec_c = _Block(controller, controller_outputs)
     out_p = np.empty((n, rec_p.n))
     out_c = np.empty((n, rec_c.n))
+    fed = np.empty((n, 8)) if record_fed else None
 
-    pc, cc = plant.slave.component, controller.slave.component
-    p_get, p_set, p_step = plant.raw("fmi2GetReal"), plant.raw("fmi2SetReal"), plant.raw("fmi2DoStep")
-    c_get, c_set, c_step = controller.raw("fmi2GetReal"), controller.raw("fmi2SetReal"), controller.raw("fmi2DoStep")
+    pc, cc = _slave(plant).component, _slave(controller).component
+    p_get, p_set, p_step = (_raw(plant, f) for f in ("fmi2GetReal", "fmi2SetReal", "fmi2DoStep"))
+    c_get, c_set, c_step = (_raw(controller, f) for f in ("fmi2GetReal", "fmi2SetReal", "fmi2DoStep"))
     yes = c_int(1)
 
     for k in range(n):
@@ -231,6 +246,8 @@ def cosimulate(
             fmu.set(values)
         _check(p_get(pc, meas_p.vr, 8, meas_p.buf), "fmi2GetReal (plant sensors)")
         _check(c_set(cc, meas_c.vr, 8, meas_c.buf), "fmi2SetReal (controller sensors)")
+        if fed is not None:
+            fed[k] = meas_p.view
         _check(c_step(cc, c_double(t), c_double(h), yes), f"fmi2DoStep (controller, t = {t:.4f})")
         _check(c_get(cc, cmd_c.vr, 3, cmd_c.buf), "fmi2GetReal (controller commands)")
         if rec_c.n:
@@ -248,6 +265,8 @@ def cosimulate(
     for i, name in enumerate(rec_c.names):
         key = name if name not in r else f"ctrl.{name}"
         r[key] = out_c[:, i].copy()
+    if fed is not None:
+        r["fed"] = fed
     return r
 
 

@@ -1,0 +1,346 @@
+"""The controller FMU as a file: validation, modelDescription.xml against the
+interface spec (names, causality, variability, units, defaults), outputs
+without direct feedthrough.
+
+This module also holds the fixtures and helpers that the other
+`test_controller_*` modules and `test_scenarios.py` import: the controller
+FMU is expected at ``target/fmu/CableRobotController.fmu`` (``cargo xtask
+fmu``); a missing FMU fails every test that needs it.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import zipfile
+from pathlib import Path
+
+import pytest
+
+from fmpy import extract, read_model_description
+from fmpy.validation import validate_fmu
+
+from conftest import (
+    FMU_PATH as PLANT_PATH,
+    PARAMETERS as PLANT_PARAMETERS,
+    REPO_ROOT,
+    SENSOR_OUTPUTS,
+    Plant,
+    variable_unit,
+)
+
+sys.path.insert(0, str(REPO_ROOT / "scenarios"))
+
+CONTROLLER_PATH = REPO_ROOT / "target/fmu/CableRobotController.fmu"
+
+# ---------------------------------------------------------------------------
+# The contract (spec/fmu-interface.md)
+# ---------------------------------------------------------------------------
+
+SENSORS = list(SENSOR_OUTPUTS)
+COMMANDS = ["u_s", "u_l1", "u_l2"]
+MANUAL = ["u_s_manual", "u_l1_manual", "u_l2_manual"]
+FEEDFORWARD = ["u_s_ff", "u_l1_ff", "u_l2_ff"]
+POS_UNITS = {"s": "m", "l1": "m", "l2": "m", "x_p": "m", "z_p": "m", "delta_p": "rad"}
+VEL_UNITS = {"v_s": "m/s", "v_l1": "m/s", "v_l2": "m/s", "v_x_p": "m/s", "v_z_p": "m/s", "omega_p": "rad/s"}
+ESTIMATES = {f"{n}_est": u for n, u in POS_UNITS.items()}
+ESTIMATES.update({f"{n}_est": u for n, u in VEL_UNITS.items() if n != "omega_p"})
+ESTIMATES.update({"F1_est": "N", "F2_est": "N", "phi_est": "rad"})
+# the rate of delta_p: "their velocities v_*_est" -- omega_p_est (the plant's
+# name) or v_delta_p_est
+RATE_ESTIMATE = ("omega_p_est", "v_delta_p_est")
+DESIRED = {f"{n}_d": u for n, u in {**POS_UNITS, **VEL_UNITS}.items()}
+REFERENCE = ["x_p_d_start", "z_p_d_start", "delta_p_d_start", "x_p_d_end", "z_p_d_end", "delta_p_d_end",
+             "t_ref_start", "t_ref_duration"]  # fmt: skip
+S3_Q = [1, 1, 1, 10, 10, 10, 0.1, 0.1, 0.1, 1, 1, 1]
+S3_R = [1, 1, 1]
+MODEL_PARAMETERS = ["m_p", "I_p", "m_s", "m_w", "k_s", "k_w", "a", "b", "h", "g", "d_x", "d_z", "d_delta"]
+START_POSE = ["s_start", "x_p_start", "z_p_start", "delta_p_start"]
+SIGMAS = ["sigma_encoder", "sigma_force", "sigma_acc", "sigma_gyro"]
+
+
+# ---------------------------------------------------------------------------
+# Fixtures shared by the controller modules (import them from here)
+# ---------------------------------------------------------------------------
+
+
+def require_controller() -> Path:
+    if not CONTROLLER_PATH.is_file():
+        pytest.fail(
+            f"CableRobotController FMU not found at {CONTROLLER_PATH.relative_to(REPO_ROOT)} "
+            "(build it with `cargo xtask fmu`)",
+            pytrace=False,
+        )
+    return CONTROLLER_PATH
+
+
+def require_plant() -> Path:
+    if not PLANT_PATH.is_file():
+        pytest.fail(
+            f"CableRobotPlant FMU not found at {PLANT_PATH.relative_to(REPO_ROOT)} (build it with `cargo xtask fmu`)",
+            pytrace=False,
+        )
+    return PLANT_PATH
+
+
+@pytest.fixture(scope="session")
+def controller_path() -> Path:
+    return require_controller()
+
+
+@pytest.fixture(scope="session")
+def controller_md(controller_path):
+    return read_model_description(str(controller_path))
+
+
+@pytest.fixture(scope="session")
+def controller_unzipdir(controller_path, tmp_path_factory):
+    return extract(str(controller_path), unzipdir=str(tmp_path_factory.mktemp("CableRobotController")))
+
+
+@pytest.fixture(scope="session")
+def plant_md():
+    return read_model_description(str(require_plant()))
+
+
+@pytest.fixture(scope="session")
+def plant_unzipdir(plant_md, tmp_path_factory):
+    return extract(str(PLANT_PATH), unzipdir=str(tmp_path_factory.mktemp("CableRobotPlantC")))
+
+
+@pytest.fixture
+def new_controller(controller_unzipdir, controller_md):
+    """Factory: an instantiated controller (conftest.Plant is a generic
+    FMU2Slave wrapper with log capture); every instance is freed after the test."""
+    created: list[Plant] = []
+
+    def factory(name=None, logging_on=False) -> Plant:
+        c = Plant(controller_unzipdir, controller_md, name=name or f"controller{len(created) + 1}",
+                  logging_on=logging_on)  # fmt: skip
+        created.append(c)
+        return c
+
+    yield factory
+    for c in created:
+        c.free()
+
+
+@pytest.fixture
+def new_pair(plant_unzipdir, plant_md, controller_unzipdir, controller_md):
+    """Factory: (plant, controller) initialised with the given parameters."""
+    created: list[Plant] = []
+
+    def factory(plant_params=None, controller_params=None, stop_time=None):
+        p = Plant(plant_unzipdir, plant_md, name=f"plant{len(created)}")
+        created.append(p)
+        c = Plant(controller_unzipdir, controller_md, name=f"controller{len(created)}")
+        created.append(c)
+        p.initialize(plant_params or {}, stop_time=stop_time)
+        c.initialize(controller_params or {}, stop_time=stop_time)
+        return p, c
+
+    yield factory
+    for x in created:
+        x.free()
+
+
+def q_r(q, r) -> dict:
+    p = {f"Q_LQR[{i + 1}]": float(v) for i, v in enumerate(q)}
+    p.update({f"R_LQR[{j + 1}]": float(v) for j, v in enumerate(r)})
+    return p
+
+
+def by_name(md):
+    return {v.name: v for v in md.modelVariables}
+
+
+def start_value(v):
+    if v.start is None:
+        return None
+    if v.type == "Boolean":
+        return v.start in (True, "true", "1", 1)
+    if v.type in ("Integer", "Enumeration"):
+        return int(v.start)
+    if v.type == "Real":
+        return float(v.start)
+    return v.start
+
+
+# ---------------------------------------------------------------------------
+# The file
+# ---------------------------------------------------------------------------
+
+
+def test_validate_fmu_reports_no_problems(controller_path):
+    problems = validate_fmu(str(controller_path))
+    assert problems == [], "fmpy.validate_fmu found problems:\n" + "\n".join(problems)
+
+
+def test_fmi_version_identifier_and_binary(controller_path, controller_md):
+    md = controller_md
+    assert md.fmiVersion == "2.0"
+    assert md.coSimulation is not None, "not a Co-Simulation FMU"
+    assert md.coSimulation.modelIdentifier == "CableRobotController"
+    with zipfile.ZipFile(controller_path) as zf:
+        names = zf.namelist()
+    assert "binaries/linux64/CableRobotController.so" in names
+
+
+def test_capability_flags(controller_md):
+    cs = controller_md.coSimulation
+    assert cs.canHandleVariableCommunicationStepSize
+    assert cs.canGetAndSetFMUstate
+    assert cs.canSerializeFMUstate
+    assert cs.canNotUseMemoryManagementFunctions
+
+
+def test_default_experiment_step_size(controller_md):
+    de = controller_md.defaultExperiment
+    assert de is not None and de.stepSize is not None
+    assert float(de.stepSize) == pytest.approx(0.01, rel=1e-12)
+
+
+def test_unit_definitions_with_degrees(controller_md):
+    units = {u.name: u for u in controller_md.unitDefinitions}
+    for name in ["m", "m/s", "rad", "rad/s", "N", "s"]:
+        assert name in units, f"unit {name!r} missing from UnitDefinitions (have {sorted(units)})"
+    assert any(d.name == "deg" for d in units["rad"].displayUnits), "unit 'rad' has no display unit 'deg'"
+
+
+# ---------------------------------------------------------------------------
+# Variables
+# ---------------------------------------------------------------------------
+
+
+def _check(v, name, causality, type_, unit=None, variabilities=None):
+    assert v is not None, f"variable {name!r} missing"
+    assert v.causality == causality, f"{name}: causality {v.causality!r}, expected {causality!r}"
+    assert v.type == type_ or (type_ == "Integer" and v.type == "Enumeration"), f"{name}: type {v.type}"
+    if variabilities:
+        assert v.variability in variabilities, f"{name}: variability {v.variability!r}, expected one of {variabilities}"
+    if unit is not None:
+        assert variable_unit(v) == unit, f"{name}: unit {variable_unit(v)!r}, expected {unit!r}"
+
+
+SIGNAL = ("continuous", "discrete")
+PARAM = ("fixed", "tunable")
+
+
+@pytest.mark.parametrize("name", SENSORS)
+def test_sensor_inputs(controller_md, name):
+    v = by_name(controller_md).get(name)
+    _check(v, name, "input", "Real", SENSOR_OUTPUTS[name], SIGNAL)
+
+
+def test_enable_and_manual_inputs(controller_md):
+    vs = by_name(controller_md)
+    _check(vs.get("enable"), "enable", "input", "Boolean", None, ("discrete",))
+    assert start_value(vs["enable"]) is True, "enable must start true"
+    for name in MANUAL:
+        _check(vs.get(name), name, "input", "Real", "m/s", SIGNAL)
+        assert start_value(vs[name]) == 0.0, f"{name} must start at 0"
+
+
+@pytest.mark.parametrize("name", COMMANDS + FEEDFORWARD)
+def test_command_outputs(controller_md, name):
+    _check(by_name(controller_md).get(name), name, "output", "Real", "m/s", SIGNAL)
+
+
+@pytest.mark.parametrize("name", sorted(ESTIMATES))
+def test_estimate_outputs(controller_md, name):
+    _check(by_name(controller_md).get(name), name, "output", "Real", ESTIMATES[name], SIGNAL)
+
+
+def test_rotation_rate_estimate(controller_md):
+    vs = by_name(controller_md)
+    present = [n for n in RATE_ESTIMATE if n in vs]
+    assert present, f"none of {RATE_ESTIMATE} is an output"
+    _check(vs[present[0]], present[0], "output", "Real", "rad/s", SIGNAL)
+
+
+@pytest.mark.parametrize("name", sorted(DESIRED))
+def test_desired_state_outputs(controller_md, name):
+    _check(by_name(controller_md).get(name), name, "output", "Real", DESIRED[name], SIGNAL)
+
+
+def test_angles_display_in_degrees(controller_md):
+    vs = by_name(controller_md)
+    for name in ["delta_p_est", "phi_est", "delta_p_d", "delta_p_d_end"]:
+        assert vs[name].displayUnit == "deg" or (
+            vs[name].declaredType is not None and vs[name].declaredType.displayUnit == "deg"
+        ), f"{name} has no display unit deg"
+
+
+def test_outputs_have_no_direct_feedthrough(controller_md):
+    outputs = {v.name for v in controller_md.modelVariables if v.causality == "output"}
+    listed = {u.variable.name: u.dependencies for u in controller_md.outputs}
+    assert outputs == set(listed), f"outputs missing from ModelStructure: {sorted(outputs - set(listed))}"
+    bad = [n for n, d in listed.items() if d is None or len(d) > 0]
+    assert not bad, f'outputs without dependencies="" (they would depend on the inputs): {sorted(bad)}'
+
+
+def test_controller_and_variant_parameters(controller_md):
+    vs = by_name(controller_md)
+    for name, default in [("controller", 1), ("model_variant", 0)]:
+        _check(vs.get(name), name, "parameter", "Integer", None, PARAM)
+        assert start_value(vs[name]) == default, f"{name}: default {vs[name].start}, expected {default}"
+    _check(vs.get("Ts"), "Ts", "parameter", "Real", "s", PARAM)
+    assert start_value(vs["Ts"]) == pytest.approx(0.01, rel=1e-12)
+    _check(vs.get("t_on"), "t_on", "parameter", "Real", "s", PARAM)
+    assert start_value(vs["t_on"]) == 0.0
+    _check(vs.get("hold_at_on"), "hold_at_on", "parameter", "Boolean", None, PARAM)
+    assert start_value(vs["hold_at_on"]) is False
+
+
+def test_enumerations_list_the_choices(controller_md):
+    """If controller / model_variant are enumerations, their items are 0..4 and 0..2."""
+    vs = by_name(controller_md)
+    for name, n in [("controller", 5), ("model_variant", 3)]:
+        v = vs[name]
+        if v.type == "Enumeration":
+            values = sorted(int(item.value) for item in v.declaredType.items)
+            assert values == list(range(n)), f"{name}: items {values}"
+
+
+def test_reference_parameters_default_to_the_plants_pose(controller_md):
+    vs = by_name(controller_md)
+    for name in REFERENCE:
+        _check(vs.get(name), name, "parameter", "Real", None, PARAM)
+    d = {n: start_value(vs[n]) for n in REFERENCE}
+    assert d["x_p_d_end"] == pytest.approx(16.0) and d["z_p_d_end"] == pytest.approx(5.53)
+    assert d["delta_p_d_end"] == pytest.approx(0.0)
+    constant = d["t_ref_duration"] == 0.0 or (
+        d["x_p_d_start"] == d["x_p_d_end"] and d["z_p_d_start"] == d["z_p_d_end"]
+        and d["delta_p_d_start"] == d["delta_p_d_end"]
+    )  # fmt: skip
+    assert constant, f"the default reference is not constant: {d}"
+
+
+def test_weights_default_to_scenario_s3(controller_md):
+    vs = by_name(controller_md)
+    for i, q in enumerate(S3_Q):
+        name = f"Q_LQR[{i + 1}]"
+        _check(vs.get(name), name, "parameter", "Real", None, PARAM)
+        assert start_value(vs[name]) == pytest.approx(q), f"{name}: default {vs[name].start}, expected {q}"
+    for j, r in enumerate(S3_R):
+        name = f"R_LQR[{j + 1}]"
+        _check(vs.get(name), name, "parameter", "Real", None, PARAM)
+        assert start_value(vs[name]) == pytest.approx(r), f"{name}: default {vs[name].start}, expected {r}"
+
+
+def test_observer_parameters(controller_md):
+    vs = by_name(controller_md)
+    for name in SIGMAS:
+        _check(vs.get(name), name, "parameter", "Real", PLANT_PARAMETERS[name][1], PARAM)
+        assert start_value(vs[name]) == pytest.approx(PLANT_PARAMETERS[name][0]), name
+    for name in ["ukf_alpha", "ukf_beta", "ukf_kappa"]:
+        _check(vs.get(name), name, "parameter", "Real", None, PARAM)
+        assert math.isfinite(start_value(vs[name]))
+
+
+@pytest.mark.parametrize("name", MODEL_PARAMETERS + START_POSE)
+def test_model_parameters_default_to_the_plants(controller_md, plant_md, name):
+    c, p = by_name(controller_md).get(name), by_name(plant_md)[name]
+    _check(c, name, "parameter", "Real", variable_unit(p), PARAM)
+    assert start_value(c) == start_value(p), f"{name}: controller {c.start}, plant {p.start}"
+
