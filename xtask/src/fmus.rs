@@ -61,7 +61,11 @@ pub fn shipped() -> Vec<Fmu> {
             fmu_plant::model_description_xml,
             fmu_plant::documentation_html,
         ),
-        Fmu::member("fmu-controller", fmu_controller::model_description_xml, fmu_controller::documentation_html),
+        Fmu::member(
+            "fmu-controller",
+            fmu_controller::model_description_xml,
+            fmu_controller::documentation_html,
+        ),
     ]
 }
 
