@@ -221,3 +221,23 @@ fn ltv_design_on_a_constant_trajectory_is_the_lti_design() {
         .fold(0.0, f64::max);
     assert!(jump < 1e-2 * k_lti.amax(), "gain jumps by {jump}");
 }
+
+#[test]
+fn riccati_on_the_redundant_coordinates_has_no_stabilising_solution() {
+    // The marginal modes normal to the constraint manifold are not
+    // controllable: the solver must refuse, not return a gain.
+    use mbs_numerics::linearise::linearise;
+    use mbs_numerics::riccati::care;
+    let p = CableRobotParams::default();
+    let m = CableRobot::new(p);
+    let (y0, _) = consistent_state(&m, &StartPose::default()).unwrap();
+    let z = DVector::from_vec(vec![16.0, 5.53, 0.0]);
+    let eq = static_equilibrium(&m, &z, &y0).unwrap();
+    let lin = linearise(&m, &maggi::join(&eq.y, &DVector::zeros(6)), &eq.u, 0.0);
+    let q = DMatrix::identity(12, 12);
+    let r = DMatrix::identity(3, 3);
+    let e = care(&lin.a, &lin.b, &q, &r, None).unwrap_err();
+    println!("full redundant system refused: {e}");
+    // On the tangent coordinates the same weights work.
+    assert!(maggi_lti(&m, &eq.y, &DVector::zeros(6), &eq.u, &q, &r).is_ok());
+}

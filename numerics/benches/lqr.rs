@@ -1,0 +1,77 @@
+//! The paper's real-time claim (217 us per 10 ms step for linearisation, QR
+//! decomposition and gain): linearise Eq. 9 of the full model at a new
+//! reference point, restrict it to the tangent space and solve the
+//! algebraic Riccati equation; and the whole LTV gain table of scenario S3.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use mbs_numerics::cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
+use mbs_numerics::control::{maggi_lti, maggi_ltv};
+use mbs_numerics::equilibrium::static_equilibrium;
+use mbs_numerics::inverse::{solve_inverse, InverseSettings};
+use mbs_numerics::reference::RestToRest;
+use nalgebra::{DMatrix, DVector};
+
+fn weights() -> (DMatrix<f64>, DMatrix<f64>) {
+    let q = [
+        1.0, 1.0, 1.0, 10.0, 10.0, 10.0, 0.1, 0.1, 0.1, 1.0, 1.0, 1.0,
+    ];
+    (
+        DMatrix::from_diagonal(&DVector::from_row_slice(&q)),
+        DMatrix::identity(3, 3),
+    )
+}
+
+fn lti_at_new_point(c: &mut Criterion) {
+    let m = CableRobot::new(CableRobotParams::default());
+    let (q, r) = weights();
+    let mut k = 0usize;
+    c.bench_function(
+        "LTI design at a new reference point (linearise, QR, CARE), full model",
+        |b| {
+            b.iter(|| {
+                // A different point every time: nothing can be reused.
+                k += 1;
+                let x = 16.0 + 1e-3 * (k % 1000) as f64;
+                let pose = StartPose {
+                    s: x,
+                    x_p: x + 0.01,
+                    ..StartPose::default()
+                };
+                let (y, _) = consistent_state(&m, &pose).unwrap();
+                let u = DVector::from_vec(vec![0.0, -0.0046, -0.0046]);
+                maggi_lti(&m, &y, &DVector::zeros(6), &u, &q, &r).unwrap()
+            })
+        },
+    );
+}
+
+fn ltv_table_s3(c: &mut Criterion) {
+    let m = CableRobot::new(CableRobotParams::default());
+    let (q, r) = weights();
+    let z0 = DVector::from_vec(vec![4.0, 4.0, 0.0]);
+    let zf = DVector::from_vec(vec![6.0, 6.0, 0.0]);
+    let guess = DVector::from_vec(vec![4.0, 3.82, 3.82, 4.0, 4.0, 0.0]);
+    let eq = static_equilibrium(&m, &z0, &guess).unwrap();
+    let table = solve_inverse(
+        &m,
+        &RestToRest::new(z0, zf, 0.0, 10.0),
+        &eq.y,
+        0.0,
+        20.0,
+        &InverseSettings::default(),
+    )
+    .unwrap();
+    let traj: Vec<_> = (0..table.len())
+        .map(|k| (table.y[k].clone(), table.yd[k].clone(), table.u[k].clone()))
+        .collect();
+    let mut group = c.benchmark_group("S3");
+    group.sample_size(10);
+    group.bench_function(
+        "LTV gain table 0-20 s on the 10 ms grid (DRE backwards)",
+        |b| b.iter(|| maggi_ltv(&m, &traj, 0.0, 0.01, &q, &r).unwrap()),
+    );
+    group.finish();
+}
+
+criterion_group!(benches, lti_at_new_point, ltv_table_s3);
+criterion_main!(benches);
