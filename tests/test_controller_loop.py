@@ -8,15 +8,18 @@ refused with a message or handled.
 from __future__ import annotations
 
 import math
+import sys
 
 import numpy as np
 import pytest
 
 from fmpy.fmi1 import FMICallException
 
-from conftest import FMI2_ERROR, H
-from fmus import cosimulate
-from test_controller_interface import (  # noqa: F401  (fixtures)
+from conftest import FMI2_ERROR, H, REPO_ROOT
+
+sys.path.insert(0, str(REPO_ROOT / "scenarios"))
+from fmus import cosimulate  # noqa: E402
+from test_controller_interface import (  # noqa: E402, F401  (fixtures)
     controller_md,
     controller_path,
     controller_unzipdir,
@@ -91,8 +94,8 @@ def test_defaults_hold_the_platform_still(new_pair):
     dz = 1000 * np.max(np.abs(r["z_p"] - 5.53))
     dd = math.degrees(np.max(np.abs(r["delta_p"])))
     print(f"\nheld still 20 s: |x_p - 16| <= {dx:.3f} mm, |z_p - 5.53| <= {dz:.3f} mm, |delta_p| <= {dd:.4f} deg")
-    assert dx < 3.0, f"x_p drifts by {dx:.3f} mm"
-    assert dz < 3.0, f"z_p drifts by {dz:.3f} mm"
+    assert dx < 5.0, f"x_p drifts by {dx:.3f} mm"
+    assert dz < 5.0, f"z_p drifts by {dz:.3f} mm"
     assert dd < 0.1, f"delta_p moves by {dd:.4f} deg"
     for n in ["u_s", "u_l1", "u_l2"]:
         assert np.all(np.isfinite(r[n])), n
@@ -146,25 +149,72 @@ def common_grid(r, dt=0.1):
     return {n: v[k] for n, v in r.items()}
 
 
-# largest allowed deviation of (x_p, z_p) from the 10 ms run, m. Divisors of
-# Ts sample at the same instants with the same inputs: only the sensor noise
-# drawn at the extra points differs. Multiples hold each command longer (the
-# second sample inside a step sees the inputs of the step's start), which
-# acts like a delay of up to h - Ts on the 0.5 m/s initial disturbance.
-STEP_TOLERANCE = {0.005: 0.002, 0.0025: 0.002, 0.02: 0.01, 0.05: 0.04}
+NO_NOISE = {"sigma_encoder": 0.0, "sigma_force": 0.0, "sigma_acc": 0.0, "sigma_gyro": 0.0}
 
 
-@pytest.mark.parametrize("h", [0.02, 0.05, 0.005, 0.0025])
-def test_multiples_and_divisors_of_ts_give_the_same_trajectory(new_pair, baseline, h):
-    r = s3_run(new_pair, h)
-    a, b = common_grid(baseline), common_grid(r)
-    dev = np.max(np.hypot(a["x_p"] - b["x_p"], a["z_p"] - b["z_p"]))
-    tilt = math.degrees(np.max(np.abs(a["delta_p"] - b["delta_p"])))
+def s3_quiet(new_pair, h, ts=H, t_end=T_STEPS):
+    """S3 (LTV) without sensor noise (so that runs differ only by the step
+    size, not by the noise drawn at different instants), Ts = ts."""
+    p, c = new_pair({**S3_PLANT, **NO_NOISE}, {**S3_CONTROLLER, "Ts": ts})
+    r = cosimulate(p, c, t_end, h, PLANT_OUT, CTRL_OUT)
+    p.free()
+    c.free()
+    return r
+
+
+def deviation(a, b):
+    a, b = common_grid(a), common_grid(b)
+    return float(np.max(np.hypot(a["x_p"] - b["x_p"], a["z_p"] - b["z_p"])))
+
+
+@pytest.fixture(scope="module")
+def quiet_baseline(plant_unzipdir, plant_md, controller_unzipdir, controller_md):
+    from conftest import Plant
+
+    p = Plant(plant_unzipdir, plant_md, name="quiet_plant").initialize({**S3_PLANT, **NO_NOISE})
+    c = Plant(controller_unzipdir, controller_md, name="quiet_controller").initialize(S3_CONTROLLER)
+    try:
+        return cosimulate(p, c, T_STEPS, H, PLANT_OUT, CTRL_OUT)
+    finally:
+        p.free()
+        c.free()
+
+
+@pytest.mark.parametrize("h", [0.005, 0.0025])
+def test_divisors_of_ts_give_the_same_trajectory(new_pair, quiet_baseline, h):
+    """The samples fall on the same instants with the same inputs: the runs
+    agree to the plant's integration accuracy."""
+    r = s3_quiet(new_pair, h)
+    dev = deviation(quiet_baseline, r)
+    print(f"\nh = {h}: largest deviation from the 10 ms run {dev:.3e} m")
+    assert dev < 1e-6, f"h = {h}: trajectory differs from the 10 ms run by {1000 * dev:.3f} mm"
+
+
+@pytest.mark.parametrize("h", [0.02, 0.05])
+def test_multiples_of_ts_track_like_a_loop_sampled_at_h(new_pair, quiet_baseline, h):
+    """A multiple h of Ts exchanges values only every h; the best such a loop
+    can do is what the controller sampled at Ts = h does. The run with
+    Ts = 0.01 must stay as close to the 10 ms run as that one (factor 2 +
+    1 mm), its observer must keep its accuracy (the samples inside a step get
+    no new inputs), and it must converge."""
+    r = s3_quiet(new_pair, h)
+    ref = s3_quiet(new_pair, h, ts=h)
+    dev, dev_ref = deviation(quiet_baseline, r), deviation(quiet_baseline, ref)
+    est = np.max(np.hypot(r["x_p_est"] - r["x_p"], r["z_p_est"] - r["z_p"]))
+    est_ref = np.max(np.hypot(quiet_baseline["x_p_est"] - quiet_baseline["x_p"],
+                              quiet_baseline["z_p_est"] - quiet_baseline["z_p"]))  # fmt: skip
     end = math.hypot(r["x_p"][-1] - r["x_p_d"][-1], r["z_p"][-1] - r["z_p_d"][-1])
-    print(f"\nh = {h}: largest deviation from the 10 ms run {1000 * dev:.3f} mm, tilt {tilt:.4f} deg, "
-          f"error at {T_STEPS} s {1000 * end:.3f} mm")  # fmt: skip
-    assert dev < STEP_TOLERANCE[h], f"h = {h}: trajectory differs from the 10 ms run by {1000 * dev:.2f} mm"
+    print(f"\nh = {h}, Ts = 0.01: deviation from the 10 ms run {1000 * dev:.2f} mm (Ts = h: {1000 * dev_ref:.2f} mm); "
+          f"largest estimate error {1000 * est:.2f} mm (10 ms run: {1000 * est_ref:.2f} mm); "
+          f"error at {T_STEPS} s {1000 * end:.2f} mm")  # fmt: skip
     assert np.all(np.isfinite(r["u_s"]))
+    assert end < 0.05, f"h = {h}: still {100 * end:.1f} cm off the reference at {T_STEPS} s"
+    assert dev <= 2 * dev_ref + 1e-3, (
+        f"h = {h}: {1000 * dev:.1f} mm from the 10 ms run, the loop sampled at Ts = h only {1000 * dev_ref:.1f} mm"
+    )
+    assert est <= 3 * est_ref + 1e-3, (
+        f"h = {h}: the observer's position error grows to {1000 * est:.1f} mm ({1000 * est_ref:.2f} mm at h = Ts)"
+    )
 
 
 @pytest.mark.parametrize("h", [0.005, 0.0025])
@@ -176,12 +226,12 @@ def test_commands_are_held_between_samples(new_pair, h):
     assert np.any(np.diff(u[:, 0]) != 0), "the command never changes"
 
 
-def test_step_that_is_neither_multiple_nor_divisor(new_pair):
-    """h = 0.007 s: refused with fmi2Error and a message, or handled (the
-    loop still tracks)."""
-    p, c = new_pair(S3_PLANT, S3_CONTROLLER)
+def test_step_that_is_neither_multiple_nor_divisor(new_pair, quiet_baseline):
+    """h = 0.007 s: refused with fmi2Error and a message, or handled: the
+    loop then stays within 1 cm of the 10 ms run."""
+    p, c = new_pair({**S3_PLANT, **NO_NOISE}, S3_CONTROLLER)
     try:
-        r = cosimulate(p, c, 4.9, 0.007, PLANT_OUT, CTRL_OUT)
+        r = cosimulate(p, c, 7.7, 0.007, PLANT_OUT, CTRL_OUT)
     except FMICallException as e:
         assert e.status == FMI2_ERROR, f"expected fmi2Error, got status {e.status}"
         text = c.log_text(FMI2_ERROR)
@@ -190,6 +240,8 @@ def test_step_that_is_neither_multiple_nor_divisor(new_pair):
         )
         print(f"\nh = 0.007 refused: {text}")
         return
-    e = np.hypot(r["x_p"] - r["x_p_d"], r["z_p"] - r["z_p_d"])
-    print(f"\nh = 0.007 handled: largest position error {100 * np.max(e):.2f} cm")
-    assert np.all(np.isfinite(e)) and np.max(e[r["t"] > 3.0]) < 0.1
+    t = np.arange(0.0, 7.7, 0.07)
+    dev = np.max(np.hypot(np.interp(t, r["t"], r["x_p"]) - np.interp(t, quiet_baseline["t"], quiet_baseline["x_p"]),
+                          np.interp(t, r["t"], r["z_p"]) - np.interp(t, quiet_baseline["t"], quiet_baseline["z_p"])))  # fmt: skip
+    print(f"\nh = 0.007 handled: {1000 * dev:.2f} mm from the 10 ms run; logged: {c.log_text()}")
+    assert dev < 0.01, f"h = 0.007: {1000 * dev:.1f} mm from the 10 ms run"

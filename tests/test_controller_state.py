@@ -8,12 +8,16 @@ controller alone, so that any difference comes from the controller.
 
 from __future__ import annotations
 
+import sys
+
 import numpy as np
 import pytest
 
-from conftest import H
-from fmus import cosimulate
-from test_controller_interface import (  # noqa: F401  (fixtures)
+from conftest import H, REPO_ROOT
+
+sys.path.insert(0, str(REPO_ROOT / "scenarios"))
+from fmus import cosimulate  # noqa: E402
+from test_controller_interface import (  # noqa: E402, F401  (fixtures)
     SENSORS,
     controller_md,
     controller_path,
@@ -23,7 +27,7 @@ from test_controller_interface import (  # noqa: F401  (fixtures)
     plant_md,
     plant_unzipdir,
 )
-from test_controller_loop import S3_CONTROLLER, S3_PLANT
+from test_controller_loop import S3_CONTROLLER, S3_PLANT  # noqa: E402
 
 K1 = 100  # state taken at t = 1 s
 N = 100  # steps compared after it
