@@ -86,7 +86,7 @@ def metrics(runs: dict) -> list[tuple[str, str, str]]:
     if len(runs) == 2:
         a, b = runs.values()
         diff = float(np.max(np.abs(deg(a["delta_p"]) - deg(b["delta_p"]))))
-        rows.append(("largest delta_p difference of the two", f"{diff:.3f} deg", "small (paper: nearly similar results)"))
+        rows.append(("largest delta_p difference of the two", f"{diff:.1e} deg", "small (paper: nearly similar results)"))
     return rows
 
 

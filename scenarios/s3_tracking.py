@@ -99,6 +99,13 @@ def cost(r: dict, h: float = H) -> float:
     return integral(r["t"], dx**2 @ np.array(Q, float) + du**2 @ np.array(R, float), h)
 
 
+def feedback_rms(r: dict, t0: float, t1: float) -> float:
+    """RMS over [t0, t1) of |u - u_d| (the feedback part of the commands), m/s."""
+    m = (r["t"] >= t0 - 1e-9) & (r["t"] < t1 - 1e-9)
+    du2 = sum((r[n][m] - r[f][m]) ** 2 for n, f in zip(COMMANDS, FEEDFORWARD))
+    return float(np.sqrt(np.mean(du2)))
+
+
 def summary(r: dict) -> dict:
     e = position_error(r)
     late = r["t"] >= 15.0 - 1e-9
@@ -108,10 +115,8 @@ def summary(r: dict) -> dict:
         "J": cost(r),
         "tilt": math.degrees(float(np.max(np.abs(r["delta_p"] - r["delta_p_d"])))),
         "final": (float(r["x_p"][-1]), float(r["z_p"][-1])),
-        "feedback_share": float(
-            np.sqrt(np.mean(sum((r[n] - r[f]) ** 2 for n, f in zip(COMMANDS, FEEDFORWARD))))
-            / max(1e-12, np.sqrt(np.mean(sum(r[f] ** 2 for f in FEEDFORWARD))))
-        ),
+        "fb_early": feedback_rms(r, 0.0, 5.0),
+        "fb_late": feedback_rms(r, 5.0, T_END),
     }
 
 
@@ -125,7 +130,7 @@ def metrics(runs: dict) -> list[tuple[str, str, str]]:
             (f"{label}: largest e 15-20 s", f"{1000 * m['late']:.3f} mm", x["late"]),
             (f"{label}: J", f"{m['J']:.3f}", x["J"]),
             (f"{label}: largest tilt error", f"{m['tilt']:.2f} deg", x["tilt"]),
-            (f"{label}: RMS feedback / RMS feedforward", f"{m['feedback_share']:.3f}", "small (most of u is u_d)" if label != "feedforward only" else "0"),
+            (f"{label}: RMS of u - u_d, 0-5 s / 5-20 s", f"{m['fb_early']:.4f} / {m['fb_late']:.4f} m/s", "feedback visible only in the first seconds" if label != "feedforward only" else "0 / 0"),
         ]  # fmt: skip
     if "LTI" in s and "LTV" in s:
         rows.append(("J(LTV) / J(LTI)", f"{s['LTV']['J'] / s['LTI']['J']:.3f}", "0.921 (< 1)"))
