@@ -9,4 +9,4 @@ pub mod blocks;
 pub mod units;
 
 pub use blocks::{ModelParameterBlock, SigmaBlock, StartPoseBlock};
-pub use units::units;
+pub use units::{model_info, units};

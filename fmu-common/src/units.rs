@@ -22,3 +22,15 @@ pub fn units() -> Vec<Unit> {
         Unit::new("J").kg(1).m(2).s(-2),
     ]
 }
+
+/// The model information both FMUs share: version, licence, tool, the
+/// 10 ms default step and the units.
+pub fn model_info(identifier: &str, description: &str) -> fmi_export::ModelInfo {
+    fmi_export::ModelInfo::new(identifier, identifier)
+        .describe(description)
+        .version(env!("CARGO_PKG_VERSION"))
+        .license("MIT OR Apache-2.0")
+        .generation_tool(concat!("cable-robot-fmu ", env!("CARGO_PKG_VERSION")))
+        .default_experiment(0.0, None, None, Some(0.01))
+        .units(units())
+}

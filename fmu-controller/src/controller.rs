@@ -110,19 +110,14 @@ fn write_outputs(ctrl: &TwoDofController, store: &mut Store) {
 
 impl CoSimModel for Controller {
     fn info() -> ModelInfo {
-        ModelInfo::new("CableRobotController", "CableRobotController")
-            .describe(
-                "Two-degree-of-freedom controller of the planar cable robot: servo-constraint \
+        fmu_common::model_info(
+            "CableRobotController",
+            "Two-degree-of-freedom controller of the planar cable robot: servo-constraint \
                  feedforward, LQR on the Maggi/QR projection (LTI or LTV), descriptor LQR after \
                  Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman \
                  filter that uses the cable-force measurements. Samples at t = k Ts, \
                  zero-order hold, no direct feedthrough.",
-            )
-            .version(env!("CARGO_PKG_VERSION"))
-            .license("MIT OR Apache-2.0")
-            .generation_tool(concat!("cable-robot-fmu ", env!("CARGO_PKG_VERSION")))
-            .default_experiment(0.0, None, None, Some(0.01))
-            .units(fmu_common::units())
+        )
     }
 
     fn variables() -> Vec<Variable> {

@@ -163,18 +163,13 @@ impl Running {
 
 impl CoSimModel for Plant {
     fn info() -> ModelInfo {
-        ModelInfo::new("CableRobotPlant", "CableRobotPlant")
-            .describe(
+        fmu_common::model_info(
+            "CableRobotPlant",
                 "Planar cable robot (trolley, two winches, platform) as an index-3 DAE in redundant \
                  coordinates, integrated through Maggi's formulation with a QR decomposition of the \
                  constraint Jacobian; cable tensions from the reaction forces; noisy encoders, force \
                  sensors and IMU.",
-            )
-            .version(env!("CARGO_PKG_VERSION"))
-            .license("MIT OR Apache-2.0")
-            .generation_tool(concat!("cable-robot-fmu ", env!("CARGO_PKG_VERSION")))
-            .default_experiment(0.0, None, None, Some(0.01))
-            .units(fmu_common::units())
+        )
     }
 
     fn variables() -> Vec<Variable> {
