@@ -166,8 +166,12 @@ impl CoSimModel for Controller {
         let z = SensorReadings::from_array(std::array::from_fn(|i| store.real(MEAS + i as u32)));
         let enable = store.boolean(ENABLE);
         let manual = three(store, MANUAL);
-        // Every sample instant t_k in [t, t + h).
+        // Every sample instant t_k in [t, t + h). The plant receives one
+        // command per communication step, so only the first sample of a
+        // step takes the readings and sets the command; later ones inside
+        // the same step advance the filter with that command held.
         let eps = 1e-9 * ts;
+        let mut fresh = true;
         while ctrl.next_sample_time() < t + h - eps {
             let tk = ctrl.next_sample_time();
             if tk < t - eps {
@@ -175,8 +179,13 @@ impl CoSimModel for Controller {
                     "fmi2DoStep: the sample at t = {tk} s was skipped (the step started at t = {t} s)"
                 )));
             }
-            ctrl.sample(tk, &z, enable, manual)
+            let readings = fresh.then_some(&z);
+            ctrl.sample(tk, readings, enable, manual)
                 .map_err(ModelError::new)?;
+            fresh = false;
+            if let Some(why) = ctrl.take_rejection() {
+                log.warning("logStatusWarning", format!("fmi2DoStep: {why}"));
+            }
         }
         write_outputs(ctrl, store);
         Ok(())

@@ -178,7 +178,8 @@ pub fn project_onto_manifold<M: MultibodyModel>(
         if !res.is_finite() {
             break;
         }
-        if res <= tol {
+        // Relative to the coordinates' size: round-off limits |c| to that.
+        if res <= tol * (1.0 + y.amax()) {
             let qr = QrProjection::new(&model.constraint_jacobian(y));
             let v = &qr.q1.transpose() * &*yd;
             *yd -= &qr.q1 * v;

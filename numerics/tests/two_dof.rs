@@ -62,7 +62,7 @@ fn s3_error(mode: Mode) -> f64 {
         let exact = exact_readings(&model.p, &sim.y, &sim.yd, &r.ydd, &r.lambda).to_array();
         let n = noise.sample();
         let z = SensorReadings::from_array(std::array::from_fn(|i| exact[i] + n[i]));
-        ctrl.sample(t, &z, true, [0.0; 3]).unwrap();
+        ctrl.sample(t, Some(&z), true, [0.0; 3]).unwrap();
         let out = ctrl.outputs();
         u = DVector::from_row_slice(&out.u);
         if t >= 15.0 {
@@ -115,4 +115,26 @@ fn impossible_configurations_name_the_parameter() {
     cfg.reference.z_end = [6.0, -3.0, 0.0];
     let e = TwoDofController::new(cfg).unwrap_err();
     assert!(e.name.contains("z_p_d_end"), "{e}");
+}
+
+#[test]
+fn unconnected_sensors_reading_zero_are_refused() {
+    // A master that has not yet propagated the plant's outputs feeds zeros.
+    let cfg = s3_config(Mode::MaggiLti);
+    let mut ctrl = TwoDofController::new(cfg).unwrap();
+    let zeros = SensorReadings::default();
+    ctrl.sample(0.0, Some(&zeros), true, [0.0; 3]).unwrap();
+    let why = ctrl.take_rejection().expect("zeros are refused");
+    assert!(why.contains("t = 0 s"), "{why}");
+    let out = ctrl.outputs();
+    assert!(
+        (out.y_est[0] - 4.0).abs() < 1e-6,
+        "estimate kept: s = {}",
+        out.y_est[0]
+    );
+    assert!(
+        out.u.iter().all(|u| u.abs() < 0.1),
+        "no wild command: {:?}",
+        out.u
+    );
 }

@@ -193,7 +193,17 @@ pub struct TwoDofController {
     /// Outputs latched at `t_on` (when `hold_at_on`).
     latched: Option<Vec<f64>>,
     out: ControllerOutputs,
+    /// Consecutive refused readings.
+    rejected: u32,
+    /// Why the last readings were refused (reported once).
+    rejection: Option<String>,
 }
+
+/// Gate of the normalised innovation squared (8 readings): far beyond any
+/// chi-square quantile, so only gross outliers are refused.
+pub const NIS_GATE: f64 = 1.0e3;
+/// Refusals in a row after which readings are taken regardless.
+pub const MAX_REJECTED: u32 = 10;
 
 fn diag(v: &[f64]) -> DMatrix<f64> {
     DMatrix::from_diagonal(&DVector::from_row_slice(v))
@@ -479,6 +489,8 @@ impl TwoDofController {
             samples: 0,
             latched: None,
             out: ControllerOutputs::default(),
+            rejected: 0,
+            rejection: None,
         };
         c.refresh_outputs(c.config.t0);
         Ok(c)
@@ -544,21 +556,28 @@ impl TwoDofController {
     }
 
     /// One sample at `t`: filter the readings, then compute the command
-    /// that holds until the next sample.
+    /// that holds until the next sample. `None`: no new readings and no new
+    /// command (the master exchanges values less often than `Ts`); the
+    /// filter only predicts with the command held, so a held reading is not
+    /// counted twice.
     pub fn sample(
         &mut self,
         t: f64,
-        z: &SensorReadings,
+        z: Option<&SensorReadings>,
         enable: bool,
         manual: [f64; 3],
     ) -> Result<(), String> {
         let applied = DVector::from_row_slice(&self.out.u);
-        let res = if self.samples == 0 {
-            self.observer.update(&applied, z)
-        } else {
-            self.observer.step(&applied, z)
+        let at = |e: crate::ukf::UkfError| format!("observer at t = {t} s: {e}");
+        if self.samples > 0 {
+            self.observer.predict(&applied).map_err(at)?;
+        }
+        let Some(z) = z else {
+            // The outputs stay those of the sample that set the command.
+            self.samples += 1;
+            return Ok(());
         };
-        res.map_err(|e| format!("observer at t = {t} s: {e}"))?;
+        self.correct(t, &applied, z).map_err(at)?;
         self.samples += 1;
         let active = enable && t >= self.config.t_on - 1e-9 * self.config.ts;
         if active && self.config.hold_at_on && self.latched.is_none() {
@@ -573,6 +592,41 @@ impl TwoDofController {
             manual
         };
         Ok(())
+    }
+
+    /// The filter's correction, refusing gross outliers: readings whose
+    /// normalised innovation squared exceeds [`NIS_GATE`] (a sensor that is
+    /// not connected yet reads 0, which would throw the estimate off the
+    /// robot). After [`MAX_REJECTED`] refusals in a row the readings are
+    /// taken, so a real change of the plant is followed.
+    fn correct(
+        &mut self,
+        t: f64,
+        u: &DVector<f64>,
+        z: &SensorReadings,
+    ) -> Result<(), crate::ukf::UkfError> {
+        let before = self.observer.save_state();
+        self.observer.update(u, z)?;
+        let nis = self
+            .observer
+            .last_innovation()
+            .map(|i| i.nis())
+            .unwrap_or(0.0);
+        if !(nis <= NIS_GATE) && self.rejected < MAX_REJECTED {
+            self.observer.restore_state(&before)?;
+            self.rejected += 1;
+            self.rejection = Some(format!(
+                "sensor readings at t = {t} s refused as implausible (normalised innovation {nis:.3e} > {NIS_GATE:e}); the estimate is predicted instead"
+            ));
+        } else {
+            self.rejected = 0;
+        }
+        Ok(())
+    }
+
+    /// The reason the last readings were refused, once.
+    pub fn take_rejection(&mut self) -> Option<String> {
+        self.rejection.take()
     }
 
     /// `u = u_d - K (x_hat - x_d)` on the design's coordinates.
@@ -603,6 +657,7 @@ impl TwoDofController {
         v.push(self.samples as f64);
         v.extend_from_slice(&self.out.u);
         v.push(if self.out.active { 1.0 } else { 0.0 });
+        v.push(self.rejected as f64);
         match &self.latched {
             Some(z) => {
                 v.push(1.0);
@@ -616,11 +671,11 @@ impl TwoDofController {
     /// Restore what [`TwoDofController::save_state`] wrote.
     pub fn restore_state(&mut self, v: &[f64]) -> Result<(), String> {
         let n = ObserverState::LEN;
-        if v.len() != n + 9 {
+        if v.len() != n + 10 {
             return Err(format!(
                 "controller state has {} numbers, expected {}",
                 v.len(),
-                n + 9
+                n + 10
             ));
         }
         let obs = ObserverState::from_slice(&v[..n]).map_err(|e| e.to_string())?;
@@ -628,8 +683,12 @@ impl TwoDofController {
         if !(samples >= 0.0 && samples.fract() == 0.0) {
             return Err(format!("sample counter {samples} is not a count"));
         }
-        let latched = if v[n + 5] == 1.0 {
-            Some([v[n + 6], v[n + 7], v[n + 8]])
+        let rejected = v[n + 5];
+        if !(rejected >= 0.0 && rejected.fract() == 0.0 && rejected <= MAX_REJECTED as f64) {
+            return Err(format!("refusal counter {rejected} is out of range"));
+        }
+        let latched = if v[n + 6] == 1.0 {
+            Some([v[n + 7], v[n + 8], v[n + 9]])
         } else {
             None
         };
@@ -650,6 +709,8 @@ impl TwoDofController {
         self.samples = samples as u64;
         self.out.u = [v[n + 1], v[n + 2], v[n + 3]];
         self.out.active = v[n + 4] == 1.0;
+        self.rejected = rejected as u32;
+        self.rejection = None;
         let t = if self.samples == 0 {
             self.config.t0
         } else {
