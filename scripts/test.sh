@@ -14,7 +14,8 @@ cargo xtask fmu
 cargo xtask check-xml
 
 echo "== Rust tests"
-cargo test --workspace --quiet
+# Release profile: shares the compiled dependencies with the FMU build above.
+cargo test --workspace --release --quiet
 
 echo "== fmpy tests"
 .venv/bin/python -m pytest -q tests
