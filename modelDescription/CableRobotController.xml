@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CableRobotController" guid="{25faf9d2-fca0-a341-e000-b331e49d7eb6}" description="Two-degree-of-freedom controller of the planar cable robot: servo-constraint feedforward, LQR on the Maggi/QR projection (LTI or LTV), descriptor LQR after Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman filter that uses the cable-force measurements. Samples at t = k Ts, zero-order hold, no direct feedthrough." version="0.1.0" license="MIT OR Apache-2.0" generationTool="cable-robot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CableRobotController" guid="{eee6da47-18b5-c64e-d016-1dc8c389d9c6}" description="Two-degree-of-freedom controller of the planar cable robot: servo-constraint feedforward, LQR on the Maggi/QR projection (LTI or LTV), descriptor LQR after Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman filter that uses the cable-force measurements. Samples at t = k Ts, zero-order hold, no direct feedthrough." version="0.1.0" license="MIT OR Apache-2.0" generationTool="cable-robot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CableRobotController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -99,135 +99,135 @@
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="u_s" valueReference="11" description="Command u_s actually sent (held between samples)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u_s" valueReference="11" description="Command u_s actually sent (held between samples)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="u_l1" valueReference="12" description="Command u_l1 actually sent (held between samples)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u_l1" valueReference="12" description="Command u_l1 actually sent (held between samples)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="u_l2" valueReference="13" description="Command u_l2 actually sent (held between samples)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u_l2" valueReference="13" description="Command u_l2 actually sent (held between samples)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="u_s_ff" valueReference="14" description="Feedforward part u_d of u_s (servo-constraint inverse model)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u_s_ff" valueReference="14" description="Feedforward part u_d of u_s (servo-constraint inverse model)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="u_l1_ff" valueReference="15" description="Feedforward part u_d of u_l1 (servo-constraint inverse model)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u_l1_ff" valueReference="15" description="Feedforward part u_d of u_l1 (servo-constraint inverse model)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="u_l2_ff" valueReference="16" description="Feedforward part u_d of u_l2 (servo-constraint inverse model)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u_l2_ff" valueReference="16" description="Feedforward part u_d of u_l2 (servo-constraint inverse model)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="s_est" valueReference="17" description="Estimated trolley position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_est" valueReference="17" description="Estimated trolley position" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="l1_est" valueReference="18" description="Estimated free length of cable 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="l1_est" valueReference="18" description="Estimated free length of cable 1" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="l2_est" valueReference="19" description="Estimated free length of cable 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="l2_est" valueReference="19" description="Estimated free length of cable 2" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="x_p_est" valueReference="20" description="Estimated platform centre of gravity, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_p_est" valueReference="20" description="Estimated platform centre of gravity, x" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="z_p_est" valueReference="21" description="Estimated platform centre of gravity, z (down)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_p_est" valueReference="21" description="Estimated platform centre of gravity, z (down)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="delta_p_est" valueReference="22" description="Estimated platform rotation" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="delta_p_est" valueReference="22" description="Estimated platform rotation" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="v_s_est" valueReference="23" description="Estimated trolley velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_s_est" valueReference="23" description="Estimated trolley velocity" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="v_l1_est" valueReference="24" description="Estimated rate of cable length 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_l1_est" valueReference="24" description="Estimated rate of cable length 1" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="v_l2_est" valueReference="25" description="Estimated rate of cable length 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_l2_est" valueReference="25" description="Estimated rate of cable length 2" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="v_x_p_est" valueReference="26" description="Estimated platform velocity, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_x_p_est" valueReference="26" description="Estimated platform velocity, x" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="v_z_p_est" valueReference="27" description="Estimated platform velocity, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_z_p_est" valueReference="27" description="Estimated platform velocity, z" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="omega_p_est" valueReference="28" description="Estimated platform rotation rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega_p_est" valueReference="28" description="Estimated platform rotation rate" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="F1_est" valueReference="29" description="Estimated tension of cable 1 (Eq. 19)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F1_est" valueReference="29" description="Estimated tension of cable 1 (Eq. 19)" causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="F2_est" valueReference="30" description="Estimated tension of cable 2 (Eq. 19)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F2_est" valueReference="30" description="Estimated tension of cable 2 (Eq. 19)" causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="phi_est" valueReference="31" description="Estimated sway angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_est" valueReference="31" description="Estimated sway angle" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="s_d" valueReference="32" description="Desired trolley position (inverse model)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_d" valueReference="32" description="Desired trolley position (inverse model)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="l1_d" valueReference="33" description="Desired free length of cable 1 (inverse model)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="l1_d" valueReference="33" description="Desired free length of cable 1 (inverse model)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="l2_d" valueReference="34" description="Desired free length of cable 2 (inverse model)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="l2_d" valueReference="34" description="Desired free length of cable 2 (inverse model)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="x_p_d" valueReference="35" description="Desired platform centre of gravity, x (inverse model)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_p_d" valueReference="35" description="Desired platform centre of gravity, x (inverse model)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="z_p_d" valueReference="36" description="Desired platform centre of gravity, z (down) (inverse model)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_p_d" valueReference="36" description="Desired platform centre of gravity, z (down) (inverse model)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="delta_p_d" valueReference="37" description="Desired platform rotation (inverse model)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="delta_p_d" valueReference="37" description="Desired platform rotation (inverse model)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="v_s_d" valueReference="38" description="Desired trolley velocity (inverse model)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_s_d" valueReference="38" description="Desired trolley velocity (inverse model)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="v_l1_d" valueReference="39" description="Desired rate of cable length 1 (inverse model)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_l1_d" valueReference="39" description="Desired rate of cable length 1 (inverse model)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="v_l2_d" valueReference="40" description="Desired rate of cable length 2 (inverse model)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_l2_d" valueReference="40" description="Desired rate of cable length 2 (inverse model)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="v_x_p_d" valueReference="41" description="Desired platform velocity, x (inverse model)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_x_p_d" valueReference="41" description="Desired platform velocity, x (inverse model)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="v_z_p_d" valueReference="42" description="Desired platform velocity, z (inverse model)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_z_p_d" valueReference="42" description="Desired platform velocity, z (inverse model)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="omega_p_d" valueReference="43" description="Desired platform rotation rate (inverse model)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega_p_d" valueReference="43" description="Desired platform rotation rate (inverse model)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 45 -->

@@ -90,8 +90,11 @@ fn with_display(v: Variable, unit: &str) -> Variable {
 }
 
 fn output(name: String, vr: u32, unit: &str, text: String) -> Variable {
-    // Outputs change only at samples: no direct feedthrough.
-    with_display(real(name, vr).output().unit(unit).describe(text), unit)
+    // Outputs change only at samples: discrete, no direct feedthrough.
+    with_display(
+        real(name, vr).output().discrete().unit(unit).describe(text),
+        unit,
+    )
 }
 
 fn param(name: &str, vr: u32, unit: &str, start: f64, text: &str) -> Variable {
