@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CableRobotController" guid="{eee6da47-18b5-c64e-d016-1dc8c389d9c6}" description="Two-degree-of-freedom controller of the planar cable robot: servo-constraint feedforward, LQR on the Maggi/QR projection (LTI or LTV), descriptor LQR after Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman filter that uses the cable-force measurements. Samples at t = k Ts, zero-order hold, no direct feedthrough." version="0.1.0" license="MIT OR Apache-2.0" generationTool="cable-robot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CableRobotController" guid="{0827f661-a65d-b646-3d33-347befe9631d}" description="Two-degree-of-freedom controller of the planar cable robot: servo-constraint feedforward, LQR on the Maggi/QR projection (LTI or LTV), descriptor LQR after Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman filter that uses the cable-force measurements. Samples at t = k Ts, zero-order hold, no direct feedthrough." version="0.1.0" license="MIT OR Apache-2.0" generationTool="cable-robot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CableRobotController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -372,7 +372,7 @@
     </ScalarVariable>
     <!-- index 80 -->
     <ScalarVariable name="sigma_gyro" valueReference="79" description="Standard deviation of the IMU rate (measurement noise model of the observer)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0.0" start="0.002"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.002"/>
     </ScalarVariable>
     <!-- index 81 -->
     <ScalarVariable name="m_p" valueReference="80" description="Platform mass" causality="parameter" variability="fixed" initial="exact">

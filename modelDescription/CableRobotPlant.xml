@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CableRobotPlant" guid="{5d3f95a5-e700-65f0-9589-bb8f05abcde5}" description="Planar cable robot (trolley, two winches, platform) as an index-3 DAE in redundant coordinates, integrated through Maggi&apos;s formulation with a QR decomposition of the constraint Jacobian; cable tensions from the reaction forces; noisy encoders, force sensors and IMU." version="0.1.0" license="MIT OR Apache-2.0" generationTool="cable-robot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CableRobotPlant" guid="{99254bda-2b02-de41-f84d-73ab9eefb1a4}" description="Planar cable robot (trolley, two winches, platform) as an index-3 DAE in redundant coordinates, integrated through Maggi&apos;s formulation with a QR decomposition of the constraint Jacobian; cable tensions from the reaction forces; noisy encoders, force sensors and IMU." version="0.1.0" license="MIT OR Apache-2.0" generationTool="cable-robot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CableRobotPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -280,7 +280,7 @@
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable name="sigma_gyro" valueReference="56" description="Standard deviation of the IMU rate (plant sensor noise)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0.0" start="0.002"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.002"/>
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable name="tension_min" valueReference="57" description="Below this tension a cable counts as slack" causality="parameter" variability="fixed" initial="exact">

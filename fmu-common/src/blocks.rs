@@ -4,6 +4,27 @@
 use fmi_export::{real, Store, Variable};
 use mbs_numerics::cable_robot::{CableRobotParams, SensorSigmas, StartPose};
 
+/// Fixed Real parameters `rows` with `defaults` from `base` on; angles get
+/// a degree display unit.
+fn declare(base: u32, rows: &[(&str, &str, &str)], defaults: &[f64]) -> Vec<Variable> {
+    rows.iter()
+        .zip(defaults)
+        .enumerate()
+        .map(|(i, ((name, unit, text), &start))| {
+            let v = real(*name, base + i as u32)
+                .parameter()
+                .unit(*unit)
+                .start(start)
+                .describe(*text);
+            match *unit {
+                "rad" => v.display_unit("deg"),
+                "rad/s" => v.display_unit("deg/s"),
+                _ => v,
+            }
+        })
+        .collect()
+}
+
 /// The physical parameters of `cable-robot.md`, `COUNT` Reals from `base`.
 #[derive(Clone, Copy, Debug)]
 pub struct ModelParameterBlock {
@@ -59,18 +80,7 @@ impl ModelParameterBlock {
     /// Fixed parameters with the defaults of `cable-robot.md`.
     pub fn variables(&self) -> Vec<Variable> {
         let defaults = params_to_array(&CableRobotParams::default());
-        MODEL_PARAMETERS
-            .iter()
-            .zip(defaults)
-            .enumerate()
-            .map(|(i, ((name, unit, text), start))| {
-                real(*name, self.base + i as u32)
-                    .parameter()
-                    .unit(*unit)
-                    .start(start)
-                    .describe(*text)
-            })
-            .collect()
+        declare(self.base, &MODEL_PARAMETERS, &defaults)
     }
 
     /// Read and check the parameters; the error names the parameter.
@@ -125,23 +135,7 @@ impl StartPoseBlock {
         let defaults = [
             d.s, d.x_p, d.z_p, d.delta_p, d.v_s, d.v_x_p, d.v_z_p, d.omega_p,
         ];
-        START_POSE
-            .iter()
-            .zip(defaults)
-            .enumerate()
-            .map(|(i, ((name, unit, text), start))| {
-                let v = real(*name, self.base + i as u32)
-                    .parameter()
-                    .unit(*unit)
-                    .start(start)
-                    .describe(*text);
-                match *unit {
-                    "rad" => v.display_unit("deg"),
-                    "rad/s" => v.display_unit("deg/s"),
-                    _ => v,
-                }
-            })
-            .collect()
+        declare(self.base, &START_POSE, &defaults)
     }
 
     pub fn read(&self, store: &Store) -> Result<StartPose, String> {
@@ -194,18 +188,11 @@ impl SigmaBlock {
 
     pub fn variables(&self, what: &str) -> Vec<Variable> {
         let d = SensorSigmas::default();
-        let defaults = [d.encoder, d.force, d.acc, d.gyro];
-        SIGMAS
-            .iter()
-            .zip(defaults)
-            .enumerate()
-            .map(|(i, ((name, unit, text), start))| {
-                real(*name, self.base + i as u32)
-                    .parameter()
-                    .unit(*unit)
-                    .start(start)
-                    .min(0.0)
-                    .describe(format!("{text} ({what})"))
+        declare(self.base, &SIGMAS, &[d.encoder, d.force, d.acc, d.gyro])
+            .into_iter()
+            .map(|v| {
+                let text = v.description.clone().unwrap_or_default();
+                v.min(0.0).describe(format!("{text} ({what})"))
             })
             .collect()
     }
