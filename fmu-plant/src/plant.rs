@@ -10,6 +10,7 @@ use mbs_numerics::cable_robot::{
     consistent_state, measure, CableRobot, CableRobotParams, SensorNoise, SensorSigmas,
 };
 use mbs_numerics::integrate::Tolerances;
+use mbs_numerics::maggi::MaggiRhs;
 use mbs_numerics::model::MultibodyModel;
 use mbs_numerics::simulate::{SimSettings, Simulator};
 use nalgebra::DVector;
@@ -112,10 +113,15 @@ fn start(store: &Store) -> Result<Running, String> {
 impl Running {
     /// Every output at the current state under the inputs in the store.
     fn write_outputs(&self, store: &mut Store) {
+        let r = self.sim.evaluate(&inputs(store));
+        self.write_with(store, &r);
+    }
+
+    /// Every output, with the accelerations and tensions `r` already
+    /// evaluated at the current state and inputs.
+    fn write_with(&self, store: &mut Store, r: &MaggiRhs<f64>) {
         let sim = &self.sim;
         let p = &sim.model.p;
-        let u = inputs(store);
-        let r = sim.evaluate(&u);
         let exact = measure::exact_readings(p, &sim.y, &sim.yd, &r.ydd, &r.lambda).to_array();
         for (i, (x, n)) in exact.iter().zip(self.noise_now).enumerate() {
             store.set_real(MEAS + i as u32, x + n);
@@ -138,8 +144,7 @@ impl Running {
     }
 
     /// Raise `cable_slack` and warn once per cable each time it goes slack.
-    fn check_slack(&mut self, u: &DVector<f64>, log: &Logger) {
-        let lambda = self.sim.evaluate(u).lambda;
+    fn check_slack(&mut self, lambda: &DVector<f64>, log: &Logger) {
         for (i, &t) in lambda.iter().enumerate() {
             let slack = !(t >= self.tension_min);
             if slack && !self.slack_now[i] {
@@ -182,8 +187,9 @@ impl CoSimModel for Plant {
 
     fn exit_initialization(&mut self, store: &mut Store, log: &Logger) -> Result<(), ModelError> {
         let mut run = start(store).map_err(ModelError::new)?;
-        run.check_slack(&inputs(store), log);
-        run.write_outputs(store);
+        let r = run.sim.evaluate(&inputs(store));
+        run.check_slack(&r.lambda, log);
+        run.write_with(store, &r);
         self.run = Some(run);
         Ok(())
     }
@@ -230,8 +236,9 @@ impl CoSimModel for Plant {
         // Exact time bookkeeping: the layer's time is the reference.
         run.sim.t = t + h;
         run.noise_now = run.noise.sample();
-        run.check_slack(&u, log);
-        run.write_outputs(store);
+        let r = run.sim.evaluate(&u);
+        run.check_slack(&r.lambda, log);
+        run.write_with(store, &r);
         Ok(())
     }
 
