@@ -48,8 +48,8 @@
 use nalgebra::{Complex, DMatrix};
 
 use super::dense::{
-    check_finite, check_shape, check_symmetric, eigenvalues, lstsq, max_real, sym,
-    sym_min_eigenvalue,
+    check_finite, check_nonempty, check_shape, check_symmetric, eigenvalues, lstsq, max_real,
+    relative_residual, sym, sym_min_eigenvalue,
 };
 use super::error::RiccatiError;
 use super::lyapunov::solve_lyapunov;
@@ -127,11 +127,7 @@ pub fn care_residual(
     let quad = &pbs * rinv_pbs_t;
     let res = &atp + &pa - &quad + q;
     let scale = atp.norm() + pa.norm() + quad.norm() + q.norm();
-    let rel = if scale > 0.0 {
-        res.norm() / scale
-    } else {
-        res.norm()
-    };
+    let rel = relative_residual(&res, scale);
     (res, rel)
 }
 
@@ -161,16 +157,7 @@ pub(crate) fn prepare(
 ) -> Result<Prepared, RiccatiError> {
     let n = a.nrows();
     let m = b.ncols();
-    if n == 0 {
-        return Err(RiccatiError::EmptyProblem {
-            what: "number of states",
-        });
-    }
-    if m == 0 {
-        return Err(RiccatiError::EmptyProblem {
-            what: "number of inputs",
-        });
-    }
+    check_nonempty(n, m)?;
     check_shape("A", a, n, n)?;
     check_shape("B", b, n, m)?;
     check_shape("Q", q, n, n)?;
@@ -248,11 +235,7 @@ fn reduced_residual(pr: &Prepared, p: &DMatrix<f64>) -> (DMatrix<f64>, f64) {
     let pgp = p * &pr.g * p;
     let res = sym(&(&atp + atp.transpose() - &pgp + &pr.q_s));
     let scale = 2.0 * atp.norm() + pgp.norm() + pr.q_s.norm();
-    let rel = if scale > 0.0 {
-        res.norm() / scale
-    } else {
-        res.norm()
-    };
+    let rel = relative_residual(&res, scale);
     (res, rel)
 }
 

@@ -150,3 +150,27 @@ pub(crate) fn rcond(m: &DMatrix<f64>) -> f64 {
         smin / smax
     }
 }
+
+/// `||res|| / scale`, or `||res||` when the scale is zero (a trivial problem).
+pub(crate) fn relative_residual(res: &DMatrix<f64>, scale: f64) -> f64 {
+    if scale > 0.0 {
+        res.norm() / scale
+    } else {
+        res.norm()
+    }
+}
+
+/// Refuse a problem without states or without inputs.
+pub(crate) fn check_nonempty(n: usize, m: usize) -> Result<(), RiccatiError> {
+    if n == 0 {
+        return Err(RiccatiError::EmptyProblem {
+            what: "number of states",
+        });
+    }
+    if m == 0 {
+        return Err(RiccatiError::EmptyProblem {
+            what: "number of inputs",
+        });
+    }
+    Ok(())
+}

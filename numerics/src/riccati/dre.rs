@@ -39,7 +39,9 @@
 
 use nalgebra::DMatrix;
 
-use super::dense::{check_finite, check_shape, check_symmetric, sym, sym_min_eigenvalue};
+use super::dense::{
+    check_finite, check_nonempty, check_shape, check_symmetric, sym, sym_min_eigenvalue,
+};
 use super::error::RiccatiError;
 
 /// Options for the DRE integrators.
@@ -86,16 +88,7 @@ fn check_weights(
 ) -> Result<Weights, RiccatiError> {
     let n = q.nrows();
     let m = r.nrows();
-    if n == 0 {
-        return Err(RiccatiError::EmptyProblem {
-            what: "number of states",
-        });
-    }
-    if m == 0 {
-        return Err(RiccatiError::EmptyProblem {
-            what: "number of inputs",
-        });
-    }
+    check_nonempty(n, m)?;
     check_shape("Q", q, n, n)?;
     check_shape("R", r, m, m)?;
     check_shape("P_f", p_final, n, n)?;

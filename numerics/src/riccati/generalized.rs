@@ -21,7 +21,7 @@
 use nalgebra::{Complex, DMatrix};
 
 use super::care::{care_with_options, CareOptions};
-use super::dense::{check_finite, check_shape, rcond, sym};
+use super::dense::{check_finite, check_shape, rcond, relative_residual, sym};
 use super::error::RiccatiError;
 
 /// Solution of the generalised CARE.
@@ -63,11 +63,7 @@ pub fn gcare_residual(
     let epa = &etp * a;
     let res = &epa + epa.transpose() - &quad + q;
     let scale = 2.0 * epa.norm() + quad.norm() + q.norm();
-    let rel = if scale > 0.0 {
-        res.norm() / scale
-    } else {
-        res.norm()
-    };
+    let rel = relative_residual(&res, scale);
     (res, rel)
 }
 
