@@ -1,8 +1,8 @@
 //! Blocks of parameters declared identically in both FMUs. Each block
 //! occupies consecutive Real value references from its `base`.
 
+use cable_robot::{CableRobotParams, SensorSigmas, StartPose};
 use fmi_export::{real, Store, Variable};
-use mbs_numerics::cable_robot::{CableRobotParams, SensorSigmas, StartPose};
 
 /// Fixed Real parameters `rows` with `defaults` from `base` on; angles get
 /// a degree display unit.

@@ -2,13 +2,13 @@
 //! from the parameters at initialisation, take the samples that fall into
 //! each communication step, write the held command and the estimates.
 
+use cable_robot::controller::{ControllerConfig, Mode, ReferenceSpec, TwoDofController};
+use cable_robot::observer::ObserverSettings;
+use cable_robot::{SensorReadings, Variant};
 use fmi_export::{
     CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, StateReader, StateWriter, Store,
     Variable,
 };
-use mbs_numerics::cable_robot::observer::ObserverSettings;
-use mbs_numerics::cable_robot::{SensorReadings, Variant};
-use mbs_numerics::control::{ControllerConfig, Mode, ReferenceSpec, TwoDofController};
 
 use crate::variables::*;
 

@@ -2,12 +2,12 @@
 //! integrate the Maggi ODE over each communication step, write the exact
 //! and the noisy outputs.
 
+use cable_robot::{
+    consistent_state, sensors, CableRobot, CableRobotParams, SensorNoise, SensorSigmas,
+};
 use fmi_export::{
     CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, StateReader, StateWriter, Store,
     Variable,
-};
-use mbs_numerics::cable_robot::{
-    consistent_state, measure, CableRobot, CableRobotParams, SensorNoise, SensorSigmas,
 };
 use mbs_numerics::integrate::Tolerances;
 use mbs_numerics::maggi::MaggiRhs;
@@ -122,7 +122,7 @@ impl Running {
     fn write_with(&self, store: &mut Store, r: &MaggiRhs<f64>) {
         let sim = &self.sim;
         let p = &sim.model.p;
-        let exact = measure::exact_readings(p, &sim.y, &sim.yd, &r.ydd, &r.lambda).to_array();
+        let exact = sensors::exact_readings(p, &sim.y, &sim.yd, &r.ydd, &r.lambda).to_array();
         for (i, (x, n)) in exact.iter().zip(self.noise_now).enumerate() {
             store.set_real(MEAS + i as u32, x + n);
         }
@@ -132,7 +132,7 @@ impl Running {
         }
         store.set_real(F1, r.lambda[0]);
         store.set_real(F2, r.lambda[1]);
-        store.set_real(PHI, measure::sway_angle(p, &sim.y));
+        store.set_real(PHI, sensors::sway_angle(p, &sim.y));
         store.set_real(CONSTRAINT_RESIDUAL, sim.constraint_residual());
         let cv = sim.model.constraint_jacobian(&sim.y) * &sim.yd;
         store.set_real(VELOCITY_RESIDUAL, cv.amax());

@@ -3,11 +3,11 @@
 //! reference point, restrict it to the tangent space and solve the
 //! algebraic Riccati equation; and the whole LTV gain table of scenario S3.
 
+use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
 use criterion::{criterion_group, criterion_main, Criterion};
-use mbs_numerics::cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
-use mbs_numerics::control::{maggi_lti, maggi_ltv};
 use mbs_numerics::equilibrium::static_equilibrium;
 use mbs_numerics::inverse::{solve_inverse, InverseSettings};
+use mbs_numerics::lqr::{maggi_lti, maggi_ltv};
 use mbs_numerics::reference::RestToRest;
 use nalgebra::{DMatrix, DVector};
 

@@ -5,7 +5,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::params::CableRobotParams;
-use crate::model::{cst, MultibodyModel, Scalar};
+use mbs_numerics::model::{cst, MultibodyModel, Scalar};
 
 /// Indices into `y` of the full model.
 pub mod idx {
@@ -155,7 +155,7 @@ impl MultibodyModel for CableRobot {
     }
 }
 
-impl crate::model::OutputModel for CableRobot {
+impl mbs_numerics::model::OutputModel for CableRobot {
     fn n_outputs(&self) -> usize {
         3
     }

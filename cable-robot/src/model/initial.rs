@@ -4,7 +4,7 @@
 use nalgebra::DVector;
 
 use super::full::{idx, CableRobot};
-use crate::model::MultibodyModel;
+use mbs_numerics::model::MultibodyModel;
 
 /// The user's start pose and velocities.
 #[derive(Clone, Copy, Debug, PartialEq)]

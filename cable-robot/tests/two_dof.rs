@@ -1,14 +1,10 @@
 //! The sampled two-degree-of-freedom controller (observer, feedforward,
 //! feedback) closed around the simulated robot with noisy sensors.
 
-use mbs_numerics::cable_robot::measure::{
-    exact_readings, SensorNoise, SensorReadings, SensorSigmas,
-};
-use mbs_numerics::cable_robot::observer::ObserverSettings;
-use mbs_numerics::cable_robot::{
-    consistent_state, CableRobot, CableRobotParams, StartPose, Variant,
-};
-use mbs_numerics::control::{ControllerConfig, Mode, ReferenceSpec, TwoDofController};
+use cable_robot::controller::{ControllerConfig, Mode, ReferenceSpec, TwoDofController};
+use cable_robot::observer::ObserverSettings;
+use cable_robot::sensors::{exact_readings, SensorNoise, SensorReadings, SensorSigmas};
+use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose, Variant};
 use mbs_numerics::simulate::{SimSettings, Simulator};
 use nalgebra::DVector;
 

@@ -1,7 +1,7 @@
 //! Reduced model variants, static equilibria and the linearisation of
 //! Eq. 9, each against an independent result.
 
-use mbs_numerics::cable_robot::{
+use cable_robot::{
     consistent_state, CableRobot, CableRobotParams, FixedTrolley, MinimalSway, StartPose,
     SynchronousCables,
 };

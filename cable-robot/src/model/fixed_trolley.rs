@@ -7,7 +7,7 @@ use nalgebra::{DMatrix, DVector};
 
 use super::full::CableRobot;
 use super::params::CableRobotParams;
-use crate::model::{cst, MultibodyModel, OutputModel, Scalar};
+use mbs_numerics::model::{cst, MultibodyModel, OutputModel, Scalar};
 
 /// The cable robot with the trolley at rest at `s`.
 #[derive(Clone, Copy, Debug, PartialEq)]

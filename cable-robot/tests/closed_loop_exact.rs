@@ -3,12 +3,12 @@
 //! reduced variants, against the independent reference numbers of
 //! `scenarios.md`.
 
-use mbs_numerics::cable_robot::{
-    consistent_state, measure, CableRobot, CableRobotParams, FixedTrolley, MinimalSway, StartPose,
+use cable_robot::{
+    consistent_state, sensors, CableRobot, CableRobotParams, FixedTrolley, MinimalSway, StartPose,
     SynchronousCables, Variant,
 };
-use mbs_numerics::control::{descriptor_lti, maggi_lti};
 use mbs_numerics::equilibrium::static_equilibrium;
+use mbs_numerics::lqr::{descriptor_lti, maggi_lti};
 use mbs_numerics::maggi;
 use mbs_numerics::simulate::{SimSettings, Simulator};
 use nalgebra::{DMatrix, DVector};
@@ -118,7 +118,7 @@ fn s2_run(ode: bool) -> (f64, f64, f64) {
     let (mut sway, mut e_u, mut e_phi) = (0.0f64, 0.0, 0.0);
     for k in 0..4000 {
         let t = k as f64 * TS;
-        let phi = measure::sway_angle(&p, &sim.y);
+        let phi = sensors::sway_angle(&p, &sim.y);
         if t < t_on - 1e-9 {
             sway = sway.max(phi.abs().to_degrees());
         }
@@ -183,7 +183,7 @@ fn s2_sway_damping_dae_against_ode_matches_the_reference() {
 
 #[test]
 fn ltv_design_on_a_constant_trajectory_is_the_lti_design() {
-    use mbs_numerics::control::maggi_ltv;
+    use mbs_numerics::lqr::maggi_ltv;
     let p = CableRobotParams::default();
     let m = CableRobot::new(p);
     let (y0, _) = consistent_state(&m, &StartPose::default()).unwrap();

@@ -1,8 +1,8 @@
 //! The whole S3 feedforward table (0-20 s on the 10 ms grid), as the
 //! controller computes it at initialisation.
 
+use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
 use criterion::{criterion_group, criterion_main, Criterion};
-use mbs_numerics::cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
 use mbs_numerics::inverse::{solve_inverse, InverseSettings};
 use mbs_numerics::reference::RestToRest;
 use nalgebra::DVector;

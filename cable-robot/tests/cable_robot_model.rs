@@ -2,7 +2,7 @@
 //! differences in the test, exact derivatives by dual numbers, statics by
 //! hand, and the parallelogram's kinematics.
 
-use mbs_numerics::cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
+use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
 use mbs_numerics::maggi::{self, QrProjection};
 use mbs_numerics::model::MultibodyModel;
 use mbs_numerics::simulate::{SimSettings, Simulator};

@@ -2,7 +2,7 @@
 //! holding input) and for the reduced variants of the cable robot: fixed
 //! trolley (outputs `[z_p, delta_p]`) and synchronous cables (`[x_p, z_p]`).
 
-use mbs_numerics::cable_robot::{
+use cable_robot::{
     consistent_state, CableRobot, CableRobotParams, FixedTrolley, StartPose, SynchronousCables,
 };
 use mbs_numerics::dual::jacobian;

@@ -3,8 +3,8 @@
 //! consistency, smoothness and physics, and validated by driving the exact
 //! model open loop with the feedforward.
 
-use mbs_numerics::cable_robot::measure::sway_angle;
-use mbs_numerics::cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
+use cable_robot::sensors::sway_angle;
+use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
 use mbs_numerics::equilibrium::static_equilibrium;
 use mbs_numerics::inverse::{solve_inverse_with_stats, InverseSettings, InverseTable};
 use mbs_numerics::model::MultibodyModel;

@@ -10,17 +10,18 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::cable_robot::observer::{CableRobotObserver, ObserverSettings, ObserverState};
-use crate::cable_robot::{
-    consistent_state, CableRobot, CableRobotParams, FixedTrolley, MinimalSway, SensorReadings,
-    StartPose, SynchronousCables, Variant,
+use crate::model::{
+    consistent_state, CableRobot, CableRobotParams, FixedTrolley, MinimalSway, StartPose,
+    SynchronousCables, Variant,
 };
-use crate::control::lqr::{descriptor_lti, maggi_lti, maggi_ltv, GainTable};
-use crate::equilibrium::static_equilibrium;
-use crate::inverse::{solve_inverse, InverseSettings};
-use crate::maggi;
-use crate::model::OutputModel;
-use crate::reference::RestToRest;
+use crate::observer::{CableRobotObserver, ObserverSettings, ObserverState};
+use crate::sensors::SensorReadings;
+use mbs_numerics::equilibrium::static_equilibrium;
+use mbs_numerics::inverse::{solve_inverse, InverseSettings};
+use mbs_numerics::lqr::{descriptor_lti, maggi_lti, maggi_ltv, GainTable};
+use mbs_numerics::maggi;
+use mbs_numerics::model::OutputModel;
+use mbs_numerics::reference::RestToRest;
 
 /// Which feedback the controller applies (`controller` of the FMU).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -314,7 +315,7 @@ impl ControllerConfig {
             }
         }
         self.observer.validate().map_err(|e| match e {
-            crate::ukf::UkfError::InvalidSetting { name, reason } => {
+            mbs_numerics::ukf::UkfError::InvalidSetting { name, reason } => {
                 let name = match name {
                     "alpha" | "beta" | "kappa" | "substeps" => format!("ukf_{name}"),
                     other => other.to_string(),
@@ -412,7 +413,7 @@ fn design_for<M: OutputModel>(
         Feedforward::constant(end.y.clone(), end.u.clone())
     };
     let rest = DVector::zeros(ny);
-    let riccati = |e: crate::control::lqr::LqrError| {
+    let riccati = |e: mbs_numerics::lqr::LqrError| {
         err(
             "Q_LQR",
             format!("with these weights (Q_LQR, R_LQR) the Riccati equation has no stabilising solution: {e}"),
@@ -568,7 +569,7 @@ impl TwoDofController {
         manual: [f64; 3],
     ) -> Result<(), String> {
         let applied = DVector::from_row_slice(&self.out.u);
-        let at = |e: crate::ukf::UkfError| format!("observer at t = {t} s: {e}");
+        let at = |e: mbs_numerics::ukf::UkfError| format!("observer at t = {t} s: {e}");
         if self.samples > 0 {
             self.observer.predict(&applied).map_err(at)?;
         }
@@ -604,7 +605,7 @@ impl TwoDofController {
         t: f64,
         u: &DVector<f64>,
         z: &SensorReadings,
-    ) -> Result<(), crate::ukf::UkfError> {
+    ) -> Result<(), mbs_numerics::ukf::UkfError> {
         let before = self.observer.save_state();
         self.observer.update(u, z)?;
         let nis = self
@@ -848,7 +849,7 @@ impl ControllerConfig {
                 beta: o[3],
                 kappa: o[4],
                 process_noise: o[5],
-                sigmas: crate::cable_robot::SensorSigmas {
+                sigmas: crate::sensors::SensorSigmas {
                     encoder: o[6],
                     force: o[7],
                     acc: o[8],

@@ -6,7 +6,7 @@
 //! `z = [s, l1, l2, lambda_1, lambda_2, acc_x, acc_z, omega]`, with the
 //! tensions from Eq. 19, `lambda = R_1^{-1} Q_1^T (M y'' - q - B u)`, and
 //! the IMU's specific force from the accelerations of Eq. 9
-//! ([`measure::imu`]); `R = diag(sigma^2)` from [`SensorSigmas`]. The force
+//! ([`sensors::imu`]); `R = diag(sigma^2)` from [`SensorSigmas`]. The force
 //! sensors can be left out (`use_force_sensors = false`) to show their value.
 //!
 //! Timing: `step(u, z)` predicts over one sample with the command `u` held
@@ -16,11 +16,11 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use super::full::CableRobot;
-use super::measure::{self, SensorReadings, SensorSigmas};
-use crate::maggi;
-use crate::model::MultibodyModel;
-use crate::ukf::{
+use crate::model::CableRobot;
+use crate::sensors::{self, SensorReadings, SensorSigmas};
+use mbs_numerics::maggi;
+use mbs_numerics::model::MultibodyModel;
+use mbs_numerics::ukf::{
     DaeObserver, DaeObserverSettings, Innovation, MeasurementPoint, ProcessNoise, SigmaParams,
     UkfError,
 };
@@ -273,7 +273,7 @@ impl CableRobotObserver {
         model: &CableRobot,
         pt: &MeasurementPoint,
     ) -> DVector<f64> {
-        let all = measure::exact_readings(&model.p, pt.y, pt.yd, pt.ydd, pt.lambda).to_array();
+        let all = sensors::exact_readings(&model.p, pt.y, pt.yd, pt.ydd, pt.lambda).to_array();
         DVector::from_iterator(
             settings.sensor_indices().len(),
             settings.sensor_indices().iter().map(|&i| all[i]),
@@ -342,9 +342,9 @@ impl CableRobotObserver {
         [r.lambda[0], r.lambda[1]]
     }
 
-    /// Estimated sway angle (rad, [`measure::sway_angle`]).
+    /// Estimated sway angle (rad, [`sensors::sway_angle`]).
     pub fn sway(&self) -> f64 {
-        measure::sway_angle(
+        sensors::sway_angle(
             &self.dae.model().p,
             &self.dae.mean().rows(0, 6).into_owned(),
         )

@@ -12,9 +12,9 @@
 //! `y + J xi`, `y' + J eta` with `J` from the QR decomposition of `C^T` and
 //! projected back onto the constraints.
 
-use mbs_numerics::cable_robot::observer::{CableRobotObserver, ObserverSettings};
-use mbs_numerics::cable_robot::{
-    consistent_state, measure, CableRobot, CableRobotParams, SensorNoise, SensorReadings, StartPose,
+use cable_robot::observer::{CableRobotObserver, ObserverSettings};
+use cable_robot::{
+    consistent_state, sensors, CableRobot, CableRobotParams, SensorNoise, SensorReadings, StartPose,
 };
 use mbs_numerics::maggi::{self, QrProjection};
 use mbs_numerics::model::MultibodyModel;
@@ -74,7 +74,7 @@ impl Truth {
                 .unwrap();
         }
         let r = self.sim.evaluate(u);
-        let exact = measure::exact_readings(
+        let exact = sensors::exact_readings(
             &self.sim.model.p,
             &self.sim.y,
             &self.sim.yd,
@@ -91,7 +91,7 @@ impl Truth {
     }
 
     fn sway(&self) -> f64 {
-        measure::sway_angle(&self.sim.model.p, &self.sim.y)
+        sensors::sway_angle(&self.sim.model.p, &self.sim.y)
     }
 }
 
@@ -215,7 +215,7 @@ fn wrong_initial_estimate_converges() {
     };
     let model = robot();
     let (y0, yd0) = consistent_state(&model, &wrong).unwrap();
-    let phi0 = measure::sway_angle(&model.p, &y0) - truth.sway();
+    let phi0 = sensors::sway_angle(&model.p, &y0) - truth.sway();
     println!(
         "initial error: x_p {:+.3} m, sway {:+.2} deg",
         y0[3] - truth.sim.y[3],
@@ -333,9 +333,7 @@ fn saved_state_restores_bit_for_bit() {
     }
     let mut other = CableRobotObserver::new(robot(), &y0, &yd0, settings).unwrap();
     other
-        .restore_state(
-            &mbs_numerics::cable_robot::observer::ObserverState::from_slice(&flat).unwrap(),
-        )
+        .restore_state(&cable_robot::observer::ObserverState::from_slice(&flat).unwrap())
         .unwrap();
     assert_eq!(other.steps(), 50);
     for (u, z) in &inputs[50..] {
@@ -352,5 +350,5 @@ fn saved_state_restores_bit_for_bit() {
         other.tensions().map(f64::to_bits)
     );
     // A wrong length is refused, not misread.
-    assert!(mbs_numerics::cable_robot::observer::ObserverState::from_slice(&flat[1..]).is_err());
+    assert!(cable_robot::observer::ObserverState::from_slice(&flat[1..]).is_err());
 }

@@ -6,7 +6,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::params::CableRobotParams;
-use crate::model::{cst, MultibodyModel, OutputModel, Scalar};
+use mbs_numerics::model::{cst, MultibodyModel, OutputModel, Scalar};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SynchronousCables {

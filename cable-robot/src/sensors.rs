@@ -6,8 +6,8 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
 
-use super::full::idx;
-use super::params::CableRobotParams;
+use crate::model::idx;
+use crate::model::CableRobotParams;
 
 /// Sway angle `phi`: from the vertical to the line from the trolley midpoint
 /// `(s, 0)` to the attachment midpoint `(x_p, z_p) + R(delta)(0, -h)`,

@@ -1,11 +1,11 @@
 //! One predict-and-update of the cable robot's DAE unscented Kalman filter
 //! (full model, 12 states, 8 tangent coordinates, all eight sensors).
 
-use criterion::{criterion_group, criterion_main, Criterion};
-use mbs_numerics::cable_robot::observer::{CableRobotObserver, ObserverSettings};
-use mbs_numerics::cable_robot::{
-    consistent_state, measure, CableRobot, CableRobotParams, SensorReadings, StartPose,
+use cable_robot::observer::{CableRobotObserver, ObserverSettings};
+use cable_robot::{
+    consistent_state, sensors, CableRobot, CableRobotParams, SensorReadings, StartPose,
 };
+use criterion::{criterion_group, criterion_main, Criterion};
 use mbs_numerics::maggi;
 use nalgebra::DVector;
 use std::hint::black_box;
@@ -20,7 +20,7 @@ fn bench(c: &mut Criterion) {
     let (y, yd) = consistent_state(&model, &pose).unwrap();
     let u = DVector::from_vec(vec![0.1, 0.0, 0.0]);
     let r = maggi::rhs(&model, &y, &yd, &u, 0.0);
-    let z: SensorReadings = measure::exact_readings(&model.p, &y, &yd, &r.ydd, &r.lambda);
+    let z: SensorReadings = sensors::exact_readings(&model.p, &y, &yd, &r.ydd, &r.lambda);
     let obs = CableRobotObserver::new(model, &y, &yd, ObserverSettings::default()).unwrap();
     let mut group = c.benchmark_group("ukf");
     group.bench_function("cable_robot_predict_and_update", |b| {
