@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CableRobotPlant" guid="{99254bda-2b02-de41-f84d-73ab9eefb1a4}" description="Planar cable robot (trolley, two winches, platform) as an index-3 DAE in redundant coordinates, integrated through Maggi&apos;s formulation with a QR decomposition of the constraint Jacobian; cable tensions from the reaction forces; noisy encoders, force sensors and IMU." version="0.1.0" license="MIT OR Apache-2.0" generationTool="cable-robot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CableRobotPlant" guid="{ca0df6c6-1eca-138f-e022-08b82d5f55fc}" description="Planar cable robot (trolley, two winches, platform) as an index-3 DAE in redundant coordinates, integrated through Maggi&apos;s formulation with a QR decomposition of the constraint Jacobian; cable tensions from the reaction forces; noisy encoders, force sensors and IMU." version="0.1.0" license="MIT OR Apache-2.0" generationTool="mbs-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CableRobotPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -51,8 +51,9 @@
     <Category name="logStatusFatal" description="Messages with status fmi2Fatal"/>
     <Category name="logCalls" description="Every call of an FMI function, with its arguments"/>
     <Category name="logAll" description="All messages"/>
+    <Category name="logSlack" description="A cable tension below tension_min: when it starts and when it ends"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stepSize="0.01"/>
+  <DefaultExperiment startTime="0.0" stopTime="20.0" stepSize="0.01"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="u_s" valueReference="0" description="Trolley setpoint velocity" causality="input" variability="continuous">
@@ -99,216 +100,216 @@
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="s" valueReference="11" description="Trolley position" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="phi" valueReference="11" description="Sway angle: trolley midpoint to attachment midpoint, from the vertical, positive towards +x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="l1" valueReference="12" description="Free length of cable 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="acc_x" valueReference="12" description="Exact IMU specific force along the platform" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="l2" valueReference="13" description="Free length of cable 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="acc_z" valueReference="13" description="Exact IMU specific force normal to the platform (up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="x_p" valueReference="14" description="Platform centre of gravity, x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 16 -->
-    <ScalarVariable name="z_p" valueReference="15" description="Platform centre of gravity, z (down)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 17 -->
-    <ScalarVariable name="delta_p" valueReference="16" description="Platform rotation" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
-    </ScalarVariable>
-    <!-- index 18 -->
-    <ScalarVariable name="v_s" valueReference="17" description="Trolley velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 19 -->
-    <ScalarVariable name="v_l1" valueReference="18" description="Rate of cable length 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 20 -->
-    <ScalarVariable name="v_l2" valueReference="19" description="Rate of cable length 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 21 -->
-    <ScalarVariable name="v_x_p" valueReference="20" description="Platform velocity, x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 22 -->
-    <ScalarVariable name="v_z_p" valueReference="21" description="Platform velocity, z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 23 -->
-    <ScalarVariable name="omega_p" valueReference="22" description="Platform rotation rate" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
-    </ScalarVariable>
-    <!-- index 24 -->
-    <ScalarVariable name="F1" valueReference="23" description="Tension of cable 1 (paper Eq. 19)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- index 25 -->
-    <ScalarVariable name="F2" valueReference="24" description="Tension of cable 2 (paper Eq. 19)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- index 26 -->
-    <ScalarVariable name="phi" valueReference="25" description="Sway angle: trolley midpoint to attachment midpoint, from the vertical, positive towards +x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
-    </ScalarVariable>
-    <!-- index 27 -->
-    <ScalarVariable name="constraint_residual" valueReference="26" description="Largest |c_i(y)| of the cable constraints" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 28 -->
-    <ScalarVariable name="velocity_residual" valueReference="27" description="Largest |(C y&apos;)_i| of the constraints on velocity level" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 29 -->
-    <ScalarVariable name="acc_x" valueReference="28" description="Exact IMU specific force along the platform" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
-    </ScalarVariable>
-    <!-- index 30 -->
-    <ScalarVariable name="acc_z" valueReference="29" description="Exact IMU specific force normal to the platform (up)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
-    </ScalarVariable>
-    <!-- index 31 -->
-    <ScalarVariable name="energy" valueReference="30" description="Kinetic plus potential energy (drive masses included)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <!-- index 32 -->
-    <ScalarVariable name="drive_work" valueReference="31" description="Work done by the drive forces k (u - v) since the start" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <!-- index 33 -->
-    <ScalarVariable name="m_p" valueReference="32" description="Platform mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_p" valueReference="14" description="Platform mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="18.9"/>
     </ScalarVariable>
-    <!-- index 34 -->
-    <ScalarVariable name="I_p" valueReference="33" description="Platform inertia about its centre of gravity" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 16 -->
+    <ScalarVariable name="I_p" valueReference="15" description="Platform inertia about its centre of gravity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="2.5"/>
     </ScalarVariable>
-    <!-- index 35 -->
-    <ScalarVariable name="m_s" valueReference="34" description="Trolley equivalent mass (reflected inertia of motor and gearbox)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 17 -->
+    <ScalarVariable name="m_s" valueReference="16" description="Trolley equivalent mass (reflected inertia of motor and gearbox)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="1000.0"/>
     </ScalarVariable>
-    <!-- index 36 -->
-    <ScalarVariable name="m_w" valueReference="35" description="Equivalent mass of one winch at its cable" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 18 -->
+    <ScalarVariable name="m_w" valueReference="17" description="Equivalent mass of one winch at its cable" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="1000.0"/>
     </ScalarVariable>
-    <!-- index 37 -->
-    <ScalarVariable name="k_s" valueReference="36" description="Trolley velocity-loop gain" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 19 -->
+    <ScalarVariable name="k_s" valueReference="18" description="Trolley velocity-loop gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="20000.0"/>
     </ScalarVariable>
-    <!-- index 38 -->
-    <ScalarVariable name="k_w" valueReference="37" description="Winch velocity-loop gain" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 20 -->
+    <ScalarVariable name="k_w" valueReference="19" description="Winch velocity-loop gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="20000.0"/>
     </ScalarVariable>
-    <!-- index 39 -->
-    <ScalarVariable name="a" valueReference="38" description="Half spacing of the cable exits on the trolley" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 21 -->
+    <ScalarVariable name="a" valueReference="20" description="Half spacing of the cable exits on the trolley" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.5"/>
     </ScalarVariable>
-    <!-- index 40 -->
-    <ScalarVariable name="b" valueReference="39" description="Half spacing of the attachment points on the platform" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 22 -->
+    <ScalarVariable name="b" valueReference="21" description="Half spacing of the attachment points on the platform" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.5"/>
     </ScalarVariable>
-    <!-- index 41 -->
-    <ScalarVariable name="h" valueReference="40" description="Height of the attachment points above the platform&apos;s centre of gravity" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 23 -->
+    <ScalarVariable name="h" valueReference="22" description="Height of the attachment points above the platform&apos;s centre of gravity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.18"/>
     </ScalarVariable>
-    <!-- index 42 -->
-    <ScalarVariable name="g" valueReference="41" description="Gravity (acts in +z, z points down)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 24 -->
+    <ScalarVariable name="g" valueReference="23" description="Gravity (acts in +z, z points down)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.81"/>
     </ScalarVariable>
-    <!-- index 43 -->
-    <ScalarVariable name="d_x" valueReference="42" description="Viscous damping of the platform in x" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 25 -->
+    <ScalarVariable name="d_x" valueReference="24" description="Viscous damping of the platform in x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 44 -->
-    <ScalarVariable name="d_z" valueReference="43" description="Viscous damping of the platform in z" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 26 -->
+    <ScalarVariable name="d_z" valueReference="25" description="Viscous damping of the platform in z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 45 -->
-    <ScalarVariable name="d_delta" valueReference="44" description="Viscous damping of the platform rotation" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 27 -->
+    <ScalarVariable name="d_delta" valueReference="26" description="Viscous damping of the platform rotation" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 46 -->
-    <ScalarVariable name="s_start" valueReference="45" description="Initial trolley position" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 28 -->
+    <ScalarVariable name="s_start" valueReference="27" description="Initial trolley position" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="16.0"/>
     </ScalarVariable>
-    <!-- index 47 -->
-    <ScalarVariable name="x_p_start" valueReference="46" description="Initial platform x (centre of gravity)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 29 -->
+    <ScalarVariable name="x_p_start" valueReference="28" description="Initial platform x (centre of gravity)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="16.0"/>
     </ScalarVariable>
-    <!-- index 48 -->
-    <ScalarVariable name="z_p_start" valueReference="47" description="Initial platform z (centre of gravity, z down)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 30 -->
+    <ScalarVariable name="z_p_start" valueReference="29" description="Initial platform z (centre of gravity, z down)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="5.53"/>
     </ScalarVariable>
-    <!-- index 49 -->
-    <ScalarVariable name="delta_p_start" valueReference="48" description="Initial platform rotation" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 31 -->
+    <ScalarVariable name="delta_p_start" valueReference="30" description="Initial platform rotation" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- index 50 -->
-    <ScalarVariable name="v_s_start" valueReference="49" description="Initial trolley velocity" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 32 -->
+    <ScalarVariable name="v_s_start" valueReference="31" description="Initial trolley velocity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 51 -->
-    <ScalarVariable name="v_x_p_start" valueReference="50" description="Initial platform velocity in x" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 33 -->
+    <ScalarVariable name="v_x_p_start" valueReference="32" description="Initial platform velocity in x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 52 -->
-    <ScalarVariable name="v_z_p_start" valueReference="51" description="Initial platform velocity in z" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 34 -->
+    <ScalarVariable name="v_z_p_start" valueReference="33" description="Initial platform velocity in z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 53 -->
-    <ScalarVariable name="omega_p_start" valueReference="52" description="Initial platform rotation rate" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 35 -->
+    <ScalarVariable name="omega_p_start" valueReference="34" description="Initial platform rotation rate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 54 -->
-    <ScalarVariable name="sigma_encoder" valueReference="53" description="Standard deviation of the trolley and winch encoders (plant sensor noise)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.0001"/>
+    <!-- index 36 -->
+    <ScalarVariable name="sigma_encoder" valueReference="35" description="Standard deviation of the trolley and winch encoders (plant sensor noise)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0001"/>
     </ScalarVariable>
-    <!-- index 55 -->
-    <ScalarVariable name="sigma_force" valueReference="54" description="Standard deviation of the cable force sensors (plant sensor noise)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0.0" start="0.5"/>
+    <!-- index 37 -->
+    <ScalarVariable name="sigma_force" valueReference="36" description="Standard deviation of the cable force sensors (plant sensor noise)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="0.5"/>
     </ScalarVariable>
-    <!-- index 56 -->
-    <ScalarVariable name="sigma_acc" valueReference="55" description="Standard deviation of the IMU specific force (plant sensor noise)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="0.02"/>
+    <!-- index 38 -->
+    <ScalarVariable name="sigma_acc" valueReference="37" description="Standard deviation of the IMU specific force (plant sensor noise)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="0.02"/>
     </ScalarVariable>
-    <!-- index 57 -->
-    <ScalarVariable name="sigma_gyro" valueReference="56" description="Standard deviation of the IMU rate (plant sensor noise)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.002"/>
+    <!-- index 39 -->
+    <ScalarVariable name="sigma_gyro" valueReference="38" description="Standard deviation of the IMU rate (plant sensor noise)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.002"/>
     </ScalarVariable>
-    <!-- index 58 -->
-    <ScalarVariable name="tension_min" valueReference="57" description="Below this tension a cable counts as slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="1.0"/>
-    </ScalarVariable>
-    <!-- index 59 -->
-    <ScalarVariable name="rel_tol" valueReference="58" description="Relative tolerance of the Dormand-Prince 5(4) integrator" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1e-10"/>
-    </ScalarVariable>
-    <!-- index 60 -->
-    <ScalarVariable name="abs_tol" valueReference="59" description="Absolute tolerance of the integrator" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1e-12"/>
-    </ScalarVariable>
-    <!-- index 61 -->
-    <ScalarVariable name="max_step" valueReference="60" description="Largest internal integration step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.01"/>
-    </ScalarVariable>
-    <!-- index 62 -->
-    <ScalarVariable name="baumgarte_alpha" valueReference="61" description="Baumgarte stabilisation rate of the constraints (0: off; end-of-step projection is always on)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 40 -->
     <ScalarVariable name="noise_seed" valueReference="0" description="Seed of the sensor noise: the same seed gives the same run" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 41 -->
+    <ScalarVariable name="s" valueReference="39" description="Trolley position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="l1" valueReference="40" description="Free length of cable 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="l2" valueReference="41" description="Free length of cable 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="x_p" valueReference="42" description="Platform centre of gravity, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="z_p" valueReference="43" description="Platform centre of gravity, z (down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="delta_p" valueReference="44" description="Platform rotation" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="v_s" valueReference="45" description="Trolley velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="v_l1" valueReference="46" description="Rate of cable length 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="v_l2" valueReference="47" description="Rate of cable length 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="v_x_p" valueReference="48" description="Platform velocity, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="v_z_p" valueReference="49" description="Platform velocity, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="omega_p" valueReference="50" description="Platform rotation rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="F1" valueReference="51" description="Tension of cable 1 (paper Eq. 19)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="F2" valueReference="52" description="Tension of cable 2 (paper Eq. 19)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="constraint_residual" valueReference="53" description="Largest |c_i(y)| of the constraints" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="velocity_residual" valueReference="54" description="Largest |(C y&apos;)_i| of the constraints on velocity level" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="energy" valueReference="55" description="Kinetic plus potential energy (drive masses included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="drive_work" valueReference="56" description="Work done by the drives since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="tension_min" valueReference="57" description="Below this tension a cable counts as slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 60 -->
     <ScalarVariable name="cable_slack" valueReference="0" description="A tension fell below tension_min: the model is no longer valid" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="rel_tol" valueReference="58" description="Relative tolerance of the Dormand-Prince 5(4) integrator" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1e-10"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="abs_tol" valueReference="59" description="Absolute tolerance of the integrator" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1e-12"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="max_step" valueReference="60" description="Largest internal integration step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="baumgarte_alpha" valueReference="61" description="Baumgarte stabilisation rate of the constraints (0: off; end-of-step projection is always on)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -322,59 +323,59 @@
       <Unknown index="10" dependencies="1 2 3"/>
       <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies=""/>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies="1 2 3"/>
-      <Unknown index="25" dependencies="1 2 3"/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies="1 2 3"/>
-      <Unknown index="30" dependencies="1 2 3"/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
+      <Unknown index="13" dependencies="1 2 3"/>
+      <Unknown index="14" dependencies="1 2 3"/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies="1 2 3"/>
+      <Unknown index="54" dependencies="1 2 3"/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="64"/>
+      <Unknown index="4" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="5" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="6" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="7" dependencies="1 2 3 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="8" dependencies="1 2 3 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="9" dependencies="1 2 3 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="10" dependencies="1 2 3 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="11" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="12" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="13" dependencies="1 2 3 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="14" dependencies="1 2 3 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="41" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="42" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="43" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="44" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="45" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="46" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="47" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="48" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="49" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="50" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="51" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="52" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="53" dependencies="1 2 3 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="54" dependencies="1 2 3 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="55" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="56" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="57" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="58" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
+      <Unknown index="60" dependencies="15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 59 61 62 63 64"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

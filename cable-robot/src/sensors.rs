@@ -8,6 +8,7 @@ use rand_distr::StandardNormal;
 
 use crate::model::idx;
 use crate::model::CableRobotParams;
+use mbs_numerics::parameters;
 
 /// Sway angle `phi`: from the vertical to the line from the trolley midpoint
 /// `(s, 0)` to the attachment midpoint `(x_p, z_p) + R(delta)(0, -h)`,
@@ -31,32 +32,86 @@ pub fn imu(p: &CableRobotParams, y: &DVector<f64>, ydd: &DVector<f64>) -> (f64, 
     (acc_x, acc_z)
 }
 
-/// Standard deviations of the sensors' zero-mean Gaussian noise.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SensorSigmas {
-    /// Trolley and winch encoders (m).
-    pub encoder: f64,
-    /// Cable force sensors (N).
-    pub force: f64,
-    /// IMU specific force (m/s^2).
-    pub acc: f64,
-    /// IMU rate (rad/s).
-    pub gyro: f64,
-}
-
-impl Default for SensorSigmas {
-    fn default() -> Self {
-        Self {
-            encoder: 1e-4,
-            force: 0.5,
-            acc: 0.02,
-            gyro: 0.002,
-        }
+parameters! {
+    /// Standard deviations of the sensors' zero-mean Gaussian noise.
+    pub struct SensorSigmas {
+        /// Trolley and winch encoders (m).
+        encoder: "sigma_encoder", "m", NonNegative, 1e-4, "Standard deviation of the trolley and winch encoders";
+        /// Cable force sensors (N).
+        force: "sigma_force", "N", NonNegative, 0.5, "Standard deviation of the cable force sensors";
+        /// IMU specific force (m/s^2).
+        acc: "sigma_acc", "m/s2", NonNegative, 0.02, "Standard deviation of the IMU specific force";
+        /// IMU rate (rad/s).
+        gyro: "sigma_gyro", "rad/s", NonNegative, 0.002, "Standard deviation of the IMU rate";
     }
 }
 
+/// What one sensor signal is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SensorInfo {
+    /// The name of the signal (the FMUs' variable name).
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub description: &'static str,
+    /// The reading follows a new drive command at once (the drive force
+    /// enters the accelerations and the reaction forces directly).
+    pub feedthrough: bool,
+}
+
+/// The eight sensor signals, in [`SensorReadings`] order.
+pub const SENSORS: [SensorInfo; 8] = [
+    SensorInfo {
+        name: "s_meas",
+        unit: "m",
+        description: "Trolley encoder",
+        feedthrough: false,
+    },
+    SensorInfo {
+        name: "l1_meas",
+        unit: "m",
+        description: "Winch 1 encoder (cable length)",
+        feedthrough: false,
+    },
+    SensorInfo {
+        name: "l2_meas",
+        unit: "m",
+        description: "Winch 2 encoder (cable length)",
+        feedthrough: false,
+    },
+    SensorInfo {
+        name: "F1_meas",
+        unit: "N",
+        description: "Force sensor of cable 1",
+        feedthrough: true,
+    },
+    SensorInfo {
+        name: "F2_meas",
+        unit: "N",
+        description: "Force sensor of cable 2",
+        feedthrough: true,
+    },
+    SensorInfo {
+        name: "acc_x_meas",
+        unit: "m/s2",
+        description: "IMU specific force along the platform",
+        feedthrough: true,
+    },
+    SensorInfo {
+        name: "acc_z_meas",
+        unit: "m/s2",
+        description: "IMU specific force normal to the platform (up)",
+        feedthrough: true,
+    },
+    SensorInfo {
+        name: "omega_meas",
+        unit: "rad/s",
+        description: "IMU rate (gyro)",
+        feedthrough: false,
+    },
+];
+
 /// The eight sensor signals, in the order of the FMUs' `*_meas` variables.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SensorReadings {
     pub s: f64,
     pub l1: f64,
@@ -109,12 +164,12 @@ pub fn exact_readings(
     }
 }
 
-/// Seeded noise source: the same seed gives the same sequence, and its
-/// position can be saved and restored exactly (for FMU state rollback).
-#[derive(Clone, Debug)]
+/// Seeded noise source: the same seed gives the same sequence; the
+/// generator's whole state (seed, stream, position) is serialisable, so a
+/// saved FMU state continues the sequence exactly.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SensorNoise {
     pub sigmas: SensorSigmas,
-    seed: u64,
     rng: ChaCha8Rng,
 }
 
@@ -122,7 +177,6 @@ impl SensorNoise {
     pub fn new(sigmas: SensorSigmas, seed: u64) -> Self {
         Self {
             sigmas,
-            seed,
             rng: ChaCha8Rng::seed_from_u64(seed),
         }
     }
@@ -141,16 +195,22 @@ impl SensorNoise {
         }
         out
     }
+}
 
-    /// Seed and position in the stream, for serialisation.
-    pub fn position(&self) -> (u64, u128) {
-        (self.seed, self.rng.get_word_pos())
-    }
+#[cfg(test)]
+mod tests {
+    use super::*;
 
-    /// Restore a position saved by [`SensorNoise::position`].
-    pub fn set_position(&mut self, seed: u64, word_pos: u128) {
-        self.seed = seed;
-        self.rng = ChaCha8Rng::seed_from_u64(seed);
-        self.rng.set_word_pos(word_pos);
+    #[test]
+    fn a_restored_generator_continues_the_sequence() {
+        let mut a = SensorNoise::new(SensorSigmas::default(), 7);
+        a.sample();
+        let bytes = postcard::to_stdvec(&a).unwrap();
+        let mut b: SensorNoise = postcard::from_bytes(&bytes).unwrap();
+        assert_eq!(a.sample(), b.sample());
+        assert_ne!(
+            a.sample(),
+            SensorNoise::new(SensorSigmas::default(), 7).sample()
+        );
     }
 }

@@ -1,7 +1,9 @@
 //! The sampled two-degree-of-freedom controller (observer, feedforward,
 //! feedback) closed around the simulated robot with noisy sensors.
 
-use cable_robot::controller::{ControllerConfig, Mode, ReferenceSpec, TwoDofController};
+use cable_robot::controller::{
+    CommandLimits, ControllerConfig, Mode, ReferenceSpec, TwoDofController,
+};
 use cable_robot::observer::ObserverSettings;
 use cable_robot::sensors::{exact_readings, SensorNoise, SensorReadings, SensorSigmas};
 use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose, Variant};
@@ -29,12 +31,14 @@ fn s3_config(mode: Mode) -> ControllerConfig {
         r: [1.0, 1.0, 1.0],
         ltv_horizon: 20.0,
         observer: ObserverSettings::default(),
+        init_from_readings: true,
         start: StartPose {
             s: 4.0,
             x_p: 4.0,
             z_p: 4.0,
             ..StartPose::default()
         },
+        limits: CommandLimits::default(),
     }
 }
 
@@ -81,13 +85,14 @@ fn s3_feedback_damps_what_feedforward_alone_cannot() {
 }
 
 #[test]
-fn configuration_round_trips_through_numbers() {
+fn configuration_round_trips_through_serde() {
     let mut cfg = s3_config(Mode::Descriptor);
     cfg.hold_at_on = true;
     cfg.variant = Variant::Synchronous;
-    let back = ControllerConfig::from_slice(&cfg.to_vec()).unwrap();
+    let bytes = postcard::to_stdvec(&cfg).unwrap();
+    let back: ControllerConfig = postcard::from_bytes(&bytes).unwrap();
     assert_eq!(back, cfg);
-    assert!(ControllerConfig::from_slice(&cfg.to_vec()[1..]).is_err());
+    assert!(postcard::from_bytes::<ControllerConfig>(&bytes[..bytes.len() - 1]).is_err());
 }
 
 #[test]
@@ -114,23 +119,20 @@ fn impossible_configurations_name_the_parameter() {
 }
 
 #[test]
-fn unconnected_sensors_reading_zero_are_refused() {
-    // A master that has not yet propagated the plant's outputs feeds zeros.
+fn unconnected_sensors_reading_zero_are_never_taken() {
+    // A master that has not propagated the plant's outputs feeds zeros,
+    // sample after sample.
     let cfg = s3_config(Mode::MaggiLti);
     let mut ctrl = TwoDofController::new(cfg).unwrap();
     let zeros = SensorReadings::default();
-    ctrl.sample(0.0, Some(&zeros), true, [0.0; 3]).unwrap();
-    let why = ctrl.take_rejection().expect("zeros are refused");
-    assert!(why.contains("t = 0 s"), "{why}");
-    let out = ctrl.outputs();
-    assert!(
-        (out.y_est[0] - 4.0).abs() < 1e-6,
-        "estimate kept: s = {}",
-        out.y_est[0]
-    );
-    assert!(
-        out.u.iter().all(|u| u.abs() < 0.1),
-        "no wild command: {:?}",
-        out.u
-    );
+    for k in 0..1000 {
+        ctrl.sample(k as f64 * 0.01, Some(&zeros), true, [0.0; 3])
+            .unwrap();
+        let why = ctrl.report().assessment.implausible.as_deref();
+        assert!(why.is_some_and(|w| w.contains("l1_meas = 0")), "{why:?}");
+        let out = ctrl.outputs();
+        assert!(!out.estimate_valid);
+        assert_eq!(out.u, [0.0; 3], "the drives are held");
+        assert!(ctrl.estimator().estimate().is_none());
+    }
 }

@@ -327,13 +327,13 @@ fn saved_state_restores_bit_for_bit() {
         obs.step(u, z).unwrap();
     }
     let saved = obs.save_state();
-    let flat = saved.to_vec();
+    let bytes = postcard::to_stdvec(&saved).unwrap();
     for (u, z) in &inputs[50..] {
         obs.step(u, z).unwrap();
     }
     let mut other = CableRobotObserver::new(robot(), &y0, &yd0, settings).unwrap();
     other
-        .restore_state(&cable_robot::observer::ObserverState::from_slice(&flat).unwrap())
+        .restore_state(&postcard::from_bytes(&bytes).unwrap())
         .unwrap();
     assert_eq!(other.steps(), 50);
     for (u, z) in &inputs[50..] {
@@ -341,14 +341,19 @@ fn saved_state_restores_bit_for_bit() {
     }
     assert_eq!(obs.save_state(), other.save_state());
     let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-    assert_eq!(
-        bits(&obs.save_state().to_vec()),
-        bits(&other.save_state().to_vec())
-    );
+    let (a, b) = (obs.save_state(), other.save_state());
+    assert_eq!(bits(&a.mean), bits(&b.mean));
+    assert_eq!(bits(&a.covariance), bits(&b.covariance));
     assert_eq!(
         obs.tensions().map(f64::to_bits),
         other.tensions().map(f64::to_bits)
     );
-    // A wrong length is refused, not misread.
-    assert!(cable_robot::observer::ObserverState::from_slice(&flat[1..]).is_err());
+    // A state of the wrong size is refused, not misread.
+    let mut short = saved.clone();
+    short.covariance.pop();
+    assert!(other.restore_state(&short).is_err());
+    assert!(
+        postcard::from_bytes::<cable_robot::observer::ObserverState>(&bytes[..bytes.len() - 3])
+            .is_err()
+    );
 }

@@ -217,7 +217,7 @@ pub unsafe fn instantiate<M: CoSimModel>(
                 ),
             );
         }
-        let vars = M::variables();
+        let (vars, handles) = crate::model::declared::<M>();
         if let Err(problems) = validate_model(&info, &vars) {
             return refuse(
                 &log,
@@ -243,7 +243,7 @@ pub unsafe fn instantiate<M: CoSimModel>(
             resource_location: resources.clone(),
             visible: visible != 0,
         };
-        let model = M::instantiate(&ctx);
+        let model = M::instantiate(&ctx, &handles);
         let start = info
             .default_experiment
             .as_ref()
@@ -253,13 +253,7 @@ pub unsafe fn instantiate<M: CoSimModel>(
             format!("fmi2Instantiate: instance created, resources at {res}")
         });
         Ok(Box::new(Instance::new(
-            model,
-            vars,
-            info.model_identifier.clone(),
-            expected,
-            log,
-            ctx,
-            start,
+            model, vars, handles, &info, expected, log, ctx, start,
         )))
     }));
     match result {
@@ -588,7 +582,7 @@ pub unsafe fn get_fmu_state<M: CoSimModel>(
     unsafe {
         guarded::<M>(c, "fmi2GetFMUstate", Some(Call::FmuState), |inst| {
             non_null(state, "FMUstate")?;
-            let bytes = inst.snapshot();
+            let bytes = inst.snapshot()?;
             if (*state).is_null() {
                 *state = register(inst, bytes);
             } else {

@@ -8,81 +8,99 @@
 //! 555 fails with an error, 666 writes NaN into `a`, 111 warns; the
 //! instance name "panic in instantiate" panics in `instantiate`.
 
-use crate::model_info::{ModelInfo, Unit};
+use crate::model_info::{EnumType, ModelInfo, Unit};
+use crate::table::{Boolean, Integer, Real, Str, Table};
 use crate::variables::*;
 use crate::{CoSimModel, InstanceContext, Logger, ModelError, StateReader, StateWriter, Store};
 
-// Real value references
-pub const F: u32 = 0;
-pub const X: u32 = 1;
-pub const V: u32 = 2;
-pub const A: u32 = 3;
-pub const X_MEAS: u32 = 4;
-pub const M: u32 = 5;
-pub const K: u32 = 6;
-pub const C: u32 = 7;
-pub const X0: u32 = 8;
-pub const V0: u32 = 9;
-pub const NOISE: u32 = 10;
-pub const OMEGA0: u32 = 11;
-// Integer
-pub const SUBSTEPS: u32 = 0;
-pub const SEED: u32 = 1;
-pub const MODE: u32 = 2;
-pub const STEPS: u32 = 3;
-// Boolean
-pub const NOISE_ON: u32 = 0;
-pub const MOVING: u32 = 1;
-pub const BRAKE: u32 = 2;
-// String
-pub const LABEL: u32 = 0;
-pub const SUMMARY: u32 = 1;
+/// The demo model's variables.
+#[derive(Debug, Clone, Copy)]
+pub struct Vars {
+    pub f: Real,
+    pub x: Real,
+    pub v: Real,
+    pub a: Real,
+    pub x_meas: Real,
+    pub m: Real,
+    pub k: Real,
+    pub c: Real,
+    pub x0: Real,
+    pub v0: Real,
+    pub noise: Real,
+    pub omega0: Real,
+    pub substeps: Integer,
+    pub seed: Integer,
+    pub mode: Integer,
+    pub steps: Integer,
+    pub noise_on: Boolean,
+    pub moving: Boolean,
+    pub brake: Boolean,
+    pub label: Str,
+    pub summary: Str,
+}
 
-/// The demo model's private state.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Oscillator {
+/// What the demo model keeps between steps.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+struct Motion {
     x: f64,
     v: f64,
     rng: u64,
     steps: u64,
 }
 
+/// The demo model: its handles and its private state.
+#[derive(Debug, Clone)]
+pub struct Oscillator {
+    vars: Vars,
+    s: Motion,
+}
+
+const REST: Motion = Motion {
+    x: 0.0,
+    v: 0.0,
+    rng: 0,
+    steps: 0,
+};
+
 impl Oscillator {
     fn accel(&self, store: &Store, x: f64, v: f64) -> f64 {
-        let force = match store.integer(MODE) {
-            1 => 2.0 * store.real(F),
+        let h = &self.vars;
+        let force = match store.integer(h.mode) {
+            1 => 2.0 * store.real(h.f),
             2 => 0.0,
-            _ => store.real(F),
+            _ => store.real(h.f),
         };
-        let c = store.real(C) + if store.boolean(BRAKE) { 10.0 } else { 0.0 };
-        (force - c * v - store.real(K) * x) / store.real(M)
+        let c = store.real(h.c) + if store.boolean(h.brake) { 10.0 } else { 0.0 };
+        (force - c * v - store.real(h.k) * x) / store.real(h.m)
     }
 
     /// xorshift64*, uniform in [-1, 1).
     fn noise(&mut self) -> f64 {
-        self.rng ^= self.rng >> 12;
-        self.rng ^= self.rng << 25;
-        self.rng ^= self.rng >> 27;
-        let r = self.rng.wrapping_mul(0x2545_f491_4f6c_dd1d);
+        let rng = &mut self.s.rng;
+        *rng ^= *rng >> 12;
+        *rng ^= *rng << 25;
+        *rng ^= *rng >> 27;
+        let r = rng.wrapping_mul(0x2545_f491_4f6c_dd1d);
         (r >> 11) as f64 / (1u64 << 52) as f64 - 1.0
     }
 
     fn write_outputs(&mut self, store: &mut Store) {
-        let a = self.accel(store, self.x, self.v);
-        let n = if store.boolean(NOISE_ON) {
-            store.real(NOISE) * self.noise()
+        let h = self.vars;
+        let a = self.accel(store, self.s.x, self.s.v);
+        let n = if store.boolean(h.noise_on) {
+            store.real(h.noise) * self.noise()
         } else {
             0.0
         };
-        store.set_real(X, self.x);
-        store.set_real(V, self.v);
-        store.set_real(A, a);
-        store.set_real(X_MEAS, self.x + n);
-        store.set_real(OMEGA0, (store.real(K) / store.real(M)).sqrt());
-        store.set_integer(STEPS, self.steps as i32);
-        store.set_boolean(MOVING, self.v.abs() > 1e-3);
-        let summary = format!("{}: step {}", store.string(LABEL), self.steps);
-        store.set_string(SUMMARY, summary);
+        store.set_real(h.x, self.s.x);
+        store.set_real(h.v, self.s.v);
+        store.set_real(h.a, a);
+        store.set_real(h.x_meas, self.s.x + n);
+        store.set_real(h.omega0, (store.real(h.k) / store.real(h.m)).sqrt());
+        store.set_integer(h.steps, self.s.steps as i32);
+        store.set_boolean(h.moving, self.s.v.abs() > 1e-3);
+        let summary = format!("{}: step {}", store.string(h.label), self.s.steps);
+        store.set_string(h.summary, summary);
     }
 }
 
@@ -94,6 +112,12 @@ impl CoSimModel for Oscillator {
             )
             .version("1.0")
             .default_experiment(0.0, Some(10.0), None, Some(0.01))
+            .enumeration_type(
+                EnumType::new("ForceMode", "How the external force acts")
+                    .item("as_given", 0, "F as given")
+                    .item("doubled", 1, "2 F")
+                    .item("ignored", 2, "No force"),
+            )
             .units([
                 Unit::new("m").m(1),
                 Unit::new("m/s").m(1).s(-1),
@@ -109,125 +133,147 @@ impl CoSimModel for Oscillator {
             ])
     }
 
-    fn variables() -> Vec<Variable> {
-        vec![
-            real("F", F)
-                .input()
-                .unit("N")
-                .start(0.0)
-                .describe("External force"),
-            real("x", X).output().unit("m").describe("Position"),
-            real("v", V).output().unit("m/s").describe("Velocity"),
-            real("a", A)
-                .output()
-                .unit("m/s2")
-                .depends_on(&["F"])
-                .describe("Acceleration (direct feedthrough of F)"),
-            real("x_meas", X_MEAS)
-                .output()
-                .unit("m")
-                .describe("Position with uniform noise"),
-            real("m", M)
-                .parameter()
-                .unit("kg")
-                .start(1.0)
-                .describe("Mass"),
-            real("k", K)
-                .parameter()
-                .unit("N/m")
-                .start(4.0)
-                .describe("Stiffness"),
-            real("c", C)
-                .tunable_parameter()
-                .unit("N.s/m")
-                .start(0.5)
-                .min(0.0)
-                .describe("Damping"),
-            real("x0", X0)
-                .parameter()
-                .unit("m")
-                .start(1.0)
-                .describe("Initial position"),
-            real("v0", V0)
-                .parameter()
-                .unit("m/s")
-                .start(0.0)
-                .describe("Initial velocity"),
-            real("noise", NOISE)
-                .tunable_parameter()
-                .unit("m")
-                .start(0.001)
-                .min(0.0)
-                .describe("Noise amplitude"),
-            real("omega0", OMEGA0)
-                .calculated_parameter()
-                .unit("rad/s")
-                .display_unit("deg/s")
-                .describe("Undamped natural frequency sqrt(k/m)"),
-            integer("substeps", SUBSTEPS)
-                .parameter()
-                .start(10)
-                .min(1)
-                .max(1000)
-                .describe("RK4 steps per communication step"),
-            integer("seed", SEED)
-                .parameter()
-                .start(42)
-                .describe("Noise seed"),
-            integer("mode", MODE)
-                .tunable_parameter()
-                .start(0)
-                .min(0)
-                .max(2)
-                .describe("Force mode: 0 as given, 1 doubled, 2 ignored"),
-            integer("steps", STEPS)
-                .output()
-                .describe("Communication steps taken"),
-            boolean("noise_on", NOISE_ON)
-                .parameter()
-                .start(true)
-                .describe("Add noise to x_meas"),
-            boolean("moving", MOVING).output().describe("|v| > 1 mm/s"),
-            boolean("brake", BRAKE)
-                .input()
-                .start(false)
-                .describe("Extra damping of 10 N.s/m"),
-            string("label", LABEL)
-                .parameter()
-                .start("demo")
-                .describe("Label used in summary"),
-            string("summary", SUMMARY)
-                .output()
-                .describe("Label and step count"),
-        ]
+    type Vars = Vars;
+
+    fn declare(t: &mut Table) -> Vars {
+        Vars {
+            f: t.real(
+                real("F")
+                    .input()
+                    .unit("N")
+                    .start(0.0)
+                    .describe("External force"),
+            ),
+            x: t.real(real("x").output().unit("m").describe("Position")),
+            v: t.real(real("v").output().unit("m/s").describe("Velocity")),
+            a: t.real(
+                real("a")
+                    .output()
+                    .unit("m/s2")
+                    .depends_on(&["F"])
+                    .describe("Acceleration (direct feedthrough of F)"),
+            ),
+            x_meas: t.real(
+                real("x_meas")
+                    .output()
+                    .unit("m")
+                    .describe("Position with uniform noise"),
+            ),
+            m: t.real(real("m").parameter().unit("kg").start(1.0).describe("Mass")),
+            k: t.real(
+                real("k")
+                    .parameter()
+                    .unit("N/m")
+                    .start(4.0)
+                    .describe("Stiffness"),
+            ),
+            c: t.real(
+                real("c")
+                    .tunable_parameter()
+                    .unit("N.s/m")
+                    .start(0.5)
+                    .min(0.0)
+                    .describe("Damping"),
+            ),
+            x0: t.real(
+                real("x0")
+                    .parameter()
+                    .unit("m")
+                    .start(1.0)
+                    .describe("Initial position"),
+            ),
+            v0: t.real(
+                real("v0")
+                    .parameter()
+                    .unit("m/s")
+                    .start(0.0)
+                    .describe("Initial velocity"),
+            ),
+            noise: t.real(
+                real("noise")
+                    .tunable_parameter()
+                    .unit("m")
+                    .start(0.001)
+                    .min(0.0)
+                    .describe("Noise amplitude"),
+            ),
+            omega0: t.real(
+                real("omega0")
+                    .calculated_parameter()
+                    .unit("rad/s")
+                    .display_unit("deg/s")
+                    .describe("Undamped natural frequency sqrt(k/m)"),
+            ),
+            substeps: t.integer(
+                integer("substeps")
+                    .parameter()
+                    .start(10)
+                    .min(1)
+                    .max(1000)
+                    .describe("RK4 steps per communication step"),
+            ),
+            seed: t.integer(integer("seed").parameter().start(42).describe("Noise seed")),
+            mode: t.integer(
+                enumeration("mode", "ForceMode")
+                    .tunable_parameter()
+                    .start(0)
+                    .describe("How the force F acts"),
+            ),
+            steps: t.integer(
+                integer("steps")
+                    .output()
+                    .describe("Communication steps taken"),
+            ),
+            noise_on: t.boolean(
+                boolean("noise_on")
+                    .parameter()
+                    .start(true)
+                    .describe("Add noise to x_meas"),
+            ),
+            moving: t.boolean(boolean("moving").output().describe("|v| > 1 mm/s")),
+            brake: t.boolean(
+                boolean("brake")
+                    .input()
+                    .start(false)
+                    .describe("Extra damping of 10 N.s/m"),
+            ),
+            label: t.string(
+                string("label")
+                    .parameter()
+                    .start("demo")
+                    .describe("Label used in summary"),
+            ),
+            summary: t.string(string("summary").output().describe("Label and step count")),
+        }
     }
 
-    fn instantiate(ctx: &InstanceContext) -> Self {
+    fn instantiate(ctx: &InstanceContext, vars: &Vars) -> Self {
         if ctx.instance_name == "panic in instantiate" {
             panic!("demo model panics when instantiated under this name (test hook)");
         }
         Oscillator {
-            x: 0.0,
-            v: 0.0,
-            rng: 0,
-            steps: 0,
+            vars: *vars,
+            s: REST,
         }
     }
 
     fn exit_initialization(&mut self, store: &mut Store, _log: &Logger) -> Result<(), ModelError> {
-        let m = store.real(M);
+        let h = self.vars;
+        let m = store.real(h.m);
         if m.is_nan() || m <= 0.0 {
             return Err(ModelError::new(format!("'m' = {m} must be positive")));
         }
-        let k = store.real(K);
+        let k = store.real(h.k);
         if k < 0.0 {
             return Err(ModelError::new(format!("'k' = {k} must not be negative")));
         }
-        self.x = store.real(X0);
-        self.v = store.real(V0);
-        // A zero state would make xorshift stick at zero.
-        self.rng = (store.integer(SEED) as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
-        self.steps = 0;
+        self.s = Motion {
+            x: store.real(h.x0),
+            v: store.real(h.v0),
+            // A zero state would make xorshift stick at zero.
+            rng: (store.integer(h.seed) as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1,
+            steps: 0,
+        };
         self.write_outputs(store);
         Ok(())
     }
@@ -237,23 +283,24 @@ impl CoSimModel for Oscillator {
         store: &mut Store,
         _log: &Logger,
     ) -> Result<(), ModelError> {
-        if store.real(M) > 0.0 {
-            self.x = store.real(X0);
-            self.v = store.real(V0);
-            let a = self.accel(store, self.x, self.v);
-            store.set_real(X, self.x);
-            store.set_real(V, self.v);
-            store.set_real(A, a);
-            store.set_real(X_MEAS, self.x);
-            store.set_real(OMEGA0, (store.real(K) / store.real(M)).sqrt());
+        let h = self.vars;
+        if store.real(h.m) > 0.0 {
+            self.s.x = store.real(h.x0);
+            self.s.v = store.real(h.v0);
+            let a = self.accel(store, self.s.x, self.s.v);
+            store.set_real(h.x, self.s.x);
+            store.set_real(h.v, self.s.v);
+            store.set_real(h.a, a);
+            store.set_real(h.x_meas, self.s.x);
+            store.set_real(h.omega0, (store.real(h.k) / store.real(h.m)).sqrt());
         }
         Ok(())
     }
 
     fn update_outputs(&mut self, store: &mut Store, _log: &Logger) -> Result<(), ModelError> {
         // Only `a` depends on the inputs directly.
-        let a = self.accel(store, self.x, self.v);
-        store.set_real(A, a);
+        let a = self.accel(store, self.s.x, self.s.v);
+        store.set_real(self.vars.a, a);
         Ok(())
     }
 
@@ -264,7 +311,8 @@ impl CoSimModel for Oscillator {
         h: f64,
         log: &Logger,
     ) -> Result<(), ModelError> {
-        let f = store.real(F);
+        let vars = self.vars;
+        let f = store.real(vars.f);
         if f == 4242.0 {
             panic!("demo model panics on F = 4242 (test hook)");
         }
@@ -276,10 +324,10 @@ impl CoSimModel for Oscillator {
         if f == 555.0 {
             return Err(ModelError::new("F = 555: model error (test hook)"));
         }
-        let n = store.integer(SUBSTEPS).max(1);
+        let n = store.integer(vars.substeps).max(1);
         let dt = h / f64::from(n);
         for _ in 0..n {
-            let (x, v) = (self.x, self.v);
+            let (x, v) = (self.s.x, self.s.v);
             let k1 = (v, self.accel(store, x, v));
             let k2 = (
                 v + 0.5 * dt * k1.1,
@@ -293,13 +341,13 @@ impl CoSimModel for Oscillator {
                 v + dt * k3.1,
                 self.accel(store, x + dt * k3.0, v + dt * k3.1),
             );
-            self.x += dt / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
-            self.v += dt / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
+            self.s.x += dt / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
+            self.s.v += dt / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
         }
-        self.steps += 1;
+        self.s.steps += 1;
         self.write_outputs(store);
         if f == 666.0 {
-            store.set_real(A, f64::NAN);
+            store.set_real(vars.a, f64::NAN);
         }
         if f == 111.0 {
             log.warning("logStatusWarning", "F = 111 (test hook)");
@@ -309,27 +357,16 @@ impl CoSimModel for Oscillator {
     }
 
     fn reset(&mut self) {
-        *self = Oscillator {
-            x: 0.0,
-            v: 0.0,
-            rng: 0,
-            steps: 0,
-        };
+        self.s = REST;
     }
 
-    fn save_state(&self, w: &mut StateWriter) {
-        w.put_f64(self.x);
-        w.put_f64(self.v);
-        w.put_u64(self.rng);
-        w.put_u64(self.steps);
+    fn save_state(&self, w: &mut StateWriter) -> Result<(), ModelError> {
+        w.put(&self.s)
     }
 
     fn load_state(&mut self, r: &mut StateReader) -> Result<(), ModelError> {
-        self.x = r.get_f64()?;
-        self.v = r.get_f64()?;
-        self.rng = r.get_u64()?;
-        self.steps = r.get_u64()?;
-        r.finish()
+        self.s = r.get()?;
+        Ok(())
     }
 }
 
@@ -339,6 +376,6 @@ mod tests {
 
     #[test]
     fn demo_table_is_valid() {
-        crate::validate_model(&Oscillator::info(), &Oscillator::variables()).unwrap();
+        crate::validate_model(&Oscillator::info(), &crate::variables::<Oscillator>()).unwrap();
     }
 }

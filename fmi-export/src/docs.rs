@@ -10,7 +10,9 @@ use crate::xml::{causality_str, escape, fmt_f64, variability_str};
 fn start_str(v: &Variable) -> String {
     match &v.ty {
         VarType::Real { start, .. } => start.map(fmt_f64),
-        VarType::Integer { start, .. } => start.map(|x| x.to_string()),
+        VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => {
+            start.map(|x| x.to_string())
+        }
         VarType::Boolean { start } => start.map(|b| b.to_string()),
         VarType::String { start } => start.as_ref().map(|s| format!("\"{s}\"")),
     }
@@ -21,6 +23,7 @@ fn type_str(v: &Variable) -> &'static str {
     match v.ty {
         VarType::Real { .. } => "Real",
         VarType::Integer { .. } => "Integer",
+        VarType::Enumeration { .. } => "Enumeration",
         VarType::Boolean { .. } => "Boolean",
         VarType::String { .. } => "String",
     }
@@ -92,12 +95,12 @@ mod tests {
     fn lists_every_variable() {
         let info = ModelInfo::new("Demo <1>", "Demo");
         let vars = vec![
-            real("u_s", 0)
+            real("u_s")
                 .input()
                 .unit("m/s")
                 .start(0.0)
                 .describe("Trolley setpoint velocity"),
-            boolean("slack", 0).output(),
+            boolean("slack").output(),
         ];
         let h = documentation(&info, &vars);
         assert!(h.contains("<title>Demo &lt;1&gt;</title>"));

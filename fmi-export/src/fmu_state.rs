@@ -1,25 +1,40 @@
-//! FMU state: the model-facing [`StateWriter`]/[`StateReader`] (typed,
-//! little-endian) and the checked binary envelope used by
-//! `fmi2SerializeFMUstate` and, internally, by `fmi2GetFMUstate`.
+//! FMU state: what `fmi2GetFMUstate` keeps and `fmi2SerializeFMUstate`
+//! writes.
 //!
-//! Envelope (all integers little-endian):
+//! Models save their state with [`StateWriter::put`], any value whose type
+//! derives `serde::Serialize` (encoded compactly and bit-exactly with
+//! `postcard`: an `f64` is its eight bytes, so NaN payloads and signed
+//! zeros survive), and read it back with [`StateReader::get`] in the same
+//! order. No field is ever written by position.
 //!
-//! | bytes       | content                                  |
-//! |-------------|------------------------------------------|
-//! | 8           | magic `RSFMI2ST`                         |
-//! | 4           | format version (u32, currently 1)        |
-//! | 4 + n       | GUID of the FMU (u32 length, UTF-8)      |
-//! | 8           | payload length (u64)                     |
-//! | payload     | layer data + model bytes                 |
-//! | 8           | FNV-1a 64 of every byte before it        |
+//! The bytes are sealed in a checked envelope (all integers little-endian):
+//!
+//! | bytes       | content                                              |
+//! |-------------|------------------------------------------------------|
+//! | 8           | magic `RSFMI2ST`                                     |
+//! | 4           | envelope format version (u32, currently 2)           |
+//! | 4 + n       | GUID of the FMU (u32 length, UTF-8)                  |
+//! | 4 + n       | state layout of the model (u32 length, UTF-8)        |
+//! | 8           | payload length (u64)                                 |
+//! | payload     | layer data + model bytes                             |
+//! | 8           | FNV-1a 64 of every byte before it                    |
+//!
+//! The layout string names the model's version and its
+//! [`CoSimModel::STATE_LAYOUT`](crate::CoSimModel::STATE_LAYOUT): a state
+//! saved by an older build, whose structs may differ, is refused with a
+//! message saying so instead of being misread.
+
+use serde::de::DeserializeOwned;
+use serde::Serialize;
 
 use crate::hash::fnv1a_64;
 use crate::model::ModelError;
 
 pub const MAGIC: &[u8; 8] = b"RSFMI2ST";
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
-/// Writes typed values for [`CoSimModel::save_state`](crate::CoSimModel::save_state).
+/// Collects the state of a model for
+/// [`CoSimModel::save_state`](crate::CoSimModel::save_state).
 #[derive(Default, Debug, Clone)]
 pub struct StateWriter {
     buf: Vec<u8>,
@@ -29,38 +44,17 @@ impl StateWriter {
     pub fn new() -> Self {
         Self::default()
     }
-    pub fn put_u8(&mut self, v: u8) {
-        self.buf.push(v);
+    /// Appends `v`.
+    pub fn put<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), ModelError> {
+        let buf = std::mem::take(&mut self.buf);
+        self.buf = postcard::to_extend(v, buf)
+            .map_err(|e| ModelError::new(format!("cannot save the FMU state: {e}")))?;
+        Ok(())
     }
-    pub fn put_bool(&mut self, v: bool) {
-        self.buf.push(u8::from(v));
-    }
-    pub fn put_i32(&mut self, v: i32) {
-        self.buf.extend_from_slice(&v.to_le_bytes());
-    }
-    pub fn put_u32(&mut self, v: u32) {
-        self.buf.extend_from_slice(&v.to_le_bytes());
-    }
-    pub fn put_u64(&mut self, v: u64) {
-        self.buf.extend_from_slice(&v.to_le_bytes());
-    }
-    pub fn put_i64(&mut self, v: i64) {
-        self.buf.extend_from_slice(&v.to_le_bytes());
-    }
-    /// Bit-exact (NaN payloads and signed zeros survive).
-    pub fn put_f64(&mut self, v: f64) {
-        self.buf.extend_from_slice(&v.to_bits().to_le_bytes());
-    }
+    /// Appends a length-prefixed block of bytes.
     pub fn put_bytes(&mut self, v: &[u8]) {
-        self.put_u64(v.len() as u64);
+        self.buf.extend_from_slice(&(v.len() as u64).to_le_bytes());
         self.buf.extend_from_slice(v);
-    }
-    pub fn put_str(&mut self, v: &str) {
-        self.put_bytes(v.as_bytes());
-    }
-    pub fn put_f64s(&mut self, v: &[f64]) {
-        self.put_u64(v.len() as u64);
-        v.iter().for_each(|x| self.put_f64(*x));
     }
     pub fn len(&self) -> usize {
         self.buf.len()
@@ -85,6 +79,15 @@ impl<'a> StateReader<'a> {
     pub fn new(buf: &'a [u8]) -> Self {
         StateReader { buf, pos: 0 }
     }
+    /// The next value, of the type that was put there.
+    pub fn get<T: DeserializeOwned>(&mut self) -> Result<T, ModelError> {
+        let rest = &self.buf[self.pos..];
+        let (v, left) = postcard::take_from_bytes::<T>(rest).map_err(|e| {
+            ModelError::new(format!("state data malformed at offset {}: {e}", self.pos))
+        })?;
+        self.pos += rest.len() - left.len();
+        Ok(v)
+    }
     fn take(&mut self, n: usize) -> Result<&'a [u8], ModelError> {
         let end = self
             .pos
@@ -101,59 +104,26 @@ impl<'a> StateReader<'a> {
         self.pos = end;
         Ok(s)
     }
-    fn array<const N: usize>(&mut self) -> Result<[u8; N], ModelError> {
-        Ok(self.take(N)?.try_into().expect("length checked"))
+    fn u32(&mut self) -> Result<u32, ModelError> {
+        Ok(u32::from_le_bytes(
+            self.take(4)?.try_into().expect("4 bytes"),
+        ))
     }
-    pub fn get_u8(&mut self) -> Result<u8, ModelError> {
-        Ok(self.take(1)?[0])
+    fn u64(&mut self) -> Result<u64, ModelError> {
+        Ok(u64::from_le_bytes(
+            self.take(8)?.try_into().expect("8 bytes"),
+        ))
     }
-    pub fn get_bool(&mut self) -> Result<bool, ModelError> {
-        match self.get_u8()? {
-            0 => Ok(false),
-            1 => Ok(true),
-            b => Err(ModelError::new(format!(
-                "state data malformed: {b} is not a Boolean"
-            ))),
-        }
-    }
-    pub fn get_i32(&mut self) -> Result<i32, ModelError> {
-        Ok(i32::from_le_bytes(self.array()?))
-    }
-    pub fn get_u32(&mut self) -> Result<u32, ModelError> {
-        Ok(u32::from_le_bytes(self.array()?))
-    }
-    pub fn get_u64(&mut self) -> Result<u64, ModelError> {
-        Ok(u64::from_le_bytes(self.array()?))
-    }
-    pub fn get_i64(&mut self) -> Result<i64, ModelError> {
-        Ok(i64::from_le_bytes(self.array()?))
-    }
-    pub fn get_f64(&mut self) -> Result<f64, ModelError> {
-        Ok(f64::from_bits(self.get_u64()?))
-    }
-    fn get_len(&mut self, elem: usize) -> Result<usize, ModelError> {
-        let n = self.get_u64()?;
-        // Refuse lengths that cannot fit in what is left before allocating.
+    /// A block written by [`StateWriter::put_bytes`].
+    pub fn get_bytes(&mut self) -> Result<&'a [u8], ModelError> {
+        let n = self.u64()?;
         let left = (self.buf.len() - self.pos) as u64;
-        if n.checked_mul(elem as u64).is_none_or(|b| b > left) {
+        if n > left {
             return Err(ModelError::new(format!(
                 "state data truncated: length {n} exceeds the {left} bytes left"
             )));
         }
-        Ok(n as usize)
-    }
-    pub fn get_bytes(&mut self) -> Result<&'a [u8], ModelError> {
-        let n = self.get_len(1)?;
-        self.take(n)
-    }
-    pub fn get_string(&mut self) -> Result<String, ModelError> {
-        let b = self.get_bytes()?;
-        String::from_utf8(b.to_vec())
-            .map_err(|_| ModelError::new("state data malformed: string is not UTF-8"))
-    }
-    pub fn get_f64s(&mut self) -> Result<Vec<f64>, ModelError> {
-        let n = self.get_len(8)?;
-        (0..n).map(|_| self.get_f64()).collect()
+        self.take(n as usize)
     }
     /// Bytes not read yet.
     pub fn remaining(&self) -> usize {
@@ -172,13 +142,18 @@ impl<'a> StateReader<'a> {
     }
 }
 
+fn put_str(out: &mut Vec<u8>, s: &str) {
+    out.extend_from_slice(&(s.len() as u32).to_le_bytes());
+    out.extend_from_slice(s.as_bytes());
+}
+
 /// Wraps `payload` in the envelope.
-pub(crate) fn seal(guid: &str, payload: &[u8]) -> Vec<u8> {
-    let mut out = Vec::with_capacity(payload.len() + guid.len() + 40);
+pub(crate) fn seal(guid: &str, layout: &str, payload: &[u8]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(payload.len() + guid.len() + layout.len() + 40);
     out.extend_from_slice(MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-    out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
-    out.extend_from_slice(guid.as_bytes());
+    put_str(&mut out, guid);
+    put_str(&mut out, layout);
     out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
     out.extend_from_slice(payload);
     let sum = fnv1a_64(&out);
@@ -187,7 +162,7 @@ pub(crate) fn seal(guid: &str, payload: &[u8]) -> Vec<u8> {
 }
 
 /// Checks the envelope and returns the payload; the error says what is wrong.
-pub(crate) fn open<'a>(guid: &str, bytes: &'a [u8]) -> Result<&'a [u8], String> {
+pub(crate) fn open<'a>(guid: &str, layout: &str, bytes: &'a [u8]) -> Result<&'a [u8], String> {
     let n = bytes.len();
     let trunc = || format!("serialized state is truncated ({n} bytes)");
     if n < MAGIC.len() || &bytes[..MAGIC.len()] != MAGIC {
@@ -197,19 +172,32 @@ pub(crate) fn open<'a>(guid: &str, bytes: &'a [u8]) -> Result<&'a [u8], String> 
         return Err("bytes are not a serialized state of this FMU (bad magic)".to_owned());
     }
     let mut r = StateReader::new(&bytes[MAGIC.len()..]);
-    let version = r.get_u32().map_err(|_| trunc())?;
+    let version = r.u32().map_err(|_| trunc())?;
     if version != FORMAT_VERSION {
-        return Err(format!("serialized state has format version {version}, this FMU reads version {FORMAT_VERSION}"));
+        return Err(format!(
+            "serialized state has format version {version}, an {} layout; this FMU reads version {FORMAT_VERSION}",
+            if version < FORMAT_VERSION { "older" } else { "unknown" }
+        ));
     }
-    let glen = r.get_u32().map_err(|_| trunc())? as usize;
-    let g = r.take(glen).map_err(|_| trunc())?;
+    let text = |r: &mut StateReader<'a>| -> Result<&'a [u8], String> {
+        let len = r.u32().map_err(|_| trunc())? as usize;
+        r.take(len).map_err(|_| trunc())
+    };
+    let g = text(&mut r)?;
     if g != guid.as_bytes() {
         return Err(format!(
             "serialized state belongs to a different FMU (GUID {}, expected {guid})",
             String::from_utf8_lossy(g)
         ));
     }
-    let plen = r.get_u64().map_err(|_| trunc())?;
+    let l = text(&mut r)?;
+    if l != layout.as_bytes() {
+        return Err(format!(
+            "serialized state was saved with state layout {}, this FMU has {layout}: the saved data cannot be read",
+            String::from_utf8_lossy(l)
+        ));
+    }
+    let plen = r.u64().map_err(|_| trunc())?;
     let header = n - r.remaining();
     let expected_total = (header as u64)
         .checked_add(plen)
@@ -240,74 +228,89 @@ pub(crate) fn open<'a>(guid: &str, bytes: &'a [u8]) -> Result<&'a [u8], String> 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use serde::Deserialize;
+
+    #[derive(Serialize, Deserialize, Debug, PartialEq)]
+    struct Sample {
+        x: f64,
+        v: Vec<f64>,
+        on: Option<bool>,
+        name: String,
+    }
 
     #[test]
-    fn writer_reader_round_trip() {
+    fn writer_reader_round_trip_is_bit_exact() {
         let mut w = StateWriter::new();
-        w.put_f64(-0.0);
-        w.put_f64(f64::from_bits(0x7ff8_0000_0000_1234));
-        w.put_u64(u64::MAX);
-        w.put_i32(-7);
-        w.put_bool(true);
-        w.put_str("héllo");
-        w.put_f64s(&[1.5, 2.5]);
+        let s = Sample {
+            x: -0.0,
+            v: vec![f64::from_bits(0x7ff8_0000_0000_1234), 1.5],
+            on: Some(true),
+            name: "héllo".into(),
+        };
+        w.put(&s).unwrap();
+        w.put(&u64::MAX).unwrap();
         w.put_bytes(&[1, 2, 3]);
         let b = w.into_bytes();
         let mut r = StateReader::new(&b);
-        assert_eq!(r.get_f64().unwrap().to_bits(), (-0.0f64).to_bits());
-        assert_eq!(r.get_f64().unwrap().to_bits(), 0x7ff8_0000_0000_1234);
-        assert_eq!(r.get_u64().unwrap(), u64::MAX);
-        assert_eq!(r.get_i32().unwrap(), -7);
-        assert!(r.get_bool().unwrap());
-        assert_eq!(r.get_string().unwrap(), "héllo");
-        assert_eq!(r.get_f64s().unwrap(), vec![1.5, 2.5]);
+        let back: Sample = r.get().unwrap();
+        assert_eq!(back.x.to_bits(), (-0.0f64).to_bits());
+        assert_eq!(back.v[0].to_bits(), 0x7ff8_0000_0000_1234);
+        assert_eq!((back.on, back.name.as_str()), (Some(true), "héllo"));
+        assert_eq!(r.get::<u64>().unwrap(), u64::MAX);
         assert_eq!(r.get_bytes().unwrap(), &[1, 2, 3]);
         r.finish().unwrap();
-        assert!(r.get_u8().unwrap_err().message.contains("truncated"));
+        assert!(r.get::<u8>().unwrap_err().message.contains("malformed"));
     }
 
     #[test]
     fn reader_refuses_huge_lengths_without_allocating() {
         let mut w = StateWriter::new();
-        w.put_u64(u64::MAX / 2);
-        let b = w.into_bytes();
+        w.put_bytes(&[]);
+        let mut b = w.into_bytes();
+        b[..8].copy_from_slice(&(u64::MAX / 2).to_le_bytes());
         assert!(StateReader::new(&b)
-            .get_f64s()
+            .get_bytes()
             .unwrap_err()
             .message
             .contains("exceeds"));
-        assert!(StateReader::new(&[2])
-            .get_bool()
-            .unwrap_err()
-            .message
-            .contains("not a Boolean"));
+        // A vector length far beyond the data.
+        let mut w = StateWriter::new();
+        w.put(&u64::MAX).unwrap();
+        let b = w.into_bytes();
+        assert!(StateReader::new(&b).get::<Vec<f64>>().is_err());
     }
 
     #[test]
     fn envelope_checks() {
-        let g = "{guid}";
-        let sealed = seal(g, b"payload");
-        assert_eq!(open(g, &sealed).unwrap(), b"payload");
-        assert!(open("{other}", &sealed)
+        let (g, l) = ("{guid}", "1.0/1");
+        let sealed = seal(g, l, b"payload");
+        assert_eq!(open(g, l, &sealed).unwrap(), b"payload");
+        assert!(open("{other}", l, &sealed)
             .unwrap_err()
             .contains("different FMU"));
-        assert!(open(g, b"garbage garbage garbage")
+        let e = open(g, "1.1/2", &sealed).unwrap_err();
+        assert!(
+            e.contains("state layout 1.0/1") && e.contains("1.1/2"),
+            "{e}"
+        );
+        assert!(open(g, l, b"garbage garbage garbage")
             .unwrap_err()
             .contains("bad magic"));
-        assert!(open(g, b"RSF").unwrap_err().contains("truncated"));
-        assert!(open(g, &sealed[..sealed.len() - 3])
+        assert!(open(g, l, b"RSF").unwrap_err().contains("truncated"));
+        assert!(open(g, l, &sealed[..sealed.len() - 3])
             .unwrap_err()
             .contains("truncated"));
-        assert!(open(g, &sealed[..14]).unwrap_err().contains("truncated"));
+        assert!(open(g, l, &sealed[..14]).unwrap_err().contains("truncated"));
         let mut extra = sealed.clone();
         extra.push(0);
-        assert!(open(g, &extra).unwrap_err().contains("trailing"));
+        assert!(open(g, l, &extra).unwrap_err().contains("trailing"));
         let mut bad = sealed.clone();
         let i = bad.len() - 10;
         bad[i] ^= 1;
-        assert!(open(g, &bad).unwrap_err().contains("checksum"));
-        let mut v2 = sealed.clone();
-        v2[8] = 2;
-        assert!(open(g, &v2).unwrap_err().contains("format version 2"));
+        assert!(open(g, l, &bad).unwrap_err().contains("checksum"));
+        let mut v1 = sealed.clone();
+        v1[8] = 1;
+        let e = open(g, l, &v1).unwrap_err();
+        assert!(e.contains("format version 1") && e.contains("older"), "{e}");
     }
 }

@@ -8,6 +8,7 @@ use std::ffi::CString;
 use crate::fmu_state::{self, StateReader, StateWriter};
 use crate::logger::{Logger, CAT_DISCARD, CAT_ERROR, CAT_FATAL, CAT_WARNING};
 use crate::model::{CoSimModel, InstanceContext, ModelError, Status};
+use crate::model_info::EnumType;
 use crate::state_machine::State;
 use crate::store::{Experiment, Store};
 use crate::variables::{index_by_vr, Causality, Initial, Kind, VarType, Variability, Variable};
@@ -76,15 +77,27 @@ struct Snapshot<'a> {
     model_bytes: &'a [u8],
 }
 
+/// What the layer saves of itself.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct LayerState {
+    time: f64,
+    state: u8,
+    dirty: bool,
+}
+
 pub(crate) struct Instance<M: CoSimModel> {
     pub magic: u64,
     pub model: M,
     pub store: Store,
     start_store: Store,
     vars: Vec<Variable>,
+    handles: M::Vars,
     index: HashMap<(Kind, u32), usize>,
     pub model_identifier: String,
     pub guid: String,
+    /// `<version>/<STATE_LAYOUT>` of the model, sealed into every state.
+    state_layout: String,
+    enum_types: Vec<EnumType>,
     pub log: Logger,
     pub state: State,
     pub time: f64,
@@ -100,10 +113,12 @@ pub(crate) struct Instance<M: CoSimModel> {
 }
 
 impl<M: CoSimModel> Instance<M> {
+    #[allow(clippy::too_many_arguments)]
     pub fn new(
         model: M,
         vars: Vec<Variable>,
-        model_identifier: String,
+        handles: M::Vars,
+        info: &crate::model_info::ModelInfo,
         guid: String,
         log: Logger,
         ctx: InstanceContext,
@@ -122,8 +137,16 @@ impl<M: CoSimModel> Instance<M> {
             store,
             index: index_by_vr(&vars),
             vars,
-            model_identifier,
+            handles,
+            model_identifier: info.model_identifier.clone(),
             guid,
+            state_layout: format!(
+                "{} {}/{}",
+                info.model_identifier,
+                info.version.as_deref().unwrap_or("-"),
+                M::STATE_LAYOUT
+            ),
+            enum_types: info.type_definitions.clone(),
             log,
             state: State::Instantiated,
             time: default_start,
@@ -209,13 +232,16 @@ impl<M: CoSimModel> Instance<M> {
     }
 
     pub fn terminate(&mut self) -> Outcome {
+        if self.state == State::StepComplete {
+            self.model.terminate(&mut self.store, &self.log);
+        }
         self.state = State::Terminated;
         Ok(Status::Ok)
     }
 
     pub fn reset(&mut self) -> Outcome {
         if self.poisoned {
-            self.model = M::instantiate(&self.ctx);
+            self.model = M::instantiate(&self.ctx, &self.handles);
             self.poisoned = false;
         } else {
             self.model.reset();
@@ -392,16 +418,30 @@ impl<M: CoSimModel> Instance<M> {
         for (&vr, &x) in vrs.iter().zip(values) {
             let v = self.lookup(Kind::Integer, vr)?;
             self.check_settable(v)?;
-            if let VarType::Integer { min, max, .. } = v.ty {
-                if min.is_some_and(|lo| x < lo) || max.is_some_and(|hi| x > hi) {
+            match &v.ty {
+                VarType::Integer { min, max, .. }
+                    if min.is_some_and(|lo| x < lo) || max.is_some_and(|hi| x > hi) =>
+                {
                     let range = |b: Option<i32>| b.map_or("-".to_owned(), |b| b.to_string());
                     return Err(Failure::error(format!(
                         "'{}' = {x} is outside its range [{}, {}]",
                         v.name,
-                        range(min),
-                        range(max)
+                        range(*min),
+                        range(*max)
                     )));
                 }
+                VarType::Enumeration { declared_type, .. } => {
+                    if let Some(t) = self.enum_types.iter().find(|t| &t.name == declared_type) {
+                        if t.item_name(x).is_none() {
+                            return Err(Failure::error(format!(
+                                "'{}' = {x} is not one of its choices ({})",
+                                v.name,
+                                t.describe_items()
+                            )));
+                        }
+                    }
+                }
+                _ => {}
             }
         }
         for (&vr, &x) in vrs.iter().zip(values) {
@@ -485,88 +525,55 @@ impl<M: CoSimModel> Instance<M> {
     // ---- FMU state ----------------------------------------------------------
 
     /// The whole instance state, sealed in the checked envelope.
-    pub fn snapshot(&self) -> Vec<u8> {
+    pub fn snapshot(&self) -> Result<Vec<u8>, Failure> {
         let mut w = StateWriter::new();
-        w.put_f64(self.time);
-        w.put_u8(self.state as u8);
-        w.put_bool(self.dirty);
-        let e = self.store.experiment;
-        w.put_f64(e.start_time);
-        w.put_bool(e.stop_time.is_some());
-        w.put_f64(e.stop_time.unwrap_or(0.0));
-        w.put_bool(e.tolerance.is_some());
-        w.put_f64(e.tolerance.unwrap_or(0.0));
-        w.put_f64s(&self.store.reals);
-        w.put_u64(self.store.integers.len() as u64);
-        self.store.integers.iter().for_each(|x| w.put_i32(*x));
-        w.put_u64(self.store.booleans.len() as u64);
-        self.store.booleans.iter().for_each(|x| w.put_bool(*x));
-        w.put_u64(self.store.strings.len() as u64);
-        self.store.strings.iter().for_each(|x| w.put_str(x));
+        w.put(&LayerState {
+            time: self.time,
+            state: self.state as u8,
+            dirty: self.dirty,
+        })?;
+        w.put(&self.store)?;
         let mut m = StateWriter::new();
-        self.model.save_state(&mut m);
+        self.model.save_state(&mut m)?;
         w.put_bytes(&m.into_bytes());
-        fmu_state::seal(&self.guid, &w.into_bytes())
+        Ok(fmu_state::seal(
+            &self.guid,
+            &self.state_layout,
+            &w.into_bytes(),
+        ))
     }
 
     /// Parses and checks a sealed state without applying it.
     fn parse<'a>(&self, bytes: &'a [u8]) -> Result<Snapshot<'a>, Failure> {
-        let payload = fmu_state::open(&self.guid, bytes).map_err(Failure::error)?;
+        let payload =
+            fmu_state::open(&self.guid, &self.state_layout, bytes).map_err(Failure::error)?;
         let malformed =
             |e: ModelError| Failure::error(format!("serialized state is malformed: {}", e.message));
         let mut r = StateReader::new(payload);
-        let time = r.get_f64().map_err(malformed)?;
-        let state = State::from_u8(r.get_u8().map_err(malformed)?).ok_or_else(|| {
+        let layer: LayerState = r.get().map_err(malformed)?;
+        let state = State::from_u8(layer.state).ok_or_else(|| {
             Failure::error("serialized state is malformed: unknown state-machine state")
         })?;
-        let dirty = r.get_bool().map_err(malformed)?;
-        let start_time = r.get_f64().map_err(malformed)?;
-        let stop_defined = r.get_bool().map_err(malformed)?;
-        let stop = r.get_f64().map_err(malformed)?;
-        let tol_defined = r.get_bool().map_err(malformed)?;
-        let tol = r.get_f64().map_err(malformed)?;
-        let mut store = self.start_store.clone();
-        store.experiment = Experiment {
-            start_time,
-            stop_time: stop_defined.then_some(stop),
-            tolerance: tol_defined.then_some(tol),
-        };
-        let count = |r: &mut StateReader, what: &str, expected: usize| -> Result<(), Failure> {
-            let n = r.get_u64().map_err(malformed)?;
-            if n != expected as u64 {
+        let store: Store = r.get().map_err(malformed)?;
+        let own = &self.start_store;
+        for (what, got, expected) in [
+            ("Real", store.reals.len(), own.reals.len()),
+            ("Integer", store.integers.len(), own.integers.len()),
+            ("Boolean", store.booleans.len(), own.booleans.len()),
+            ("String", store.strings.len(), own.strings.len()),
+        ] {
+            if got != expected {
                 return Err(Failure::error(format!(
-                    "serialized state is malformed: {n} {what} values, this FMU has {expected}"
+                    "serialized state is malformed: {got} {what} values, this FMU has {expected}"
                 )));
             }
-            Ok(())
-        };
-        let reals = r.get_f64s().map_err(malformed)?;
-        if reals.len() != store.reals.len() {
-            return Err(Failure::error(format!(
-                "serialized state is malformed: {} Real values, this FMU has {}",
-                reals.len(),
-                store.reals.len()
-            )));
-        }
-        store.reals = reals;
-        count(&mut r, "Integer", store.integers.len())?;
-        for x in store.integers.iter_mut() {
-            *x = r.get_i32().map_err(malformed)?;
-        }
-        count(&mut r, "Boolean", store.booleans.len())?;
-        for x in store.booleans.iter_mut() {
-            *x = r.get_bool().map_err(malformed)?;
-        }
-        count(&mut r, "String", store.strings.len())?;
-        for x in store.strings.iter_mut() {
-            *x = r.get_string().map_err(malformed)?;
         }
         let model_bytes = r.get_bytes().map_err(malformed)?;
         r.finish().map_err(malformed)?;
         Ok(Snapshot {
-            time,
+            time: layer.time,
             state,
-            dirty,
+            dirty: layer.dirty,
             store,
             model_bytes,
         })
@@ -581,10 +588,12 @@ impl<M: CoSimModel> Instance<M> {
     pub fn restore(&mut self, bytes: &[u8]) -> Outcome {
         let s = self.parse(bytes)?;
         let mut r = StateReader::new(s.model_bytes);
-        self.model.load_state(&mut r).map_err(|e| Failure {
+        let refused = |e: ModelError| Failure {
             status: e.status.max(Status::Error),
             message: format!("the model refused the saved state: {}", e.message),
-        })?;
+        };
+        self.model.load_state(&mut r).map_err(refused)?;
+        r.finish().map_err(refused)?;
         self.poisoned = false;
         self.time = s.time;
         self.state = s.state;

@@ -1,14 +1,16 @@
 //! FMI 2.0 Co-Simulation export layer.
 //!
-//! An FMU crate declares its variables ([`variables`]), implements
-//! [`CoSimModel`] and invokes [`export_fmu!`] once; this crate does
-//! everything FMI: the C ABI ([`abi`]), the state machine
-//! ([`state_machine`]), the value [`Store`], logging ([`Logger`]), FMU
-//! states ([`fmu_state`]), `modelDescription.xml` ([`xml`]) and the HTML
+//! An FMU crate declares its variables once in a [`Table`] ([`table`],
+//! [`variables`]), implements [`CoSimModel`] and invokes [`export_fmu!`]
+//! once; this crate does everything FMI: the C ABI ([`abi`]), the state
+//! machine ([`state_machine`]), the value [`Store`], logging ([`Logger`],
+//! with [`conditions`] for repeated conditions), FMU states
+//! ([`fmu_state`]), `modelDescription.xml` ([`xml`]) and the HTML
 //! documentation ([`docs`]). It knows no physics.
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod abi;
+pub mod conditions;
 pub mod demo;
 pub mod docs;
 mod export;
@@ -20,34 +22,44 @@ pub mod model;
 pub mod model_info;
 pub mod state_machine;
 pub mod store;
+pub mod table;
 pub mod types;
 pub mod variables;
 pub mod xml;
 
+pub use conditions::{Condition, Report};
 pub use fmu_state::{StateReader, StateWriter};
 pub use hash::guid_of;
 pub use logger::Logger;
-pub use model::{CoSimModel, InstanceContext, ModelError, Status};
-pub use model_info::{DefaultExperiment, DisplayUnit, LogCategory, ModelInfo, Unit};
-pub use store::{Experiment, Store};
-pub use variables::{
-    boolean, integer, real, string, validate_table, Causality, Initial, Kind, Value, VarType,
-    Variability, Variable,
+pub use model::{declared, CoSimModel, InstanceContext, ModelError, Status};
+pub use model_info::{
+    DefaultExperiment, DisplayUnit, EnumItem, EnumType, LogCategory, ModelInfo, Unit,
 };
+pub use store::{Experiment, Store};
+pub use table::{Boolean, Integer, Real, Reals, Str, Table};
+pub use variables::{
+    boolean, enumeration, integer, real, string, validate_table, Causality, Initial, Kind, Value,
+    VarType, Variability, Variable,
+};
+
+/// The variable table of a model type.
+pub fn variables<M: CoSimModel>() -> Vec<Variable> {
+    declared::<M>().0
+}
 
 /// `modelDescription.xml` of a model type.
 pub fn model_description_xml<M: CoSimModel>() -> String {
-    xml::model_description(&M::info(), &M::variables())
+    xml::model_description(&M::info(), &variables::<M>())
 }
 
 /// `documentation/index.html` of a model type.
 pub fn documentation_html<M: CoSimModel>() -> String {
-    docs::documentation(&M::info(), &M::variables())
+    docs::documentation(&M::info(), &variables::<M>())
 }
 
 /// The GUID of a model type (as written into its XML).
 pub fn guid<M: CoSimModel>() -> String {
-    xml::guid(&M::info(), &M::variables())
+    xml::guid(&M::info(), &variables::<M>())
 }
 
 /// [`validate_table`] plus the checks that need the [`ModelInfo`]: units
@@ -69,12 +81,53 @@ pub fn validate_model(info: &ModelInfo, vars: &[Variable]) -> Result<(), Vec<Str
             problems.push(format!("log category '{}' declared twice", c.name));
         }
     }
+    for (i, t) in info.type_definitions.iter().enumerate() {
+        if info.type_definitions[..i].iter().any(|w| w.name == t.name) {
+            problems.push(format!("type '{}' declared twice", t.name));
+        }
+        if t.items.is_empty() {
+            problems.push(format!("enumeration type '{}' has no items", t.name));
+        }
+        for (j, it) in t.items.iter().enumerate() {
+            if t.items[..j]
+                .iter()
+                .any(|o| o.name == it.name || o.value == it.value)
+            {
+                problems.push(format!(
+                    "enumeration type '{}': item '{}' ({}) repeats a name or value",
+                    t.name, it.name, it.value
+                ));
+            }
+        }
+    }
     for (i, u) in info.unit_definitions.iter().enumerate() {
         if info.unit_definitions[..i].iter().any(|w| w.name == u.name) {
             problems.push(format!("unit '{}' declared twice", u.name));
         }
     }
     for v in vars {
+        if let VarType::Enumeration {
+            declared_type,
+            start,
+        } = &v.ty
+        {
+            match info.enum_type(declared_type) {
+                None => problems.push(format!(
+                    "variable '{}': enumeration type '{declared_type}' is not in the type definitions",
+                    v.name
+                )),
+                Some(t) => {
+                    if let Some(s) = start {
+                        if t.item_name(*s).is_none() {
+                            problems.push(format!(
+                                "variable '{}': start value {s} is not an item of '{declared_type}'",
+                                v.name
+                            ));
+                        }
+                    }
+                }
+            }
+        }
         if let VarType::Real {
             unit, display_unit, ..
         } = &v.ty

@@ -6,10 +6,11 @@
 //!
 //! Filtering: informational (debug) messages, status OK, are emitted only
 //! when their category is enabled (`loggingOn` at instantiation and
-//! `fmi2SetDebugLogging`). Messages with status Warning, Discard, Error or
-//! Fatal always reach the host, even with logging off: they explain a
-//! status other than fmi2OK that the host has to react to (the reading most
-//! exporters follow; `loggingOn` switches *debug* logging).
+//! `fmi2SetDebugLogging`). Messages with status Warning or Discard reach
+//! the host even with logging off, unless the host switched their category
+//! off by name (`fmi2SetDebugLogging(c, fmi2False, n, names)`): they
+//! explain a status other than fmi2OK or a condition the user should know
+//! of. Errors and fatal errors always reach the host.
 
 use std::ffi::CString;
 
@@ -31,6 +32,8 @@ pub struct Logger {
     instance_name: CString,
     categories: Vec<String>,
     enabled: Vec<bool>,
+    /// Switched off by name: warnings of these categories are dropped too.
+    muted: Vec<bool>,
 }
 
 // SAFETY: the host's callback and environment pointer are only used from the
@@ -52,12 +55,14 @@ impl Logger {
         logging_on: bool,
     ) -> Logger {
         let enabled = vec![logging_on; categories.len()];
+        let muted = vec![false; categories.len()];
         Logger {
             callback,
             env,
             instance_name: to_cstring(instance_name),
             categories,
             enabled,
+            muted,
         }
     }
 
@@ -82,9 +87,19 @@ impl Logger {
         on(category) || on(CAT_ALL)
     }
 
+    /// Whether a warning of `category` would be emitted.
+    pub fn warnings_shown(&self, category: &str) -> bool {
+        !self
+            .categories
+            .iter()
+            .position(|c| c == category)
+            .is_some_and(|i| self.muted[i])
+    }
+
     /// `fmi2SetDebugLogging`: with no categories, `on` applies to all;
     /// otherwise `on` enables exactly the listed ones (others off), and
-    /// `!on` disables the listed ones. Unknown names are an error.
+    /// `!on` disables the listed ones, their warnings included. Unknown
+    /// names are an error.
     pub(crate) fn set_debug_logging(&mut self, on: bool, names: &[String]) -> Result<(), String> {
         for n in names {
             if !self.categories.contains(n) {
@@ -107,6 +122,7 @@ impl Logger {
                     .position(|c| c == n)
                     .expect("checked above");
                 self.enabled[i] = on;
+                self.muted[i] = !on;
             }
         }
         Ok(())
@@ -114,7 +130,8 @@ impl Logger {
 
     /// Logs `message` under `category` with `status`, subject to filtering.
     pub fn log(&self, status: Status, category: &str, message: impl AsRef<str>) {
-        let always = status >= Status::Warning;
+        let always =
+            status >= Status::Error || (status >= Status::Warning && self.warnings_shown(category));
         if !(always || self.enabled(category)) {
             return;
         }
@@ -181,8 +198,12 @@ mod tests {
         assert!(l.enabled("logCalls") && !l.enabled("logStatusError"));
         l.set_debug_logging(false, &["logCalls".into()]).unwrap();
         assert!(!l.enabled("logCalls"));
+        assert!(!l.warnings_shown("logCalls"), "switched off by name");
+        assert!(l.warnings_shown("logStatusError"));
         l.set_debug_logging(true, &["logAll".into()]).unwrap();
         assert!(l.enabled("logStatusError"), "logAll enables everything");
+        l.set_debug_logging(true, &["logCalls".into()]).unwrap();
+        assert!(l.warnings_shown("logCalls"), "switched on again");
         let e = l.set_debug_logging(true, &["nope".into()]).unwrap_err();
         assert!(e.contains("unknown log category 'nope'"));
     }

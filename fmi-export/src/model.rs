@@ -6,6 +6,7 @@ use crate::fmu_state::{StateReader, StateWriter};
 use crate::logger::Logger;
 use crate::model_info::ModelInfo;
 use crate::store::Store;
+use crate::table::Table;
 use crate::types::fmi2Status;
 use crate::variables::Variable;
 
@@ -139,15 +140,25 @@ fn percent_decode(s: &str) -> Option<String> {
 /// A co-simulation model. The layer owns the [`Store`] (all variable
 /// values) and does everything FMI; the model only computes.
 pub trait CoSimModel: Send + Sized + 'static {
-    /// Names, units, log categories, default experiment.
+    /// The typed handles of the model's variables, returned by
+    /// [`CoSimModel::declare`].
+    type Vars: Clone + Send + 'static;
+
+    /// Version of the layout of what [`CoSimModel::save_state`] writes:
+    /// increase it when the saved structs change, so that states saved by
+    /// an older build are refused with a message instead of being misread.
+    const STATE_LAYOUT: u32 = 1;
+
+    /// Names, units, enumeration types, log categories, default experiment.
     fn info() -> ModelInfo;
 
-    /// The variable table: the single source of truth for the XML, the
-    /// store layout and the Set/Get rules.
-    fn variables() -> Vec<Variable>;
+    /// Declares every variable once: the single source of truth for the
+    /// XML, the store layout, the Set/Get rules and the model's handles.
+    fn declare(t: &mut Table) -> Self::Vars;
 
-    /// A fresh model (at `fmi2Instantiate`).
-    fn instantiate(ctx: &InstanceContext) -> Self;
+    /// A fresh model (at `fmi2Instantiate`) with the handles of
+    /// [`CoSimModel::declare`].
+    fn instantiate(ctx: &InstanceContext, vars: &Self::Vars) -> Self;
 
     /// At `fmi2ExitInitializationMode`: read parameters and start values,
     /// validate them (an `Err` naming the variable refuses the call with its
@@ -183,15 +194,26 @@ pub trait CoSimModel: Send + Sized + 'static {
         log: &Logger,
     ) -> Result<(), ModelError>;
 
+    /// At `fmi2Terminate`: report what is still pending (e.g. a condition
+    /// that is still going on).
+    fn terminate(&mut self, _store: &mut Store, _log: &Logger) {}
+
     /// Back to the just-instantiated state (the layer resets the store).
     fn reset(&mut self);
 
     /// Model-private state for `fmi2GetFMUstate` (the store is saved by the
-    /// layer).
-    fn save_state(&self, w: &mut StateWriter);
+    /// layer), written with [`StateWriter::put`].
+    fn save_state(&self, w: &mut StateWriter) -> Result<(), ModelError>;
 
     /// Restores what `save_state` wrote.
     fn load_state(&mut self, r: &mut StateReader) -> Result<(), ModelError>;
+}
+
+/// The variable table of a model type and its handles.
+pub fn declared<M: CoSimModel>() -> (Vec<Variable>, M::Vars) {
+    let mut t = Table::new();
+    let vars = M::declare(&mut t);
+    (t.into_variables(), vars)
 }
 
 #[cfg(test)]

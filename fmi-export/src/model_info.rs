@@ -146,6 +146,67 @@ impl Unit {
     }
 }
 
+/// One item of an [`EnumType`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnumItem {
+    pub name: String,
+    pub value: i32,
+    pub description: String,
+}
+
+/// `<SimpleType><Enumeration>` of `<TypeDefinitions>`: a named list of
+/// choices that tools show by name.
+///
+/// ```
+/// use fmi_export::EnumType;
+/// let t = EnumType::new("Mode", "Operating mode").item("off", 0, "Switched off").item("on", 1, "Running");
+/// assert_eq!(t.item_name(1), Some("on"));
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnumType {
+    pub name: String,
+    pub description: String,
+    pub items: Vec<EnumItem>,
+}
+
+impl EnumType {
+    pub fn new(name: impl Into<String>, description: impl Into<String>) -> Self {
+        EnumType {
+            name: name.into(),
+            description: description.into(),
+            items: Vec::new(),
+        }
+    }
+    pub fn item(
+        mut self,
+        name: impl Into<String>,
+        value: i32,
+        description: impl Into<String>,
+    ) -> Self {
+        self.items.push(EnumItem {
+            name: name.into(),
+            value,
+            description: description.into(),
+        });
+        self
+    }
+    /// The name of the item with `value`.
+    pub fn item_name(&self, value: i32) -> Option<&str> {
+        self.items
+            .iter()
+            .find(|i| i.value == value)
+            .map(|i| i.name.as_str())
+    }
+    /// `"0 a, 1 b"`, for messages.
+    pub fn describe_items(&self) -> String {
+        self.items
+            .iter()
+            .map(|i| format!("{} {}", i.value, i.name))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
 /// Everything about the model that is not a variable.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModelInfo {
@@ -161,6 +222,7 @@ pub struct ModelInfo {
     pub default_experiment: Option<DefaultExperiment>,
     pub log_categories: Vec<LogCategory>,
     pub unit_definitions: Vec<Unit>,
+    pub type_definitions: Vec<EnumType>,
 }
 
 impl ModelInfo {
@@ -184,6 +246,7 @@ impl ModelInfo {
                 })
                 .collect(),
             unit_definitions: Vec::new(),
+            type_definitions: Vec::new(),
         }
     }
     pub fn describe(mut self, text: impl Into<String>) -> Self {
@@ -241,5 +304,14 @@ impl ModelInfo {
     pub fn units(mut self, us: impl IntoIterator<Item = Unit>) -> Self {
         self.unit_definitions.extend(us);
         self
+    }
+    /// Adds an enumeration type for [`crate::variables::enumeration`] variables.
+    pub fn enumeration_type(mut self, t: EnumType) -> Self {
+        self.type_definitions.push(t);
+        self
+    }
+    /// The enumeration type named `name`.
+    pub fn enum_type(&self, name: &str) -> Option<&EnumType> {
+        self.type_definitions.iter().find(|t| t.name == name)
     }
 }

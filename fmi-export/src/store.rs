@@ -1,13 +1,15 @@
-//! The per-instance value store: one vector per FMI type, indexed by value
-//! reference, initialised from the start values of the variable table.
-//!
-//! Accessors panic on an unknown value reference: that is a bug in the
-//! model, and the layer turns the panic into `fmi2Error`.
+//! The per-instance value store: one vector per FMI base type, indexed by
+//! value reference, initialised from the start values of the variable
+//! table. Models read and write it through the typed handles of their
+//! [`Table`](crate::table::Table).
 
+use serde::{Deserialize, Serialize};
+
+use crate::table::{Boolean, Integer, Real, Reals, Str};
 use crate::variables::{VarType, Variable};
 
 /// The experiment set up by the host (`fmi2SetupExperiment`).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Experiment {
     pub start_time: f64,
     pub stop_time: Option<f64>,
@@ -15,7 +17,7 @@ pub struct Experiment {
 }
 
 /// Values of all variables of one instance.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Store {
     pub(crate) reals: Vec<f64>,
     pub(crate) integers: Vec<i32>,
@@ -49,7 +51,7 @@ impl Store {
         for var in vars {
             match &var.ty {
                 VarType::Real { start, .. } => put(&mut s.reals, var.vr, start.unwrap_or(0.0), 0.0),
-                VarType::Integer { start, .. } => {
+                VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => {
                     put(&mut s.integers, var.vr, start.unwrap_or(0), 0)
                 }
                 VarType::Boolean { start } => {
@@ -66,46 +68,43 @@ impl Store {
         s
     }
 
-    pub fn real(&self, vr: u32) -> f64 {
-        self.reals[vr as usize]
+    pub fn real(&self, h: Real) -> f64 {
+        self.reals[h.vr() as usize]
     }
-    pub fn set_real(&mut self, vr: u32, v: f64) {
-        self.reals[vr as usize] = v;
+    pub fn set_real(&mut self, h: Real, v: f64) {
+        self.reals[h.vr() as usize] = v;
     }
-    pub fn integer(&self, vr: u32) -> i32 {
-        self.integers[vr as usize]
+    /// The values of a block.
+    pub fn reals(&self, b: Reals) -> &[f64] {
+        &self.reals[b.range()]
     }
-    pub fn set_integer(&mut self, vr: u32, v: i32) {
-        self.integers[vr as usize] = v;
+    /// Writes a block (`v` must have the block's length).
+    pub fn set_reals(&mut self, b: Reals, v: &[f64]) {
+        self.reals[b.range()].copy_from_slice(v);
     }
-    pub fn boolean(&self, vr: u32) -> bool {
-        self.booleans[vr as usize]
+    /// A block of fixed length `N` as an array.
+    pub fn reals_array<const N: usize>(&self, b: Reals) -> [f64; N] {
+        let mut a = [0.0; N];
+        a.copy_from_slice(self.reals(b));
+        a
     }
-    pub fn set_boolean(&mut self, vr: u32, v: bool) {
-        self.booleans[vr as usize] = v;
+    pub fn integer(&self, h: Integer) -> i32 {
+        self.integers[h.vr() as usize]
     }
-    pub fn string(&self, vr: u32) -> &str {
-        &self.strings[vr as usize]
+    pub fn set_integer(&mut self, h: Integer, v: i32) {
+        self.integers[h.vr() as usize] = v;
     }
-    pub fn set_string(&mut self, vr: u32, v: impl Into<String>) {
-        self.strings[vr as usize] = v.into();
+    pub fn boolean(&self, h: Boolean) -> bool {
+        self.booleans[h.vr() as usize]
     }
-    /// All Reals, indexed by value reference.
-    pub fn reals(&self) -> &[f64] {
-        &self.reals
+    pub fn set_boolean(&mut self, h: Boolean, v: bool) {
+        self.booleans[h.vr() as usize] = v;
     }
-    /// All Reals, mutable (e.g. to write a block of outputs at once).
-    pub fn reals_mut(&mut self) -> &mut [f64] {
-        &mut self.reals
+    pub fn string(&self, h: Str) -> &str {
+        &self.strings[h.vr() as usize]
     }
-    pub fn integers(&self) -> &[i32] {
-        &self.integers
-    }
-    pub fn booleans(&self) -> &[bool] {
-        &self.booleans
-    }
-    pub fn strings(&self) -> &[String] {
-        &self.strings
+    pub fn set_string(&mut self, h: Str, v: impl Into<String>) {
+        self.strings[h.vr() as usize] = v.into();
     }
     /// Start time, stop time and tolerance from `fmi2SetupExperiment`.
     pub fn experiment(&self) -> Experiment {
@@ -116,29 +115,37 @@ impl Store {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::table::Table;
     use crate::variables::*;
 
     #[test]
     fn start_values_and_accessors() {
-        let vars = vec![
-            real("a", 1).parameter().start(2.5),
-            real("b", 0).output(),
-            integer("i", 0).parameter().start(-3),
-            boolean("f", 0).input().start(true),
-            string("s", 0).parameter().start("hi"),
-        ];
-        let mut s = Store::from_table(&vars);
-        assert_eq!(s.reals(), &[0.0, 2.5]);
-        assert_eq!(s.integer(0), -3);
-        assert!(s.boolean(0));
-        assert_eq!(s.string(0), "hi");
-        s.set_real(0, 7.0);
-        s.set_integer(0, 4);
-        s.set_boolean(0, false);
-        s.set_string(0, "ho");
+        let mut t = Table::new();
+        let b = t.real(real("b").output());
+        let a = t.real(real("a").parameter().start(2.5));
+        let i = t.integer(integer("i").parameter().start(-3));
+        let e = t.integer(enumeration("e", "E").parameter().start(2));
+        let f = t.boolean(boolean("f").input().start(true));
+        let s = t.string(string("s").parameter().start("hi"));
+        let q = t.reals([
+            real("q1").parameter().start(1.0),
+            real("q2").parameter().start(2.0),
+        ]);
+        let mut st = Store::from_table(t.variables());
+        assert_eq!((st.real(b), st.real(a)), (0.0, 2.5));
+        assert_eq!((st.integer(i), st.integer(e)), (-3, 2));
+        assert!(st.boolean(f));
+        assert_eq!(st.string(s), "hi");
+        assert_eq!(st.reals_array::<2>(q), [1.0, 2.0]);
+        st.set_real(b, 7.0);
+        st.set_integer(i, 4);
+        st.set_boolean(f, false);
+        st.set_string(s, "ho");
+        st.set_reals(q, &[3.0, 4.0]);
         assert_eq!(
-            (s.real(0), s.integer(0), s.boolean(0), s.string(0)),
+            (st.real(b), st.integer(i), st.boolean(f), st.string(s)),
             (7.0, 4, false, "ho")
         );
+        assert_eq!(st.reals(q), &[3.0, 4.0]);
     }
 }

@@ -1,18 +1,21 @@
-//! The variable table: one [`Variable`] per FMI scalar variable, declared
-//! with one builder chain each, e.g.
+//! One [`Variable`] per FMI scalar variable, declared with one builder
+//! chain each and added to a [`Table`](crate::table::Table), which assigns
+//! its value reference and hands back a typed handle, e.g.
 //!
 //! ```
+//! use fmi_export::table::Table;
 //! use fmi_export::variables::*;
-//! const U_S: u32 = 0;
-//! let v = real("u_s", U_S).input().unit("m/s").start(0.0).describe("Trolley setpoint velocity");
-//! assert_eq!(v.causality, Causality::Input);
+//! let mut t = Table::new();
+//! let u_s = t.real(real("u_s").input().unit("m/s").start(0.0).describe("Trolley setpoint velocity"));
+//! assert_eq!(t.variables()[0].causality, Causality::Input);
+//! assert_eq!(u_s.vr(), 0);
 //! ```
 //!
-//! Value references are per type (Real, Integer, Boolean, String), 0-based
-//! and contiguous, because the layer's [`Store`](crate::Store) indexes its
-//! vectors with them. [`validate_table`] checks that and the FMI 2.0 rules of
-//! section 2.2.7 (legal causality/variability/initial combinations, start
-//! values where required).
+//! Value references are per base type (Real, Integer and Enumeration,
+//! Boolean, String), 0-based and contiguous, because the layer's
+//! [`Store`](crate::Store) indexes its vectors with them. [`validate_table`]
+//! checks that and the FMI 2.0 rules of section 2.2.7 (legal
+//! causality/variability/initial combinations, start values where required).
 
 use std::collections::{HashMap, HashSet};
 
@@ -47,7 +50,8 @@ pub enum Initial {
     None,
 }
 
-/// The four FMI 2.0 base types.
+/// The four FMI 2.0 base types (an Enumeration is stored and accessed as
+/// an Integer).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Kind {
     Real,
@@ -107,6 +111,12 @@ pub enum VarType {
         min: Option<i32>,
         max: Option<i32>,
     },
+    /// An Integer whose values are the items of the enumeration type
+    /// `declared_type` of the model's type definitions.
+    Enumeration {
+        declared_type: String,
+        start: Option<i32>,
+    },
     Boolean {
         start: Option<bool>,
     },
@@ -119,7 +129,8 @@ pub enum VarType {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Variable {
     pub name: String,
-    /// Value reference, per type, 0-based and contiguous.
+    /// Value reference, per base type, 0-based and contiguous; assigned by
+    /// the [`Table`](crate::table::Table).
     pub vr: u32,
     pub ty: VarType,
     pub causality: Causality,
@@ -131,13 +142,16 @@ pub struct Variable {
     /// same communication point). `None` is no direct feedthrough
     /// (`dependencies=""`).
     pub depends_on: Option<Vec<String>>,
+    /// For outputs: the inputs the value at the end of initialisation
+    /// depends on, in addition to `depends_on` (the `InitialUnknowns`
+    /// dependencies; parameters are added by the XML writer).
+    pub initially_depends_on: Vec<String>,
 }
 
 /// A Real variable (local, continuous until told otherwise).
-pub fn real(name: impl Into<String>, vr: u32) -> Variable {
+pub fn real(name: impl Into<String>) -> Variable {
     Variable::new(
         name,
-        vr,
         VarType::Real {
             start: None,
             unit: None,
@@ -151,10 +165,9 @@ pub fn real(name: impl Into<String>, vr: u32) -> Variable {
 }
 
 /// An Integer variable (local, discrete until told otherwise).
-pub fn integer(name: impl Into<String>, vr: u32) -> Variable {
+pub fn integer(name: impl Into<String>) -> Variable {
     Variable::new(
         name,
-        vr,
         VarType::Integer {
             start: None,
             min: None,
@@ -165,43 +178,51 @@ pub fn integer(name: impl Into<String>, vr: u32) -> Variable {
 }
 
 /// A Boolean variable (local, discrete until told otherwise).
-pub fn boolean(name: impl Into<String>, vr: u32) -> Variable {
+pub fn boolean(name: impl Into<String>) -> Variable {
     Variable::new(
         name,
-        vr,
         VarType::Boolean { start: None },
         Variability::Discrete,
     )
 }
 
 /// A String variable (local, discrete until told otherwise).
-pub fn string(name: impl Into<String>, vr: u32) -> Variable {
+pub fn string(name: impl Into<String>) -> Variable {
+    Variable::new(name, VarType::String { start: None }, Variability::Discrete)
+}
+
+/// An Enumeration variable of the type `declared_type` (local, discrete
+/// until told otherwise); read and written as an Integer.
+pub fn enumeration(name: impl Into<String>, declared_type: impl Into<String>) -> Variable {
     Variable::new(
         name,
-        vr,
-        VarType::String { start: None },
+        VarType::Enumeration {
+            declared_type: declared_type.into(),
+            start: None,
+        },
         Variability::Discrete,
     )
 }
 
 impl Variable {
-    fn new(name: impl Into<String>, vr: u32, ty: VarType, variability: Variability) -> Self {
+    fn new(name: impl Into<String>, ty: VarType, variability: Variability) -> Self {
         Variable {
             name: name.into(),
-            vr,
+            vr: 0,
             ty,
             causality: Causality::Local,
             variability,
             initial: None,
             description: None,
             depends_on: None,
+            initially_depends_on: Vec::new(),
         }
     }
 
     pub fn kind(&self) -> Kind {
         match self.ty {
             VarType::Real { .. } => Kind::Real,
-            VarType::Integer { .. } => Kind::Integer,
+            VarType::Integer { .. } | VarType::Enumeration { .. } => Kind::Integer,
             VarType::Boolean { .. } => Kind::Boolean,
             VarType::String { .. } => Kind::String,
         }
@@ -292,6 +313,14 @@ impl Variable {
         self.depends_on = Some(inputs.iter().map(|s| (*s).to_owned()).collect());
         self
     }
+    /// The inputs (by name) the output's value at the end of initialisation
+    /// depends on beyond [`Variable::depends_on`] (e.g. a command that is
+    /// the manual input until the first sample).
+    pub fn initially_depends_on(mut self, inputs: &[&str]) -> Self {
+        self.initially_depends_on
+            .extend(inputs.iter().map(|s| (*s).to_owned()));
+        self
+    }
 
     /// Start value. A Real accepts an `i32` too; any other type mismatch is a
     /// programming error and panics with the variable's name.
@@ -302,6 +331,7 @@ impl Variable {
             (VarType::Real { start, .. }, Value::Real(x)) => *start = Some(x),
             (VarType::Real { start, .. }, Value::Integer(x)) => *start = Some(f64::from(x)),
             (VarType::Integer { start, .. }, Value::Integer(x)) => *start = Some(x),
+            (VarType::Enumeration { start, .. }, Value::Integer(x)) => *start = Some(x),
             (VarType::Boolean { start }, Value::Boolean(x)) => *start = Some(x),
             (VarType::String { start }, Value::String(x)) => *start = Some(x),
             (_, v) => panic!("variable '{name}': start value {v:?} has the wrong type"),
@@ -385,7 +415,7 @@ impl Variable {
     pub fn has_start(&self) -> bool {
         match &self.ty {
             VarType::Real { start, .. } => start.is_some(),
-            VarType::Integer { start, .. } => start.is_some(),
+            VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => start.is_some(),
             VarType::Boolean { start } => start.is_some(),
             VarType::String { start } => start.is_some(),
         }
@@ -525,9 +555,11 @@ pub fn validate_table(vars: &[Variable]) -> Result<(), Vec<String>> {
                     max.map(f64::from),
                 );
             }
-            VarType::Boolean { .. } | VarType::String { .. } => {}
+            VarType::Enumeration { .. } | VarType::Boolean { .. } | VarType::String { .. } => {}
         }
-        if v.depends_on.is_some() && v.causality != Causality::Output {
+        if (v.depends_on.is_some() || !v.initially_depends_on.is_empty())
+            && v.causality != Causality::Output
+        {
             problems.push(format!("variable '{n}': only outputs declare dependencies"));
         }
     }
@@ -536,7 +568,7 @@ pub fn validate_table(vars: &[Variable]) -> Result<(), Vec<String>> {
     }
     // Dependencies must name inputs of the table.
     for v in vars {
-        for dep in v.depends_on.iter().flatten() {
+        for dep in v.depends_on.iter().flatten().chain(&v.initially_depends_on) {
             match vars.iter().find(|w| &w.name == dep) {
                 None => problems.push(format!(
                     "variable '{}': depends on unknown variable '{dep}'",
@@ -594,15 +626,22 @@ fn check_bounds(
 mod tests {
     use super::*;
 
+    /// A variable with an explicit value reference (the table assigns them
+    /// in models).
+    fn at(mut v: Variable, vr: u32) -> Variable {
+        v.vr = vr;
+        v
+    }
+
     fn good() -> Vec<Variable> {
         vec![
-            real("time", 0).independent(),
-            real("u", 1).input().start(0.0),
-            real("y", 2).output().depends_on(&["u"]),
-            real("p", 3).parameter().start(1.0).min(0).max(2),
-            integer("mode", 0).parameter().start(1).min(0).max(3),
-            boolean("on", 0).input().start(true),
-            string("label", 0).parameter().start("x"),
+            at(real("time"), 0).independent(),
+            at(real("u"), 1).input().start(0.0),
+            at(real("y"), 2).output().depends_on(&["u"]),
+            at(real("p"), 3).parameter().start(1.0).min(0).max(2),
+            at(integer("mode"), 0).parameter().start(1).min(0).max(3),
+            at(boolean("on"), 0).input().start(true),
+            at(string("label"), 0).parameter().start("x"),
         ]
     }
 
@@ -613,7 +652,7 @@ mod tests {
 
     #[test]
     fn builder_sets_fields() {
-        let v = real("u_s", 3)
+        let v = at(real("u_s"), 3)
             .input()
             .unit("m/s")
             .start(0.0)
@@ -630,10 +669,13 @@ mod tests {
             _ => panic!("not real"),
         }
         assert_eq!(
-            real("y", 0).output().effective_initial(),
+            at(real("y"), 0).output().effective_initial(),
             Initial::Calculated
         );
-        assert_eq!(real("p", 0).parameter().effective_initial(), Initial::Exact);
+        assert_eq!(
+            at(real("p"), 0).parameter().effective_initial(),
+            Initial::Exact
+        );
     }
 
     fn problems(vars: &[Variable]) -> String {
@@ -643,76 +685,76 @@ mod tests {
     #[test]
     fn duplicate_and_gap_value_references_refused() {
         let mut t = good();
-        t.push(real("z", 1).output());
+        t.push(at(real("z"), 1).output());
         assert!(problems(&t).contains("Real value references must be unique and contiguous"));
         let mut t = good();
-        t.push(integer("k", 5).output());
+        t.push(at(integer("k"), 5).output());
         assert!(problems(&t).contains("Integer value references"));
         // The same number in two types is fine.
         let mut t = good();
-        t.push(boolean("b", 1).output());
+        t.push(at(boolean("b"), 1).output());
         assert_eq!(validate_table(&t), Ok(()));
     }
 
     #[test]
     fn duplicate_names_refused() {
         let mut t = good();
-        t.push(real("u", 4).output());
+        t.push(at(real("u"), 4).output());
         assert!(problems(&t).contains("'u': name declared twice"));
     }
 
     #[test]
     fn illegal_combinations_refused() {
         let mut t = good();
-        t.push(real("bad", 4).input().fixed().start(0.0));
+        t.push(at(real("bad"), 4).input().fixed().start(0.0));
         assert!(problems(&t).contains("causality Input cannot have variability Fixed"));
-        let t = vec![real("o", 0).output().tunable()];
+        let t = vec![at(real("o"), 0).output().tunable()];
         assert!(problems(&t).contains("causality Output cannot have variability Tunable"));
-        let t = vec![integer("i", 0).output().continuous()];
+        let t = vec![at(integer("i"), 0).output().continuous()];
         assert!(problems(&t).contains("only Real variables can be continuous"));
-        let t = vec![real("p", 0).parameter().start(1.0).calculated()];
+        let t = vec![at(real("p"), 0).parameter().start(1.0).calculated()];
         assert!(problems(&t).contains("initial Calculated is not allowed"));
-        let t = vec![real("u", 0).input().exact().start(0.0)];
+        let t = vec![at(real("u"), 0).input().exact().start(0.0)];
         assert!(problems(&t).contains("initial Exact is not allowed"));
     }
 
     #[test]
     fn start_values_checked() {
-        let t = vec![real("p", 0).parameter()];
+        let t = vec![at(real("p"), 0).parameter()];
         assert!(problems(&t).contains("'p': a start value is required"));
-        let t = vec![real("u", 0).input()];
+        let t = vec![at(real("u"), 0).input()];
         assert!(problems(&t).contains("'u': a start value is required"));
-        let t = vec![real("y", 0).output().start(1.0)];
+        let t = vec![at(real("y"), 0).output().start(1.0)];
         assert!(problems(&t).contains("must not have a start value"));
-        let t = vec![real("y", 0).output().exact()];
+        let t = vec![at(real("y"), 0).output().exact()];
         assert!(problems(&t).contains("a start value is required"));
-        let t = vec![real("p", 0).parameter().start(5.0).max(2.0)];
+        let t = vec![at(real("p"), 0).parameter().start(5.0).max(2.0)];
         assert!(problems(&t).contains("outside [min, max]"));
-        let t = vec![integer("p", 0).parameter().start(1).min(3).max(2)];
+        let t = vec![at(integer("p"), 0).parameter().start(1).min(3).max(2)];
         assert!(problems(&t).contains("min 3 is greater than max 2"));
-        let t = vec![real("p", 0).parameter().start(f64::NAN)];
+        let t = vec![at(real("p"), 0).parameter().start(f64::NAN)];
         assert!(problems(&t).contains("not finite"));
     }
 
     #[test]
     fn dependencies_checked() {
         let t = vec![
-            real("u", 0).input().start(0.0),
-            real("y", 1).output().depends_on(&["nope"]),
+            at(real("u"), 0).input().start(0.0),
+            at(real("y"), 1).output().depends_on(&["nope"]),
         ];
         assert!(problems(&t).contains("depends on unknown variable 'nope'"));
         let t = vec![
-            real("p", 0).parameter().start(0.0),
-            real("y", 1).output().depends_on(&["p"]),
+            at(real("p"), 0).parameter().start(0.0),
+            at(real("y"), 1).output().depends_on(&["p"]),
         ];
         assert!(problems(&t).contains("not an input"));
-        let t = vec![real("u", 0).input().start(0.0).depends_on(&["u"])];
+        let t = vec![at(real("u"), 0).input().start(0.0).depends_on(&["u"])];
         assert!(problems(&t).contains("only outputs declare dependencies"));
     }
 
     #[test]
     #[should_panic(expected = "variable 'i': start value Real(0.5) has the wrong type")]
     fn start_type_mismatch_panics() {
-        let _ = integer("i", 0).start(0.5);
+        let _ = at(integer("i"), 0).start(0.5);
     }
 }

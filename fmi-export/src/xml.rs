@@ -173,6 +173,25 @@ fn write_document(info: &ModelInfo, vars: &[Variable], guid: &str) -> String {
         o.push_str("  </UnitDefinitions>\n");
     }
 
+    if !info.type_definitions.is_empty() {
+        o.push_str("  <TypeDefinitions>\n");
+        for t in &info.type_definitions {
+            o.push_str("    <SimpleType");
+            attr(&mut o, "name", Some(&t.name));
+            attr(&mut o, "description", Some(&t.description));
+            o.push_str(">\n      <Enumeration>\n");
+            for it in &t.items {
+                o.push_str("        <Item");
+                attr(&mut o, "name", Some(&it.name));
+                attr(&mut o, "value", Some(&it.value.to_string()));
+                attr(&mut o, "description", Some(&it.description));
+                o.push_str("/>\n");
+            }
+            o.push_str("      </Enumeration>\n    </SimpleType>\n");
+        }
+        o.push_str("  </TypeDefinitions>\n");
+    }
+
     if !info.log_categories.is_empty() {
         o.push_str("  <LogCategories>\n");
         for c in &info.log_categories {
@@ -237,6 +256,14 @@ fn write_variable(o: &mut String, v: &Variable) {
             attr(o, "max", max.map(|x| x.to_string()).as_deref());
             attr(o, "start", start.map(|x| x.to_string()).as_deref());
         }
+        VarType::Enumeration {
+            declared_type,
+            start,
+        } => {
+            o.push_str("<Enumeration");
+            attr(o, "declaredType", Some(declared_type));
+            attr(o, "start", start.map(|x| x.to_string()).as_deref());
+        }
         VarType::Boolean { start } => {
             o.push_str("<Boolean");
             attr(o, "start", start.map(bool_str));
@@ -250,16 +277,46 @@ fn write_variable(o: &mut String, v: &Variable) {
 }
 
 /// 1-based indices into ModelVariables of the outputs and the initial
-/// unknowns (outputs with initial approx/calculated, calculated parameters).
+/// unknowns (outputs with initial approx/calculated, calculated
+/// parameters), with their dependencies:
+///
+/// - at communication points, an output depends on the inputs it declares
+///   with `depends_on` (none: no direct feedthrough);
+/// - at the end of initialisation, on those, on the inputs it declares with
+///   `initially_depends_on`, and on every parameter (the model reads them
+///   all at `fmi2ExitInitializationMode`). FMI 2.0 reads a missing
+///   `dependencies` attribute as "depends on every known", which makes
+///   masters see algebraic loops that are not there.
 fn write_model_structure(o: &mut String, vars: &[Variable]) {
     let index_of = |name: &str| vars.iter().position(|v| v.name == name).map(|i| i + 1);
+    let list = |mut deps: Vec<usize>| {
+        deps.sort_unstable();
+        deps.dedup();
+        deps.iter()
+            .map(usize::to_string)
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    let direct = |v: &Variable| -> Vec<usize> {
+        v.depends_on
+            .iter()
+            .flatten()
+            .filter_map(|n| index_of(n))
+            .collect()
+    };
+    let parameters: Vec<usize> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Parameter)
+        .map(|(i, _)| i + 1)
+        .collect();
     let outputs: Vec<(usize, &Variable)> = vars
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(i, v)| (i + 1, v))
         .collect();
-    let initial_unknowns: Vec<usize> = vars
+    let initial_unknowns: Vec<(usize, &Variable)> = vars
         .iter()
         .enumerate()
         .filter(|(_, v)| {
@@ -267,34 +324,32 @@ fn write_model_structure(o: &mut String, vars: &[Variable]) {
                 && matches!(v.effective_initial(), Initial::Approx | Initial::Calculated))
                 || v.causality == Causality::CalculatedParameter
         })
-        .map(|(i, _)| i + 1)
+        .map(|(i, v)| (i + 1, v))
         .collect();
 
     o.push_str("  <ModelStructure>\n");
     if !outputs.is_empty() {
         o.push_str("    <Outputs>\n");
         for (i, v) in outputs {
-            let mut deps: Vec<usize> = v
-                .depends_on
-                .iter()
-                .flatten()
-                .filter_map(|n| index_of(n))
-                .collect();
-            deps.sort_unstable();
-            deps.dedup();
-            let deps: Vec<String> = deps.iter().map(usize::to_string).collect();
             let _ = writeln!(
                 o,
                 "      <Unknown index=\"{i}\" dependencies=\"{}\"/>",
-                deps.join(" ")
+                list(direct(v))
             );
         }
         o.push_str("    </Outputs>\n");
     }
     if !initial_unknowns.is_empty() {
         o.push_str("    <InitialUnknowns>\n");
-        for i in initial_unknowns {
-            let _ = writeln!(o, "      <Unknown index=\"{i}\"/>");
+        for (i, v) in initial_unknowns {
+            let mut deps = direct(v);
+            deps.extend(v.initially_depends_on.iter().filter_map(|n| index_of(n)));
+            deps.extend(&parameters);
+            let _ = writeln!(
+                o,
+                "      <Unknown index=\"{i}\" dependencies=\"{}\"/>",
+                list(deps)
+            );
         }
         o.push_str("    </InitialUnknowns>\n");
     }
@@ -304,7 +359,8 @@ fn write_model_structure(o: &mut String, vars: &[Variable]) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model_info::Unit;
+    use crate::model_info::{EnumType, Unit};
+    use crate::table::Table;
     use crate::variables::*;
 
     fn sample() -> (ModelInfo, Vec<Variable>) {
@@ -316,23 +372,26 @@ mod tests {
                     .rad(1)
                     .display("deg", 57.29577951308232, 0.0),
             )
-            .unit(Unit::new("1"));
-        let vars = vec![
-            real("u", 0)
-                .input()
-                .start(0.0)
-                .unit("rad")
-                .display_unit("deg"),
-            real("y", 1).output().depends_on(&["u"]),
-            real("z", 2).output(),
-            real("p", 3).parameter().start(0.1),
-            real("q", 4).calculated_parameter(),
-            real("w", 5).output().exact().start(1e-300),
-            integer("mode", 0).parameter().start(1).min(0).max(3),
-            boolean("flag", 0).output().describe("tab\there"),
-            string("s", 0).parameter().start("<a&b>"),
-        ];
-        (info, vars)
+            .unit(Unit::new("1"))
+            .enumeration_type(
+                EnumType::new("Mode", "How to run")
+                    .item("off", 0, "Switched off")
+                    .item("on", 1, "Running"),
+            );
+        let mut t = Table::new();
+        t.real(real("u").input().start(0.0).unit("rad").display_unit("deg"));
+        t.real(real("y").output().depends_on(&["u"]));
+        t.real(real("z").output());
+        t.real(real("p").parameter().start(0.1));
+        t.real(real("q").calculated_parameter());
+        t.real(real("w").output().exact().start(1e-300));
+        t.integer(integer("mode").parameter().start(1).min(0).max(3));
+        t.boolean(boolean("flag").output().describe("tab\there"));
+        t.string(string("s").parameter().start("<a&b>"));
+        t.integer(enumeration("how", "Mode").parameter().start(1));
+        t.boolean(boolean("go").input().start(false));
+        t.real(real("cmd").output().initially_depends_on(&["go"]));
+        (info, t.into_variables())
     }
 
     #[test]
@@ -360,6 +419,7 @@ mod tests {
     fn document_content() {
         let (info, vars) = sample();
         validate_table(&vars).unwrap();
+        crate::validate_model(&info, &vars).unwrap();
         let x = model_description(&info, &vars);
         assert!(x.contains("modelName=\"M &amp; &lt;N&gt;\""));
         assert!(x.contains("description=\"a &quot;quoted&quot; model\""));
@@ -375,22 +435,34 @@ mod tests {
         assert!(x.contains("start=\"&lt;a&amp;b&gt;\""));
         assert!(x.contains("description=\"tab&#9;here\""));
         assert!(x.contains("<Integer min=\"0\" max=\"3\" start=\"1\"/>"));
+        // Enumeration type and variable; the type comes before the log categories.
+        assert!(x.contains("<SimpleType name=\"Mode\" description=\"How to run\">\n      <Enumeration>\n        <Item name=\"off\" value=\"0\" description=\"Switched off\"/>"));
+        assert!(x.contains("<Enumeration declaredType=\"Mode\" start=\"1\"/>"));
+        assert!(x.find("<TypeDefinitions>").unwrap() < x.find("<LogCategories>").unwrap());
         // Inputs carry no initial attribute; parameters are exact.
         assert!(x.contains(
             "name=\"u\" valueReference=\"0\" causality=\"input\" variability=\"continuous\">"
         ));
         assert!(x.contains("name=\"p\" valueReference=\"3\" causality=\"parameter\" variability=\"fixed\" initial=\"exact\">"));
-        // Outputs y (2, depends on u = 1), z (3, none), w (6), flag (8).
+        // Outputs y (2, depends on u = 1), z (3, none), w (6), flag (8), cmd (12).
         assert!(x.contains("<Unknown index=\"2\" dependencies=\"1\"/>"));
         assert!(x.contains("<Unknown index=\"3\" dependencies=\"\"/>"));
         assert!(x.contains("<Unknown index=\"6\" dependencies=\"\"/>"));
-        // Initial unknowns: y, z, q (calculated parameter), flag; not w (exact).
+        assert!(x.contains("<Unknown index=\"12\" dependencies=\"\"/>"));
+        // Initial unknowns: y, z, q (calculated parameter), flag, cmd; not w
+        // (exact). They depend on the parameters p, mode, s, how (4 7 9 10),
+        // y on u and cmd on go (11) too.
         let iu = &x[x.find("<InitialUnknowns>").unwrap()..];
-        let idx: Vec<&str> = iu
-            .match_indices("index=\"")
-            .map(|(p, _)| &iu[p + 7..p + 8])
-            .collect();
-        assert_eq!(idx, ["2", "3", "5", "8"]);
+        for line in [
+            "<Unknown index=\"2\" dependencies=\"1 4 7 9 10\"/>",
+            "<Unknown index=\"3\" dependencies=\"4 7 9 10\"/>",
+            "<Unknown index=\"5\" dependencies=\"4 7 9 10\"/>",
+            "<Unknown index=\"8\" dependencies=\"4 7 9 10\"/>",
+            "<Unknown index=\"12\" dependencies=\"4 7 9 10 11\"/>",
+        ] {
+            assert!(iu.contains(line), "{line} missing in\n{iu}");
+        }
+        assert_eq!(iu.matches("<Unknown").count(), 5);
     }
 
     #[test]
@@ -399,7 +471,7 @@ mod tests {
         let g1 = guid(&info, &vars);
         assert_eq!(g1, guid(&info, &vars));
         assert!(model_description(&info, &vars).contains(&format!("guid=\"{g1}\"")));
-        vars[0] = real("u", 0).input().start(1.0).unit("rad");
+        vars[0] = real("u").input().start(1.0).unit("rad");
         assert_ne!(g1, guid(&info, &vars));
     }
 
@@ -407,10 +479,11 @@ mod tests {
     fn empty_sections_omitted() {
         let mut info = ModelInfo::new("E", "E");
         info.log_categories.clear();
-        let vars = vec![real("p", 0).parameter().start(1.0)];
+        let vars = vec![real("p").parameter().start(1.0)];
         let x = model_description(&info, &vars);
         for s in [
             "<UnitDefinitions",
+            "<TypeDefinitions",
             "<LogCategories",
             "<Outputs",
             "<InitialUnknowns",

@@ -1,52 +1,85 @@
-//! The controller's behaviour behind the FMI layer: build the controller
-//! from the parameters at initialisation, take the samples that fall into
-//! each communication step, write the held command and the estimates.
+//! The controller behind the FMI layer: build it from the parameters at
+//! initialisation, take the samples that fall into each communication
+//! step, write the held command and the estimates, and log what the
+//! samples meet as quiet conditions (when they start and when they end).
 
-use cable_robot::controller::{ControllerConfig, Mode, ReferenceSpec, TwoDofController};
-use cable_robot::observer::ObserverSettings;
-use cable_robot::{SensorReadings, Variant};
+use serde::{Deserialize, Serialize};
+
+use cable_robot::controller::{
+    CommandLimits, ControllerConfig, Mode, ReferenceSpec, RuntimeState, SampleReport,
+    TwoDofController,
+};
+use cable_robot::observer::{ObserverSettings, Restart};
+use cable_robot::sensors::SensorReadings;
+use cable_robot::{CableRobotParams, SensorSigmas, StartPose, Variant};
+use fmi_export::conditions::{Condition, Report};
 use fmi_export::{
     CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, StateReader, StateWriter, Store,
-    Variable,
+    Table,
 };
 
-use crate::variables::*;
+use crate::variables::{declare, enumeration_types, Vars};
 
-/// The CableRobotController model.
-#[derive(Clone, Debug, Default)]
-pub struct Controller {
-    ctrl: Option<TwoDofController>,
+/// Log categories of the controller's conditions.
+pub const LOG_READINGS: &str = "logReadings";
+pub const LOG_OBSERVER: &str = "logObserver";
+pub const LOG_LIMITS: &str = "logLimits";
+pub const LOG_TIMING: &str = "logTiming";
+
+/// The conditions logged when they start and end.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct Conditions {
+    implausible: Condition,
+    outliers: Condition,
+    refused: Condition,
+    restarted: Condition,
+    lost: Condition,
+    held: Condition,
+    saturated: Condition,
     /// A step that is neither a multiple nor a divisor of `Ts` was reported.
     warned_step: bool,
 }
 
-fn three(store: &Store, base: u32) -> [f64; 3] {
-    [store.real(base), store.real(base + 1), store.real(base + 2)]
+impl Default for Conditions {
+    fn default() -> Self {
+        let c = Condition::new(1.0);
+        Conditions {
+            implausible: c.clone(),
+            outliers: c.clone(),
+            refused: c.clone(),
+            restarted: c.clone(),
+            lost: c.clone(),
+            held: c.clone(),
+            saturated: c,
+            warned_step: false,
+        }
+    }
+}
+
+/// The CableRobotController model.
+#[derive(Clone, Debug)]
+pub struct Controller {
+    vars: Vars,
+    ctrl: Option<TwoDofController>,
+    conditions: Conditions,
 }
 
 /// The controller's configuration from the parameters in the store.
-fn config(store: &Store) -> Result<ControllerConfig, String> {
-    let mode = Mode::from_index(store.integer(CONTROLLER)).ok_or_else(|| {
+fn config(store: &Store, v: &Vars) -> Result<ControllerConfig, String> {
+    let mode = Mode::from_index(store.integer(v.controller)).ok_or_else(|| {
         format!(
-            "parameter 'controller' = {} must be 0 to 4",
-            store.integer(CONTROLLER)
+            "parameter 'controller' = {} is not a choice",
+            store.integer(v.controller)
         )
     })?;
-    let variant = match store.integer(MODEL_VARIANT) {
-        0 => Variant::Full,
-        1 => Variant::FixedTrolley,
-        2 => Variant::Synchronous,
-        v => return Err(format!("parameter 'model_variant' = {v} must be 0, 1 or 2")),
-    };
-    let params = MODEL.read(store)?;
-    let sigmas = SIGMAS.read(store)?;
-    let start = START.read(store)?;
-    let ts = store.real(TS);
-    let mut q = [0.0; 12];
-    for (i, x) in q.iter_mut().enumerate() {
-        *x = store.real(Q_LQR + i as u32);
-    }
-    let substeps = store.integer(UKF_SUBSTEPS);
+    let variant = Variant::from_index(store.integer(v.model_variant)).ok_or_else(|| {
+        format!(
+            "parameter 'model_variant' = {} must be 0, 1 or 2",
+            store.integer(v.model_variant)
+        )
+    })?;
+    let ts = store.real(v.ts);
+    let substeps = store.integer(v.ukf_substeps);
     if substeps < 1 {
         return Err(format!(
             "parameter 'ukf_substeps' = {substeps} must be at least 1"
@@ -55,88 +88,271 @@ fn config(store: &Store) -> Result<ControllerConfig, String> {
     Ok(ControllerConfig {
         mode,
         variant,
-        params,
+        params: v.model.read(store, CableRobotParams::default())?,
         ts,
         t0: store.experiment().start_time,
-        t_on: store.real(T_ON),
+        t_on: store.real(v.t_on),
         reference: ReferenceSpec {
-            z_start: three(store, Z_START),
-            z_end: three(store, Z_END),
-            t_start: store.real(T_REF_START),
-            duration: store.real(T_REF_DURATION),
+            z_start: store.reals_array(v.z_start),
+            z_end: store.reals_array(v.z_end),
+            t_start: store.real(v.t_ref_start),
+            duration: store.real(v.t_ref_duration),
         },
-        hold_at_on: store.boolean(HOLD_AT_ON),
-        q,
-        r: three(store, R_LQR),
-        ltv_horizon: store.real(LTV_HORIZON),
+        hold_at_on: store.boolean(v.hold_at_on),
+        q: store.reals_array(v.q_lqr),
+        r: store.reals_array(v.r_lqr),
+        ltv_horizon: store.real(v.ltv_horizon),
         observer: ObserverSettings {
             ts,
             substeps: substeps as usize,
-            alpha: store.real(UKF_ALPHA),
-            beta: store.real(UKF_BETA),
-            kappa: store.real(UKF_KAPPA),
-            process_noise: store.real(PROCESS_NOISE),
-            sigmas,
-            use_force_sensors: store.boolean(USE_FORCE_SENSORS),
-            init_sigma_position: store.real(INIT_SIGMA_POSITION),
-            init_sigma_velocity: store.real(INIT_SIGMA_VELOCITY),
+            alpha: store.real(v.ukf_alpha),
+            beta: store.real(v.ukf_beta),
+            kappa: store.real(v.ukf_kappa),
+            process_noise: store.real(v.process_noise),
+            sigmas: v.sigmas.read(store, SensorSigmas::default())?,
+            use_force_sensors: store.boolean(v.use_force_sensors),
+            init_sigma_position: store.real(v.init_sigma_position),
+            init_sigma_velocity: store.real(v.init_sigma_velocity),
         },
-        start,
+        init_from_readings: store.boolean(v.init_from_readings),
+        start: v.start.read(store, StartPose::default())?,
+        limits: CommandLimits {
+            u_s_max: store.real(v.u_s_max),
+            u_l_max: store.real(v.u_l_max),
+        },
     })
 }
 
-fn build(store: &Store) -> Result<TwoDofController, String> {
-    let cfg = config(store)?;
-    TwoDofController::new(cfg).map_err(|e| e.to_string())
+fn write_outputs(ctrl: &TwoDofController, store: &mut Store, v: &Vars) {
+    let o = ctrl.outputs();
+    store.set_reals(v.u, &o.u);
+    store.set_reals(v.u_ff, &o.u_ff);
+    store.set_reals(v.y_est, &o.y_est);
+    store.set_reals(v.yd_est, &o.yd_est);
+    store.set_reals(v.tensions_est, &o.tensions_est);
+    store.set_real(v.phi_est, o.phi_est);
+    store.set_reals(v.y_d, &o.y_d);
+    store.set_reals(v.yd_d, &o.yd_d);
+    store.set_boolean(v.active, o.active);
+    store.set_boolean(v.estimate_valid, o.estimate_valid);
+    store.set_boolean(v.saturated, o.saturated);
 }
 
-fn write_outputs(ctrl: &TwoDofController, store: &mut Store) {
-    let o = ctrl.outputs();
-    for i in 0..3 {
-        store.set_real(U + i as u32, o.u[i]);
-        store.set_real(U_FF + i as u32, o.u_ff[i]);
+/// How a condition is logged.
+struct Cause {
+    category: &'static str,
+    what: &'static str,
+    /// Logged as a warning (otherwise as information, shown with debug
+    /// logging on).
+    warning: bool,
+}
+
+const IMPLAUSIBLE: Cause = Cause {
+    category: LOG_READINGS,
+    what: "readings refused as implausible",
+    warning: true,
+};
+const OUTLIERS: Cause = Cause {
+    category: LOG_READINGS,
+    what: "readings left out as outliers",
+    warning: true,
+};
+const REFUSED: Cause = Cause {
+    category: LOG_READINGS,
+    what: "readings refused as surprising",
+    warning: true,
+};
+const RESTARTED: Cause = Cause {
+    category: LOG_OBSERVER,
+    what: "observer restarted from the readings",
+    warning: true,
+};
+const LOST: Cause = Cause {
+    category: LOG_OBSERVER,
+    what: "observer lost",
+    warning: true,
+};
+const HELD: Cause = Cause {
+    category: LOG_OBSERVER,
+    what: "estimate not valid, drives held",
+    warning: false,
+};
+const SATURATED: Cause = Cause {
+    category: LOG_LIMITS,
+    what: "command at its limit",
+    warning: true,
+};
+
+fn emit(log: &Logger, cause: &Cause, text: String) {
+    if cause.warning {
+        log.warning(cause.category, text);
+    } else {
+        log.info(cause.category, text);
     }
-    for i in 0..6 {
-        store.set_real(Y_EST + i as u32, o.y_est[i]);
-        store.set_real(YD_EST + i as u32, o.yd_est[i]);
-        store.set_real(Y_D + i as u32, o.y_d[i]);
-        store.set_real(YD_D + i as u32, o.yd_d[i]);
+}
+
+/// Logs a condition's report at `t`, if any.
+fn note(
+    log: &Logger,
+    cause: &Cause,
+    c: &mut Condition,
+    t: f64,
+    present: bool,
+    detail: impl FnOnce() -> String,
+) {
+    if let Some(rep) = c.update(t, present) {
+        let detail = match rep {
+            Report::Started { .. } | Report::Repeated { active: true, .. } => detail(),
+            _ => String::new(),
+        };
+        let text = Condition::describe(&rep, cause.what, &detail);
+        emit(log, cause, format!("fmi2DoStep: {text}"));
     }
-    store.set_real(F1_EST, o.tensions_est[0]);
-    store.set_real(F2_EST, o.tensions_est[1]);
-    store.set_real(PHI_EST, o.phi_est);
-    store.set_boolean(ACTIVE, o.active);
+}
+
+impl Conditions {
+    /// Logs what the sample at `t` met.
+    fn observe(&mut self, t: f64, r: &SampleReport, limits: &CommandLimits, log: &Logger) {
+        let a = &r.assessment;
+        note(
+            log,
+            &IMPLAUSIBLE,
+            &mut self.implausible,
+            t,
+            a.implausible.is_some(),
+            || {
+                format!(
+                    "{}; no state of the robot gives them, they are never taken",
+                    a.implausible.as_deref().unwrap_or("")
+                )
+            },
+        );
+        note(
+            log,
+            &OUTLIERS,
+            &mut self.outliers,
+            t,
+            a.outliers != 0,
+            || {
+                format!(
+                    "{} beyond {} standard deviations of the prediction",
+                    a.outlier_names(),
+                    cable_robot::observer::estimator::COMPONENT_GATE
+                )
+            },
+        );
+        note(log, &REFUSED, &mut self.refused, t, a.refused, || {
+            "more than half of the sensors disagree with the prediction; the estimate is predicted"
+                .into()
+        });
+        let restarted = matches!(a.restart, Some(Restart::Refused | Restart::Failure(_)));
+        note(
+            log,
+            &RESTARTED,
+            &mut self.restarted,
+            t,
+            restarted,
+            || match &a.restart {
+                Some(Restart::Refused) => "the readings were refused too often in a row".into(),
+                Some(Restart::Failure(why)) => format!("the filter failed ({why})"),
+                _ => String::new(),
+            },
+        );
+        let lost = a.lost.is_some() || (r.prediction_failed.is_some() && a.restart.is_none());
+        note(log, &LOST, &mut self.lost, t, lost, || {
+            format!(
+                "{}; waiting for plausible readings",
+                a.lost
+                    .as_deref()
+                    .or(r.prediction_failed.as_deref())
+                    .unwrap_or("")
+            )
+        });
+        if matches!(a.restart, Some(Restart::FirstReadings)) {
+            log.info(
+                LOG_OBSERVER,
+                format!("fmi2DoStep: observer started from the readings at t = {t:.3} s"),
+            );
+        }
+        note(log, &HELD, &mut self.held, t, r.held, || {
+            "the controller commands 0 until the observer has settled".into()
+        });
+        note(log, &SATURATED, &mut self.saturated, t, r.saturated, || {
+            format!(
+                "clipped to u_s_max = {} m/s, u_l_max = {} m/s",
+                limits.u_s_max, limits.u_l_max
+            )
+        });
+    }
+
+    /// At the end of the run: what is still going on.
+    fn finish(&mut self, t: f64, log: &Logger) {
+        for (c, cause) in [
+            (&mut self.implausible, &IMPLAUSIBLE),
+            (&mut self.outliers, &OUTLIERS),
+            (&mut self.refused, &REFUSED),
+            (&mut self.restarted, &RESTARTED),
+            (&mut self.lost, &LOST),
+            (&mut self.held, &HELD),
+            (&mut self.saturated, &SATURATED),
+        ] {
+            for rep in c.finish(t) {
+                let text = Condition::describe(&rep, cause.what, "");
+                emit(log, cause, format!("fmi2Terminate: {text}"));
+            }
+        }
+    }
+}
+
+/// What the FMU state holds.
+#[derive(Serialize, Deserialize)]
+struct Saved {
+    conditions: Conditions,
+    controller: Option<(ControllerConfig, RuntimeState)>,
 }
 
 impl CoSimModel for Controller {
+    type Vars = Vars;
+
     fn info() -> ModelInfo {
-        fmu_common::model_info(
+        let [controller, variant] = enumeration_types();
+        mbs_fmu::model_info(
             "CableRobotController",
             "Two-degree-of-freedom controller of the planar cable robot: servo-constraint \
-                 feedforward, LQR on the Maggi/QR projection (LTI or LTV), descriptor LQR after \
-                 Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman \
-                 filter that uses the cable-force measurements. Samples at t = k Ts, \
-                 zero-order hold, no direct feedthrough.",
+             feedforward, LQR on the Maggi/QR projection (LTI or LTV), descriptor LQR after \
+             Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman \
+             filter that uses the cable-force measurements. Samples at t = k Ts, \
+             zero-order hold, no direct feedthrough.",
+            env!("CARGO_PKG_VERSION"),
         )
+        .enumeration_type(controller)
+        .enumeration_type(variant)
+        .log_category(LOG_READINGS, "Readings refused as implausible or surprising, or left out as outliers: when it starts and when it ends")
+        .log_category(LOG_OBSERVER, "Observer start, restarts and losses, and while the estimate is not valid")
+        .log_category(LOG_LIMITS, "Commands clipped to u_s_max or u_l_max: when it starts and when it ends")
+        .log_category(LOG_TIMING, "Communication steps that are neither multiples nor divisors of Ts")
     }
 
-    fn variables() -> Vec<Variable> {
-        table()
+    fn declare(t: &mut Table) -> Vars {
+        declare(t)
     }
 
-    fn instantiate(_ctx: &InstanceContext) -> Self {
-        Controller::default()
+    fn instantiate(_ctx: &InstanceContext, vars: &Vars) -> Self {
+        Controller {
+            vars: vars.clone(),
+            ctrl: None,
+            conditions: Conditions::default(),
+        }
     }
 
     fn exit_initialization(&mut self, store: &mut Store, _log: &Logger) -> Result<(), ModelError> {
-        let ctrl = build(store).map_err(ModelError::new)?;
-        write_outputs(&ctrl, store);
+        let cfg = config(store, &self.vars).map_err(ModelError::new)?;
+        let mut ctrl = TwoDofController::new(cfg).map_err(|e| ModelError::new(e.to_string()))?;
         // Before the first sample the manual command is what is applied.
-        for i in 0..3 {
-            store.set_real(U + i as u32, store.real(MANUAL + i as u32));
-        }
+        ctrl.set_initial_command(store.reals_array(self.vars.manual));
+        write_outputs(&ctrl, store, &self.vars);
         self.ctrl = Some(ctrl);
-        self.warned_step = false;
+        self.conditions = Conditions::default();
         Ok(())
     }
 
@@ -147,25 +363,27 @@ impl CoSimModel for Controller {
         h: f64,
         log: &Logger,
     ) -> Result<(), ModelError> {
+        let v = &self.vars;
         let ctrl = self
             .ctrl
             .as_mut()
             .ok_or_else(|| ModelError::new("fmi2DoStep: the controller is not initialised"))?;
         let ts = ctrl.config().ts;
         let ratio = if h >= ts { h / ts } else { ts / h };
-        if (ratio - ratio.round()).abs() > 1e-6 * ratio && !self.warned_step {
-            self.warned_step = true;
+        if (ratio - ratio.round()).abs() > 1e-6 * ratio && !self.conditions.warned_step {
+            self.conditions.warned_step = true;
             log.warning(
-                "logStatusWarning",
+                LOG_TIMING,
                 format!(
                     "fmi2DoStep: communicationStepSize = {h} s is neither a multiple nor a divisor of Ts = {ts} s; \
                      a sample inside a step uses the inputs set at the step's start t = {t} s"
                 ),
             );
         }
-        let z = SensorReadings::from_array(std::array::from_fn(|i| store.real(MEAS + i as u32)));
-        let enable = store.boolean(ENABLE);
-        let manual = three(store, MANUAL);
+        let z = SensorReadings::from_array(store.reals_array(v.meas));
+        let enable = store.boolean(v.enable);
+        let manual = store.reals_array(v.manual);
+        let limits = ctrl.config().limits;
         // Every sample instant t_k in [t, t + h). The plant receives one
         // command per communication step, so only the first sample of a
         // step takes the readings and sets the command; later ones inside
@@ -182,53 +400,57 @@ impl CoSimModel for Controller {
             let readings = fresh.then_some(&z);
             ctrl.sample(tk, readings, enable, manual)
                 .map_err(ModelError::new)?;
-            fresh = false;
-            if let Some(why) = ctrl.take_rejection() {
-                log.warning("logStatusWarning", format!("fmi2DoStep: {why}"));
+            if fresh {
+                self.conditions.observe(tk, ctrl.report(), &limits, log);
             }
+            fresh = false;
         }
-        write_outputs(ctrl, store);
+        write_outputs(ctrl, store, v);
         Ok(())
+    }
+
+    fn terminate(&mut self, _store: &mut Store, log: &Logger) {
+        if let Some(c) = &self.ctrl {
+            let t = c.next_sample_time() - c.config().ts;
+            self.conditions.finish(t, log);
+        }
     }
 
     fn reset(&mut self) {
         self.ctrl = None;
-        self.warned_step = false;
+        self.conditions = Conditions::default();
     }
 
-    fn save_state(&self, w: &mut StateWriter) {
-        w.put_bool(self.warned_step);
-        match &self.ctrl {
-            None => w.put_bool(false),
-            Some(c) => {
-                w.put_bool(true);
-                w.put_f64s(&c.config().to_vec());
-                w.put_f64s(&c.save_state());
-            }
-        }
+    fn save_state(&self, w: &mut StateWriter) -> Result<(), ModelError> {
+        let saved = Saved {
+            conditions: self.conditions.clone(),
+            controller: self
+                .ctrl
+                .as_ref()
+                .map(|c| (c.config().clone(), c.save_state())),
+        };
+        w.put(&saved)
     }
 
     fn load_state(&mut self, r: &mut StateReader) -> Result<(), ModelError> {
-        let warned = r.get_bool()?;
-        if !r.get_bool()? {
-            self.ctrl = None;
-            self.warned_step = warned;
-            return Ok(());
-        }
-        let cfg = ControllerConfig::from_slice(&r.get_f64s()?)
-            .map_err(|e| ModelError::new(format!("FMU state: {e}")))?;
-        let state = r.get_f64s()?;
-        // The tables follow from the configuration: rebuild them only when
-        // this instance holds another one.
-        let mut ctrl = match self.ctrl.take() {
-            Some(c) if *c.config() == cfg => c,
-            _ => TwoDofController::new(cfg)
-                .map_err(|e| ModelError::new(format!("FMU state: {e}")))?,
+        let saved: Saved = r.get()?;
+        let ctrl = match saved.controller {
+            None => None,
+            Some((cfg, state)) => {
+                // The tables follow from the configuration: rebuild them
+                // only when this instance holds another one.
+                let mut ctrl = match self.ctrl.take() {
+                    Some(c) if *c.config() == cfg => c,
+                    _ => TwoDofController::new(cfg)
+                        .map_err(|e| ModelError::new(format!("FMU state: {e}")))?,
+                };
+                ctrl.restore_state(&state)
+                    .map_err(|e| ModelError::new(format!("FMU state: {e}")))?;
+                Some(ctrl)
+            }
         };
-        ctrl.restore_state(&state)
-            .map_err(|e| ModelError::new(format!("FMU state: {e}")))?;
-        self.ctrl = Some(ctrl);
-        self.warned_step = warned;
+        self.ctrl = ctrl;
+        self.conditions = saved.conditions;
         Ok(())
     }
 }

@@ -1,7 +1,7 @@
 //! CableRobotController: the two-degree-of-freedom controller of Otto,
 //! Rückwald and Seifried (servo-constraint feedforward, LQR feedback, DAE
 //! unscented Kalman filter) as an FMI 2.0 co-simulation FMU. The controller
-//! lives in `mbs-numerics` (`control::TwoDofController`); this crate
+//! lives in `cable-robot` (`controller::TwoDofController`); this crate
 //! declares the variables ([`variables`]) and maps them ([`controller`]).
 
 // `!(x >= y)` refuses NaN along with a value out of range.

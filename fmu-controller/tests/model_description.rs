@@ -15,7 +15,7 @@ fn committed_xml_is_generated_from_the_table() {
 
 #[test]
 fn table_is_valid() {
-    validate_model(&Controller::info(), &Controller::variables()).unwrap();
+    validate_model(&Controller::info(), &fmi_export::variables::<Controller>()).unwrap();
 }
 
 #[test]
@@ -28,7 +28,7 @@ fn outputs_have_no_direct_feedthrough() {
         .expect("an Outputs section");
     let unknowns = outputs.matches("<Unknown ").count();
     let independent = outputs.matches("dependencies=\"\"").count();
-    let declared = Controller::variables()
+    let declared = fmi_export::variables::<Controller>()
         .iter()
         .filter(|v| v.causality == fmi_export::Causality::Output)
         .count();
@@ -37,4 +37,33 @@ fn outputs_have_no_direct_feedthrough() {
         unknowns, independent,
         "every output is held between samples"
     );
+}
+
+#[test]
+fn choices_are_enumerations_and_initial_commands_follow_the_manual_inputs() {
+    let xml = fmu_controller::model_description_xml();
+    assert!(xml.contains("<Enumeration declaredType=\"Controller\" start=\"1\"/>"));
+    assert!(xml.contains("<Enumeration declaredType=\"ModelVariant\" start=\"0\"/>"));
+    assert!(xml.contains("<Item name=\"maggi_ltv\" value=\"2\""));
+    let vars = fmi_export::variables::<Controller>();
+    let index = |name: &str| vars.iter().position(|v| v.name == name).unwrap() + 1;
+    let initial = &xml[xml.find("<InitialUnknowns>").unwrap()..];
+    let deps = |name: &str| -> Vec<usize> {
+        let key = format!("<Unknown index=\"{}\" dependencies=\"", index(name));
+        let start = initial.find(&key).unwrap() + key.len();
+        let end = start + initial[start..].find('"').unwrap();
+        initial[start..end]
+            .split_whitespace()
+            .map(|s| s.parse().unwrap())
+            .collect()
+    };
+    assert!(deps("u_s").contains(&index("u_s_manual")));
+    for sensor in ["s_meas", "F1_meas", "omega_meas"] {
+        for out in ["u_s", "u_l2", "x_p_est", "estimate_valid"] {
+            assert!(
+                !deps(out).contains(&index(sensor)),
+                "the initial {out} does not depend on {sensor}"
+            );
+        }
+    }
 }

@@ -10,7 +10,7 @@ use fmu_plant::__fmi2_exports as fmi;
 
 fn do_step(c: &mut Criterion) {
     let name = CString::new("bench").unwrap();
-    let guid = CString::new(fmi_export::guid::<fmu_plant::plant::Plant>()).unwrap();
+    let guid = CString::new(fmi_export::guid::<fmu_plant::Model>()).unwrap();
     let callbacks = fmi2CallbackFunctions {
         logger: None,
         allocateMemory: None,
@@ -35,8 +35,18 @@ fn do_step(c: &mut Criterion) {
         );
         assert_eq!(fmi::fmi2EnterInitializationMode(inst), fmi2Status::fmi2OK);
         assert_eq!(fmi::fmi2ExitInitializationMode(inst), fmi2Status::fmi2OK);
-        let inputs = [0u32, 1, 2];
-        let outputs: Vec<u32> = (3..32).collect();
+        // Value references by name, as a host reads them from the XML.
+        let vars = fmi_export::variables::<fmu_plant::Model>();
+        let vr = |name: &str| vars.iter().find(|v| v.name == name).unwrap().vr;
+        let inputs = [vr("u_s"), vr("u_l1"), vr("u_l2")];
+        let outputs: Vec<u32> = vars
+            .iter()
+            .filter(|v| {
+                v.causality == fmi_export::Causality::Output && v.kind() == fmi_export::Kind::Real
+            })
+            .map(|v| v.vr)
+            .collect();
+        assert_eq!(outputs.len(), 29);
         let mut values = vec![0.0; outputs.len()];
         let mut t = 0.0f64;
         c.bench_function(

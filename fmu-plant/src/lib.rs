@@ -1,12 +1,12 @@
 //! CableRobotPlant: the planar cable robot of Otto, Rückwald and Seifried as
-//! an FMI 2.0 co-simulation FMU. The physics lives in `mbs-numerics`, the
-//! FMI machinery in `fmi-export`; this crate declares the variables
-//! ([`variables`]) and maps them onto the model ([`plant`]).
-
-// `!(x >= y)` refuses NaN along with a value out of range.
-#![allow(clippy::neg_cmp_op_on_partial_ord)]
+//! an FMI 2.0 co-simulation FMU. The physics lives in `cable-robot`, the
+//! multibody stepping in the `mbs-fmu` kit, the FMI machinery in
+//! `fmi-export`; this crate names the robot's variables and writes its
+//! sensors ([`plant`]).
 
 pub mod plant;
-pub mod variables;
 
-fmi_export::export_fmu!(plant::Plant);
+/// The FMU's model type.
+pub type Model = mbs_fmu::MultibodyPlant<plant::CableRobotPlant>;
+
+fmi_export::export_fmu!(crate::Model);

@@ -6,7 +6,7 @@
 use nalgebra::DVector;
 
 /// Step-size controller settings.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Tolerances {
     /// Relative tolerance per component.
     pub rtol: f64,
@@ -104,7 +104,7 @@ const E: [f64; 7] = [
 ];
 
 /// Dormand-Prince 5(4) integrator that remembers its step size between calls.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Dopri5 {
     pub tol: Tolerances,
     /// Step size proposed for the next call (0 = choose automatically).

@@ -15,6 +15,8 @@ pub mod linearise;
 pub mod lqr;
 pub mod maggi;
 pub mod model;
+pub mod params;
+pub mod quantity;
 pub mod reference;
 pub mod riccati;
 pub mod simulate;

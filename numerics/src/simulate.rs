@@ -11,7 +11,7 @@ use crate::maggi::{self, MaggiRhs, ProjectionError};
 use crate::model::MultibodyModel;
 
 /// Settings of the simulator.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SimSettings {
     pub tol: Tolerances,
     /// Baumgarte rate (1/s); 0 switches it off.
@@ -48,8 +48,8 @@ impl std::fmt::Display for SimError {
 
 impl std::error::Error for SimError {}
 
-/// State of a running simulation.
-#[derive(Clone, Debug, PartialEq)]
+/// State of a running simulation (serialisable when the model is).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Simulator<M: MultibodyModel> {
     pub model: M,
     pub settings: SimSettings,

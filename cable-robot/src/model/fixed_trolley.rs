@@ -10,7 +10,7 @@ use super::params::CableRobotParams;
 use mbs_numerics::model::{cst, MultibodyModel, OutputModel, Scalar};
 
 /// The cable robot with the trolley at rest at `s`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FixedTrolley {
     pub full: CableRobot,
     /// Trolley position (m).

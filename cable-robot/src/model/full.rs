@@ -6,6 +6,7 @@ use nalgebra::{DMatrix, DVector};
 
 use super::params::CableRobotParams;
 use mbs_numerics::model::{cst, MultibodyModel, Scalar};
+use mbs_numerics::quantity::{Coordinate, Quantity};
 
 /// Indices into `y` of the full model.
 pub mod idx {
@@ -16,6 +17,51 @@ pub mod idx {
     pub const ZP: usize = 4;
     pub const DELTA: usize = 5;
 }
+
+const fn q(name: &'static str, unit: &'static str, description: &'static str) -> Quantity {
+    Quantity::new(name, unit, description)
+}
+
+/// The drive commands `u`, in the model's order.
+pub const INPUTS: [Quantity; 3] = [
+    q("u_s", "m/s", "Trolley setpoint velocity"),
+    q("u_l1", "m/s", "Setpoint velocity of winch 1 (left cable)"),
+    q("u_l2", "m/s", "Setpoint velocity of winch 2 (right cable)"),
+];
+
+/// The coordinates `y` (paper Eq. 20) with their velocities.
+pub const COORDINATES: [Coordinate; 6] = [
+    Coordinate::new(
+        q("s", "m", "Trolley position"),
+        q("v_s", "m/s", "Trolley velocity"),
+    ),
+    Coordinate::new(
+        q("l1", "m", "Free length of cable 1"),
+        q("v_l1", "m/s", "Rate of cable length 1"),
+    ),
+    Coordinate::new(
+        q("l2", "m", "Free length of cable 2"),
+        q("v_l2", "m/s", "Rate of cable length 2"),
+    ),
+    Coordinate::new(
+        q("x_p", "m", "Platform centre of gravity, x"),
+        q("v_x_p", "m/s", "Platform velocity, x"),
+    ),
+    Coordinate::new(
+        q("z_p", "m", "Platform centre of gravity, z (down)"),
+        q("v_z_p", "m/s", "Platform velocity, z"),
+    ),
+    Coordinate::new(
+        q("delta_p", "rad", "Platform rotation"),
+        q("omega_p", "rad/s", "Platform rotation rate"),
+    ),
+];
+
+/// The reaction forces `lambda`: the cable tensions (Eq. 19).
+pub const TENSIONS: [Quantity; 2] = [
+    q("F1", "N", "Tension of cable 1 (paper Eq. 19)"),
+    q("F2", "N", "Tension of cable 2 (paper Eq. 19)"),
+];
 
 /// Geometry of one cable at a configuration.
 #[derive(Clone, Copy, Debug)]
@@ -29,7 +75,7 @@ pub struct Cable<T: Scalar> {
 }
 
 /// The full cable robot model.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CableRobot {
     pub p: CableRobotParams,
 }

@@ -5,33 +5,20 @@ use nalgebra::DVector;
 
 use super::full::{idx, CableRobot};
 use mbs_numerics::model::MultibodyModel;
+use mbs_numerics::parameters;
 
-/// The user's start pose and velocities.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct StartPose {
-    pub s: f64,
-    pub x_p: f64,
-    pub z_p: f64,
-    pub delta_p: f64,
-    pub v_s: f64,
-    pub v_x_p: f64,
-    pub v_z_p: f64,
-    pub omega_p: f64,
-}
-
-impl Default for StartPose {
-    /// The paper's initial pose, at rest.
-    fn default() -> Self {
-        Self {
-            s: 16.0,
-            x_p: 16.0,
-            z_p: 5.53,
-            delta_p: 0.0,
-            v_s: 0.0,
-            v_x_p: 0.0,
-            v_z_p: 0.0,
-            omega_p: 0.0,
-        }
+parameters! {
+    /// The user's start pose and velocities (default: the paper's initial
+    /// pose, at rest).
+    pub struct StartPose {
+        s: "s_start", "m", Finite, 16.0, "Initial trolley position";
+        x_p: "x_p_start", "m", Finite, 16.0, "Initial platform x (centre of gravity)";
+        z_p: "z_p_start", "m", Finite, 5.53, "Initial platform z (centre of gravity, z down)";
+        delta_p: "delta_p_start", "rad", Finite, 0.0, "Initial platform rotation";
+        v_s: "v_s_start", "m/s", Finite, 0.0, "Initial trolley velocity";
+        v_x_p: "v_x_p_start", "m/s", Finite, 0.0, "Initial platform velocity in x";
+        v_z_p: "v_z_p_start", "m/s", Finite, 0.0, "Initial platform velocity in z";
+        omega_p: "omega_p_start", "rad/s", Finite, 0.0, "Initial platform rotation rate";
     }
 }
 

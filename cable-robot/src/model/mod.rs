@@ -11,9 +11,9 @@ pub mod synchronous;
 pub mod variant;
 
 pub use fixed_trolley::FixedTrolley;
-pub use full::{idx, CableRobot};
+pub use full::{idx, CableRobot, COORDINATES, INPUTS, TENSIONS};
 pub use initial::{consistent_state, StartPose};
 pub use minimal::MinimalSway;
-pub use params::{CableRobotParams, ParamError};
+pub use params::{CableRobotParams, Fields, ParamError};
 pub use synchronous::SynchronousCables;
 pub use variant::Variant;

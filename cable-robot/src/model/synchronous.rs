@@ -8,7 +8,7 @@ use nalgebra::{DMatrix, DVector};
 use super::params::CableRobotParams;
 use mbs_numerics::model::{cst, MultibodyModel, OutputModel, Scalar};
 
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SynchronousCables {
     pub p: CableRobotParams,
 }

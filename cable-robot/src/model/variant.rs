@@ -8,7 +8,7 @@ use super::full::idx;
 use super::params::CableRobotParams;
 
 /// The model the controller is designed on (`model_variant` of the FMU).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Variant {
     /// `y = [s, l1, l2, x_p, z_p, delta_p]`, inputs `[u_s, u_l1, u_l2]`.
     Full,

@@ -136,12 +136,19 @@ fn bad_bytes_refused_saying_why() {
     let mid = good.len() / 2;
     flipped[mid] ^= 0x40;
     cases.push(("flipped bit", flipped, "checksum mismatch"));
-    let mut v2 = good.clone();
-    v2[8] = 2;
+    let mut v1 = good.clone();
+    v1[8] = 1;
     cases.push((
-        "version 2",
-        reseal(v2),
-        "format version 2, this FMU reads version 1",
+        "version 1",
+        reseal(v1),
+        "format version 1, an older layout; this FMU reads version 2",
+    ));
+    let mut v3 = good.clone();
+    v3[8] = 3;
+    cases.push((
+        "version 3",
+        reseal(v3),
+        "format version 3, an unknown layout",
     ));
     let mut other = good.clone();
     other[17] = if other[17] == b'a' { b'b' } else { b'a' }; // first GUID digit, after "{"

@@ -13,7 +13,69 @@
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::sync::Mutex;
 
-pub use fmi_export::demo::{self, Oscillator};
+pub use fmi_export::demo::Oscillator;
+
+/// The demo model's value references by name, as a host reads them from
+/// the XML; `value_references_match_the_table` checks them.
+pub mod demo {
+    pub const F: u32 = 0;
+    pub const X: u32 = 1;
+    pub const V: u32 = 2;
+    pub const A: u32 = 3;
+    pub const X_MEAS: u32 = 4;
+    pub const M: u32 = 5;
+    pub const K: u32 = 6;
+    pub const C: u32 = 7;
+    pub const X0: u32 = 8;
+    pub const V0: u32 = 9;
+    pub const NOISE: u32 = 10;
+    pub const OMEGA0: u32 = 11;
+    pub const SUBSTEPS: u32 = 0;
+    pub const SEED: u32 = 1;
+    pub const MODE: u32 = 2;
+    pub const STEPS: u32 = 3;
+    pub const NOISE_ON: u32 = 0;
+    pub const MOVING: u32 = 1;
+    pub const BRAKE: u32 = 2;
+    pub const LABEL: u32 = 0;
+    pub const SUMMARY: u32 = 1;
+
+    #[test]
+    fn value_references_match_the_table() {
+        use fmi_export::Kind;
+        let vars = fmi_export::variables::<super::Oscillator>();
+        let vr = |name: &str, kind: Kind| {
+            let v = vars.iter().find(|v| v.name == name).unwrap();
+            assert_eq!(v.kind(), kind, "{name}");
+            v.vr
+        };
+        for (name, kind, expected) in [
+            ("F", Kind::Real, F),
+            ("x", Kind::Real, X),
+            ("v", Kind::Real, V),
+            ("a", Kind::Real, A),
+            ("x_meas", Kind::Real, X_MEAS),
+            ("m", Kind::Real, M),
+            ("k", Kind::Real, K),
+            ("c", Kind::Real, C),
+            ("x0", Kind::Real, X0),
+            ("v0", Kind::Real, V0),
+            ("noise", Kind::Real, NOISE),
+            ("omega0", Kind::Real, OMEGA0),
+            ("substeps", Kind::Integer, SUBSTEPS),
+            ("seed", Kind::Integer, SEED),
+            ("mode", Kind::Integer, MODE),
+            ("steps", Kind::Integer, STEPS),
+            ("noise_on", Kind::Boolean, NOISE_ON),
+            ("moving", Kind::Boolean, MOVING),
+            ("brake", Kind::Boolean, BRAKE),
+            ("label", Kind::String, LABEL),
+            ("summary", Kind::String, SUMMARY),
+        ] {
+            assert_eq!(vr(name, kind), expected, "{name}");
+        }
+    }
+}
 pub use fmi_export::types::*;
 
 pub use crate::__fmi2_exports::*;

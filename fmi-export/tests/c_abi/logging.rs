@@ -156,3 +156,37 @@ fn the_environment_pointer_identifies_the_instance() {
     assert!(b.logs().iter().all(|r| r.instance == "b"));
     assert_eq!((a.logs().len(), b.logs().len()), (1, 1));
 }
+
+#[test]
+fn warnings_of_a_category_switched_off_by_name_are_dropped() {
+    let h = Host::new();
+    h.init();
+    let cat = CString::new("logStatusWarning").unwrap();
+    let cats = [cat.as_ptr()];
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(h.c, fmi2False, 1, cats.as_ptr()) },
+        fmi2OK
+    );
+    assert_eq!(h.set_real(demo::F, 111.0), fmi2OK);
+    assert_eq!(h.step(0.0, 0.1), fmi2Warning, "the status still says so");
+    assert!(
+        h.logs().is_empty(),
+        "muted warnings logged: {}",
+        h.log_text()
+    );
+    // Switched on again by name, the warning comes back.
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(h.c, fmi2True, 1, cats.as_ptr()) },
+        fmi2OK
+    );
+    assert_eq!(h.step(0.1, 0.1), fmi2Warning);
+    assert!(h.log_text().contains("F = 111"), "{}", h.log_text());
+    // Errors are never muted.
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(h.c, fmi2False, 0, std::ptr::null()) },
+        fmi2OK
+    );
+    h.clear_log();
+    assert_eq!(h.step(0.0, 0.1), fmi2Error);
+    h.assert_error_logged("does not match the current time");
+}

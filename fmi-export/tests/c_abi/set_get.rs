@@ -117,7 +117,9 @@ fn bounds_checked() {
     let h = Host::new();
     h.init();
     assert_eq!(h.set_int(demo::MODE, 3), fmi2Error);
-    h.assert_error_logged("fmi2SetInteger: 'mode' = 3 is outside its range [0, 2]");
+    h.assert_error_logged(
+        "fmi2SetInteger: 'mode' = 3 is not one of its choices (0 as_given, 1 doubled, 2 ignored)",
+    );
     let h = Host::new();
     h.init();
     assert_eq!(h.set_int(demo::MODE, -1), fmi2Error);

@@ -19,7 +19,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::error::UkfError;
-use super::filter::{Innovation, Ukf};
+use super::filter::{Innovation, MeasurementPrediction, Ukf};
 use super::fixed_step::rk4;
 use super::manifold::ConstraintManifold;
 use super::state_space::StateSpace;
@@ -242,14 +242,31 @@ impl<M: MultibodyModel + Clone> DaeObserver<M> {
         u: &DVector<f64>,
         z: &DVector<f64>,
         r: &DMatrix<f64>,
-        mut h: H,
+        h: H,
     ) -> Result<Innovation, UkfError>
+    where
+        H: FnMut(&MeasurementPoint) -> DVector<f64>,
+    {
+        let mp = self.predict_measurement(u, z, r, h)?;
+        self.ukf.correct(&mp, None)
+    }
+
+    /// The measurement predicted at the current estimate (see
+    /// [`Ukf::predict_measurement`]), to be gated and then applied by
+    /// [`DaeObserver::correct`].
+    pub fn predict_measurement<H>(
+        &self,
+        u: &DVector<f64>,
+        z: &DVector<f64>,
+        r: &DMatrix<f64>,
+        mut h: H,
+    ) -> Result<MeasurementPrediction, UkfError>
     where
         H: FnMut(&MeasurementPoint) -> DVector<f64>,
     {
         let model = &self.model;
         let ny = model.n_coords();
-        self.ukf.update(
+        self.ukf.predict_measurement(
             |x| {
                 let y = x.rows(0, ny).into_owned();
                 let yd = x.rows(ny, ny).into_owned();
@@ -265,6 +282,16 @@ impl<M: MultibodyModel + Clone> DaeObserver<M> {
             z,
             r,
         )
+    }
+
+    /// Applies a measurement predicted by [`DaeObserver::predict_measurement`],
+    /// leaving out the components marked in `ignore`.
+    pub fn correct(
+        &mut self,
+        mp: &MeasurementPrediction,
+        ignore: Option<&[bool]>,
+    ) -> Result<Innovation, UkfError> {
+        self.ukf.correct(mp, ignore)
     }
 }
 

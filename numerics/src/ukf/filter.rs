@@ -43,6 +43,25 @@ impl Innovation {
     }
 }
 
+/// The predicted measurement of one correction before it is applied.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MeasurementPrediction {
+    /// `z - z_hat`.
+    pub residual: DVector<f64>,
+    /// Its covariance `S` (measurement noise included).
+    pub covariance: DMatrix<f64>,
+    /// Cross covariance `P_xz` of the state (tangent) and the measurement.
+    pub cross_covariance: DMatrix<f64>,
+}
+
+impl MeasurementPrediction {
+    /// The innovation of component `i` in standard deviations,
+    /// `|nu_i| / sqrt(S_ii)`.
+    pub fn normalised(&self, i: usize) -> f64 {
+        self.residual[i].abs() / self.covariance[(i, i)].sqrt()
+    }
+}
+
 /// An unscented Kalman filter with mean `x` on the space `S` and covariance
 /// `P` in the tangent coordinates at `x`.
 #[derive(Clone, Debug)]
@@ -222,10 +241,27 @@ impl<S: StateSpace> Ukf<S> {
     /// measurement function `h` and the measurement noise covariance `r`.
     pub fn update<H>(
         &mut self,
-        mut h: H,
+        h: H,
         z: &DVector<f64>,
         r: &DMatrix<f64>,
     ) -> Result<Innovation, UkfError>
+    where
+        H: FnMut(&DVector<f64>) -> Result<DVector<f64>, UkfError>,
+    {
+        let mp = self.predict_measurement(h, z, r)?;
+        self.correct(&mp, None)
+    }
+
+    /// The first half of the correction: the predicted measurement, the
+    /// innovation `z - z_hat` and its covariance `S`, and the cross
+    /// covariance `P_xz` (unscented Eq. 15), without changing the state.
+    /// The caller may then gate the innovation before [`Ukf::correct`].
+    pub fn predict_measurement<H>(
+        &self,
+        mut h: H,
+        z: &DVector<f64>,
+        r: &DMatrix<f64>,
+    ) -> Result<MeasurementPrediction, UkfError>
     where
         H: FnMut(&DVector<f64>) -> Result<DVector<f64>, UkfError>,
     {
@@ -270,12 +306,42 @@ impl<S: StateSpace> Ukf<S> {
             }
         }
         symmetrise(&mut s);
+        Ok(MeasurementPrediction {
+            residual: z - &zm,
+            covariance: s,
+            cross_covariance: pxz,
+        })
+    }
+
+    /// The second half of the correction (Eqs. 15-17) with a measurement
+    /// predicted by [`Ukf::predict_measurement`] at the current state.
+    /// Components with `ignore[i]` set are left out exactly as if they had
+    /// not been measured: their rows and columns of `S` become the
+    /// identity, their columns of `P_xz` and their innovation zero, so the
+    /// gain has zero columns for them and the other components are
+    /// weighted as in the reduced update.
+    pub fn correct(
+        &mut self,
+        mp: &MeasurementPrediction,
+        ignore: Option<&[bool]>,
+    ) -> Result<Innovation, UkfError> {
+        let mut s = mp.covariance.clone();
+        let mut pxz = mp.cross_covariance.clone();
+        let mut nu = mp.residual.clone();
+        if let Some(ignore) = ignore {
+            for (i, _) in ignore.iter().enumerate().filter(|(_, &x)| x) {
+                s.row_mut(i).fill(0.0);
+                s.column_mut(i).fill(0.0);
+                s[(i, i)] = 1.0;
+                pxz.column_mut(i).fill(0.0);
+                nu[i] = 0.0;
+            }
+        }
         let chol = s.clone().cholesky().ok_or(UkfError::NotPositiveDefinite {
             what: "innovation covariance",
         })?;
         // K = P_xz S^{-1}, i.e. K^T = S^{-1} P_xz^T (Eq. 15).
         let k = chol.solve(&pxz.transpose()).transpose();
-        let nu = z - &zm;
         let dx = &k * &nu;
         let x_new = self.space.retract(&self.x, &dx)?;
         // Eq. 17 in the form Sigma - K S K^T = Sigma - K P_xz^T.

@@ -27,7 +27,7 @@ pub mod unscented;
 
 pub use dae_observer::{DaeObserver, DaeObserverSettings, MeasurementPoint, ProcessNoise};
 pub use error::UkfError;
-pub use filter::{Innovation, Ukf};
+pub use filter::{Innovation, MeasurementPrediction, Ukf};
 pub use manifold::ConstraintManifold;
 pub use state_space::{Euclidean, StateSpace};
 pub use unscented::{unscented_transform, Moments, SigmaParams, SigmaWeights};

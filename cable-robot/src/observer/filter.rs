@@ -21,8 +21,8 @@ use crate::sensors::{self, SensorReadings, SensorSigmas};
 use mbs_numerics::maggi;
 use mbs_numerics::model::MultibodyModel;
 use mbs_numerics::ukf::{
-    DaeObserver, DaeObserverSettings, Innovation, MeasurementPoint, ProcessNoise, SigmaParams,
-    UkfError,
+    DaeObserver, DaeObserverSettings, Innovation, MeasurementPoint, MeasurementPrediction,
+    ProcessNoise, SigmaParams, UkfError,
 };
 
 /// Number of tangent coordinates of the full model, `2 n` with `n = 4`.
@@ -31,7 +31,7 @@ pub const TANGENT_DIM: usize = 8;
 pub const STATE_DIM: usize = 12;
 
 /// Tuning of the cable robot's observer.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ObserverSettings {
     /// Sample time `Ts` (s).
     pub ts: f64,
@@ -158,8 +158,8 @@ impl ObserverSettings {
     }
 }
 
-/// Everything that determines the observer's future, as plain numbers.
-#[derive(Clone, Debug, PartialEq)]
+/// Everything that determines the observer's future.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ObserverState {
     /// The estimate `[y, y']` (12).
     pub mean: Vec<f64>,
@@ -169,48 +169,6 @@ pub struct ObserverState {
     pub u_last: Vec<f64>,
     /// Samples processed.
     pub steps: u64,
-}
-
-impl ObserverState {
-    /// Length of [`ObserverState::to_vec`].
-    pub const LEN: usize = STATE_DIM + TANGENT_DIM * TANGENT_DIM + 3 + 1;
-
-    /// All numbers in one vector (`steps` stored exactly as an `f64`).
-    pub fn to_vec(&self) -> Vec<f64> {
-        let mut v = Vec::with_capacity(Self::LEN);
-        v.extend_from_slice(&self.mean);
-        v.extend_from_slice(&self.covariance);
-        v.extend_from_slice(&self.u_last);
-        v.push(self.steps as f64);
-        v
-    }
-
-    /// Inverse of [`ObserverState::to_vec`].
-    pub fn from_slice(v: &[f64]) -> Result<Self, UkfError> {
-        if v.len() != Self::LEN {
-            return Err(UkfError::Dimension {
-                what: "serialised observer state",
-                expected: Self::LEN,
-                got: v.len(),
-            });
-        }
-        let (a, rest) = v.split_at(STATE_DIM);
-        let (b, rest) = rest.split_at(TANGENT_DIM * TANGENT_DIM);
-        let (c, d) = rest.split_at(3);
-        let steps = d[0];
-        if !(steps >= 0.0 && steps.fract() == 0.0 && steps < 9.0e15) {
-            return Err(UkfError::InvalidSetting {
-                name: "steps",
-                reason: format!("must be a non-negative integer, got {steps}"),
-            });
-        }
-        Ok(Self {
-            mean: a.to_vec(),
-            covariance: b.to_vec(),
-            u_last: c.to_vec(),
-            steps: steps as u64,
-        })
-    }
 }
 
 /// The DAE unscented Kalman filter of the full cable robot with its sensors.
@@ -308,6 +266,17 @@ impl CableRobotObserver {
     /// Correction alone (Eqs. 15-17) with the readings `z` taken while `u`
     /// acts.
     pub fn update(&mut self, u: &DVector<f64>, z: &SensorReadings) -> Result<(), UkfError> {
+        let mp = self.predict_measurement(u, z)?;
+        self.correct(u, &mp, None)
+    }
+
+    /// The readings the filter expects at its estimate under `u`, against
+    /// the readings `z` (the first half of the correction, for gating).
+    pub fn predict_measurement(
+        &self,
+        u: &DVector<f64>,
+        z: &SensorReadings,
+    ) -> Result<MeasurementPrediction, UkfError> {
         let zv = self.measurement_vector(z);
         if !zv.iter().all(|v| v.is_finite()) {
             return Err(UkfError::NonFinite {
@@ -316,9 +285,21 @@ impl CableRobotObserver {
         }
         let settings = self.settings;
         let model = *self.dae.model();
-        let inn = self
-            .dae
-            .update(u, &zv, &self.r, |pt| Self::measure(&settings, &model, pt))?;
+        self.dae
+            .predict_measurement(u, &zv, &self.r, |pt| Self::measure(&settings, &model, pt))
+    }
+
+    /// Applies a measurement predicted by
+    /// [`CableRobotObserver::predict_measurement`] under the same `u`,
+    /// leaving out the components (in [`ObserverSettings::sensor_indices`]
+    /// order) marked in `ignore`.
+    pub fn correct(
+        &mut self,
+        u: &DVector<f64>,
+        mp: &MeasurementPrediction,
+        ignore: Option<&[bool]>,
+    ) -> Result<(), UkfError> {
+        let inn = self.dae.correct(mp, ignore)?;
         self.u_last.copy_from(u);
         self.last_innovation = Some(inn);
         Ok(())

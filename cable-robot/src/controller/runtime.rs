@@ -1,0 +1,323 @@
+//! The controller between samples: at each sample the supervised observer
+//! takes the readings, and the command that holds until the next sample is
+//! `u = u_d - K (x_hat - x_d)` (paper Eq. 30 with the paper's `K` negated)
+//! while the estimate is valid, 0 (drives hold) while it is not, the
+//! manual command while the controller is inactive; every command is
+//! clipped to the drives' limits.
+
+use nalgebra::DVector;
+use serde::{Deserialize, Serialize};
+
+use mbs_numerics::maggi;
+
+use super::config::{err, ConfigError, ControllerConfig, Mode};
+use super::design::{design, synchronous_to_minimal, Design, Gain};
+use crate::model::{consistent_state, idx, CableRobot, FixedTrolley, Variant};
+use crate::observer::{Assessment, Estimator, EstimatorState, Restart};
+use crate::sensors::{self, SensorReadings};
+
+/// One sample's outputs.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ControllerOutputs {
+    /// Command sent `[u_s, u_l1, u_l2]`.
+    pub u: [f64; 3],
+    /// Its feedforward part.
+    pub u_ff: [f64; 3],
+    /// Estimated `y`, `y'` of the full model (0 while there is none).
+    pub y_est: [f64; 6],
+    pub yd_est: [f64; 6],
+    pub tensions_est: [f64; 2],
+    pub phi_est: f64,
+    /// Desired `y`, `y'` of the full model.
+    pub y_d: [f64; 6],
+    pub yd_d: [f64; 6],
+    /// The controller (not the manual input) set the command.
+    pub active: bool,
+    /// The estimate can be acted on.
+    pub estimate_valid: bool,
+    /// A component of the command was clipped to its limit.
+    pub saturated: bool,
+}
+
+/// What the last sample met, for the log.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SampleReport {
+    /// The sample took readings (the first of a communication step).
+    pub took_readings: bool,
+    /// What became of them.
+    pub assessment: Assessment,
+    /// The prediction failed (the filter was then restarted or lost).
+    pub prediction_failed: Option<String>,
+    /// Active, but the estimate is not valid: the drives are held.
+    pub held: bool,
+    /// The command was clipped to its limits.
+    pub saturated: bool,
+}
+
+/// What evolves between samples (the tables follow from the
+/// configuration).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RuntimeState {
+    pub estimator: EstimatorState,
+    pub samples: u64,
+    pub latched: Option<[f64; 3]>,
+    pub rail_offset: f64,
+    pub out: ControllerOutputs,
+}
+
+/// The sampled two-degree-of-freedom controller.
+#[derive(Clone, Debug)]
+pub struct TwoDofController {
+    config: ControllerConfig,
+    design: Design,
+    estimator: Estimator,
+    /// Samples taken so far.
+    samples: u64,
+    /// Outputs latched at `t_on` (when `hold_at_on`).
+    latched: Option<[f64; 3]>,
+    /// Fixed trolley: where the trolley is along the rail relative to the
+    /// `s_start` the design was made at (the design is invariant to the
+    /// shift).
+    rail_offset: f64,
+    out: ControllerOutputs,
+    report: SampleReport,
+}
+
+fn to_array<const N: usize>(v: &DVector<f64>) -> [f64; N] {
+    let mut a = [0.0; N];
+    a.copy_from_slice(v.as_slice());
+    a
+}
+
+impl TwoDofController {
+    /// Check the configuration and compute the feedforward and gain tables.
+    pub fn new(config: ControllerConfig) -> Result<Self, ConfigError> {
+        config.check()?;
+        let design = design(&config, None)?;
+        let model = CableRobot::new(config.params);
+        let observer = |e: mbs_numerics::ukf::UkfError| err("observer", e.to_string());
+        let estimator = if config.init_from_readings {
+            Estimator::from_readings(model, config.observer).map_err(observer)?
+        } else {
+            let (y0, yd0) = consistent_state(&model, &config.start)
+                .map_err(|e| err("s_start, x_p_start, z_p_start, delta_p_start", e))?;
+            Estimator::at(model, config.observer, &y0, &yd0).map_err(observer)?
+        };
+        let mut c = Self {
+            config,
+            design,
+            estimator,
+            samples: 0,
+            latched: None,
+            rail_offset: 0.0,
+            out: ControllerOutputs::default(),
+            report: SampleReport::default(),
+        };
+        c.refresh_outputs(c.config.t0);
+        Ok(c)
+    }
+
+    pub fn config(&self) -> &ControllerConfig {
+        &self.config
+    }
+
+    pub fn outputs(&self) -> &ControllerOutputs {
+        &self.out
+    }
+
+    /// What the last sample met.
+    pub fn report(&self) -> &SampleReport {
+        &self.report
+    }
+
+    /// The supervised observer.
+    pub fn estimator(&self) -> &Estimator {
+        &self.estimator
+    }
+
+    /// Samples taken so far.
+    pub fn samples(&self) -> u64 {
+        self.samples
+    }
+
+    /// Time of the next sample.
+    pub fn next_sample_time(&self) -> f64 {
+        self.config.t0 + self.samples as f64 * self.config.ts
+    }
+
+    /// The command before the first sample: the manual one, clipped.
+    pub fn initial_command(&self, manual: [f64; 3]) -> [f64; 3] {
+        self.config.limits.clip(manual).0
+    }
+
+    /// Sets the command that acts until the first sample.
+    pub fn set_initial_command(&mut self, manual: [f64; 3]) {
+        (self.out.u, self.out.saturated) = self.config.limits.clip(manual);
+    }
+
+    /// The desired state of the full model and the feedforward at `t`.
+    fn desired_full(&self, t: f64) -> (DVector<f64>, DVector<f64>, DVector<f64>) {
+        let (y, yd, u) = self.design.ff.at(t);
+        let v = self.config.variant;
+        let full = |x: &DVector<f64>, s: f64| -> DVector<f64> {
+            match v {
+                Variant::Full => x.clone(),
+                Variant::FixedTrolley => FixedTrolley::embed(x, s),
+                _ => DVector::from_vec(vec![x[0], x[1], x[1], x[2], x[3], 0.0]),
+            }
+        };
+        let mut y_full = full(y, self.config.start.s);
+        if v == Variant::FixedTrolley {
+            y_full[idx::S] += self.rail_offset;
+            y_full[idx::XP] += self.rail_offset;
+        }
+        (y_full, full(yd, 0.0), v.expand_input(u))
+    }
+
+    fn refresh_outputs(&mut self, t: f64) {
+        match self.estimator.filter() {
+            Some(f) => {
+                let (y, yd) = f.estimate();
+                self.out.y_est = to_array(&y);
+                self.out.yd_est = to_array(&yd);
+                self.out.tensions_est = f.tensions();
+                self.out.phi_est = f.sway();
+            }
+            None => {
+                self.out.y_est = [0.0; 6];
+                self.out.yd_est = [0.0; 6];
+                self.out.tensions_est = [0.0; 2];
+                self.out.phi_est = 0.0;
+            }
+        }
+        let (y_d, yd_d, u_ff) = self.desired_full(t);
+        self.out.y_d = to_array(&y_d);
+        self.out.yd_d = to_array(&yd_d);
+        self.out.u_ff = to_array(&u_ff);
+    }
+
+    /// Latch the estimated trolley position and cable length: the platform
+    /// hanging at rest below them becomes the constant reference.
+    fn latch(&mut self, y: &DVector<f64>) -> Result<(), ConfigError> {
+        let l = 0.5 * (y[1] + y[2]);
+        let z = [y[0], l + self.config.params.h, 0.0];
+        self.design = design(&self.config, Some(&z))?;
+        self.latched = Some(z);
+        Ok(())
+    }
+
+    /// One sample at `t`: the observer takes the readings, then the command
+    /// that holds until the next sample is set. `None`: no new readings and
+    /// no new command (the master exchanges values less often than `Ts`);
+    /// the filter only predicts with the command held, so a held reading is
+    /// not counted twice.
+    pub fn sample(
+        &mut self,
+        t: f64,
+        z: Option<&SensorReadings>,
+        enable: bool,
+        manual: [f64; 3],
+    ) -> Result<(), String> {
+        let applied = DVector::from_row_slice(&self.out.u);
+        self.report = SampleReport::default();
+        if self.samples > 0 {
+            self.report.prediction_failed = self.estimator.predict(&applied);
+        }
+        self.samples += 1;
+        let Some(z) = z else {
+            // The outputs stay those of the sample that set the command.
+            return Ok(());
+        };
+        self.report.took_readings = true;
+        self.report.assessment = self.estimator.correct(t, &applied, z);
+        let first = matches!(self.report.assessment.restart, Some(Restart::FirstReadings));
+        if first && self.config.variant == Variant::FixedTrolley {
+            if let Some((y, _)) = self.estimator.estimate() {
+                self.rail_offset = y[idx::S] - self.config.start.s;
+            }
+        }
+        let active = enable && t >= self.config.t_on - 1e-9 * self.config.ts;
+        let valid = self.estimator.valid(t);
+        if active && valid && self.config.hold_at_on && self.latched.is_none() {
+            let (y, _) = self.estimator.estimate().expect("a valid estimate");
+            self.latch(&y)
+                .map_err(|e| format!("latching the reference at t = {t} s: {e}"))?;
+        }
+        self.refresh_outputs(t);
+        let wanted = match (active, valid) {
+            (true, true) => to_array(&self.command(t)),
+            (true, false) => [0.0; 3],
+            (false, _) => manual,
+        };
+        let wanted = if wanted.iter().all(|v| v.is_finite()) {
+            wanted
+        } else {
+            [0.0; 3]
+        };
+        (self.out.u, self.out.saturated) = self.config.limits.clip(wanted);
+        self.out.active = active;
+        self.out.estimate_valid = valid;
+        self.report.held = active && !valid;
+        self.report.saturated = self.out.saturated;
+        Ok(())
+    }
+
+    /// `u = u_d - K (x_hat - x_d)` on the design's coordinates.
+    fn command(&self, t: f64) -> DVector<f64> {
+        let cfg = &self.config;
+        let (y_d, yd_d, u_d) = self.design.ff.at(t);
+        let k = match &self.design.gain {
+            Gain::None => return cfg.variant.expand_input(u_d),
+            Gain::Constant(k) => k,
+            Gain::Table(tab) => tab.at(t),
+        };
+        let (y, yd) = self.estimator.estimate().expect("a valid estimate");
+        let (x, x_d) = if cfg.mode == Mode::OdeMinimal {
+            let (q, qd) = Variant::Minimal.project(&cfg.params, &y, &yd);
+            let (qd_, qdd_) = synchronous_to_minimal(&cfg.params, y_d, yd_d);
+            (maggi::join(&q, &qd), maggi::join(&qd_, &qdd_))
+        } else {
+            let (yv, ydv) = cfg.variant.project(&cfg.params, &y, &yd);
+            let mut y_d = y_d.clone();
+            if cfg.variant == Variant::FixedTrolley {
+                // y = [l1, l2, x_p, z_p, delta_p]
+                y_d[2] += self.rail_offset;
+            }
+            (maggi::join(&yv, &ydv), maggi::join(&y_d, yd_d))
+        };
+        cfg.variant.expand_input(&(u_d - k * (x - x_d)))
+    }
+
+    /// The estimated sway angle of a full state (rad).
+    pub fn sway_of(&self, y: &DVector<f64>) -> f64 {
+        sensors::sway_angle(&self.config.params, y)
+    }
+
+    /// What evolves between samples.
+    pub fn save_state(&self) -> RuntimeState {
+        RuntimeState {
+            estimator: self.estimator.save_state(),
+            samples: self.samples,
+            latched: self.latched,
+            rail_offset: self.rail_offset,
+            out: self.out.clone(),
+        }
+    }
+
+    /// Restore what [`TwoDofController::save_state`] wrote; the controller
+    /// then continues bit for bit.
+    pub fn restore_state(&mut self, s: &RuntimeState) -> Result<(), String> {
+        if s.latched != self.latched {
+            self.design = design(&self.config, s.latched.as_ref()).map_err(|e| e.to_string())?;
+        }
+        self.estimator
+            .restore_state(&s.estimator)
+            .map_err(|e| e.to_string())?;
+        self.latched = s.latched;
+        self.samples = s.samples;
+        self.rail_offset = s.rail_offset;
+        self.out = s.out.clone();
+        self.report = SampleReport::default();
+        Ok(())
+    }
+}

@@ -1,0 +1,510 @@
+//! Any multibody model as an FMI 2.0 co-simulation FMU.
+//!
+//! A plant FMU implements [`Plant`]: its model type, the names of its
+//! inputs, coordinates and reaction forces, its own extra variables
+//! (sensors, parameters) and how to start and what to write;
+//! [`MultibodyPlant<P>`] does the rest and implements
+//! [`fmi_export::CoSimModel`]:
+//!
+//! - variables: the inputs (continuous, start 0), the coordinates `y`, their
+//!   velocities `y'` and the reaction forces `lambda` (paper Eq. 19; they
+//!   and the model's direct-feedthrough outputs depend on the inputs at
+//!   once), the largest constraint residuals on position and velocity
+//!   level, the energy and the work of the drives, and the integrator's
+//!   parameters `rel_tol`, `abs_tol`, `max_step`, `baumgarte_alpha`;
+//! - stepping: Dormand-Prince 5(4) on Maggi's formulation (Eq. 9) with the
+//!   inputs held over the communication step, projection onto the
+//!   constraints at the end of every step, the FMU's time as the reference;
+//! - cables: with [`Plant::CABLES`] the reaction forces are cable tensions,
+//!   a `tension_min` parameter and a `cable_slack` output are added, and a
+//!   cable going slack is logged when it starts and when it ends (category
+//!   `logSlack`, at most one line per cable and second);
+//! - the FMU state: the simulator, the model's extra state and the slack
+//!   bookkeeping, through serde.
+
+use nalgebra::DVector;
+use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
+
+use fmi_export::conditions::{Condition, Report};
+use fmi_export::{
+    boolean, real, Boolean, CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, Real,
+    Reals, StateReader, StateWriter, Store, Table,
+};
+use mbs_numerics::integrate::Tolerances;
+use mbs_numerics::maggi::MaggiRhs;
+use mbs_numerics::model::MultibodyModel;
+use mbs_numerics::simulate::{SimSettings, Simulator};
+
+use crate::units::quantity;
+
+pub use mbs_numerics::quantity::{Coordinate, Quantity};
+
+/// What a plant starts from at `fmi2ExitInitializationMode`.
+pub struct Start<P: Plant> {
+    pub model: P::Model,
+    /// Consistent coordinates and velocities.
+    pub y: DVector<f64>,
+    pub yd: DVector<f64>,
+    pub extra: P::Extra,
+}
+
+/// What the plant's outputs are written from.
+pub struct PlantView<'a, P: Plant> {
+    pub model: &'a P::Model,
+    pub t: f64,
+    pub y: &'a DVector<f64>,
+    pub yd: &'a DVector<f64>,
+    pub u: &'a DVector<f64>,
+    /// Accelerations and reaction forces at `(y, y', u)` (Eqs. 9, 19).
+    pub rhs: &'a MaggiRhs<f64>,
+    pub extra: &'a P::Extra,
+}
+
+/// What a multibody FMU writes itself.
+pub trait Plant: Sized + Send + 'static {
+    type Model: MultibodyModel + Clone + Send + Serialize + DeserializeOwned + 'static;
+    /// Handles of the plant's own variables.
+    type Vars: Clone + Send + 'static;
+    /// State the plant keeps beyond the simulator (e.g. a noise generator).
+    type Extra: Clone + Send + Serialize + DeserializeOwned + 'static;
+
+    /// The inputs, in the order of the model's input vector `u`.
+    const INPUTS: &'static [Quantity];
+    /// The coordinates `y` with their velocities, in the model's order.
+    const COORDINATES: &'static [Coordinate];
+    /// The reaction forces, one per constraint, in the model's order.
+    const REACTIONS: &'static [Quantity];
+    /// The reaction forces are cable tensions that must stay positive.
+    const CABLES: bool;
+    /// See [`CoSimModel::STATE_LAYOUT`]; the kit's own layout is added.
+    const STATE_LAYOUT: u32 = 1;
+
+    fn info() -> ModelInfo;
+
+    /// The plant's own variables (declared after the inputs); `inputs` are
+    /// the input names, for direct-feedthrough outputs.
+    fn declare(t: &mut Table, inputs: &[&'static str]) -> Self::Vars;
+
+    /// The model and its consistent start from the parameters; the error
+    /// names the parameter.
+    fn start(store: &Store, vars: &Self::Vars) -> Result<Start<Self>, String>;
+
+    /// Writes the plant's own outputs.
+    fn write_outputs(store: &mut Store, vars: &Self::Vars, view: &PlantView<Self>);
+
+    /// A new communication point was reached (e.g. draw fresh noise).
+    fn next_point(_extra: &mut Self::Extra) {}
+}
+
+/// The kit's variables.
+#[derive(Clone, Debug)]
+pub struct KitVars {
+    pub inputs: Reals,
+    pub y: Reals,
+    pub yd: Reals,
+    pub reactions: Reals,
+    pub constraint_residual: Real,
+    pub velocity_residual: Real,
+    pub energy: Real,
+    pub drive_work: Real,
+    pub tension_min: Option<Real>,
+    pub cable_slack: Option<Boolean>,
+    pub rel_tol: Real,
+    pub abs_tol: Real,
+    pub max_step: Real,
+    pub baumgarte: Real,
+}
+
+/// The handles of a [`MultibodyPlant`]: the kit's and the plant's.
+#[derive(Clone, Debug)]
+pub struct Handles<V> {
+    pub kit: KitVars,
+    pub plant: V,
+}
+
+/// What exists once the plant is initialised.
+#[derive(Serialize, Deserialize)]
+#[serde(bound = "")]
+struct Running<P: Plant> {
+    sim: Simulator<P::Model>,
+    extra: P::Extra,
+    tension_min: f64,
+    /// Per cable: slack, reported when it starts and ends.
+    slack: Vec<Condition>,
+    slack_ever: bool,
+}
+
+/// A co-simulation model for the multibody plant `P`.
+pub struct MultibodyPlant<P: Plant> {
+    vars: Handles<P::Vars>,
+    run: Option<Running<P>>,
+}
+
+/// Category of the slack messages.
+pub const LOG_SLACK: &str = "logSlack";
+
+fn declare_kit(
+    t: &mut Table,
+    input_block: Reals,
+    cables: bool,
+    coords: &[Coordinate],
+    reactions: &[Quantity],
+    inputs: &[&'static str],
+) -> KitVars {
+    let outputs = |t: &mut Table, qs: &mut dyn Iterator<Item = Quantity>, feedthrough: bool| {
+        t.reals(qs.map(|q| {
+            let v = real(q.name).output().describe(q.description);
+            let v = if feedthrough { v.depends_on(inputs) } else { v };
+            quantity(v, q.unit)
+        }))
+    };
+    let y = outputs(t, &mut coords.iter().map(|c| c.position), false);
+    let yd = outputs(t, &mut coords.iter().map(|c| c.velocity), false);
+    let reactions = outputs(t, &mut reactions.iter().copied(), true);
+    let out = |t: &mut Table, name: &str, unit: &str, text: &str| {
+        t.real(quantity(real(name).output().describe(text), unit))
+    };
+    let constraint_residual = out(
+        t,
+        "constraint_residual",
+        "m",
+        "Largest |c_i(y)| of the constraints",
+    );
+    let velocity_residual = out(
+        t,
+        "velocity_residual",
+        "m/s",
+        "Largest |(C y')_i| of the constraints on velocity level",
+    );
+    let energy = out(
+        t,
+        "energy",
+        "J",
+        "Kinetic plus potential energy (drive masses included)",
+    );
+    let drive_work = out(
+        t,
+        "drive_work",
+        "J",
+        "Work done by the drives since the start",
+    );
+    let (tension_min, cable_slack) =
+        if cables {
+            (
+                Some(
+                    t.real(quantity(
+                        real("tension_min")
+                            .parameter()
+                            .start(1.0)
+                            .describe("Below this tension a cable counts as slack"),
+                        "N",
+                    )),
+                ),
+                Some(
+                    t.boolean(boolean("cable_slack").output().describe(
+                        "A tension fell below tension_min: the model is no longer valid",
+                    )),
+                ),
+            )
+        } else {
+            (None, None)
+        };
+    let param = |t: &mut Table, name: &str, unit: &str, start: f64, text: &str| {
+        t.real(quantity(
+            real(name).parameter().start(start).describe(text),
+            unit,
+        ))
+    };
+    KitVars {
+        inputs: input_block,
+        y,
+        yd,
+        reactions,
+        constraint_residual,
+        velocity_residual,
+        energy,
+        drive_work,
+        tension_min,
+        cable_slack,
+        rel_tol: param(t, "rel_tol", "", 1e-10, "Relative tolerance of the Dormand-Prince 5(4) integrator"),
+        abs_tol: param(t, "abs_tol", "", 1e-12, "Absolute tolerance of the integrator"),
+        max_step: param(t, "max_step", "s", 0.01, "Largest internal integration step"),
+        baumgarte: param(
+            t,
+            "baumgarte_alpha",
+            "1/s",
+            0.0,
+            "Baumgarte stabilisation rate of the constraints (0: off; end-of-step projection is always on)",
+        ),
+    }
+}
+
+fn read_settings(store: &Store, k: &KitVars) -> Result<SimSettings, String> {
+    let rtol = store.real(k.rel_tol);
+    let atol = store.real(k.abs_tol);
+    let h_max = store.real(k.max_step);
+    let alpha = store.real(k.baumgarte);
+    for (name, v) in [("rel_tol", rtol), ("abs_tol", atol), ("max_step", h_max)] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(format!(
+                "parameter '{name}' must be a positive finite number, got {v}"
+            ));
+        }
+    }
+    if rtol < 1e-14 {
+        return Err(format!(
+            "parameter 'rel_tol' = {rtol} is below what double precision can deliver (1e-14)"
+        ));
+    }
+    if !(alpha.is_finite() && alpha >= 0.0) {
+        return Err(format!(
+            "parameter 'baumgarte_alpha' must be a finite number >= 0, got {alpha}"
+        ));
+    }
+    Ok(SimSettings {
+        tol: Tolerances { rtol, atol, h_max },
+        baumgarte: alpha,
+        projection_tol: 1e-12,
+    })
+}
+
+fn inputs(store: &Store, k: &KitVars) -> DVector<f64> {
+    DVector::from_row_slice(store.reals(k.inputs))
+}
+
+impl<P: Plant> MultibodyPlant<P> {
+    /// Build the running plant from the parameters in the store.
+    fn start(&self, store: &Store) -> Result<Running<P>, String> {
+        let k = &self.vars.kit;
+        let settings = read_settings(store, k)?;
+        let tension_min = match k.tension_min {
+            Some(h) => {
+                let v = store.real(h);
+                if !v.is_finite() {
+                    return Err(format!("parameter 'tension_min' must be finite, got {v}"));
+                }
+                v
+            }
+            None => f64::NEG_INFINITY,
+        };
+        let s = P::start(store, &self.vars.plant)?;
+        let t0 = store.experiment().start_time;
+        let sim = Simulator::new(s.model, settings, t0, s.y, s.yd);
+        if P::CABLES {
+            let lambda = sim.evaluate(&inputs(store, k)).lambda;
+            for (i, &t) in lambda.iter().enumerate() {
+                if !(t >= tension_min) {
+                    return Err(format!(
+                        "the start pose would leave {} slack: its tension {t:.3} N is below tension_min = {tension_min} N",
+                        P::REACTIONS.get(i).map_or("a cable", |q| q.name)
+                    ));
+                }
+            }
+        }
+        Ok(Running {
+            sim,
+            extra: s.extra,
+            tension_min,
+            slack: vec![Condition::new(1.0); P::REACTIONS.len()],
+            slack_ever: false,
+        })
+    }
+
+    /// Every output, with the accelerations and reaction forces `r` at the
+    /// current state and inputs.
+    fn write_with(&self, run: &Running<P>, store: &mut Store, u: &DVector<f64>, r: &MaggiRhs<f64>) {
+        let k = &self.vars.kit;
+        let sim = &run.sim;
+        store.set_reals(k.y, sim.y.as_slice());
+        store.set_reals(k.yd, sim.yd.as_slice());
+        store.set_reals(k.reactions, r.lambda.as_slice());
+        store.set_real(k.constraint_residual, sim.constraint_residual());
+        let cv = sim.model.constraint_jacobian(&sim.y) * &sim.yd;
+        store.set_real(k.velocity_residual, cv.amax());
+        store.set_real(k.energy, sim.model.energy(&sim.y, &sim.yd));
+        store.set_real(k.drive_work, sim.work);
+        if let Some(h) = k.cable_slack {
+            store.set_boolean(h, run.slack_ever);
+        }
+        let view = PlantView {
+            model: &sim.model,
+            t: sim.t,
+            y: &sim.y,
+            yd: &sim.yd,
+            u,
+            rhs: r,
+            extra: &run.extra,
+        };
+        P::write_outputs(store, &self.vars.plant, &view);
+    }
+
+    fn write_outputs(&self, run: &Running<P>, store: &mut Store) {
+        let u = inputs(store, &self.vars.kit);
+        let r = run.sim.evaluate(&u);
+        self.write_with(run, store, &u, &r);
+    }
+}
+
+/// Raise `cable_slack` and log each cable's slack episodes.
+fn check_slack<P: Plant>(run: &mut Running<P>, lambda: &DVector<f64>, log: &Logger) {
+    if !P::CABLES {
+        return;
+    }
+    let t_now = run.sim.t;
+    for (i, &t) in lambda.iter().enumerate() {
+        let slack = !(t >= run.tension_min);
+        run.slack_ever |= slack;
+        let name = P::REACTIONS.get(i).map_or("cable", |q| q.name);
+        if let Some(rep) = run.slack[i].update(t_now, slack) {
+            let detail = match rep {
+                Report::Started { .. } => format!(
+                    "tension {name} = {t:.3} N below tension_min = {} N; the model is no longer valid (cable_slack stays true)",
+                    run.tension_min
+                ),
+                _ => String::new(),
+            };
+            log.warning(
+                LOG_SLACK,
+                Condition::describe(&rep, &format!("cable {} slack", i + 1), &detail),
+            );
+        }
+    }
+}
+
+impl<P: Plant> CoSimModel for MultibodyPlant<P> {
+    type Vars = Handles<P::Vars>;
+    const STATE_LAYOUT: u32 = 1000 + P::STATE_LAYOUT;
+
+    fn info() -> ModelInfo {
+        let info = P::info();
+        if P::CABLES {
+            info.log_category(
+                LOG_SLACK,
+                "A cable tension below tension_min: when it starts and when it ends",
+            )
+        } else {
+            info
+        }
+    }
+
+    fn declare(t: &mut Table) -> Self::Vars {
+        let names: Vec<&'static str> = P::INPUTS.iter().map(|q| q.name).collect();
+        let inputs = t.reals(P::INPUTS.iter().map(|q| {
+            quantity(
+                real(q.name).input().start(0.0).describe(q.description),
+                q.unit,
+            )
+        }));
+        let plant = P::declare(t, &names);
+        let kit = declare_kit(t, inputs, P::CABLES, P::COORDINATES, P::REACTIONS, &names);
+        Handles { kit, plant }
+    }
+
+    fn instantiate(_ctx: &InstanceContext, vars: &Self::Vars) -> Self {
+        MultibodyPlant {
+            vars: vars.clone(),
+            run: None,
+        }
+    }
+
+    fn exit_initialization(&mut self, store: &mut Store, log: &Logger) -> Result<(), ModelError> {
+        let mut run = self.start(store).map_err(ModelError::new)?;
+        let u = inputs(store, &self.vars.kit);
+        let r = run.sim.evaluate(&u);
+        check_slack(&mut run, &r.lambda, log);
+        self.write_with(&run, store, &u, &r);
+        self.run = Some(run);
+        Ok(())
+    }
+
+    fn update_in_initialization(
+        &mut self,
+        store: &mut Store,
+        _log: &Logger,
+    ) -> Result<(), ModelError> {
+        // Show the initial outputs of the parameters set so far; a parameter
+        // that cannot work is reported at fmi2ExitInitializationMode.
+        if let Ok(run) = self.start(store) {
+            self.write_outputs(&run, store);
+        }
+        Ok(())
+    }
+
+    fn update_outputs(&mut self, store: &mut Store, _log: &Logger) -> Result<(), ModelError> {
+        // Reaction forces and feedthrough outputs respond at once to new inputs.
+        if let Some(run) = self.run.take() {
+            self.write_outputs(&run, store);
+            self.run = Some(run);
+        }
+        Ok(())
+    }
+
+    fn do_step(
+        &mut self,
+        store: &mut Store,
+        t: f64,
+        h: f64,
+        log: &Logger,
+    ) -> Result<(), ModelError> {
+        let mut run = self
+            .run
+            .take()
+            .ok_or_else(|| ModelError::new("fmi2DoStep: the plant is not initialised"))?;
+        let u = inputs(store, &self.vars.kit);
+        // `advance` leaves the state untouched when it fails.
+        if let Err(e) = run.sim.advance(&u, h) {
+            self.run = Some(run);
+            return Err(ModelError::new(format!(
+                "integration from t = {t} s over h = {h} s failed: {e}"
+            )));
+        }
+        // Exact time bookkeeping: the layer's time is the reference.
+        run.sim.t = t + h;
+        P::next_point(&mut run.extra);
+        let r = run.sim.evaluate(&u);
+        check_slack(&mut run, &r.lambda, log);
+        self.write_with(&run, store, &u, &r);
+        self.run = Some(run);
+        Ok(())
+    }
+
+    fn terminate(&mut self, _store: &mut Store, log: &Logger) {
+        let Some(run) = self.run.as_mut() else { return };
+        let t = run.sim.t;
+        for (i, c) in run.slack.iter_mut().enumerate() {
+            for rep in c.finish(t) {
+                log.warning(
+                    LOG_SLACK,
+                    Condition::describe(&rep, &format!("cable {} slack", i + 1), ""),
+                );
+            }
+        }
+    }
+
+    fn reset(&mut self) {
+        self.run = None;
+    }
+
+    fn save_state(&self, w: &mut StateWriter) -> Result<(), ModelError> {
+        w.put(&self.run)
+    }
+
+    fn load_state(&mut self, r: &mut StateReader) -> Result<(), ModelError> {
+        let run: Option<Running<P>> = r.get()?;
+        if let Some(run) = &run {
+            let s = &run.sim;
+            let finite = s.y.iter().chain(s.yd.iter()).all(|v| v.is_finite())
+                && s.t.is_finite()
+                && s.work.is_finite();
+            let sizes = s.y.len() == P::COORDINATES.len() && s.yd.len() == P::COORDINATES.len();
+            if !(finite && sizes) {
+                return Err(ModelError::new(
+                    "FMU state: the simulator state is not a finite state of this model",
+                ));
+            }
+        }
+        self.run = run;
+        Ok(())
+    }
+}
