@@ -165,15 +165,23 @@ class Fmu:
 
 
 class _Block:
-    """A fixed list of Real variables of one FMU with a reusable ctypes buffer."""
+    """A fixed list of Real (or Boolean) variables of one FMU with a reusable
+    ctypes buffer."""
 
-    def __init__(self, fmu: Fmu, names, buffer=None):
+    def __init__(self, fmu: Fmu, names, buffer=None, ctype=c_double):
         self.fmu = fmu
         self.names = list(names)
         self.n = len(self.names)
         self.vr = (c_uint * self.n)(*fmu.vrs(self.names))
-        self.buf = buffer if buffer is not None else (c_double * self.n)()
+        self.buf = buffer if buffer is not None else (ctype * self.n)()
         self.view = np.ctypeslib.as_array(self.buf) if self.n else np.empty(0)
+
+
+def _split_by_type(fmu, names) -> tuple[list[str], list[str]]:
+    """(Real names, Boolean names) of `names`, in their order."""
+    names = list(names)
+    bools = [n for n in names if fmu.var(n).type == "Boolean"]
+    return [n for n in names if n not in bools], bools
 
 
 def _slave(x) -> FMU2Slave:
@@ -200,6 +208,7 @@ def cosimulate(
     events: dict | None = None,
     t0: float = 0.0,
     record_fed: bool = False,
+    readings=None,
 ) -> dict:
     """Run the coupled system from t0 to t_end with communication step h.
 
@@ -221,6 +230,9 @@ def cosimulate(
     [t_k, t_k+1) and what the sample at t_k computed); row k is t_k for
     k = 0 .. n-1, where n = round((t_end - t0) / h). With `record_fed`, also
     "fed" (n x 8): the sensor values exactly as set into the controller.
+    `readings(k, values)`, if given, may change the eight sensor values
+    (an array, in SENSORS order) in place before they are set into the
+    controller at step k: a sensor unplugged, a wrong reading.
     """
     n = int(round((t_end - t0) / h))
     events = events or {}
@@ -229,15 +241,22 @@ def cosimulate(
     meas_c = _Block(controller, SENSORS, buffer=meas_p.buf)
     cmd_c = _Block(controller, COMMANDS)
     cmd_p = _Block(plant, COMMANDS, buffer=cmd_c.buf)
-    rec_p = _Block(plant, plant_outputs)
-    rec_c = _Block(controller, controller_outputs)
+    p_reals, p_bools = _split_by_type(plant, plant_outputs)
+    c_reals, c_bools = _split_by_type(controller, controller_outputs)
+    rec_p = _Block(plant, p_reals)
+    rec_c = _Block(controller, c_reals)
+    rec_pb = _Block(plant, p_bools, ctype=c_int)
+    rec_cb = _Block(controller, c_bools, ctype=c_int)
     out_p = np.empty((n, rec_p.n))
     out_c = np.empty((n, rec_c.n))
+    out_pb = np.empty((n, rec_pb.n), dtype=bool)
+    out_cb = np.empty((n, rec_cb.n), dtype=bool)
     fed = np.empty((n, 8)) if record_fed else None
 
     pc, cc = _slave(plant).component, _slave(controller).component
     p_get, p_set, p_step = (_raw(plant, f) for f in ("fmi2GetReal", "fmi2SetReal", "fmi2DoStep"))
     c_get, c_set, c_step = (_raw(controller, f) for f in ("fmi2GetReal", "fmi2SetReal", "fmi2DoStep"))
+    p_getb, c_getb = _raw(plant, "fmi2GetBoolean"), _raw(controller, "fmi2GetBoolean")
     yes = c_int(1)
 
     for k in range(n):
@@ -245,6 +264,8 @@ def cosimulate(
         for fmu, values in events.get(k, ()):
             fmu.set(values)
         _check(p_get(pc, meas_p.vr, 8, meas_p.buf), "fmi2GetReal (plant sensors)")
+        if readings is not None:
+            readings(k, meas_p.view)
         _check(c_set(cc, meas_c.vr, 8, meas_c.buf), "fmi2SetReal (controller sensors)")
         if fed is not None:
             fed[k] = meas_p.view
@@ -253,18 +274,29 @@ def cosimulate(
         if rec_c.n:
             _check(c_get(cc, rec_c.vr, rec_c.n, rec_c.buf), "fmi2GetReal (controller outputs)")
             out_c[k] = rec_c.view
+        if rec_cb.n:
+            _check(c_getb(cc, rec_cb.vr, rec_cb.n, rec_cb.buf), "fmi2GetBoolean (controller outputs)")
+            out_cb[k] = rec_cb.view != 0
         _check(p_set(pc, cmd_p.vr, 3, cmd_p.buf), "fmi2SetReal (plant commands)")
         if rec_p.n:
             _check(p_get(pc, rec_p.vr, rec_p.n, rec_p.buf), "fmi2GetReal (plant outputs)")
             out_p[k] = rec_p.view
+        if rec_pb.n:
+            _check(p_getb(pc, rec_pb.vr, rec_pb.n, rec_pb.buf), "fmi2GetBoolean (plant outputs)")
+            out_pb[k] = rec_pb.view != 0
         _check(p_step(pc, c_double(t), c_double(h), yes), f"fmi2DoStep (plant, t = {t:.4f})")
 
     r = {"t": t0 + h * np.arange(n)}
     for i, name in enumerate(rec_p.names):
         r[name] = out_p[:, i].copy()
+    for i, name in enumerate(rec_pb.names):
+        r[name] = out_pb[:, i].copy()
     for i, name in enumerate(rec_c.names):
         key = name if name not in r else f"ctrl.{name}"
         r[key] = out_c[:, i].copy()
+    for i, name in enumerate(rec_cb.names):
+        key = name if name not in r else f"ctrl.{name}"
+        r[key] = out_cb[:, i].copy()
     if fed is not None:
         r["fed"] = fed
     return r

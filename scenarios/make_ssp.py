@@ -7,7 +7,8 @@ are wired (plant sensors -> controller inputs of the same names, controller
 commands -> plant inputs) and a few unconnected outputs to record (the
 platform pose, the reference) and binds the S3 parameter set to each component
 as an inline `ssv:ParameterSet` (`ssd:ParameterBindings`, names relative to
-the component, i.e. the FMU's variable names).
+the component, i.e. the FMU's variable names), every one under the same
+name, `S3`.
 
 `python scenarios/make_ssp.py --check` also simulates the file with
 `fmpy.ssp.simulation.simulate_ssp` (10 ms, 0-20 s) and prints where the
@@ -36,6 +37,9 @@ from fmus import COMMANDS, CONTROLLER, H, PLANT, ROOT, SENSORS, fmu_path  # noqa
 SSP_PATH = ROOT / "target" / "ssp" / "CableRobotS3.ssp"
 T_END = s3_tracking.T_END
 COMPONENTS = {"controller": CONTROLLER, "plant": PLANT}  # document order = stepping order
+# One name for the parameter sets of all components: masters such as Ecos
+# apply a parameter set by name to every component (`--parameterSet S3`).
+PARAMETER_SET = "S3"
 # outputs exposed as (unconnected) connectors so that a master records them
 PLANT_MONITORED = ["x_p", "z_p", "delta_p", "phi"]
 CONTROLLER_MONITORED = ["x_p_d", "z_p_d"]
@@ -78,7 +82,7 @@ def _component_xml(name: str, model: str, connectors: list[tuple[str, str]], par
       <ssd:ParameterBindings>
         <ssd:ParameterBinding>
           <ssd:ParameterValues>
-            <ssv:ParameterSet version="1.0" name={quoteattr(name + " S3")}>
+            <ssv:ParameterSet version="1.0" name={quoteattr(PARAMETER_SET)}>
               <ssv:Parameters>
 {pars}
               </ssv:Parameters>

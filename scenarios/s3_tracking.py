@@ -3,7 +3,9 @@
 
 Straight line of the platform from (x_p, z_p) = (4, 4) to (6, 6) m with the
 degree-9 rest-to-rest law over 10 s, then held; full model; the plant starts
-on the reference with the initial error x_p' = -0.5 m/s. Three controllers:
+on the reference with the initial error x_p' = -0.5 m/s; the controller is
+told only the reference (its observer starts from the first readings, at
+rest, and learns the velocity error from them). Three controllers:
 feedforward u_d alone (controller = 0), feedforward plus LTI LQR
 (controller = 1), feedforward plus LTV LQR (controller = 2). 0-20 s.
 """
@@ -52,10 +54,10 @@ EXPECTED = {
 
 
 def controller_parameters(controller: int) -> dict:
+    """The controller is told the reference, not where the plant starts."""
     return {
         "model_variant": 0,
         "controller": controller,
-        **START,
         **REFERENCE,
         **q_r_parameters(Q, R),
     }

@@ -293,13 +293,58 @@ def test_controller_and_variant_parameters(controller_md):
 
 
 def test_enumerations_list_the_choices(controller_md):
-    """If controller / model_variant are enumerations, their items are 0..4 and 0..2."""
+    """controller and model_variant are FMI enumerations with named items,
+    values and defaults as before (0..4 and 0..2)."""
     vs = by_name(controller_md)
-    for name, n in [("controller", 5), ("model_variant", 3)]:
+    for name, n, names in [
+        ("controller", 5, ["feedforward_only", "maggi_lti", "maggi_ltv", "descriptor_lti", "ode_minimal_lti"]),
+        ("model_variant", 3, ["full", "fixed_trolley", "synchronous_cables"]),
+    ]:
         v = vs[name]
-        if v.type == "Enumeration":
-            values = sorted(int(item.value) for item in v.declaredType.items)
-            assert values == list(range(n)), f"{name}: items {values}"
+        assert v.type == "Enumeration", f"{name}: type {v.type}"
+        items = v.declaredType.items
+        assert sorted(int(i.value) for i in items)[:n] == list(range(n)), f"{name}: items {items}"
+        got = {int(i.value): i.name for i in items}
+        assert [got[k] for k in range(n)] == names
+        assert all(i.description for i in items), f"{name}: items without a description"
+
+
+def test_robustness_parameters_and_outputs(controller_md):
+    vs = by_name(controller_md)
+    _check(vs.get("init_from_readings"), "init_from_readings", "parameter", "Boolean", None, PARAM)
+    assert start_value(vs["init_from_readings"]) is True
+    for name, default in [("u_s_max", 2.0), ("u_l_max", 1.0)]:
+        _check(vs.get(name), name, "parameter", "Real", "m/s", PARAM)
+        assert start_value(vs[name]) == default
+    for name in ["estimate_valid", "saturated", "active"]:
+        _check(vs.get(name), name, "output", "Boolean", None, ("discrete",))
+
+
+def test_log_categories_and_default_experiment(controller_md, plant_md):
+    for md, own in [(controller_md, {"logReadings", "logObserver", "logLimits", "logTiming"}), (plant_md, {"logSlack"})]:
+        names = {c.name for c in md.logCategories}
+        assert own | {"logStatusWarning", "logStatusError", "logAll"} <= names, names
+        e = md.defaultExperiment
+        assert float(e.stopTime) == 20.0 and float(e.stepSize) == 0.01
+
+
+def test_initial_unknowns_name_their_dependencies(controller_md, plant_md):
+    """Every InitialUnknown lists its dependencies (a missing list means
+    "depends on every known" and makes masters see algebraic loops): the
+    controller's initial commands depend on the manual inputs, never on the
+    sensors; the plant's initial F*_meas and acc_* depend on u."""
+    for md in (controller_md, plant_md):
+        for u in md.initialUnknowns:
+            assert u.dependencies is not None, f"{u.variable.name}: no dependencies attribute"
+    deps = {u.variable.name: {d.name for d in u.dependencies} for u in controller_md.initialUnknowns}
+    sensors = set(SENSORS)
+    for name, d in deps.items():
+        assert not (d & sensors), f"initial {name} depends on sensors {d & sensors}"
+    assert "u_s_manual" in deps["u_s"]
+    pdeps = {u.variable.name: {d.name for d in u.dependencies} for u in plant_md.initialUnknowns}
+    for name in ["F1_meas", "F2_meas", "acc_x_meas", "acc_z_meas", "F1", "acc_x"]:
+        assert {"u_s", "u_l1", "u_l2"} <= pdeps[name], name
+    assert not ({"u_s", "u_l1", "u_l2"} & pdeps["s_meas"])
 
 
 def test_reference_parameters_default_to_the_plants_pose(controller_md):

@@ -1,9 +1,10 @@
 //! The controller between samples: at each sample the supervised observer
 //! takes the readings, and the command that holds until the next sample is
 //! `u = u_d - K (x_hat - x_d)` (paper Eq. 30 with the paper's `K` negated)
-//! while the estimate is valid, 0 (drives hold) while it is not, the
-//! manual command while the controller is inactive; every command is
-//! clipped to the drives' limits.
+//! while the estimate is valid, 0 (drives hold) while it is not (except
+//! for feedforward alone, which needs no estimate), the manual command while
+//! the controller is inactive; every command is clipped to the drives'
+//! limits.
 
 use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
@@ -15,6 +16,11 @@ use super::design::{design, synchronous_to_minimal, Design, Gain};
 use crate::model::{consistent_state, idx, CableRobot, FixedTrolley, Variant};
 use crate::observer::{Assessment, Estimator, EstimatorState, Restart};
 use crate::sensors::{self, SensorReadings};
+
+/// The fixed-trolley design is moved along the rail to the trolley's first
+/// estimate when that differs from `s_start` by more than this many
+/// encoder standard deviations.
+pub const RAIL_SHIFT_SIGMAS: f64 = 10.0;
 
 /// One sample's outputs.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -233,18 +239,24 @@ impl TwoDofController {
         let first = matches!(self.report.assessment.restart, Some(Restart::FirstReadings));
         if first && self.config.variant == Variant::FixedTrolley {
             if let Some((y, _)) = self.estimator.estimate() {
-                self.rail_offset = y[idx::S] - self.config.start.s;
+                // The readings contradict s_start only beyond the encoders' noise.
+                let shift = y[idx::S] - self.config.start.s;
+                if shift.abs() > RAIL_SHIFT_SIGMAS * self.config.observer.sigmas.encoder {
+                    self.rail_offset = shift;
+                }
             }
         }
         let active = enable && t >= self.config.t_on - 1e-9 * self.config.ts;
         let valid = self.estimator.valid(t);
+        // Feedforward alone needs no estimate.
+        let can_act = valid || self.config.mode == Mode::FeedforwardOnly;
         if active && valid && self.config.hold_at_on && self.latched.is_none() {
             let (y, _) = self.estimator.estimate().expect("a valid estimate");
             self.latch(&y)
                 .map_err(|e| format!("latching the reference at t = {t} s: {e}"))?;
         }
         self.refresh_outputs(t);
-        let wanted = match (active, valid) {
+        let wanted = match (active, can_act) {
             (true, true) => to_array(&self.command(t)),
             (true, false) => [0.0; 3],
             (false, _) => manual,
@@ -257,7 +269,7 @@ impl TwoDofController {
         (self.out.u, self.out.saturated) = self.config.limits.clip(wanted);
         self.out.active = active;
         self.out.estimate_valid = valid;
-        self.report.held = active && !valid;
+        self.report.held = active && !can_act;
         self.report.saturated = self.out.saturated;
         Ok(())
     }

@@ -20,9 +20,15 @@
 //!    reading is ignored, a sensor that disagrees for good, as force
 //!    sensors do when the platform is heavier than the model, is ignored
 //!    while it does). When more than half of the sensors in use are left
-//!    out, the readings are refused as a whole; after [`MAX_REFUSED`]
-//!    refusals in a row the filter is restarted from the readings instead
-//!    (the robot is not where the estimate thinks).
+//!    out, or an encoder has been left out for more than [`MAX_REFUSED`]
+//!    samples in a row (the encoders fix the pose; an estimate that keeps
+//!    disagreeing with them has drifted), the readings are refused as a
+//!    whole; after [`MAX_REFUSED`] refusals in a row the filter is
+//!    restarted from the readings instead (the robot is not where the
+//!    estimate thinks). The first correction after a (re)start leaves the
+//!    force sensors out: the start's wide covariance would let tensions the
+//!    model cannot explain (a platform heavier than the model) bend the pose
+//!    that the encoders fix.
 //! 4. A failure of the filter (lost definiteness, projection not
 //!    converging) restarts it from the current readings; with implausible
 //!    readings there is then no estimate until plausible ones arrive.
@@ -44,13 +50,18 @@ use crate::sensors::{SensorReadings, SENSORS};
 
 /// Innovation (in standard deviations of its predicted spread) beyond
 /// which one sensor's reading is left out of an update.
-pub const COMPONENT_GATE: f64 = 8.0;
+pub const COMPONENT_GATE: f64 = 5.0;
 /// Refusals in a row after which the filter restarts from the readings.
 pub const MAX_REFUSED: u32 = 10;
 /// Corrections after a (re)start before the estimate counts as valid.
 pub const SETTLE_SAMPLES: u32 = 5;
 /// Longest time the model's prediction stands in for readings (s).
 pub const MAX_PREDICTION_TIME: f64 = 2.0;
+
+/// Indices of the force sensors in [`SensorReadings`] order.
+const FORCES: [usize; 2] = [3, 4];
+/// The encoders (trolley and winches) as outlier bits.
+const ENCODER_BITS: u8 = 0b111;
 
 /// Why the filter was (re)started.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -98,6 +109,7 @@ pub struct EstimatorState {
     pub filter: Option<ObserverState>,
     pub corrections: u32,
     pub refused: u32,
+    pub encoders_out: u32,
     pub last_correction: Option<f64>,
 }
 
@@ -111,6 +123,8 @@ pub struct Estimator {
     corrections: u32,
     /// Refusals in a row.
     refused: u32,
+    /// Samples in a row with an encoder left out as an outlier.
+    encoders_out: u32,
     last_correction: Option<f64>,
 }
 
@@ -124,6 +138,7 @@ impl Estimator {
             filter: None,
             corrections: 0,
             refused: 0,
+            encoders_out: 0,
             last_correction: None,
         })
     }
@@ -246,6 +261,7 @@ impl Estimator {
         self.filter = Some(f);
         self.corrections = 0;
         self.refused = 0;
+        self.encoders_out = 0;
         Ok(())
     }
 
@@ -255,20 +271,33 @@ impl Estimator {
         u: &DVector<f64>,
         z: &SensorReadings,
     ) -> Result<Gate, UkfError> {
+        let fresh = self.corrections == 0;
         let f = self.filter.as_mut().expect("a filter to correct");
         let mp = f.predict_measurement(u, z)?;
         let used = f.settings().sensor_indices();
         let mut ignore = [false; 8];
         let mut outliers = 0u8;
         for (k, &sensor) in used.iter().enumerate() {
+            if fresh && FORCES.contains(&sensor) {
+                // The start's wide covariance would let tensions that the
+                // model cannot explain (a wrong mass) bend the pose the
+                // encoders fix; they join from the next sample, gated.
+                ignore[k] = true;
+                continue;
+            }
             let n = mp.normalised(k);
             if !(n <= COMPONENT_GATE) {
                 ignore[k] = true;
                 outliers |= 1 << sensor;
             }
         }
+        if outliers & ENCODER_BITS != 0 {
+            self.encoders_out = self.encoders_out.saturating_add(1);
+        } else {
+            self.encoders_out = 0;
+        }
         let left_out = ignore.iter().filter(|&&x| x).count();
-        if 2 * left_out > used.len() {
+        if 2 * left_out > used.len() || self.encoders_out > MAX_REFUSED {
             return Ok(Gate::Refused(outliers));
         }
         let ignore = &ignore[..used.len()];
@@ -285,6 +314,7 @@ impl Estimator {
             filter: self.filter.as_ref().map(|f| f.save_state()),
             corrections: self.corrections,
             refused: self.refused,
+            encoders_out: self.encoders_out,
             last_correction: self.last_correction,
         }
     }
@@ -310,6 +340,7 @@ impl Estimator {
         };
         self.corrections = s.corrections;
         self.refused = s.refused;
+        self.encoders_out = s.encoders_out;
         self.last_correction = s.last_correction;
         Ok(())
     }
