@@ -11,6 +11,7 @@ pub mod dual;
 pub mod equilibrium;
 pub mod integrate;
 pub mod inverse;
+pub mod linalg;
 pub mod linearise;
 pub mod maggi;
 pub mod model;
