@@ -5,12 +5,19 @@
 //! * [`CholeskyFactor`]: `M = L L^T`, with solves;
 //! * [`HouseholderQr`]: `M = Q [R1; 0]` of a tall matrix with the full
 //!   orthogonal `Q = [Q1 Q2]` and the solves with `R1`, `R1^T`;
+//! * [`RealSchur`]: `A = U T U^T`, nalgebra's real Schur form with the
+//!   `1 x 1` / `2 x 2` block structure of `T` and the eigenvalues;
+//! * [`invert_in_place`]: Gauss-Jordan inverse with `ln |det|`;
 //! * [`dims`]: the dimension and allocator bounds the kernels share.
 
 pub mod cholesky;
 pub mod dims;
+pub mod gauss_jordan;
 pub mod householder_qr;
+pub mod real_schur;
 
 pub use cholesky::CholeskyFactor;
 pub use dims::{QrAllocator, SquareAllocator, SquareDim};
+pub use gauss_jordan::invert_in_place;
 pub use householder_qr::HouseholderQr;
+pub use real_schur::RealSchur;
