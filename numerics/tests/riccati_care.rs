@@ -260,7 +260,9 @@ fn scalar_closed_form() {
             ((sol.p[(0, 0)] - p) / p.abs().max(1e-300)).abs() < 1e-13
                 || (p == 0.0 && sol.p[(0, 0)].abs() < 1e-13)
         );
-        assert!((sol.closed_loop_eigs[0].re + (a * a + b * b * q / r).sqrt()).abs() < 1e-12);
+        assert!(
+            (sol.closed_loop_eigs().unwrap()[0].re + (a * a + b * b * q / r).sqrt()).abs() < 1e-12
+        );
     }
 }
 
@@ -287,7 +289,8 @@ fn expect_no_stabilising(res: Result<mbs_numerics::riccati::CareSolution, Riccat
         Err(e) => panic!("unexpected error kind: {e}"),
         Ok(s) => panic!(
             "expected a refusal, got P = {} with closed-loop eigenvalues {:?}",
-            s.p, s.closed_loop_eigs
+            s.p,
+            s.closed_loop_eigs()
         ),
     }
 }
@@ -344,7 +347,7 @@ fn refuses_undetectable_marginal_mode() {
     let a = dmatrix![0.0, 1.0; -1.0, 0.0];
     let q = dmatrix![0.0, 0.0; 0.0, 1.0];
     let sol = care(&a, &b, &q, &dmatrix![1.0], None).unwrap();
-    assert!(sol.closed_loop_eigs.iter().all(|z| z.re < 0.0));
+    assert!(sol.closed_loop_eigs().unwrap().iter().all(|z| z.re < 0.0));
     // oscillator, input present, nothing weighted: marginal modes unobservable
     let q = DMatrix::<f64>::zeros(2, 2);
     expect_no_stabilising(care(&a, &b, &q, &dmatrix![1.0], None));

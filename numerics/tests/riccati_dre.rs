@@ -61,7 +61,8 @@ fn converges_to_care_and_stays_there() {
     let (a, b, q, r) = lti();
     let care_sol = care(&a, &b, &q, &r, None).unwrap();
     let slowest = care_sol
-        .closed_loop_eigs
+        .closed_loop_eigs()
+        .unwrap()
         .iter()
         .map(|z| -z.re)
         .fold(f64::INFINITY, f64::min);

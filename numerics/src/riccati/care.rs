@@ -18,7 +18,10 @@
 //!
 //! 1. the cross term is removed: `A_s = A - B R^{-1} S^T`,
 //!    `Q_s = Q - S R^{-1} S^T`, `G = B R^{-1} B^T`;
-//! 2. the **matrix sign function** of the Hamiltonian
+//! 2. a starting guess: either the caller's ([`care_warm`], e.g. the
+//!    solution at the previous reference point; it must stabilise,
+//!    `A_s - G P_0` Hurwitz, else the cold start is used), or (cold start)
+//!    the **matrix sign function** of the Hamiltonian
 //!    `H = [A_s, -G; -Q_s, -A_s^T]` by Newton's iteration with determinant
 //!    scaling (Byers 1987; Gardiner and Laub 1986, "A generalization of the
 //!    matrix-sign-function solution for algebraic Riccati equations",
@@ -30,32 +33,55 @@
 //! 3. **Newton-Kleinman refinement** in defect-correction form: with the
 //!    residual `F(P)` and the closed loop `A_c = A_s - G P`, solve the
 //!    Lyapunov equation `A_c^T D + D A_c + F(P) = 0` and set `P <- P + D`
-//!    (Kleinman 1968; Benner and Byers 1998). Each step is a Lyapunov solve
-//!    ([`super::lyapunov::solve_lyapunov`]); steps are taken while the
-//!    residual decreases.
+//!    (Kleinman 1968; Benner and Byers 1998). Each step is one real Schur
+//!    form of `A_c` and a Bartels-Stewart solve
+//!    ([`super::lyapunov::lyapunov_from_schur`]); the Schur form of the first
+//!    step also tells whether a warm start stabilises, and a last step that
+//!    quadratic convergence predicts to reach rounding level reuses the
+//!    previous step's Schur form. Steps are taken while the residual
+//!    decreases. From a stabilising start the iterates stay
+//!    stabilising and converge quadratically, so a start from a nearby
+//!    problem needs one to three steps.
 //!
 //! The sign function is not backward stable in the strict sense, but with
 //! determinant scaling it is accurate to roughly `eps * cond(sign(H))`
 //! (Byers 1987; Bai and Demmel 1998), which is more than enough as a
 //! stabilising starting guess; Newton's method converges quadratically from
 //! there and recovers the accuracy allowed by the conditioning of the CARE
-//! itself. The result is then verified (symmetric, positive semidefinite,
-//! `Re eig(A - B K) < 0`) and refused with a [`RiccatiError`] otherwise.
+//! itself.
+//!
+//! # Verification
+//!
+//! The result is refused with a [`RiccatiError`] unless it has a small
+//! relative residual, is positive semidefinite and stabilises,
+//! `Re eig(A - B K) < 0`. Stability is first checked by Lyapunov's
+//! theorem: `P > 0` and `-(A_c^T P + P A_c) > 0` (both by Cholesky, with a
+//! margin above their rounding errors) prove `A_c` Hurwitz at the cost of
+//! two small factorisations; when that is inconclusive (a semidefinite `Q`,
+//! an indefinite `P`) the eigenvalues of `A - B K` decide.
+//! [`CareSolution::closed_loop_eigs`] computes them on request.
+//!
+//! Everything is generic over the sizes ([`super::dims`]): `DMatrix`
+//! arguments give a `CareSolution` of `DMatrix`, `SMatrix` arguments one of
+//! `SMatrix` computed without heap allocation.
 //!
 //! The relative residual reported is
 //! `||Res||_F / (||A^T P||_F + ||P A||_F + ||(PB+S) R^{-1} (B^T P+S^T)||_F + ||Q||_F)`.
 
-use nalgebra::{Complex, DMatrix};
+use nalgebra::allocator::Allocator;
+use nalgebra::{Complex, DefaultAllocator, Dim, Dyn, OMatrix, OVector};
 
 use super::dense::{
-    check_finite, check_nonempty, check_shape, check_symmetric, eigenvalues, lstsq, max_real,
-    relative_residual, sym, sym_min_eigenvalue,
+    check_finite, check_nonempty, check_shape, check_symmetric, eigenvalues, is_finite, max_real,
+    min_eigenvalue_unless_above, relative_residual, sym, sym_min_eigenvalue,
 };
+use super::dims::{RiccatiAllocator, StateDim};
 use super::error::RiccatiError;
-use super::lyapunov::solve_lyapunov;
+use super::lyapunov::lyapunov_from_schur;
 use super::sign::{matrix_sign, SignOptions};
+use crate::linalg::{CholeskyFactor, HouseholderQr, RealSchur, SquareAllocator, SquareDim};
 
-/// Options for [`care_with_options`].
+/// Options for [`care_with_options`] and [`care_warm`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct CareOptions {
     /// Sign iteration options.
@@ -86,45 +112,89 @@ impl Default for CareOptions {
     }
 }
 
-/// Stabilising solution of the CARE.
+/// Where the Newton-Kleinman iteration started.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CareStart {
+    /// From the sign function of the Hamiltonian (cold start).
+    SignFunction,
+    /// From the caller's stabilising guess ([`care_warm`]).
+    Warm,
+}
+
+/// Stabilising solution of the CARE (`DMatrix` by default, `SMatrix` for
+/// `Const` sizes).
 #[derive(Debug, Clone)]
-pub struct CareSolution {
+pub struct CareSolution<N: Dim = Dyn, M: Dim = Dyn>
+where
+    DefaultAllocator: Allocator<N, N> + Allocator<M, N>,
+{
     /// Stabilising solution `P = P^T` (positive semidefinite).
-    pub p: DMatrix<f64>,
+    pub p: OMatrix<f64, N, N>,
     /// Gain `K = R^{-1} (B^T P + S^T)`, control law `u = -K x`.
-    pub k: DMatrix<f64>,
-    /// Eigenvalues of `A - B K` (all with negative real part).
-    pub closed_loop_eigs: Vec<Complex<f64>>,
+    pub k: OMatrix<f64, M, N>,
+    /// The closed loop `A - B K` (Hurwitz).
+    pub closed_loop: OMatrix<f64, N, N>,
     /// Relative residual (see module docs).
     pub residual_rel: f64,
-    /// Sign iteration steps.
+    /// Sign iteration steps (0 after a successful warm start).
     pub sign_iterations: usize,
     /// Newton-Kleinman steps accepted.
     pub newton_steps: usize,
+    /// Where the iteration started.
+    pub start: CareStart,
+}
+
+impl<N: SquareDim, M: Dim> CareSolution<N, M>
+where
+    DefaultAllocator: SquareAllocator<N> + Allocator<M, N>,
+{
+    /// Eigenvalues of the closed loop `A - B K` (all with negative real part).
+    pub fn closed_loop_eigs(&self) -> Result<OVector<Complex<f64>, N>, RiccatiError> {
+        eigenvalues("A - B K", &self.closed_loop)
+    }
 }
 
 /// Residual `A^T P + P A - (P B + S) R^{-1} (B^T P + S^T) + Q` and its
 /// relative size (see module docs). `S = None` means `S = 0`.
-pub fn care_residual(
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    q: &DMatrix<f64>,
-    r: &DMatrix<f64>,
-    s: Option<&DMatrix<f64>>,
-    p: &DMatrix<f64>,
-) -> (DMatrix<f64>, f64) {
+pub fn care_residual<N: StateDim, M: SquareDim>(
+    a: &OMatrix<f64, N, N>,
+    b: &OMatrix<f64, N, M>,
+    q: &OMatrix<f64, N, N>,
+    r: &OMatrix<f64, M, M>,
+    s: Option<&OMatrix<f64, N, M>>,
+    p: &OMatrix<f64, N, N>,
+) -> (OMatrix<f64, N, N>, f64)
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
     let mut pbs = p * b;
     if let Some(s) = s {
         pbs += s;
     }
-    let rinv_pbs_t = r
-        .clone()
+    let (rows, cols) = b.shape_generic();
+    let gain = r
+        .clone_owned()
         .lu()
         .solve(&pbs.transpose())
-        .unwrap_or_else(|| DMatrix::from_element(b.ncols(), b.nrows(), f64::NAN));
+        .unwrap_or_else(|| OMatrix::from_element_generic(cols, rows, f64::NAN));
+    residual_with_gain(a, q, p, &pbs, &gain)
+}
+
+/// The residual of [`care_residual`] with `gain = R^{-1} (B^T P + S^T)`
+/// and `pbs = P B + S` given.
+fn residual_with_gain<N: StateDim, M: SquareDim>(
+    a: &OMatrix<f64, N, N>,
+    q: &OMatrix<f64, N, N>,
+    p: &OMatrix<f64, N, N>,
+    pbs: &OMatrix<f64, N, M>,
+    gain: &OMatrix<f64, M, N>,
+) -> (OMatrix<f64, N, N>, f64)
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
     let atp = a.transpose() * p;
     let pa = p * a;
-    let quad = &pbs * rinv_pbs_t;
+    let quad = pbs * gain;
     let res = &atp + &pa - &quad + q;
     let scale = atp.norm() + pa.norm() + quad.norm() + q.norm();
     let rel = relative_residual(&res, scale);
@@ -132,29 +202,36 @@ pub fn care_residual(
 }
 
 /// Validated and cross-term-free data.
-pub(crate) struct Prepared {
-    pub n: usize,
-    pub q: DMatrix<f64>,
-    pub r: DMatrix<f64>,
-    pub s: Option<DMatrix<f64>>,
+struct Prepared<N: StateDim, M: SquareDim>
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
+    /// `Q` (symmetric part).
+    q: OMatrix<f64, N, N>,
+    s: Option<OMatrix<f64, N, M>>,
+    /// `R^{-1} B^T`
+    rinv_bt: OMatrix<f64, M, N>,
+    /// `R^{-1} S^T`
+    rinv_st: Option<OMatrix<f64, M, N>>,
     /// `A - B R^{-1} S^T`
-    pub a_s: DMatrix<f64>,
+    a_s: OMatrix<f64, N, N>,
     /// `Q - S R^{-1} S^T`
-    pub q_s: DMatrix<f64>,
+    q_s: OMatrix<f64, N, N>,
     /// `B R^{-1} B^T`
-    pub g: DMatrix<f64>,
-    /// `R^{-1} S^T` (zero if no S)
-    pub rinv_st: DMatrix<f64>,
+    g: OMatrix<f64, N, N>,
 }
 
-pub(crate) fn prepare(
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    q: &DMatrix<f64>,
-    r: &DMatrix<f64>,
-    s: Option<&DMatrix<f64>>,
+fn prepare<N: StateDim, M: SquareDim>(
+    a: &OMatrix<f64, N, N>,
+    b: &OMatrix<f64, N, M>,
+    q: &OMatrix<f64, N, N>,
+    r: &OMatrix<f64, M, M>,
+    s: Option<&OMatrix<f64, N, M>>,
     allow_indefinite_q: bool,
-) -> Result<Prepared, RiccatiError> {
+) -> Result<Prepared<N, M>, RiccatiError>
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
     let n = a.nrows();
     let m = b.ncols();
     check_nonempty(n, m)?;
@@ -172,46 +249,49 @@ pub(crate) fn prepare(
     check_finite("R", r)?;
     let q = check_symmetric("Q", q)?;
     let r = check_symmetric("R", r)?;
-    let chol = r
-        .clone()
-        .cholesky()
-        .ok_or_else(|| RiccatiError::RNotPositiveDefinite {
-            min_eigenvalue: sym_min_eigenvalue(&r),
-        })?;
+    let r_chol = CholeskyFactor::new(&r).ok_or_else(|| RiccatiError::RNotPositiveDefinite {
+        min_eigenvalue: sym_min_eigenvalue(&r),
+    })?;
     // Reject R that is positive definite only up to rounding.
-    let rmin = sym_min_eigenvalue(&r);
-    if rmin <= 1e2 * f64::EPSILON * r.norm() {
-        return Err(RiccatiError::RNotPositiveDefinite {
-            min_eigenvalue: rmin,
-        });
-    }
-    let rinv_bt = chol.solve(&b.transpose());
-    let g = sym(&(b * &rinv_bt));
-    let (a_s, q_s, rinv_st) = match s {
-        Some(s) => {
-            let rinv_st = chol.solve(&s.transpose());
-            (a - b * &rinv_st, sym(&(&q - s * &rinv_st)), rinv_st)
-        }
-        None => (a.clone(), q.clone(), DMatrix::zeros(m, n)),
-    };
-    if !allow_indefinite_q {
-        let qmin = sym_min_eigenvalue(&q_s);
-        let scale = q.norm() + s.map_or(0.0, |s| (s * &rinv_st).norm());
-        if qmin < -1e3 * f64::EPSILON * scale.max(f64::MIN_POSITIVE) {
-            return Err(RiccatiError::QNotPositiveSemidefinite {
-                min_eigenvalue: qmin,
+    let r_floor = 1e2 * f64::EPSILON * r.norm();
+    if let Some(rmin) = min_eigenvalue_unless_above(&r, r_floor) {
+        if rmin <= r_floor {
+            return Err(RiccatiError::RNotPositiveDefinite {
+                min_eigenvalue: rmin,
             });
         }
     }
+    let rinv_bt = r_chol.solve(&b.transpose());
+    let g = sym(&(b * &rinv_bt));
+    let (a_s, q_s, rinv_st) = match s {
+        Some(s) => {
+            let rinv_st = r_chol.solve(&s.transpose());
+            (a - b * &rinv_st, sym(&(&q - s * &rinv_st)), Some(rinv_st))
+        }
+        None => (a.clone_owned(), q.clone(), None),
+    };
+    if !allow_indefinite_q {
+        let cross = match (s, &rinv_st) {
+            (Some(s), Some(rinv_st)) => (s * rinv_st).norm(),
+            _ => 0.0,
+        };
+        let q_floor = -1e3 * f64::EPSILON * (q.norm() + cross).max(f64::MIN_POSITIVE);
+        if let Some(qmin) = min_eigenvalue_unless_above(&q_s, q_floor) {
+            if qmin < q_floor {
+                return Err(RiccatiError::QNotPositiveSemidefinite {
+                    min_eigenvalue: qmin,
+                });
+            }
+        }
+    }
     Ok(Prepared {
-        n,
         q,
-        r,
-        s: s.cloned(),
+        s: s.map(|s| s.clone_owned()),
+        rinv_bt,
+        rinv_st,
         a_s,
         q_s,
         g,
-        rinv_st,
     })
 }
 
@@ -219,46 +299,121 @@ pub(crate) fn prepare(
 ///
 /// `s = None` means no cross term. Returns the stabilising solution and the
 /// gain `K` of `u = -K x`.
-pub fn care(
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    q: &DMatrix<f64>,
-    r: &DMatrix<f64>,
-    s: Option<&DMatrix<f64>>,
-) -> Result<CareSolution, RiccatiError> {
+pub fn care<N: StateDim, M: SquareDim>(
+    a: &OMatrix<f64, N, N>,
+    b: &OMatrix<f64, N, M>,
+    q: &OMatrix<f64, N, N>,
+    r: &OMatrix<f64, M, M>,
+    s: Option<&OMatrix<f64, N, M>>,
+) -> Result<CareSolution<N, M>, RiccatiError>
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
     care_with_options(a, b, q, r, s, &CareOptions::default())
 }
 
-/// Residual of the cross-term-free CARE `A_s^T P + P A_s - P G P + Q_s`.
-fn reduced_residual(pr: &Prepared, p: &DMatrix<f64>) -> (DMatrix<f64>, f64) {
-    let atp = pr.a_s.transpose() * p;
-    let pgp = p * &pr.g * p;
-    let res = sym(&(&atp + atp.transpose() - &pgp + &pr.q_s));
-    let scale = 2.0 * atp.norm() + pgp.norm() + pr.q_s.norm();
-    let rel = relative_residual(&res, scale);
-    (res, rel)
+/// Solve the CARE (see module docs) with explicit options, from the sign
+/// function of the Hamiltonian (cold start).
+pub fn care_with_options<N: StateDim, M: SquareDim>(
+    a: &OMatrix<f64, N, N>,
+    b: &OMatrix<f64, N, M>,
+    q: &OMatrix<f64, N, N>,
+    r: &OMatrix<f64, M, M>,
+    s: Option<&OMatrix<f64, N, M>>,
+    opts: &CareOptions,
+) -> Result<CareSolution<N, M>, RiccatiError>
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
+    let pr = prepare(a, b, q, r, s, opts.allow_indefinite_q)?;
+    solve_cold(a, b, &pr, opts)
 }
 
-/// Solve the CARE (see module docs) with explicit options.
-pub fn care_with_options(
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    q: &DMatrix<f64>,
-    r: &DMatrix<f64>,
-    s: Option<&DMatrix<f64>>,
+/// Solve the CARE (see module docs) by Newton-Kleinman from `p0`, e.g. the
+/// solution of a nearby problem. `p0` must stabilise (`A - B K(P_0)`
+/// Hurwitz); if it does not, or the refined solution fails verification,
+/// the cold start of [`care_with_options`] is used instead
+/// ([`CareSolution::start`] tells which).
+pub fn care_warm<N: StateDim, M: SquareDim>(
+    a: &OMatrix<f64, N, N>,
+    b: &OMatrix<f64, N, M>,
+    q: &OMatrix<f64, N, N>,
+    r: &OMatrix<f64, M, M>,
+    s: Option<&OMatrix<f64, N, M>>,
+    p0: &OMatrix<f64, N, N>,
     opts: &CareOptions,
-) -> Result<CareSolution, RiccatiError> {
+) -> Result<CareSolution<N, M>, RiccatiError>
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
     let pr = prepare(a, b, q, r, s, opts.allow_indefinite_q)?;
-    let n = pr.n;
+    let n = a.nrows();
+    check_shape("P0", p0, n, n)?;
+    check_finite("P0", p0)?;
+    let refined = newton_kleinman(&pr, sym(p0), opts.max_newton_steps, true);
+    if !refined.unstable_start {
+        let warm = finish(
+            a,
+            b,
+            &pr,
+            refined.p,
+            opts,
+            0,
+            refined.steps,
+            CareStart::Warm,
+        );
+        if warm.is_ok() {
+            return warm;
+        }
+    }
+    solve_cold(a, b, &pr, opts)
+}
 
+/// Sign-function start, refinement and verification.
+fn solve_cold<N: StateDim, M: SquareDim>(
+    a: &OMatrix<f64, N, N>,
+    b: &OMatrix<f64, N, M>,
+    pr: &Prepared<N, M>,
+    opts: &CareOptions,
+) -> Result<CareSolution<N, M>, RiccatiError>
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
+    let (p0, sign_iterations) = sign_start(pr, &opts.sign)?;
+    let refined = newton_kleinman(pr, p0, opts.max_newton_steps, false);
+    finish(
+        a,
+        b,
+        pr,
+        refined.p,
+        opts,
+        sign_iterations,
+        refined.steps,
+        CareStart::SignFunction,
+    )
+}
+
+/// Initial solution from the stable invariant subspace of the Hamiltonian,
+/// with the number of sign iterations.
+fn sign_start<N: StateDim, M: SquareDim>(
+    pr: &Prepared<N, M>,
+    sign_opts: &SignOptions,
+) -> Result<(OMatrix<f64, N, N>, usize), RiccatiError>
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
+    let nd = pr.a_s.shape_generic().0;
+    let n = nd.value();
+    let hd = nd.add(nd);
     // Hamiltonian H = [A_s, -G; -Q_s, -A_s^T].
-    let mut h = DMatrix::<f64>::zeros(2 * n, 2 * n);
-    h.view_mut((0, 0), (n, n)).copy_from(&pr.a_s);
-    h.view_mut((0, n), (n, n)).copy_from(&(-&pr.g));
-    h.view_mut((n, 0), (n, n)).copy_from(&(-&pr.q_s));
-    h.view_mut((n, n), (n, n)).copy_from(&(-pr.a_s.transpose()));
+    let mut h = OMatrix::<f64, N::Double, N::Double>::zeros_generic(hd, hd);
+    h.generic_view_mut((0, 0), (nd, nd)).copy_from(&pr.a_s);
+    h.generic_view_mut((0, n), (nd, nd)).copy_from(&(-&pr.g));
+    h.generic_view_mut((n, 0), (nd, nd)).copy_from(&(-&pr.q_s));
+    h.generic_view_mut((n, n), (nd, nd))
+        .copy_from(&(-pr.a_s.transpose()));
 
-    let imaginary_axis_error = |h: &DMatrix<f64>| -> RiccatiError {
+    let imaginary_axis_error = |h: &OMatrix<f64, N::Double, N::Double>| -> RiccatiError {
         let hn = h.norm().max(f64::MIN_POSITIVE);
         match eigenvalues("Hamiltonian", h) {
             Ok(e) => RiccatiError::HamiltonianImaginaryAxis {
@@ -268,7 +423,7 @@ pub fn care_with_options(
         }
     };
 
-    let sign = match matrix_sign(&h, &opts.sign) {
+    let sign = match matrix_sign(&h, sign_opts) {
         Ok(sres) => sres,
         Err(RiccatiError::Singular { .. }) => return Err(imaginary_axis_error(&h)),
         Err(RiccatiError::SignNotConverged {
@@ -292,84 +447,198 @@ pub fn care_with_options(
     let w = &sign.sign;
     // sign(H) of a Hamiltonian without imaginary eigenvalues has trace 0 and
     // squares to I.
-    let tr = w.trace();
-    if tr.abs() > 0.5 {
+    if w.trace().abs() > 0.5 {
         return Err(imaginary_axis_error(&h));
     }
 
     // [W12; W22 + I] P = -[W11 + I; W21]
-    let mut lhs = DMatrix::<f64>::zeros(2 * n, n);
-    lhs.view_mut((0, 0), (n, n))
-        .copy_from(&w.view((0, n), (n, n)));
-    lhs.view_mut((n, 0), (n, n))
-        .copy_from(&(w.view((n, n), (n, n)) + DMatrix::<f64>::identity(n, n)));
-    let mut rhs = DMatrix::<f64>::zeros(2 * n, n);
-    rhs.view_mut((0, 0), (n, n))
-        .copy_from(&(-(w.view((0, 0), (n, n)) + DMatrix::<f64>::identity(n, n))));
-    rhs.view_mut((n, 0), (n, n))
-        .copy_from(&(-w.view((n, 0), (n, n))));
-    let p0 = lstsq(&lhs, &rhs, 1e2 * f64::EPSILON * n as f64).ok_or_else(|| {
-        RiccatiError::NoStabilisingSolution {
+    let mut lhs = OMatrix::<f64, N::Double, N>::zeros_generic(hd, nd);
+    lhs.generic_view_mut((0, 0), (nd, nd))
+        .copy_from(&w.generic_view((0, n), (nd, nd)));
+    lhs.generic_view_mut((n, 0), (nd, nd))
+        .copy_from(&w.generic_view((n, n), (nd, nd)));
+    let mut rhs = OMatrix::<f64, N::Double, N>::zeros_generic(hd, nd);
+    rhs.generic_view_mut((0, 0), (nd, nd))
+        .copy_from(&(-w.generic_view((0, 0), (nd, nd))));
+    rhs.generic_view_mut((n, 0), (nd, nd))
+        .copy_from(&(-w.generic_view((n, 0), (nd, nd))));
+    for i in 0..n {
+        lhs[(n + i, i)] += 1.0;
+        rhs[(i, i)] -= 1.0;
+    }
+    let p0 = HouseholderQr::new(lhs)
+        .solve_least_squares(&rhs, 1e2 * f64::EPSILON * n as f64)
+        .ok_or_else(|| RiccatiError::NoStabilisingSolution {
             detail: "the stable invariant subspace of the Hamiltonian is not of the form [I; P]"
                 .into(),
-        }
-    })?;
-    let mut p = sym(&p0);
-    if !p.iter().all(|v| v.is_finite()) {
+        })?;
+    let p = sym(&p0);
+    if !is_finite(&p) {
         return Err(RiccatiError::NoStabilisingSolution {
             detail: "non-finite initial solution".into(),
         });
     }
+    Ok((p, sign.iterations))
+}
 
-    // Newton-Kleinman refinement (defect correction).
-    let (mut res, mut res_rel) = reduced_residual(&pr, &p);
-    let mut newton_steps = 0;
-    for _ in 0..opts.max_newton_steps {
-        if res_rel <= 4.0 * f64::EPSILON {
+/// Residual of the cross-term-free CARE `A_s^T P + P A_s - P G P + Q_s`.
+fn reduced_residual<N: StateDim, M: SquareDim>(
+    pr: &Prepared<N, M>,
+    p: &OMatrix<f64, N, N>,
+) -> (OMatrix<f64, N, N>, f64)
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
+    let atp = pr.a_s.transpose() * p;
+    let pgp = p * &pr.g * p;
+    let res = sym(&(&atp + atp.transpose() - &pgp + &pr.q_s));
+    let scale = 2.0 * atp.norm() + pgp.norm() + pr.q_s.norm();
+    let rel = relative_residual(&res, scale);
+    (res, rel)
+}
+
+/// Outcome of [`newton_kleinman`].
+struct Refined<N: Dim>
+where
+    DefaultAllocator: Allocator<N, N>,
+{
+    /// The refined solution.
+    p: OMatrix<f64, N, N>,
+    /// Accepted steps.
+    steps: usize,
+    /// The start was refused: its closed loop is not Hurwitz.
+    unstable_start: bool,
+}
+
+/// Newton-Kleinman refinement (defect correction) from `p`. With
+/// `require_stable_start`, a start whose closed loop is not Hurwitz is
+/// refused before any step.
+///
+/// Each step takes the real Schur form of the current closed loop, except
+/// that a step whose residual ratio `rho` predicts the next one to finish
+/// (`rho * ||F|| <= 4 eps`) lends its Schur form to that next step: near
+/// the solution the correction is so small that the stale closed loop
+/// changes the result below rounding (a Shamanskii step), and the most
+/// expensive part of the last step is saved. Should that step not reduce
+/// the residual, it is repeated with a fresh Schur form.
+fn newton_kleinman<N: StateDim, M: SquareDim>(
+    pr: &Prepared<N, M>,
+    mut p: OMatrix<f64, N, N>,
+    max_steps: usize,
+    require_stable_start: bool,
+) -> Refined<N>
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
+    let converged = 4.0 * f64::EPSILON;
+    let (mut res, mut res_rel) = reduced_residual(pr, &p);
+    let mut steps = 0;
+    let mut schur: Option<RealSchur<N>> = None;
+    let mut reuse = false;
+    for _ in 0..max_steps {
+        if res_rel <= converged {
             break;
         }
-        let acl = &pr.a_s - &pr.g * &p;
-        let d = match solve_lyapunov(&acl, &res) {
-            Ok(d) => d,
-            Err(_) => break,
+        let fresh = !reuse;
+        if fresh {
+            let acl = &pr.a_s - &pr.g * &p;
+            let Some(s) = RealSchur::new(&acl) else {
+                break;
+            };
+            if require_stable_start && steps == 0 && !(s.max_real_eigenvalue() < 0.0) {
+                return Refined {
+                    p,
+                    steps,
+                    unstable_start: true,
+                };
+            }
+            schur = Some(s);
+        }
+        let Some(current) = schur.as_ref() else {
+            break;
+        };
+        let Ok(d) = lyapunov_from_schur(current, &res) else {
+            break;
         };
         let pn = sym(&(&p + d));
-        if !pn.iter().all(|v| v.is_finite()) {
-            break;
+        let (rn, rn_rel) = reduced_residual(pr, &pn);
+        if !is_finite(&pn) || !(rn_rel < res_rel) {
+            if fresh {
+                break;
+            }
+            reuse = false;
+            continue;
         }
-        let (rn, rn_rel) = reduced_residual(&pr, &pn);
-        if rn_rel >= res_rel {
-            break;
-        }
+        reuse = fresh && rn_rel * (rn_rel / res_rel) <= converged;
         p = pn;
         res = rn;
         res_rel = rn_rel;
-        newton_steps += 1;
+        steps += 1;
     }
-    let _ = res;
+    Refined {
+        p,
+        steps,
+        unstable_start: false,
+    }
+}
 
-    finish(a, b, &pr, p, opts, sign.iterations, newton_steps)
+/// `A_c` is Hurwitz with `Re lambda < -alpha` by Lyapunov's theorem if
+/// `P > 0` and `W = -(A_c^T P + P A_c) - 2 alpha P > 0`; both are tested by
+/// Cholesky after subtracting a bound on their rounding errors (Higham,
+/// "Accuracy and Stability of Numerical Algorithms", Thm. 10.5: a computed
+/// factor is exact for a perturbation of relative size `(n + 1) eps`).
+/// `(P > 0, certificate holds)`.
+fn lyapunov_certificate<N: SquareDim>(
+    acl: &OMatrix<f64, N, N>,
+    p: &OMatrix<f64, N, N>,
+    alpha: f64,
+) -> (bool, bool)
+where
+    DefaultAllocator: SquareAllocator<N>,
+{
+    let n = p.nrows();
+    let gamma = 8.0 * (n + 1) as f64 * f64::EPSILON;
+    let pn = p.norm();
+    let p_positive = min_eigenvalue_unless_above(p, gamma * pn).is_none();
+    if !p_positive {
+        return (false, false);
+    }
+    let atp = acl.transpose() * p;
+    let w = -(&atp + atp.transpose()) - p * (2.0 * alpha);
+    let w_floor = gamma * (2.0 * acl.norm() * pn + w.norm());
+    let mut shifted = w;
+    for i in 0..n {
+        shifted[(i, i)] -= w_floor;
+    }
+    (true, CholeskyFactor::new(&shifted).is_some())
 }
 
 /// Final verification shared by the CARE front ends.
-fn finish(
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    pr: &Prepared,
-    p: DMatrix<f64>,
+#[allow(clippy::too_many_arguments)]
+fn finish<N: StateDim, M: SquareDim>(
+    a: &OMatrix<f64, N, N>,
+    b: &OMatrix<f64, N, M>,
+    pr: &Prepared<N, M>,
+    p: OMatrix<f64, N, N>,
     opts: &CareOptions,
     sign_iterations: usize,
     newton_steps: usize,
-) -> Result<CareSolution, RiccatiError> {
-    let n = pr.n;
+    start: CareStart,
+) -> Result<CareSolution<N, M>, RiccatiError>
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
+    let n = p.nrows();
     // K = R^{-1} (B^T P + S^T) = R^{-1} B^T P + R^{-1} S^T
-    let k =
-        pr.r.clone()
-            .cholesky()
-            .expect("R checked positive definite")
-            .solve(&(b.transpose() * &p))
-            + &pr.rinv_st;
-    let (_, residual_rel) = care_residual(a, b, &pr.q, &pr.r, pr.s.as_ref(), &p);
+    let mut k = &pr.rinv_bt * &p;
+    if let Some(rinv_st) = &pr.rinv_st {
+        k += rinv_st;
+    }
+    let mut pbs = &p * b;
+    if let Some(s) = &pr.s {
+        pbs += s;
+    }
+    let (_, residual_rel) = residual_with_gain(a, &pr.q, &p, &pbs, &k);
     if residual_rel.is_nan() || residual_rel > opts.max_residual_rel {
         return Err(RiccatiError::ResidualTooLarge {
             residual_rel,
@@ -377,15 +646,18 @@ fn finish(
         });
     }
     let acl = a - b * &k;
-    let eigs = eigenvalues("A - B K", &acl)?;
-    let maxre = max_real(&eigs);
     let margin = opts.stability_margin_rel * acl.norm().max(1.0);
-    if maxre.is_nan() || maxre >= -margin {
-        return Err(RiccatiError::NoStabilisingSolution {
-            detail: format!("closed loop A - B K has an eigenvalue with real part {maxre:.3e}"),
-        });
+    let (p_positive, stable) = lyapunov_certificate(&acl, &p, margin);
+    if !stable {
+        let eigs = eigenvalues("A - B K", &acl)?;
+        let maxre = max_real(eigs.as_slice());
+        if maxre.is_nan() || maxre >= -margin {
+            return Err(RiccatiError::NoStabilisingSolution {
+                detail: format!("closed loop A - B K has an eigenvalue with real part {maxre:.3e}"),
+            });
+        }
     }
-    if !opts.allow_indefinite_q {
+    if !opts.allow_indefinite_q && !p_positive {
         let pn = p.norm();
         if pn > 0.0 {
             let pmin = sym_min_eigenvalue(&p) / pn;
@@ -399,9 +671,10 @@ fn finish(
     Ok(CareSolution {
         p,
         k,
-        closed_loop_eigs: eigs,
+        closed_loop: acl,
         residual_rel,
         sign_iterations,
         newton_steps,
+        start,
     })
 }

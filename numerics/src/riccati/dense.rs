@@ -1,15 +1,19 @@
-//! Small dense linear-algebra helpers used by the Riccati solvers
-//! (input checks, symmetric parts, eigenvalues with a bounded iteration
-//! count, least squares, orthonormal bases).
+//! Small dense helpers used by the Riccati solvers: input checks,
+//! symmetric parts, eigenvalue tests, residual norms; size-generic where
+//! the generic solvers use them, `DMatrix` where only the descriptor
+//! solvers do (orthonormal bases, condition numbers).
 
-use nalgebra::{Complex, DMatrix, Schur, SymmetricEigen};
+use nalgebra::allocator::Allocator;
+use nalgebra::storage::Storage;
+use nalgebra::{Complex, DMatrix, DefaultAllocator, Dim, Matrix, OMatrix, OVector, SymmetricEigen};
 
 use super::error::RiccatiError;
+use crate::linalg::{CholeskyFactor, RealSchur, SquareAllocator, SquareDim};
 
 /// Check the shape of a matrix.
-pub(crate) fn check_shape(
+pub(crate) fn check_shape<R: Dim, C: Dim, S: Storage<f64, R, C>>(
     what: &'static str,
-    m: &DMatrix<f64>,
+    m: &Matrix<f64, R, C, S>,
     rows: usize,
     cols: usize,
 ) -> Result<(), RiccatiError> {
@@ -24,21 +28,35 @@ pub(crate) fn check_shape(
 }
 
 /// Check that all entries are finite.
-pub(crate) fn check_finite(what: &'static str, m: &DMatrix<f64>) -> Result<(), RiccatiError> {
-    if m.iter().all(|v| v.is_finite()) {
+pub(crate) fn check_finite<R: Dim, C: Dim, S: Storage<f64, R, C>>(
+    what: &'static str,
+    m: &Matrix<f64, R, C, S>,
+) -> Result<(), RiccatiError> {
+    if is_finite(m) {
         Ok(())
     } else {
         Err(RiccatiError::NonFinite { what })
     }
 }
 
+/// All entries finite.
+pub(crate) fn is_finite<R: Dim, C: Dim, S: Storage<f64, R, C>>(m: &Matrix<f64, R, C, S>) -> bool {
+    m.iter().all(|v| v.is_finite())
+}
+
 /// `(M + M^T) / 2`.
-pub(crate) fn sym(m: &DMatrix<f64>) -> DMatrix<f64> {
+pub(crate) fn sym<D: Dim, S: Storage<f64, D, D>>(m: &Matrix<f64, D, D, S>) -> OMatrix<f64, D, D>
+where
+    DefaultAllocator: Allocator<D, D>,
+{
     (m + m.transpose()) * 0.5
 }
 
 /// Relative asymmetry `||M - M^T||_F / ||M||_F` (0 for the zero matrix).
-pub(crate) fn asymmetry(m: &DMatrix<f64>) -> f64 {
+pub(crate) fn asymmetry<D: Dim, S: Storage<f64, D, D>>(m: &Matrix<f64, D, D, S>) -> f64
+where
+    DefaultAllocator: Allocator<D, D>,
+{
     let nrm = m.norm();
     if nrm == 0.0 {
         0.0
@@ -51,10 +69,13 @@ pub(crate) fn asymmetry(m: &DMatrix<f64>) -> f64 {
 pub(crate) const SYMMETRY_TOL: f64 = 1e-10;
 
 /// Check symmetry (relative) and return the symmetric part.
-pub(crate) fn check_symmetric(
+pub(crate) fn check_symmetric<D: Dim, S: Storage<f64, D, D>>(
     what: &'static str,
-    m: &DMatrix<f64>,
-) -> Result<DMatrix<f64>, RiccatiError> {
+    m: &Matrix<f64, D, D, S>,
+) -> Result<OMatrix<f64, D, D>, RiccatiError>
+where
+    DefaultAllocator: Allocator<D, D>,
+{
     let a = asymmetry(m);
     if a > SYMMETRY_TOL {
         return Err(RiccatiError::NotSymmetric { what, asymmetry: a });
@@ -62,8 +83,11 @@ pub(crate) fn check_symmetric(
     Ok(sym(m))
 }
 
-/// Smallest eigenvalue of a symmetric matrix.
-pub(crate) fn sym_min_eigenvalue(m: &DMatrix<f64>) -> f64 {
+/// Smallest eigenvalue of the symmetric part of `m`.
+pub(crate) fn sym_min_eigenvalue<D: SquareDim>(m: &OMatrix<f64, D, D>) -> f64
+where
+    DefaultAllocator: SquareAllocator<D>,
+{
     if m.nrows() == 0 {
         return 0.0;
     }
@@ -74,19 +98,39 @@ pub(crate) fn sym_min_eigenvalue(m: &DMatrix<f64>) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// `None` if a Cholesky factorisation of `sym(m) - shift I` proves
+/// `lambda_min(sym(m)) > shift`; otherwise the smallest eigenvalue, for the
+/// caller's own test and error message. The factorisation costs a fraction
+/// of the eigenvalues, which are then computed only near or past the bound.
+pub(crate) fn min_eigenvalue_unless_above<D: SquareDim>(
+    m: &OMatrix<f64, D, D>,
+    shift: f64,
+) -> Option<f64>
+where
+    DefaultAllocator: SquareAllocator<D>,
+{
+    let mut shifted = sym(m);
+    for i in 0..shifted.nrows() {
+        shifted[(i, i)] -= shift;
+    }
+    match CholeskyFactor::new(&shifted) {
+        Some(_) => None,
+        None => Some(sym_min_eigenvalue(m)),
+    }
+}
+
 /// Eigenvalues of a general real square matrix (real Schur form with a
 /// bounded number of QR sweeps).
-pub(crate) fn eigenvalues(
+pub(crate) fn eigenvalues<D: SquareDim>(
     what: &'static str,
-    m: &DMatrix<f64>,
-) -> Result<Vec<Complex<f64>>, RiccatiError> {
-    let n = m.nrows();
-    if n == 0 {
-        return Ok(Vec::new());
-    }
-    let schur = Schur::try_new(m.clone(), f64::EPSILON, 1000 * n.max(10))
-        .ok_or(RiccatiError::EigenvalueFailure { what })?;
-    Ok(schur.complex_eigenvalues().iter().cloned().collect())
+    m: &OMatrix<f64, D, D>,
+) -> Result<OVector<Complex<f64>, D>, RiccatiError>
+where
+    DefaultAllocator: SquareAllocator<D>,
+{
+    Ok(RealSchur::new(m)
+        .ok_or(RiccatiError::EigenvalueFailure { what })?
+        .eigenvalues())
 }
 
 /// Largest real part of a set of eigenvalues (`-inf` for none).
@@ -94,22 +138,11 @@ pub(crate) fn max_real(eigs: &[Complex<f64>]) -> f64 {
     eigs.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max)
 }
 
-/// Least-squares solution of an over-determined, full-column-rank system
-/// `M X = R` by Householder QR. Returns `None` if `M` is numerically
-/// rank deficient (`|r_ii| <= rank_tol * max |r_jj|`).
-pub(crate) fn lstsq(m: &DMatrix<f64>, rhs: &DMatrix<f64>, rank_tol: f64) -> Option<DMatrix<f64>> {
-    let n = m.ncols();
-    let qr = m.clone().qr();
-    let r = qr.r();
-    let dmax = (0..n).map(|i| r[(i, i)].abs()).fold(0.0, f64::max);
-    let dmin = (0..n)
-        .map(|i| r[(i, i)].abs())
-        .fold(f64::INFINITY, f64::min);
-    if dmax == 0.0 || dmin <= rank_tol * dmax {
-        return None;
-    }
-    let qtb = qr.q().transpose() * rhs;
-    r.solve_upper_triangular(&qtb)
+/// Maximum absolute column sum.
+pub(crate) fn norm1<R: Dim, C: Dim, S: Storage<f64, R, C>>(m: &Matrix<f64, R, C, S>) -> f64 {
+    m.column_iter()
+        .map(|c| c.iter().map(|v| v.abs()).sum::<f64>())
+        .fold(0.0, f64::max)
 }
 
 /// Orthonormal basis of the column space of `m` and of its orthogonal
@@ -152,7 +185,10 @@ pub(crate) fn rcond(m: &DMatrix<f64>) -> f64 {
 }
 
 /// `||res|| / scale`, or `||res||` when the scale is zero (a trivial problem).
-pub(crate) fn relative_residual(res: &DMatrix<f64>, scale: f64) -> f64 {
+pub(crate) fn relative_residual<R: Dim, C: Dim, S: Storage<f64, R, C>>(
+    res: &Matrix<f64, R, C, S>,
+    scale: f64,
+) -> f64 {
     if scale > 0.0 {
         res.norm() / scale
     } else {

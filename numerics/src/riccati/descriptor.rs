@@ -59,7 +59,7 @@ use nalgebra::{Complex, DMatrix};
 use super::care::CareOptions;
 use super::dense::{
     check_finite, check_shape, check_symmetric, eigenvalues, inverse, range_and_complement, rcond,
-    sym_min_eigenvalue,
+    sym, sym_min_eigenvalue,
 };
 use super::error::RiccatiError;
 use super::generalized::{gcare_with_options, GcareSolution};
@@ -279,8 +279,8 @@ pub fn finite_eigenvalues(
     let wf = ds.v.transpose() * w * &ds.v;
     let om = eigenvalues("W restricted to the finite subspace", &wf)?;
     Ok(om
-        .into_iter()
-        .map(|o| Complex::new(ds.shift, 0.0) - Complex::new(1.0, 0.0) / o)
+        .iter()
+        .map(|o| Complex::new(ds.shift, 0.0) - Complex::new(1.0, 0.0) / *o)
         .collect())
 }
 
@@ -353,9 +353,9 @@ pub fn descriptor_lqr_with_options(
     let e_f = ds.y.transpose() * e * &ds.v;
     let a_f = ds.y.transpose() * a * &ds.v;
     let b_f = ds.y.transpose() * b;
-    let q_r = sym_part(&(ds.v.transpose() * &q * &ds.v));
+    let q_r = sym(&(ds.v.transpose() * &q * &ds.v));
     let s_r = ds.v.transpose() * &q * &feedthrough;
-    let r_r = sym_part(&(&r + feedthrough.transpose() * &q * &feedthrough));
+    let r_r = sym(&(&r + feedthrough.transpose() * &q * &feedthrough));
     let reduced_care = gcare_with_options(&e_f, &a_f, &b_f, &q_r, &r_r, Some(&s_r), &opts.care)?;
     let e_f_inv = inverse(&e_f).ok_or(RiccatiError::Singular { what: "E_f" })?;
     let coordinates = e_f_inv * ds.y.transpose() * e;
@@ -388,12 +388,8 @@ pub fn descriptor_lqr_with_options(
             r: r_r,
         },
         reduced_care,
-        closed_loop_eigs: eigs,
+        closed_loop_eigs: eigs.iter().cloned().collect(),
         index: ds.index,
         shift: ds.shift,
     })
-}
-
-fn sym_part(m: &DMatrix<f64>) -> DMatrix<f64> {
-    (m + m.transpose()) * 0.5
 }

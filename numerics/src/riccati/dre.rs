@@ -36,13 +36,22 @@
 //! midpoint value is the average of the two endpoint values (same order).
 //! Sub-steps are also added automatically so that `h ||H||_1 <= 2`, which
 //! keeps `X` well conditioned.
+//!
+//! The sweeps are generic over the sizes ([`super::dims`]): with `SMatrix`
+//! coefficients no step allocates (only the returned tables do, once);
+//! [`dre_step_back`] is the single interval for callers that march
+//! themselves, e.g. with a weight that changes from interval to interval.
 
-use nalgebra::DMatrix;
+use nalgebra::allocator::Allocator;
+use nalgebra::{DefaultAllocator, Dim, Dyn, OMatrix};
 
 use super::dense::{
-    check_finite, check_nonempty, check_shape, check_symmetric, sym, sym_min_eigenvalue,
+    check_finite, check_nonempty, check_shape, check_symmetric, is_finite,
+    min_eigenvalue_unless_above, norm1, sym, sym_min_eigenvalue,
 };
+use super::dims::{RiccatiAllocator, StateDim};
 use super::error::RiccatiError;
+use crate::linalg::{CholeskyFactor, SquareDim};
 
 /// Options for the DRE integrators.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -63,29 +72,40 @@ impl Default for DreOptions {
     }
 }
 
-/// Gain table of a backward DRE on `t_k = t0 + k dt`, `k = 0..=n_steps`.
+/// Gain table of a backward DRE on `t_k = t0 + k dt`, `k = 0..=n_steps`
+/// (`DMatrix` by default, `SMatrix` for `Const` sizes).
 #[derive(Debug, Clone)]
-pub struct DreSolution {
+pub struct DreSolution<N: Dim = Dyn, M: Dim = Dyn>
+where
+    DefaultAllocator: Allocator<N, N> + Allocator<M, N>,
+{
     /// Grid times.
     pub t: Vec<f64>,
     /// `K(t_k) = R^{-1} B(t_k)^T P(t_k)`, `u = -K(t_k) x`.
-    pub k: Vec<DMatrix<f64>>,
+    pub k: Vec<OMatrix<f64, M, N>>,
     /// `P(t_k)` (empty if `store_p` was false).
-    pub p: Vec<DMatrix<f64>>,
+    pub p: Vec<OMatrix<f64, N, N>>,
 }
 
-struct Weights {
-    q: DMatrix<f64>,
-    r: DMatrix<f64>,
-    n: usize,
-    m: usize,
+/// Validated weights.
+struct Weights<N: Dim, M: Dim>
+where
+    DefaultAllocator: Allocator<N, N> + Allocator<M, M>,
+{
+    /// `Q` (symmetric part).
+    q: OMatrix<f64, N, N>,
+    /// Cholesky factor of `R`.
+    r: CholeskyFactor<M>,
 }
 
-fn check_weights(
-    q: &DMatrix<f64>,
-    r: &DMatrix<f64>,
-    p_final: &DMatrix<f64>,
-) -> Result<Weights, RiccatiError> {
+fn check_weights<N: StateDim, M: SquareDim>(
+    q: &OMatrix<f64, N, N>,
+    r: &OMatrix<f64, M, M>,
+    p_final: &OMatrix<f64, N, N>,
+) -> Result<Weights<N, M>, RiccatiError>
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
     let n = q.nrows();
     let m = r.nrows();
     check_nonempty(n, m)?;
@@ -98,63 +118,69 @@ fn check_weights(
     let q = check_symmetric("Q", q)?;
     let r = check_symmetric("R", r)?;
     check_symmetric("P_f", p_final)?;
-    if r.clone().cholesky().is_none() {
-        return Err(RiccatiError::RNotPositiveDefinite {
-            min_eigenvalue: sym_min_eigenvalue(&r),
-        });
+    let r_chol = CholeskyFactor::new(&r).ok_or_else(|| RiccatiError::RNotPositiveDefinite {
+        min_eigenvalue: sym_min_eigenvalue(&r),
+    })?;
+    let q_floor = -1e3 * f64::EPSILON * q.norm();
+    if let Some(qmin) = min_eigenvalue_unless_above(&q, q_floor) {
+        if qmin < q_floor {
+            return Err(RiccatiError::QNotPositiveSemidefinite {
+                min_eigenvalue: qmin,
+            });
+        }
     }
-    let qmin = sym_min_eigenvalue(&q);
-    if qmin < -1e3 * f64::EPSILON * q.norm() {
-        return Err(RiccatiError::QNotPositiveSemidefinite {
-            min_eigenvalue: qmin,
-        });
+    let p_floor = -1e3 * f64::EPSILON * p_final.norm();
+    if let Some(pmin) = min_eigenvalue_unless_above(p_final, p_floor) {
+        if pmin < p_floor {
+            return Err(RiccatiError::InvalidArgument {
+                detail: format!(
+                    "P_f must be positive semidefinite (smallest eigenvalue {pmin:.3e})"
+                ),
+            });
+        }
     }
-    let pmin = sym_min_eigenvalue(p_final);
-    if pmin < -1e3 * f64::EPSILON * p_final.norm() {
-        return Err(RiccatiError::InvalidArgument {
-            detail: format!("P_f must be positive semidefinite (smallest eigenvalue {pmin:.3e})"),
-        });
-    }
-    Ok(Weights { q, r, n, m })
+    Ok(Weights { q, r: r_chol })
 }
 
-fn norm1(m: &DMatrix<f64>) -> f64 {
-    m.column_iter()
-        .map(|c| c.iter().map(|v| v.abs()).sum::<f64>())
-        .fold(0.0, f64::max)
-}
-
-/// One backward interval of length `dt` with frozen `(A, B)`, split into
-/// `substeps` (or more) exact steps.
-fn step_back(
-    w: &Weights,
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    p_next: &DMatrix<f64>,
+/// One backward interval of length `dt` with frozen `(A, B)` and weights
+/// `(Q, R)` (`r` is the Cholesky factor of `R`): `P(tau)` from
+/// `P(tau + dt) = p_next`, by `substeps` (or more, see module docs) exact
+/// steps of the Hamiltonian flow. `q` and `p_next` are taken as given
+/// (symmetric, positive semidefinite); only `A` and `B` are checked.
+pub fn dre_step_back<N: StateDim, M: SquareDim>(
+    a: &OMatrix<f64, N, N>,
+    b: &OMatrix<f64, N, M>,
+    q: &OMatrix<f64, N, N>,
+    r: &CholeskyFactor<M>,
+    p_next: &OMatrix<f64, N, N>,
     dt: f64,
     substeps: usize,
-) -> Result<DMatrix<f64>, RiccatiError> {
-    let n = w.n;
+) -> Result<OMatrix<f64, N, N>, RiccatiError>
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
+    let n = q.nrows();
     check_shape("A(t)", a, n, n)?;
-    check_shape("B(t)", b, n, w.m)?;
+    check_shape("B(t)", b, n, r.l().nrows())?;
     check_finite("A(t)", a)?;
     check_finite("B(t)", b)?;
-    let chol = w.r.clone().cholesky().expect("R checked");
-    let g = sym(&(b * chol.solve(&b.transpose())));
-    let mut h = DMatrix::<f64>::zeros(2 * n, 2 * n);
-    h.view_mut((0, 0), (n, n)).copy_from(a);
-    h.view_mut((0, n), (n, n)).copy_from(&(-&g));
-    h.view_mut((n, 0), (n, n)).copy_from(&(-&w.q));
-    h.view_mut((n, n), (n, n)).copy_from(&(-a.transpose()));
+    let g = sym(&(b * r.solve(&b.transpose())));
+    let nd = a.shape_generic().0;
+    let hd = nd.add(nd);
+    let mut h = OMatrix::<f64, N::Double, N::Double>::zeros_generic(hd, hd);
+    h.generic_view_mut((0, 0), (nd, nd)).copy_from(a);
+    h.generic_view_mut((0, n), (nd, nd)).copy_from(&(-&g));
+    h.generic_view_mut((n, 0), (nd, nd)).copy_from(&(-q));
+    h.generic_view_mut((n, n), (nd, nd))
+        .copy_from(&(-a.transpose()));
     let auto = (dt.abs() * norm1(&h) / 2.0).ceil() as usize;
     let ns = substeps.max(auto).max(1);
     let hs = dt / ns as f64;
     let phi = (h * (-hs)).exp();
-    let mut p = p_next.clone();
-    let ident = DMatrix::<f64>::identity(n, n);
+    let mut p = p_next.clone_owned();
     for _ in 0..ns {
-        let x = phi.view((0, 0), (n, n)) * &ident + phi.view((0, n), (n, n)) * &p;
-        let y = phi.view((n, 0), (n, n)) * &ident + phi.view((n, n), (n, n)) * &p;
+        let x = phi.generic_view((0, 0), (nd, nd)) + phi.generic_view((0, n), (nd, nd)) * &p;
+        let y = phi.generic_view((n, 0), (nd, nd)) + phi.generic_view((n, n), (nd, nd)) * &p;
         // P = Y X^{-1}  <=>  X^T P^T = Y^T
         let pt = x
             .transpose()
@@ -164,7 +190,7 @@ fn step_back(
                 what: "X block of the Hamiltonian flow (finite escape time?)",
             })?;
         p = sym(&pt.transpose());
-        if !p.iter().all(|v| v.is_finite()) {
+        if !is_finite(&p) {
             return Err(RiccatiError::NonFinite {
                 what: "P(t) (finite escape time?)",
             });
@@ -173,11 +199,16 @@ fn step_back(
     Ok(p)
 }
 
-fn gain(w: &Weights, b: &DMatrix<f64>, p: &DMatrix<f64>) -> DMatrix<f64> {
-    w.r.clone()
-        .cholesky()
-        .expect("R checked")
-        .solve(&(b.transpose() * p))
+/// `K = R^{-1} B^T P`.
+fn gain<N: StateDim, M: SquareDim>(
+    r: &CholeskyFactor<M>,
+    b: &OMatrix<f64, N, M>,
+    p: &OMatrix<f64, N, N>,
+) -> OMatrix<f64, M, N>
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
+    r.solve(&(b.transpose() * p))
 }
 
 fn check_grid(dt: f64, n_steps: usize) -> Result<(), RiccatiError> {
@@ -194,71 +225,109 @@ fn check_grid(dt: f64, n_steps: usize) -> Result<(), RiccatiError> {
     Ok(())
 }
 
+/// The tables of a sweep of `n_steps` intervals, filled from the end.
+struct Tables<N: Dim, M: Dim>
+where
+    DefaultAllocator: Allocator<N, N> + Allocator<M, N>,
+{
+    k: Vec<OMatrix<f64, M, N>>,
+    p: Vec<OMatrix<f64, N, N>>,
+    store_p: bool,
+}
+
+impl<N: StateDim, M: SquareDim> Tables<N, M>
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
+    fn new(n_steps: usize, store_p: bool) -> Self {
+        Self {
+            k: Vec::with_capacity(n_steps + 1),
+            p: Vec::with_capacity(if store_p { n_steps + 1 } else { 0 }),
+            store_p,
+        }
+    }
+
+    fn push(&mut self, k: OMatrix<f64, M, N>, p: &OMatrix<f64, N, N>) {
+        self.k.push(k);
+        if self.store_p {
+            self.p.push(p.clone_owned());
+        }
+    }
+
+    /// The solution in grid order (the sweep pushed `t_n` first).
+    fn into_solution(mut self, t: Vec<f64>) -> DreSolution<N, M> {
+        self.k.reverse();
+        self.p.reverse();
+        DreSolution {
+            t,
+            k: self.k,
+            p: self.p,
+        }
+    }
+}
+
 /// Backward DRE with coefficients from a closure `coeffs(t) -> (A(t), B(t))`,
 /// on the grid `t_k = t0 + k dt`, `k = 0..=n_steps`, from `P(t_{n_steps}) = P_f`.
 /// The closure is evaluated at grid points (for the gains) and at
 /// sub-interval midpoints (for the propagation).
 #[allow(clippy::too_many_arguments)]
-pub fn dre_backward<F>(
+pub fn dre_backward<N, M, F>(
     mut coeffs: F,
-    q: &DMatrix<f64>,
-    r: &DMatrix<f64>,
-    p_final: &DMatrix<f64>,
+    q: &OMatrix<f64, N, N>,
+    r: &OMatrix<f64, M, M>,
+    p_final: &OMatrix<f64, N, N>,
     t0: f64,
     dt: f64,
     n_steps: usize,
     opts: &DreOptions,
-) -> Result<DreSolution, RiccatiError>
+) -> Result<DreSolution<N, M>, RiccatiError>
 where
-    F: FnMut(f64) -> (DMatrix<f64>, DMatrix<f64>),
+    N: StateDim,
+    M: SquareDim,
+    DefaultAllocator: RiccatiAllocator<N, M>,
+    F: FnMut(f64) -> (OMatrix<f64, N, N>, OMatrix<f64, N, M>),
 {
     let w = check_weights(q, r, p_final)?;
     check_grid(dt, n_steps)?;
+    let (n, m) = (q.nrows(), r.nrows());
     let t: Vec<f64> = (0..=n_steps).map(|k| t0 + k as f64 * dt).collect();
-    let mut ks = vec![DMatrix::zeros(w.m, w.n); n_steps + 1];
-    let mut ps = Vec::new();
-    if opts.store_p {
-        ps = vec![DMatrix::zeros(w.n, w.n); n_steps + 1];
-    }
+    let mut tables = Tables::new(n_steps, opts.store_p);
     let mut p = sym(p_final);
     let (_, b_end) = coeffs(t[n_steps]);
-    check_shape("B(t)", &b_end, w.n, w.m)?;
-    ks[n_steps] = gain(&w, &b_end, &p);
-    if opts.store_p {
-        ps[n_steps] = p.clone();
-    }
+    check_shape("B(t)", &b_end, n, m)?;
+    tables.push(gain(&w.r, &b_end, &p), &p);
     let sub = opts.substeps.max(1);
     for k in (0..n_steps).rev() {
         let hs = dt / sub as f64;
         for j in (0..sub).rev() {
             let tm = t[k] + (j as f64 + 0.5) * hs;
             let (a, b) = coeffs(tm);
-            p = step_back(&w, &a, &b, &p, hs, 1)?;
+            p = dre_step_back(&a, &b, &w.q, &w.r, &p, hs, 1)?;
         }
         let (_, bk) = coeffs(t[k]);
-        check_shape("B(t)", &bk, w.n, w.m)?;
-        ks[k] = gain(&w, &bk, &p);
-        if opts.store_p {
-            ps[k] = p.clone();
-        }
+        check_shape("B(t)", &bk, n, m)?;
+        tables.push(gain(&w.r, &bk, &p), &p);
     }
-    Ok(DreSolution { t, k: ks, p: ps })
+    Ok(tables.into_solution(t))
 }
 
 /// Backward DRE with coefficients given on the grid: `a[k] = A(t_k)`,
 /// `b[k] = B(t_k)`, `k = 0..=n_steps` (so `a.len() = n_steps + 1`). On each
 /// interval the coefficients are the average of the endpoint values.
 #[allow(clippy::too_many_arguments)]
-pub fn dre_backward_grid(
-    a: &[DMatrix<f64>],
-    b: &[DMatrix<f64>],
-    q: &DMatrix<f64>,
-    r: &DMatrix<f64>,
-    p_final: &DMatrix<f64>,
+pub fn dre_backward_grid<N: StateDim, M: SquareDim>(
+    a: &[OMatrix<f64, N, N>],
+    b: &[OMatrix<f64, N, M>],
+    q: &OMatrix<f64, N, N>,
+    r: &OMatrix<f64, M, M>,
+    p_final: &OMatrix<f64, N, N>,
     t0: f64,
     dt: f64,
     opts: &DreOptions,
-) -> Result<DreSolution, RiccatiError> {
+) -> Result<DreSolution<N, M>, RiccatiError>
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
     let w = check_weights(q, r, p_final)?;
     if a.len() != b.len() || a.len() < 2 {
         return Err(RiccatiError::InvalidArgument {
@@ -271,28 +340,19 @@ pub fn dre_backward_grid(
     }
     let n_steps = a.len() - 1;
     check_grid(dt, n_steps)?;
+    let (n, m) = (q.nrows(), r.nrows());
     let t: Vec<f64> = (0..=n_steps).map(|k| t0 + k as f64 * dt).collect();
-    let mut ks = vec![DMatrix::zeros(w.m, w.n); n_steps + 1];
-    let mut ps = Vec::new();
-    if opts.store_p {
-        ps = vec![DMatrix::zeros(w.n, w.n); n_steps + 1];
-    }
+    let mut tables = Tables::new(n_steps, opts.store_p);
     let mut p = sym(p_final);
-    check_shape("B(t)", &b[n_steps], w.n, w.m)?;
-    ks[n_steps] = gain(&w, &b[n_steps], &p);
-    if opts.store_p {
-        ps[n_steps] = p.clone();
-    }
+    check_shape("B(t)", &b[n_steps], n, m)?;
+    tables.push(gain(&w.r, &b[n_steps], &p), &p);
     for k in (0..n_steps).rev() {
-        check_shape("A(t)", &a[k], w.n, w.n)?;
-        check_shape("B(t)", &b[k], w.n, w.m)?;
+        check_shape("A(t)", &a[k], n, n)?;
+        check_shape("B(t)", &b[k], n, m)?;
         let am = (&a[k] + &a[k + 1]) * 0.5;
         let bm = (&b[k] + &b[k + 1]) * 0.5;
-        p = step_back(&w, &am, &bm, &p, dt, opts.substeps)?;
-        ks[k] = gain(&w, &b[k], &p);
-        if opts.store_p {
-            ps[k] = p.clone();
-        }
+        p = dre_step_back(&am, &bm, &w.q, &w.r, &p, dt, opts.substeps)?;
+        tables.push(gain(&w.r, &b[k], &p), &p);
     }
-    Ok(DreSolution { t, k: ks, p: ps })
+    Ok(tables.into_solution(t))
 }

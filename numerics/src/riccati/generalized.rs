@@ -113,11 +113,12 @@ pub fn gcare_with_options(
         .ok_or(RiccatiError::Singular { what: "E" })?;
     let p = sym(&(einv.transpose() * &sol.p * &einv));
     let (_, residual_rel) = gcare_residual(e, a, b, q, r, s, &p);
+    let closed_loop_eigs = sol.closed_loop_eigs()?.iter().cloned().collect();
     Ok(GcareSolution {
         p,
         x: sol.p,
         k: sol.k,
-        closed_loop_eigs: sol.closed_loop_eigs,
+        closed_loop_eigs,
         residual_rel,
     })
 }

@@ -21,19 +21,23 @@
 pub mod care;
 mod dense;
 pub mod descriptor;
+pub mod dims;
 pub mod dre;
 pub mod error;
 pub mod generalized;
 pub mod lyapunov;
 pub mod sign;
 
-pub use care::{care, care_residual, care_with_options, CareOptions, CareSolution};
+pub use care::{
+    care, care_residual, care_warm, care_with_options, CareOptions, CareSolution, CareStart,
+};
 pub use descriptor::{
     deflating_subspaces, descriptor_lqr, descriptor_lqr_with_options, finite_eigenvalues,
     DeflatingSubspaces, DescriptorLqr, DescriptorOptions, ReducedSystem,
 };
-pub use dre::{dre_backward, dre_backward_grid, DreOptions, DreSolution};
+pub use dims::{RiccatiAllocator, StateDim};
+pub use dre::{dre_backward, dre_backward_grid, dre_step_back, DreOptions, DreSolution};
 pub use error::RiccatiError;
 pub use generalized::{gcare, gcare_residual, gcare_with_options, GcareSolution};
-pub use lyapunov::{lyapunov_kronecker, lyapunov_sign, solve_lyapunov};
+pub use lyapunov::{lyapunov_from_schur, lyapunov_kronecker, lyapunov_sign, solve_lyapunov};
 pub use sign::{matrix_sign, SignOptions, SignResult};

@@ -17,9 +17,12 @@
 //! the quadratic terminal convergence. `det` is taken from the LU factors in
 //! logarithmic form so it neither overflows nor underflows.
 
-use nalgebra::DMatrix;
+use nalgebra::allocator::Allocator;
+use nalgebra::{DefaultAllocator, Dim, Dyn, OMatrix};
 
+use super::dense::norm1;
 use super::error::RiccatiError;
+use crate::linalg::{invert_in_place, SquareAllocator, SquareDim};
 
 /// Options of the sign iteration.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -39,41 +42,18 @@ impl Default for SignOptions {
     }
 }
 
-/// Result of [`matrix_sign`].
+/// Result of [`matrix_sign`] (`DMatrix` by default, `SMatrix` for `Const` sizes).
 #[derive(Debug, Clone)]
-pub struct SignResult {
+pub struct SignResult<D: Dim = Dyn>
+where
+    DefaultAllocator: Allocator<D, D>,
+{
     /// The computed sign `sign(Z)`.
-    pub sign: DMatrix<f64>,
+    pub sign: OMatrix<f64, D, D>,
     /// Newton steps performed.
     pub iterations: usize,
     /// Last relative change.
     pub last_change: f64,
-}
-
-fn norm1(m: &DMatrix<f64>) -> f64 {
-    m.column_iter()
-        .map(|c| c.iter().map(|v| v.abs()).sum::<f64>())
-        .fold(0.0, f64::max)
-}
-
-/// Inverse and `ln|det|` from one LU factorisation; `None` if singular.
-fn inverse_and_logdet(z: &DMatrix<f64>) -> Option<(DMatrix<f64>, f64)> {
-    let lu = z.clone().lu();
-    let u = lu.u();
-    let mut logdet = 0.0;
-    for i in 0..u.nrows() {
-        let d = u[(i, i)].abs();
-        if d == 0.0 || !d.is_finite() {
-            return None;
-        }
-        logdet += d.ln();
-    }
-    let inv = lu.try_inverse()?;
-    if inv.iter().all(|v| v.is_finite()) {
-        Some((inv, logdet))
-    } else {
-        None
-    }
 }
 
 /// Matrix sign function of a square matrix.
@@ -81,7 +61,13 @@ fn inverse_and_logdet(z: &DMatrix<f64>) -> Option<(DMatrix<f64>, f64)> {
 /// Errors: [`RiccatiError::Singular`] if an iterate is exactly singular (an
 /// eigenvalue on, or numerically at, the imaginary axis), and
 /// [`RiccatiError::SignNotConverged`] if the iteration does not settle.
-pub fn matrix_sign(z: &DMatrix<f64>, opts: &SignOptions) -> Result<SignResult, RiccatiError> {
+pub fn matrix_sign<D: SquareDim>(
+    z: &OMatrix<f64, D, D>,
+    opts: &SignOptions,
+) -> Result<SignResult<D>, RiccatiError>
+where
+    DefaultAllocator: SquareAllocator<D>,
+{
     let n = z.nrows();
     if z.ncols() != n {
         return Err(RiccatiError::DimensionMismatch {
@@ -95,7 +81,8 @@ pub fn matrix_sign(z: &DMatrix<f64>, opts: &SignOptions) -> Result<SignResult, R
     let mut scaling = true;
     let mut converged_once = false;
     for it in 1..=opts.max_iterations {
-        let (inv, logdet) = inverse_and_logdet(&zk).ok_or(RiccatiError::Singular {
+        let mut inv = zk.clone();
+        let logdet = invert_in_place(&mut inv).ok_or(RiccatiError::Singular {
             what: "sign iterate",
         })?;
         let c = if scaling {
