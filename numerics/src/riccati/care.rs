@@ -516,11 +516,12 @@ where
 ///
 /// Each step takes the real Schur form of the current closed loop, except
 /// that a step whose residual ratio `rho` predicts the next one to finish
-/// (`rho * ||F|| <= 4 eps`) lends its Schur form to that next step: near
-/// the solution the correction is so small that the stale closed loop
-/// changes the result below rounding (a Shamanskii step), and the most
-/// expensive part of the last step is saved. Should that step not reduce
-/// the residual, it is repeated with a fresh Schur form.
+/// (`rho * ||F||` below the rounding level `4 n eps`) lends its Schur
+/// form to that next step: near the solution the correction is so small
+/// that the stale closed loop changes the result below rounding (a
+/// Shamanskii step), and the most expensive part of the last step is
+/// saved. Should that step not reduce the residual, it is repeated with a
+/// fresh Schur form.
 fn newton_kleinman<N: StateDim, M: SquareDim>(
     pr: &Prepared<N, M>,
     mut p: OMatrix<f64, N, N>,
@@ -530,7 +531,8 @@ fn newton_kleinman<N: StateDim, M: SquareDim>(
 where
     DefaultAllocator: RiccatiAllocator<N, M>,
 {
-    let converged = 4.0 * f64::EPSILON;
+    // Rounding in sums of n terms keeps the relative residual near n eps.
+    let converged = 4.0 * p.nrows() as f64 * f64::EPSILON;
     let (mut res, mut res_rel) = reduced_residual(pr, &p);
     let mut steps = 0;
     let mut schur: Option<RealSchur<N>> = None;
