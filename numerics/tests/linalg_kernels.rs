@@ -182,3 +182,66 @@ fn qr_degenerate_cases() {
     assert_eq!(b, DMatrix::from_element(2, 1, 1.0));
     assert!(qr.solve_least_squares(&m, 1e-12).is_none());
 }
+
+#[test]
+fn real_schur_reconstructs_and_has_quasi_triangular_blocks() {
+    use mbs_numerics::linalg::RealSchur;
+    let mut rng = XorShift(31337);
+    for n in [1usize, 2, 3, 5, 8, 12] {
+        let a = rng.matrix(n, n);
+        let s = RealSchur::new(&a).unwrap();
+        let (u, t) = (s.u(), s.t());
+        assert!((u.transpose() * u - DMatrix::<f64>::identity(n, n)).norm() < 1e-13);
+        assert!(rel_diff(&(u * t * u.transpose()), &a) < 1e-13, "n = {n}");
+        // blocks tile the diagonal, entries below them vanish
+        let mut next = 0;
+        for (k, size) in s.blocks() {
+            assert_eq!(k, next);
+            assert!(size == 1 || size == 2);
+            next = k + size;
+            for i in k + size..n {
+                for j in k..k + size {
+                    assert!(t[(i, j)].abs() <= 1e-14 * a.norm(), "T[{i}, {j}]");
+                }
+            }
+        }
+        assert_eq!(next, n);
+        // eigenvalues against faer's
+        let mut mine: Vec<(f64, f64)> = s.eigenvalues().iter().map(|z| (z.re, z.im)).collect();
+        mine.sort_by(|x, y| x.partial_cmp(y).unwrap());
+        let theirs = common::eigs_faer(&a);
+        for (x, y) in mine.iter().zip(&theirs) {
+            assert!(
+                (x.0 - y.0).abs() + (x.1 - y.1).abs() < 1e-10,
+                "{mine:?} vs {theirs:?}"
+            );
+        }
+        let max_re = theirs.iter().map(|z| z.0).fold(f64::NEG_INFINITY, f64::max);
+        assert!((s.max_real_eigenvalue() - max_re).abs() < 1e-10);
+    }
+}
+
+#[test]
+fn gauss_jordan_inverse_against_nalgebra() {
+    use mbs_numerics::linalg::invert_in_place;
+    let mut rng = XorShift(4242);
+    for n in [1usize, 2, 4, 7, 16, 24] {
+        let a = rng.matrix(n, n) + DMatrix::<f64>::identity(n, n) * 0.5;
+        let mut inv = a.clone();
+        let log_det = invert_in_place(&mut inv).unwrap();
+        let reference = a.clone().try_inverse().unwrap();
+        assert!(rel_diff(&inv, &reference) < 1e-12, "n = {n}");
+        let det = a.clone().lu().determinant();
+        assert!(
+            (log_det - det.abs().ln()).abs() < 1e-12 * n as f64,
+            "n = {n}"
+        );
+    }
+    // a zero leading entry needs the row interchange
+    let mut m = SMatrix::<f64, 2, 2>::new(0.0, 2.0, 4.0, 1.0);
+    let log_det = invert_in_place(&mut m).unwrap();
+    assert!((log_det - 8f64.ln()).abs() < 1e-15);
+    assert!((m - SMatrix::<f64, 2, 2>::new(-0.125, 0.25, 0.5, 0.0)).norm() < 1e-15);
+    let mut singular = SMatrix::<f64, 2, 2>::new(1.0, 2.0, 2.0, 4.0);
+    assert!(invert_in_place(&mut singular).is_none());
+}
