@@ -72,8 +72,8 @@ use nalgebra::allocator::Allocator;
 use nalgebra::{Complex, DefaultAllocator, Dim, Dyn, OMatrix, OVector};
 
 use super::dense::{
-    check_finite, check_nonempty, check_shape, check_symmetric, eigenvalues, is_finite, max_real,
-    min_eigenvalue_unless_above, relative_residual, sym, sym_min_eigenvalue,
+    check_finite, check_nonempty, check_shape, check_symmetric, eigenvalues, exceeds_shift,
+    is_finite, max_real, min_eigenvalue_unless_above, relative_residual, sym, sym_min_eigenvalue,
 };
 use super::dims::{RiccatiAllocator, StateDim};
 use super::error::RiccatiError;
@@ -330,8 +330,8 @@ where
 }
 
 /// Solve the CARE (see module docs) by Newton-Kleinman from `p0`, e.g. the
-/// solution of a nearby problem. `p0` must stabilise (`A - B K(P_0)`
-/// Hurwitz); if it does not, or the refined solution fails verification,
+/// solution of a nearby problem (its symmetric part is used). `p0` must
+/// stabilise (`A - B K(P_0)` Hurwitz); if it does not, or the refined solution fails verification,
 /// the cold start of [`care_with_options`] is used instead
 /// ([`CareSolution::start`] tells which).
 pub fn care_warm<N: StateDim, M: SquareDim>(
@@ -601,18 +601,13 @@ where
     let n = p.nrows();
     let gamma = 8.0 * (n + 1) as f64 * f64::EPSILON;
     let pn = p.norm();
-    let p_positive = min_eigenvalue_unless_above(p, gamma * pn).is_none();
-    if !p_positive {
+    if !exceeds_shift(p, gamma * pn) {
         return (false, false);
     }
     let atp = acl.transpose() * p;
     let w = -(&atp + atp.transpose()) - p * (2.0 * alpha);
     let w_floor = gamma * (2.0 * acl.norm() * pn + w.norm());
-    let mut shifted = w;
-    for i in 0..n {
-        shifted[(i, i)] -= w_floor;
-    }
-    (true, CholeskyFactor::new(&shifted).is_some())
+    (true, exceeds_shift(&w, w_floor))
 }
 
 /// Final verification shared by the CARE front ends.

@@ -98,14 +98,10 @@ where
         .fold(f64::INFINITY, f64::min)
 }
 
-/// `None` if a Cholesky factorisation of `sym(m) - shift I` proves
-/// `lambda_min(sym(m)) > shift`; otherwise the smallest eigenvalue, for the
-/// caller's own test and error message. The factorisation costs a fraction
-/// of the eigenvalues, which are then computed only near or past the bound.
-pub(crate) fn min_eigenvalue_unless_above<D: SquareDim>(
-    m: &OMatrix<f64, D, D>,
-    shift: f64,
-) -> Option<f64>
+/// A Cholesky factorisation of `sym(m) - shift I` exists, i.e.
+/// `lambda_min(sym(m)) > shift` to working precision; a fraction of the
+/// cost of the eigenvalues.
+pub(crate) fn exceeds_shift<D: SquareDim>(m: &OMatrix<f64, D, D>, shift: f64) -> bool
 where
     DefaultAllocator: SquareAllocator<D>,
 {
@@ -113,10 +109,20 @@ where
     for i in 0..shifted.nrows() {
         shifted[(i, i)] -= shift;
     }
-    match CholeskyFactor::new(&shifted) {
-        Some(_) => None,
-        None => Some(sym_min_eigenvalue(m)),
-    }
+    CholeskyFactor::new(&shifted).is_some()
+}
+
+/// `None` if [`exceeds_shift`] proves `lambda_min(sym(m)) > shift`;
+/// otherwise the smallest eigenvalue, for the caller's own test and error
+/// message (computed only near or past the bound).
+pub(crate) fn min_eigenvalue_unless_above<D: SquareDim>(
+    m: &OMatrix<f64, D, D>,
+    shift: f64,
+) -> Option<f64>
+where
+    DefaultAllocator: SquareAllocator<D>,
+{
+    (!exceeds_shift(m, shift)).then(|| sym_min_eigenvalue(m))
 }
 
 /// Eigenvalues of a general real square matrix (real Schur form with a

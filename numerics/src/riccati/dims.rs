@@ -10,6 +10,18 @@
 //! ```
 //!
 //! which concrete types (`SMatrix`, `DMatrix`) satisfy without any writing.
+//! (Why three and not one: Rust carries the supertraits of a trait over to
+//! its users, but not its where-clauses; so the dimension facts, e.g.
+//! `N: DimSub<U1>` for nalgebra's Schur form, are supertraits of traits on
+//! the dimension, and the allocator facts supertraits of a trait on
+//! `DefaultAllocator`.)
+//!
+//! Code that is itself generic over `const N: usize` with these bounds must
+//! name its matrices `OMatrix<f64, Const<N>, Const<N>>` rather than
+//! `SMatrix<f64, N, N>` (under the where-clauses the compiler does not
+//! reduce the allocator's buffer to `SMatrix`'s `ArrayStorage`), and calls
+//! on `DMatrix` from such code need the sizes spelled out, `care::<Dyn,
+//! Dyn>(..)`, or inference follows the where-clauses to `Const<N>`.
 
 use nalgebra::allocator::Allocator;
 use nalgebra::{DefaultAllocator, DimAdd, DimSum};

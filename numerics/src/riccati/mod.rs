@@ -6,7 +6,10 @@
 //! * [`care`](care::care): continuous algebraic Riccati equation for the LTI
 //!   case (Maggi-projected ODE, Eq. 9, at a stationary reference point), by
 //!   the scaled matrix sign function of the Hamiltonian plus Newton-Kleinman
-//!   refinement;
+//!   refinement, or by Newton-Kleinman alone from the solution at a nearby
+//!   point ([`care_warm`]);
+//! * [`lyapunov`]: `A^T X + X A + Q = 0` by Bartels-Stewart (the
+//!   Newton-Kleinman steps);
 //! * [`dre`]: backward differential Riccati equation for the LTV case
 //!   (linearisation along `z_d(t)`), exact per step for piecewise-constant
 //!   coefficients via the Hamiltonian exponential;
@@ -17,6 +20,12 @@
 //!
 //! All solvers check their inputs and their results and return a
 //! [`RiccatiError`] rather than a gain that fails verification.
+//!
+//! The CARE, Lyapunov, sign-function and DRE solvers are written once,
+//! generic over nalgebra's dimensions ([`dims`]): called with `DMatrix`
+//! they work on the heap for any size, called with `SMatrix` (the cable
+//! robot's 8 states and 3 inputs) they run without heap allocation. The
+//! descriptor solvers, which decide ranks at run time, are `DMatrix` only.
 
 pub mod care;
 mod dense;
