@@ -5,8 +5,8 @@
 mod common;
 
 use common::{rel_diff, XorShift};
-use mbs_numerics::linalg::{CholeskyFactor, HouseholderQr};
-use nalgebra::{DMatrix, SMatrix};
+use mbs_numerics::linalg::{CholeskyFactor, HouseholderQr, QrAllocator};
+use nalgebra::{DMatrix, DefaultAllocator, Dim, OMatrix, SMatrix};
 
 fn spd(rng: &mut XorShift, n: usize) -> DMatrix<f64> {
     let c = rng.matrix(n, n);
@@ -162,6 +162,27 @@ fn qr_fixed_sizes_of_the_constraint_jacobian() {
     assert_eq!(qr.r1()[(0, 0)], 5.0);
     let q2: SMatrix<f64, 4, 3> = qr.q2();
     assert!((s41.transpose() * q2).norm() < 1e-15);
+}
+
+/// `||Q^T Q - I|| + ||Q1 R1 - M||`, written once for any sizes with the
+/// one allocator bound of the QR.
+fn qr_defect<R: Dim, C: Dim>(m: OMatrix<f64, R, C>) -> f64
+where
+    DefaultAllocator: QrAllocator<R, C>,
+{
+    let qr = HouseholderQr::new(m.clone());
+    let q = qr.q();
+    let (rows, _) = q.shape_generic();
+    let id = OMatrix::<f64, R, R>::identity_generic(rows, rows);
+    (q.transpose() * &q - id).norm() + (qr.q1() * qr.r1() - m).norm()
+}
+
+#[test]
+fn qr_generic_caller() {
+    let mut rng = XorShift(77);
+    let d = rng.matrix(6, 2);
+    assert!(qr_defect(SMatrix::<f64, 6, 2>::from_fn(|i, j| d[(i, j)])) < 1e-14);
+    assert!(qr_defect(d) < 1e-14);
 }
 
 #[test]
