@@ -76,13 +76,21 @@ class Fmu:
         self.closed = False
         self._vr_cache: dict[tuple, list[int]] = {}
         if initialize:
-            self.setup(start_time)
-            self.enter()
-            if start:
-                self.set(start)
-            self.exit()
+            self.initialize(start, start_time)
 
     # --- life cycle ------------------------------------------------------------
+
+    def initialize(self, start: dict | None = None, start_time: float = 0.0) -> None:
+        """setupExperiment, the `start` values in initialisation mode, exit it."""
+        self.setup(start_time)
+        self.enter()
+        if start:
+            self.set(start)
+        self.exit()
+
+    def reset(self) -> None:
+        """fmi2Reset: back to the just-instantiated state, every variable at its start value."""
+        self.slave.reset()
 
     def setup(self, start_time: float = 0.0, stop_time: float | None = None) -> None:
         self.slave.setupExperiment(startTime=start_time, stopTime=stop_time)
@@ -304,12 +312,17 @@ def run_pair(
     try:
         ctrl = Fmu(CONTROLLER, "controller", start=controller_params, callbacks=cb("controller"))
         try:
-            ev = {int(round(t / h)): [(ctrl, v)] for t, v in (events or {}).items()}
-            return cosimulate(plant, ctrl, t_end, h, plant_outputs, controller_outputs, ev)
+            return couple(plant, ctrl, t_end, plant_outputs, controller_outputs, h, events)
         finally:
             ctrl.close()
     finally:
         plant.close()
+
+
+def couple(plant, ctrl, t_end: float, plant_outputs=(), controller_outputs=(), h: float = H, events=None) -> dict:
+    """`cosimulate` two initialised instances, with `events` as in `run_pair` (time -> controller values)."""
+    ev = {int(round(t / h)): [(ctrl, v)] for t, v in (events or {}).items()}
+    return cosimulate(plant, ctrl, t_end, h, plant_outputs, controller_outputs, ev)
 
 
 def setup_matplotlib():

@@ -57,17 +57,20 @@ def controller_parameters(spec: dict) -> dict:
 EVENTS = {0.0: {"u_s_manual": U_EXCITE}, T_EXCITE: {"u_s_manual": 0.0}}
 
 
+def definition(spec: dict = DAE, t_end: float = T_END) -> dict:
+    """The co-simulation of one S2 run as the arguments of `fmus.run_pair` (the campaigns build theirs from it)."""
+    return {
+        "plant_params": dict(PLANT_PARAMS),
+        "controller_params": controller_parameters(spec),
+        "t_end": t_end,
+        "plant_outputs": list(PLANT_OUTPUTS),
+        "controller_outputs": list(CONTROLLER_OUTPUTS),
+        "events": {t: dict(v) for t, v in EVENTS.items()},
+    }
+
+
 def run(spec: dict = DAE, t_end: float = T_END, h: float = H, callbacks=None) -> dict:
-    return run_pair(
-        PLANT_PARAMS,
-        controller_parameters(spec),
-        t_end,
-        PLANT_OUTPUTS,
-        CONTROLLER_OUTPUTS,
-        h=h,
-        events=EVENTS,
-        callbacks=callbacks,
-    )
+    return run_pair(**definition(spec, t_end), h=h, callbacks=callbacks)
 
 
 def run_all(t_end: float = T_END, callbacks=None) -> dict:

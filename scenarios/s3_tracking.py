@@ -66,16 +66,20 @@ def ssp_parameters() -> tuple[dict, dict]:
     return dict(PLANT_PARAMS), controller_parameters(2)
 
 
+def definition(controller: int = 2, t_end: float = T_END) -> dict:
+    """The co-simulation of one S3 run as the arguments of `fmus.run_pair` (the campaigns build theirs from it)."""
+    return {
+        "plant_params": dict(PLANT_PARAMS),
+        "controller_params": controller_parameters(controller),
+        "t_end": t_end,
+        "plant_outputs": list(PLANT_OUTPUTS),
+        "controller_outputs": list(CONTROLLER_OUTPUTS),
+        "events": {},
+    }
+
+
 def run(controller: int = 2, t_end: float = T_END, h: float = H, callbacks=None) -> dict:
-    return run_pair(
-        PLANT_PARAMS,
-        controller_parameters(controller),
-        t_end,
-        PLANT_OUTPUTS,
-        CONTROLLER_OUTPUTS,
-        h=h,
-        callbacks=callbacks,
-    )
+    return run_pair(**definition(controller, t_end), h=h, callbacks=callbacks)
 
 
 def run_all(t_end: float = T_END, callbacks=None) -> dict:
