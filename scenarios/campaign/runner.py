@@ -42,7 +42,7 @@ SCENARIOS = Path(fmus.__file__).resolve().parent
 CODE = ["fmus.py", "s2_sway.py", "s3_tracking.py"]
 
 COMMON_COLUMNS = ["id", "index", "status"]
-TRAILING_COLUMNS = ["warnings", "seconds", "worker", "message"]
+TRAILING_COLUMNS = ["warnings", "seconds", "cpu_seconds", "worker", "message"]
 
 
 def make_task(kind: str, index: int, params: dict, cosim: dict, digests: dict) -> dict:
@@ -87,9 +87,17 @@ def start_client(scheduler: str | None = None, workers: int | None = None, uploa
     else:
         client = Client(scheduler)
     if upload if upload is not None else scheduler is not None:
-        with tempfile.TemporaryDirectory() as tmp:
-            client.upload_file(code_archive(tmp))
+        upload_code(client)
     return client, cluster
+
+
+def upload_code(client) -> None:
+    """Send this package and the scenario modules to the scheduler (it unpickles
+    the task graph) and to every worker, also to later ones. Not for a
+    scheduler in this process (a LocalCluster): it would reload this
+    process's modules from the zip."""
+    with tempfile.TemporaryDirectory() as tmp:
+        client.upload_file(code_archive(tmp))
 
 
 @dataclass
@@ -99,6 +107,7 @@ class Outcome:
     ran: int = 0
     counts: dict = field(default_factory=dict)
     seconds: float = 0.0  # from the first submission to the last result
+    cpu_seconds: float = 0.0  # the workers' CPU time summed over the tasks run
     rows: list = field(default_factory=list)  # the finished row of each current task, in design order
 
     @property
@@ -110,6 +119,7 @@ class Outcome:
         s = f"{self.total} tasks: {self.skipped} already done, {self.ran} run ({c or 'none'})"
         if self.ran:
             s += f" in {self.seconds:.1f} s, {self.rate:.2f} co-simulations/s"
+            s += f" (worker CPU {self.cpu_seconds / self.ran:.2f} s per co-simulation)"
         return s
 
 
@@ -181,6 +191,7 @@ def _submit_all(journal, todo, files, outcome, scheduler, workers, client, progr
                     row["message"] = f"{type(e).__name__}: {e}"
                 journal.append(row)
                 outcome.ran += 1
+                outcome.cpu_seconds += row.get("cpu_seconds") or 0.0
                 outcome.counts[row["status"]] = outcome.counts.get(row["status"], 0) + 1
                 fut.release()
                 if bar is not None:

@@ -317,7 +317,7 @@ def _failure_message(inst: dict | None, exc: BaseException) -> str:
 
 def run_task(task: dict) -> dict:
     """One co-simulation -> one result row (status "ok" or "failed", never raises for a failed run)."""
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     row = {"id": task["id"], "index": task["index"], **task["params"]}
     inst = None
     try:
@@ -335,5 +335,6 @@ def run_task(task: dict) -> dict:
     if row["status"] == "ok" and warnings:
         row["message"] = " ".join(warnings[0].split())  # the first warning, e.g. cable slack
     row["seconds"] = time.perf_counter() - t0
+    row["cpu_seconds"] = time.process_time() - c0  # the worker process's CPU time: robust to a loaded machine
     row["worker"] = f"{socket.gethostname()}:{os.getpid()}"
     return row
