@@ -43,6 +43,8 @@ class Fmu:
     the instance is only instantiated (call `setup()`, `set()`, `enter()`,
     `exit()` yourself, e.g. to see a refusal at exitInitializationMode).
     `callbacks` are fmpy's `fmi2CallbackFunctions` (default: fmpy's printer).
+    `unzipdir` and `md`: an FMU already extracted and its model description
+    (e.g. on a worker that reuses them).
     """
 
     def __init__(
@@ -57,12 +59,15 @@ class Fmu:
         initialize: bool = True,
         start_time: float = 0.0,
         unzipdir: str | None = None,
+        md=None,
     ):
         path = Path(path) if path is not None else fmu_path(name)
-        if not path.exists():
-            raise SystemExit(f"{path} is missing: build it with `cargo xtask fmu`")
-        self.path = path
-        self.md = read_model_description(str(path))
+        if md is None or unzipdir is None:
+            if not path.exists():
+                raise SystemExit(f"{path} is missing: build it with `cargo xtask fmu`")
+            md = read_model_description(str(path))
+        self.path = path  # with `md` and `unzipdir` given, the .fmu itself need not exist here
+        self.md = md
         self.vars = {v.name: v for v in self.md.modelVariables}
         self._own_dir = unzipdir is None
         self.dir = unzipdir if unzipdir is not None else extract(str(path))
