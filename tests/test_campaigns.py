@@ -275,3 +275,23 @@ def test_journal_drops_a_torn_last_line(tmp_path):
     j.close()
     lines = path.read_text().splitlines()
     assert lines == ["id,status,x", "t-1,ok,0.1", "t-3,failed,nan"]
+
+
+def test_monte_carlo_modes_follow_the_controller_model_description(files):
+    """Modes come from the controller's `controller` parameter: an Integer
+    range today, an Enumeration (maybe with item 5, online LQR) later."""
+    from types import SimpleNamespace as NS
+
+    def md(var):
+        return NS(modelVariables=[NS(name="m_p"), var])
+
+    integer = NS(name="controller", type="Integer", min="0", max="4", declaredType=None)
+    modes = montecarlo.available_modes(md(integer))
+    assert sorted(modes) == [0, 1, 2, 3, 4] and montecarlo.default_modes(modes) == [1, 2]
+    items = [NS(name=n, value=str(v), description=None) for v, n in enumerate(["ff", "lti", "ltv", "descriptor", "ode", "online"])]
+    enum = NS(name="controller", type="Enumeration", min=None, max=None, declaredType=NS(items=items))
+    modes = montecarlo.available_modes(md(enum))
+    assert montecarlo.default_modes(modes) == [1, 2, 5]
+    assert modes[1] == "LTI" and modes[2] == "LTV" and modes[5] == "online"  # S3's labels where it has them
+    real = montecarlo.available_modes()  # the controller FMU as built
+    assert {1, 2} <= set(real) and montecarlo.default_modes(real)[:2] == [1, 2]

@@ -96,12 +96,12 @@ def throughput(worker_counts=(1, 2), points: int = 8, t_end: float | None = None
     results = []
 
     worker.add_files(files)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     for t in tasks:
         worker.run_task(t)
-    serial = time.perf_counter() - t0
+    serial, cpu = time.perf_counter() - t0, time.process_time() - c0
     worker.free_instances()
-    print(f"in this process, no Dask: {len(tasks)} co-simulations in {serial:.1f} s, {len(tasks) / serial:.2f} /s")
+    print(f"in this process, no Dask: {len(tasks)} co-simulations in {serial:.1f} s, {len(tasks) / serial:.2f} /s (CPU {cpu / len(tasks):.2f} s each)")
 
     for n in worker_counts:
         tmp = tempfile.mkdtemp(prefix="campaign-throughput-")
@@ -116,6 +116,10 @@ def throughput(worker_counts=(1, 2), points: int = 8, t_end: float | None = None
                 cluster.close()
         finally:
             shutil.rmtree(tmp, ignore_errors=True)
-        results.append({"workers": n, "tasks": o.ran, "seconds": o.seconds, "rate": o.rate, "startup": startup})
-        print(f"LocalCluster, {n} worker(s): {o.ran} co-simulations in {o.seconds:.1f} s, {o.rate:.2f} /s ({o.rate / n:.2f} /s per worker; start-up {startup:.1f} s)")
+        cpu = o.cpu_seconds / max(o.ran, 1)
+        results.append({"workers": n, "tasks": o.ran, "seconds": o.seconds, "rate": o.rate, "startup": startup, "cpu": cpu})
+        print(
+            f"LocalCluster, {n} worker(s): {o.ran} co-simulations in {o.seconds:.1f} s, {o.rate:.2f} /s "
+            f"({o.rate / n:.2f} /s per worker; worker CPU {cpu:.2f} s per co-simulation; start-up {startup:.1f} s)"
+        )
     return results

@@ -41,7 +41,7 @@ def available_modes(controller_md=None) -> dict[int, str]:
     names = {c: label for label, c in s3.CONTROLLERS.items()}
     items = getattr(v.declaredType, "items", None) or []
     if items:
-        return {int(i.value): names.get(int(i.value)) or i.description or i.name for i in items}
+        return {int(i.value): names.get(int(i.value)) or i.name or f"mode {i.value}" for i in items}
     lo = int(v.min) if v.min is not None else 0
     hi = int(v.max) if v.max is not None else max(names)
     return {m: names.get(m, f"mode {m}") for m in range(lo, hi + 1)}

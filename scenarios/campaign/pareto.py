@@ -29,6 +29,7 @@ KIND = "pareto"
 SWAY_WEIGHTS = {"DAE-based": (2, 6), "ODE-based": (2, 5)}
 METRICS = ["E_u", "E_phi", "sway", "phi_end"]
 PARAMS = ["controller", "sway_scale", "input_scale", "t_end"]
+SHOWN_ROWS = 10  # front rows per controller printed; front.md has all
 COLUMNS = COMMON_COLUMNS[:2] + PARAMS + COMMON_COLUMNS[2:] + METRICS + TRAILING_COLUMNS
 
 
@@ -110,12 +111,22 @@ def is_default(r: dict) -> bool:
     return r["sway_scale"] == 1.0 and r["input_scale"] == 1.0
 
 
-def front_table(front: dict[str, list[dict]]) -> str:
+def thin(rows: list[dict], n: int) -> list[dict]:
+    """About `n` rows spread evenly along the front, always with the paper's point."""
+    if len(rows) <= n:
+        return rows
+    keep = {round(i * (len(rows) - 1) / (n - 1)) for i in range(n)}
+    return [r for i, r in enumerate(rows) if i in keep or is_default(r)]
+
+
+def front_table(front: dict[str, list[dict]], rows_per_controller: int | None = None) -> str:
     lines = [
         "| controller | sway weight x | input weight x | E_u [m2/s] | E_phi [rad2 s] |",
         "|---|---|---|---|---|",
     ]
     for label, rows in front.items():
+        if rows_per_controller:
+            rows = thin(rows, rows_per_controller)
         for r in rows:
             mark = " (paper's weights)" if is_default(r) else ""
             lines.append(
@@ -142,6 +153,9 @@ def report(rows: list[dict], out: Path) -> str:
         d = [r for r in mine if is_default(r) and r["status"] == "ok"]
         if d:
             lines.append(f"  paper's weights: E_u = {d[0]['E_u']:.4f} m2/s, E_phi = {d[0]['E_phi']:.5f} rad2 s")
+    if sum(len(f) for f in front.values()) > 2 * SHOWN_ROWS:
+        lines += ["", f"front, {SHOWN_ROWS} points per controller (all in {out / 'front.md'}):"]
+        table = front_table(front, SHOWN_ROWS)
     lines += ["", table, "", f"figure: {plot(rows, front, out)}"]
     return "\n".join(lines)
 
