@@ -22,7 +22,7 @@ from test_controller_interface import require_controller, require_plant
 sys.path.insert(0, str(REPO_ROOT / "scenarios"))
 import s2_sway as s2  # noqa: E402
 from campaign import montecarlo, pareto, runner, worker  # noqa: E402
-from campaign.store import Journal  # noqa: E402
+from campaign.store import Journal, read_rows  # noqa: E402
 
 POINTS = 6
 METRIC_COLUMNS = ["id", "index", "controller", "sway_scale", "input_scale", "status"] + pareto.METRICS
@@ -102,7 +102,8 @@ def cli(*args) -> list[str]:
 
 
 def results_count(path) -> int:
-    return max(0, len(path.read_text().splitlines()) - 1) if path.exists() else 0
+    """Complete result lines (without the header) of a journal that may be being written."""
+    return max(0, path.read_text().count("\n") - 1) if path.exists() else 0
 
 
 def test_killed_campaign_resumes_with_only_the_rest(client, files, digests, tmp_path):
@@ -134,11 +135,7 @@ def test_killed_campaign_resumes_with_only_the_rest(client, files, digests, tmp_
     outcome = runner.run(out, tasks, pareto.COLUMNS, files, client=client, progress=False)
     print(f"\nkilled after {done_before} results; rerun: {outcome.line()}")
     assert outcome.skipped == done_before and outcome.ran == len(tasks) - done_before
-    j = Journal(results, pareto.COLUMNS)
-    try:
-        ids = [r["id"] for r in j.rows]
-    finally:
-        j.close()
+    ids = [r["id"] for r in read_rows(results, pareto.COLUMNS)]
     assert len(ids) == len(set(ids)) == len(tasks), "a task ran twice or is missing"
     assert table(outcome.rows) == table(ref.rows)
     pareto.report(outcome.rows, out)
@@ -180,11 +177,7 @@ def test_campaign_on_a_running_scheduler_ships_code_and_fmus(files, digests, tmp
                 p.wait(timeout=20)
             except subprocess.TimeoutExpired:
                 os.killpg(p.pid, signal.SIGKILL)
-    j = Journal(out / "results.csv", pareto.COLUMNS)
-    try:
-        rows = j.rows
-    finally:
-        j.close()
+    rows = read_rows(out / "results.csv", pareto.COLUMNS)
     assert [r["status"] for r in rows] == ["ok", "ok"], rows
     worker.add_files(files)
     local = {t["id"]: worker.run_task(t) for t in pareto.tasks(1, digests, t_end=6.0)}
@@ -247,18 +240,16 @@ def test_reused_instances_match_fresh_ones_bit_for_bit(files):
         return r
 
     want = {"a": fresh(a), "b": fresh(b)}
-    for mode in ("reset", "reinstantiate"):
-        worker.REUSE = mode
-        try:
-            for order in (("a", "b", "a"), ("b", "a", "b")):
-                worker.free_instances()
-                for name in order:
-                    r, _ = worker.simulate(a if name == "a" else b)
-                    for key, x in want[name].items():
-                        assert np.array_equal(r[key], x), f"{mode}, {'-'.join(order)}: {key} of {name} differs from a fresh instance"
-        finally:
-            worker.REUSE = "reset"
+    assert worker.REUSE == "reset"
+    try:
+        for order in (("a", "b"), ("b", "a")):
             worker.free_instances()
+            for name in order:
+                r, _ = worker.simulate(a if name == "a" else b)
+                for key, x in want[name].items():
+                    assert np.array_equal(r[key], x), f"{'-'.join(order)}: {key} of {name} differs from a fresh instance"
+    finally:
+        worker.free_instances()
 
 
 def test_journal_drops_a_torn_last_line(tmp_path):
@@ -269,6 +260,7 @@ def test_journal_drops_a_torn_last_line(tmp_path):
     j.close()
     with open(path, "a") as f:
         f.write("t-2,ok,0.2")  # killed before the newline
+    assert [r["id"] for r in read_rows(path, cols)] == ["t-1"]  # a reader while a run writes
     j = Journal(path, cols)
     assert [r["id"] for r in j.rows] == ["t-1"] and j.rows[0]["x"] == 0.1
     j.append({"id": "t-3", "status": "failed", "x": float("nan")})

@@ -22,7 +22,7 @@ import time
 from pathlib import Path
 
 from campaign import montecarlo, pareto, runner, worker
-from campaign.store import Journal
+from campaign.store import read_rows
 
 KINDS = {pareto.KIND: pareto, montecarlo.KIND: montecarlo}
 RERUN = "python -m scenarios.campaign rerun"
@@ -90,11 +90,7 @@ def cmd_rerun(args) -> None:
     out = Path(args.dir)
     meta = json.loads((out / "campaign.json").read_text())
     module = KINDS[meta["kind"]]
-    journal = Journal(out / "results.csv", module.COLUMNS)
-    try:
-        rows = [r for r in journal.rows if r["id"] == args.id]
-    finally:
-        journal.close()
+    rows = [r for r in read_rows(out / "results.csv", module.COLUMNS) if r["id"] == args.id]
     if not rows:
         raise SystemExit(f"no task {args.id} in {out / 'results.csv'}")
     old = rows[-1]
@@ -173,7 +169,10 @@ def main(argv=None) -> None:
     p.set_defaults(fn=cmd_throughput)
 
     args = ap.parse_args(argv)
-    args.fn(args)
+    try:
+        args.fn(args)
+    except KeyboardInterrupt:
+        raise SystemExit("interrupted: the results so far are kept, the same command goes on from them") from None
 
 
 if __name__ == "__main__":

@@ -112,6 +112,21 @@ class Journal:
         self._lockf.close()
 
 
+def read_rows(path: Path, columns: list[str]) -> list[dict]:
+    """The complete rows of a journal, without taking its lock (a run may be writing it)."""
+    path = Path(path)
+    if not path.exists():
+        return []
+    data = path.read_text()
+    lines = data[: data.rfind("\n") + 1].splitlines()  # without a torn last line
+    if not lines:
+        return []
+    rows = list(csv.reader(lines))
+    if rows[0] != columns:
+        raise SystemExit(f"{path} was written with other columns ({', '.join(rows[0])})")
+    return [dict(zip(columns, map(parse, r))) for r in rows[1:] if len(r) == len(columns)]
+
+
 def write_table(path: Path, rows: list[dict], columns: list[str]) -> Path:
     """A plain CSV of `rows` (same cell format as the journal)."""
     buf = io.StringIO()
