@@ -18,6 +18,7 @@ import numpy as np
 from fmus import H, integral, q_r_parameters, run_pair, setup_matplotlib
 
 T_END = 20.0
+LATE_FROM = 15.0  # the late position error is the largest over [LATE_FROM, T_END]
 Q = [1, 1, 1, 10, 10, 10, 0.1, 0.1, 0.1, 1, 1, 1]  # on [y, y'], y = [s, l1, l2, x_p, z_p, delta_p]
 R = [1, 1, 1]
 CONTROLLERS = {"feedforward only": 0, "LTI": 1, "LTV": 2}
@@ -112,7 +113,7 @@ def feedback_rms(r: dict, t0: float, t1: float) -> float:
 
 def summary(r: dict) -> dict:
     e = position_error(r)
-    late = r["t"] >= 15.0 - 1e-9
+    late = r["t"] >= LATE_FROM - 1e-9
     return {
         "rms": float(np.sqrt(np.mean(e**2))),
         "late": float(np.max(e[late])),

@@ -87,6 +87,8 @@ def task(run: dict, mode: int, label: str, digests: dict, base: dict, t_end: flo
 
 
 def tasks(runs: int, digests: dict, modes=None, error: float = 0.2, seed: int = 1, t_end: float | None = None) -> list[dict]:
+    if t_end is not None and t_end <= s3.LATE_FROM:
+        raise SystemExit(f"--t-end must be over {s3.LATE_FROM} s: S3's late error is taken from {s3.LATE_FROM} s on")
     available = available_modes()
     modes = list(modes) if modes else default_modes(available)
     unknown = [m for m in modes if m not in available]

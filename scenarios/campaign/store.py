@@ -58,7 +58,7 @@ class Journal:
         self.path = Path(path)
         self.columns = list(columns)
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._lockf = open(self.path.with_suffix(".lock"), "w")
+        self._lockf = open(self.path.parent / f".{self.path.stem}.lock", "w")
         try:
             fcntl.flock(self._lockf, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
