@@ -2,7 +2,7 @@
 
     python -m scenarios.campaign pareto --points 64 --out out/pareto
     python -m scenarios.campaign montecarlo --runs 200 --out out/mc
-    python -m scenarios.campaign rerun out/mc ID       # one task alone, in this process
+    python -m scenarios.campaign rerun out/mc ID       # one task alone, in this process (or: run=16 mode=1)
     python -m scenarios.campaign bench                  # fmi2Reset against fresh instances
     python -m scenarios.campaign throughput --workers 1 2
 
@@ -90,10 +90,19 @@ def cmd_rerun(args) -> None:
     out = Path(args.dir)
     meta = json.loads((out / "campaign.json").read_text())
     module = KINDS[meta["kind"]]
-    rows = [r for r in read_rows(out / "results.csv", module.COLUMNS) if r["id"] == args.id]
+    rows = read_rows(out / "results.csv", module.COLUMNS)
+    if len(args.select) == 1 and "=" not in args.select[0]:
+        want = {"id": args.select[0]}
+    else:  # key=value pairs, e.g. run=16 mode=1: the same run after a rebuild changed its id
+        want = dict(kv.split("=", 1) for kv in args.select)
+    rows = [r for r in rows if all(str(r.get(k)) == v for k, v in want.items())]
     if not rows:
-        raise SystemExit(f"no task {args.id} in {out / 'results.csv'}")
+        raise SystemExit(f"no task with {want} in {out / 'results.csv'}")
+    ids = list(dict.fromkeys(r["id"] for r in rows))
+    if len(ids) > 1:
+        raise SystemExit(f"{len(ids)} tasks match {want} ({', '.join(ids[:5])}, ...): give more KEY=VALUE")
     old = rows[-1]
+    args.id = old["id"]
     files = worker.local_files()
     digests = worker.add_files(files)
     task = module.task_from_params(old, digests)
@@ -155,7 +164,7 @@ def main(argv=None) -> None:
 
     p = sub.add_parser("rerun", help="run one task of a campaign again, alone, and plot it")
     p.add_argument("dir", help="the campaign's --out folder")
-    p.add_argument("id", help="the task's id (column id of results.csv)")
+    p.add_argument("select", nargs="+", metavar="ID | KEY=VALUE", help="the task's id (column id of results.csv), or columns to match, e.g. run=16 mode=1")
     p.set_defaults(fn=cmd_rerun)
 
     p = sub.add_parser("bench", help="time fmi2Reset against fresh instances, per task")
