@@ -38,8 +38,6 @@ from campaign import worker
 from campaign.store import Journal
 
 SCENARIOS = Path(fmus.__file__).resolve().parent
-# the modules a worker imports (the task function, metrics and the master)
-CODE = ["fmus.py", "s2_sway.py", "s3_tracking.py"]
 
 COMMON_COLUMNS = ["id", "index", "status"]
 TRAILING_COLUMNS = ["warnings", "seconds", "cpu_seconds", "worker", "message"]
@@ -62,8 +60,8 @@ def code_archive(directory: str) -> str:
     """A zip of this package and the scenario modules it imports, for `Client.upload_file`."""
     path = os.path.join(directory, "cable_robot_campaign.zip")
     with zipfile.ZipFile(path, "w") as z:
-        for name in CODE:
-            z.write(SCENARIOS / name, name)
+        for f in sorted(SCENARIOS.glob("*.py")):  # all of them: the scenarios may import each other
+            z.write(f, f.name)
         for f in sorted((SCENARIOS / "campaign").glob("*.py")):
             z.write(f, f"campaign/{f.name}")
     return path
