@@ -43,6 +43,8 @@ class Fmu:
     the instance is only instantiated (call `setup()`, `set()`, `enter()`,
     `exit()` yourself, e.g. to see a refusal at exitInitializationMode).
     `callbacks` are fmpy's `fmi2CallbackFunctions` (default: fmpy's printer).
+    `unzipdir` and `md`: an FMU already extracted and its model description
+    (e.g. on a worker that reuses them).
     """
 
     def __init__(
@@ -57,12 +59,15 @@ class Fmu:
         initialize: bool = True,
         start_time: float = 0.0,
         unzipdir: str | None = None,
+        md=None,
     ):
         path = Path(path) if path is not None else fmu_path(name)
-        if not path.exists():
-            raise SystemExit(f"{path} is missing: build it with `cargo xtask fmu`")
-        self.path = path
-        self.md = read_model_description(str(path))
+        if md is None or unzipdir is None:
+            if not path.exists():
+                raise SystemExit(f"{path} is missing: build it with `cargo xtask fmu`")
+            md = read_model_description(str(path))
+        self.path = path  # with `md` and `unzipdir` given, the .fmu itself need not exist here
+        self.md = md
         self.vars = {v.name: v for v in self.md.modelVariables}
         self._own_dir = unzipdir is None
         self.dir = unzipdir if unzipdir is not None else extract(str(path))
@@ -76,13 +81,21 @@ class Fmu:
         self.closed = False
         self._vr_cache: dict[tuple, list[int]] = {}
         if initialize:
-            self.setup(start_time)
-            self.enter()
-            if start:
-                self.set(start)
-            self.exit()
+            self.initialize(start, start_time)
 
     # --- life cycle ------------------------------------------------------------
+
+    def initialize(self, start: dict | None = None, start_time: float = 0.0) -> None:
+        """setupExperiment, the `start` values in initialisation mode, exit it."""
+        self.setup(start_time)
+        self.enter()
+        if start:
+            self.set(start)
+        self.exit()
+
+    def reset(self) -> None:
+        """fmi2Reset: back to the just-instantiated state, every variable at its start value."""
+        self.slave.reset()
 
     def setup(self, start_time: float = 0.0, stop_time: float | None = None) -> None:
         self.slave.setupExperiment(startTime=start_time, stopTime=stop_time)
@@ -336,12 +349,17 @@ def run_pair(
     try:
         ctrl = Fmu(CONTROLLER, "controller", start=controller_params, callbacks=cb("controller"))
         try:
-            ev = {int(round(t / h)): [(ctrl, v)] for t, v in (events or {}).items()}
-            return cosimulate(plant, ctrl, t_end, h, plant_outputs, controller_outputs, ev)
+            return couple(plant, ctrl, t_end, plant_outputs, controller_outputs, h, events)
         finally:
             ctrl.close()
     finally:
         plant.close()
+
+
+def couple(plant, ctrl, t_end: float, plant_outputs=(), controller_outputs=(), h: float = H, events=None) -> dict:
+    """`cosimulate` two initialised instances, with `events` as in `run_pair` (time -> controller values)."""
+    ev = {int(round(t / h)): [(ctrl, v)] for t, v in (events or {}).items()}
+    return cosimulate(plant, ctrl, t_end, h, plant_outputs, controller_outputs, ev)
 
 
 def setup_matplotlib():

@@ -20,6 +20,7 @@ import numpy as np
 from fmus import H, integral, q_r_parameters, run_pair, setup_matplotlib
 
 T_END = 20.0
+LATE_FROM = 15.0  # the late position error is the largest over [LATE_FROM, T_END]
 Q = [1, 1, 1, 10, 10, 10, 0.1, 0.1, 0.1, 1, 1, 1]  # on [y, y'], y = [s, l1, l2, x_p, z_p, delta_p]
 R = [1, 1, 1]
 CONTROLLERS = {"feedforward only": 0, "LTI": 1, "LTV": 2}
@@ -68,16 +69,20 @@ def ssp_parameters() -> tuple[dict, dict]:
     return dict(PLANT_PARAMS), controller_parameters(2)
 
 
+def definition(controller: int = 2, t_end: float = T_END) -> dict:
+    """The co-simulation of one S3 run as the arguments of `fmus.run_pair` (the campaigns build theirs from it)."""
+    return {
+        "plant_params": dict(PLANT_PARAMS),
+        "controller_params": controller_parameters(controller),
+        "t_end": t_end,
+        "plant_outputs": list(PLANT_OUTPUTS),
+        "controller_outputs": list(CONTROLLER_OUTPUTS),
+        "events": {},
+    }
+
+
 def run(controller: int = 2, t_end: float = T_END, h: float = H, callbacks=None) -> dict:
-    return run_pair(
-        PLANT_PARAMS,
-        controller_parameters(controller),
-        t_end,
-        PLANT_OUTPUTS,
-        CONTROLLER_OUTPUTS,
-        h=h,
-        callbacks=callbacks,
-    )
+    return run_pair(**definition(controller, t_end), h=h, callbacks=callbacks)
 
 
 def run_all(t_end: float = T_END, callbacks=None) -> dict:
@@ -110,7 +115,7 @@ def feedback_rms(r: dict, t0: float, t1: float) -> float:
 
 def summary(r: dict) -> dict:
     e = position_error(r)
-    late = r["t"] >= 15.0 - 1e-9
+    late = r["t"] >= LATE_FROM - 1e-9
     return {
         "rms": float(np.sqrt(np.mean(e**2))),
         "late": float(np.max(e[late])),
