@@ -57,6 +57,9 @@ def _parameter_xml(name: str, value, variable) -> str:
         u = f" unit={quoteattr(unit)}" if unit else ""
         return f'<ssv:Parameter name={quoteattr(name)}><ssv:Real value="{float(value)!r}"{u}/></ssv:Parameter>'
     if variable.type in ("Integer", "Enumeration"):
+        # An enumeration by its number: Ecos and libcosim cannot read
+        # ssv:Enumeration (they refuse or abort on the whole file); with
+        # ssv:Integer they load it, and fmpy applies it.
         return f'<ssv:Parameter name={quoteattr(name)}><ssv:Integer value="{int(value)}"/></ssv:Parameter>'
     if variable.type == "Boolean":
         return f'<ssv:Parameter name={quoteattr(name)}><ssv:Boolean value="{"true" if value else "false"}"/></ssv:Parameter>'
@@ -73,7 +76,14 @@ def _component_xml(name: str, model: str, connectors: list[tuple[str, str]], par
     missing = [p for p in params if p not in variables]
     if missing:
         raise SystemExit(f"{model}: no variables {missing}")
-    conn = "\n".join(f"        <ssd:Connector name={quoteattr(c)} kind={quoteattr(k)}/>" for c, k in connectors)
+    def connector(c: str, kind: str) -> str:
+        # The type element is optional in SSP 1.0, but some masters (libcosim) need it.
+        v = variables[c]
+        unit = f" unit={quoteattr(v.unit)}" if v.type == "Real" and v.unit else ""
+        return (f"        <ssd:Connector name={quoteattr(c)} kind={quoteattr(kind)}>"
+                f"<ssc:{v.type}{unit}/></ssd:Connector>")  # fmt: skip
+
+    conn = "\n".join(connector(c, k) for c, k in connectors)
     pars = "\n".join(f"              {_parameter_xml(n, v, variables[n])}" for n, v in params.items())
     return f"""    <ssd:Component name={quoteattr(name)} type="application/x-fmu-sharedlibrary" source="resources/{model}.fmu">
       <ssd:Connectors>

@@ -198,3 +198,22 @@ def test_ssp_runs_in_fmpy_and_reaches_the_target(ssp_file):
     print(f"\nfmpy.ssp: t = {t[-1] + 0.01:.2f} s, x_p = {x:.4f} m, z_p = {z:.4f} m, largest error at 15-20 s {1000 * swing:.1f} mm")
     assert abs(x - 6.0) < 0.02 and abs(z - 6.0) < 0.02, f"platform at ({x:.3f}, {z:.3f}) at 20 s"
     assert swing < 0.02
+
+
+def test_ssp_runs_in_ecos_with_one_parameter_set_for_both(ssp_file):
+    """A second SSP reader: Ecos applies a parameter set by name to every
+    component (`--parameterSet S3`); both components must get theirs."""
+    from ecospy import EcosSimulation
+
+    with EcosSimulation(ssp_path=str(ssp_file), step_size=0.01) as sim:
+        sim.init(parameter_set=make_ssp.PARAMETER_SET)
+        # Parameters of both FMUs were applied: the plant starts at S3's
+        # pose, the controller's reference is S3's.
+        assert sim.get_real("plant::x_p") == pytest.approx(4.0)
+        assert sim.get_real("plant::v_x_p") == pytest.approx(-0.5)
+        assert sim.get_real("controller::t_ref_duration") == pytest.approx(10.0)
+        assert sim.get_real("controller::x_p_d_end") == pytest.approx(6.0)
+        sim.step_until(20.0)
+        x, z = sim.get_real("plant::x_p"), sim.get_real("plant::z_p")
+    print(f"\nEcos: x_p = {x:.4f} m, z_p = {z:.4f} m at 20 s")
+    assert abs(x - 6.0) < 0.02 and abs(z - 6.0) < 0.02

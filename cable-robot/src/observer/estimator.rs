@@ -34,7 +34,8 @@
 //!    readings there is then no estimate until plausible ones arrive.
 //!
 //! The estimate is *valid* when the filter has taken [`SETTLE_SAMPLES`]
-//! corrections since it was (re)started and the last correction is at most
+//! corrections since it was (re)started from the readings (one, when it
+//! started at a state the user gave) and the last correction is at most
 //! [`MAX_PREDICTION_TIME`] old (a dropout of the sensors is bridged by the
 //! model's prediction for that long).
 
@@ -108,6 +109,7 @@ impl Assessment {
 pub struct EstimatorState {
     pub filter: Option<ObserverState>,
     pub corrections: u32,
+    pub settle: u32,
     pub refused: u32,
     pub encoders_out: u32,
     pub last_correction: Option<f64>,
@@ -121,6 +123,9 @@ pub struct Estimator {
     filter: Option<CableRobotObserver>,
     /// Corrections since the last (re)start.
     corrections: u32,
+    /// Corrections needed before the estimate is valid: [`SETTLE_SAMPLES`]
+    /// after a start from the readings, 1 at the user's start state.
+    settle: u32,
     /// Refusals in a row.
     refused: u32,
     /// Samples in a row with an encoder left out as an outlier.
@@ -137,6 +142,7 @@ impl Estimator {
             settings,
             filter: None,
             corrections: 0,
+            settle: SETTLE_SAMPLES,
             refused: 0,
             encoders_out: 0,
             last_correction: None,
@@ -152,6 +158,8 @@ impl Estimator {
     ) -> Result<Self, UkfError> {
         let mut e = Self::from_readings(model, settings)?;
         e.filter = Some(CableRobotObserver::new(model, y0, yd0, settings)?);
+        // The user vouches for the start: valid from its first correction.
+        e.settle = 1;
         Ok(e)
     }
 
@@ -169,7 +177,7 @@ impl Estimator {
     /// documentation).
     pub fn valid(&self, t: f64) -> bool {
         self.filter.is_some()
-            && self.corrections >= SETTLE_SAMPLES
+            && self.corrections >= self.settle
             && self
                 .last_correction
                 .is_some_and(|tc| t - tc <= MAX_PREDICTION_TIME + 1e-9)
@@ -260,6 +268,7 @@ impl Estimator {
             .map_err(|e| format!("the observer cannot start there: {e}"))?;
         self.filter = Some(f);
         self.corrections = 0;
+        self.settle = SETTLE_SAMPLES;
         self.refused = 0;
         self.encoders_out = 0;
         Ok(())
@@ -271,7 +280,7 @@ impl Estimator {
         u: &DVector<f64>,
         z: &SensorReadings,
     ) -> Result<Gate, UkfError> {
-        let fresh = self.corrections == 0;
+        let fresh = self.corrections == 0 && self.settle > 1;
         let f = self.filter.as_mut().expect("a filter to correct");
         let mp = f.predict_measurement(u, z)?;
         let used = f.settings().sensor_indices();
@@ -313,6 +322,7 @@ impl Estimator {
         EstimatorState {
             filter: self.filter.as_ref().map(|f| f.save_state()),
             corrections: self.corrections,
+            settle: self.settle,
             refused: self.refused,
             encoders_out: self.encoders_out,
             last_correction: self.last_correction,
@@ -339,6 +349,7 @@ impl Estimator {
             }
         };
         self.corrections = s.corrections;
+        self.settle = s.settle;
         self.refused = s.refused;
         self.encoders_out = s.encoders_out;
         self.last_correction = s.last_correction;
