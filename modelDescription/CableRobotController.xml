@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CableRobotController" guid="{704be34e-3903-17df-05fc-758f9530a5f4}" description="Two-degree-of-freedom controller of the planar cable robot: servo-constraint feedforward, LQR on the Maggi/QR projection (LTI or LTV), descriptor LQR after Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman filter that uses the cable-force measurements. Samples at t = k Ts, zero-order hold, no direct feedthrough." version="0.1.0" license="MIT OR Apache-2.0" generationTool="mbs-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CableRobotController" guid="{b50f5153-01fa-d369-6fb1-634f4c18b2d3}" description="Two-degree-of-freedom controller of the planar cable robot: servo-constraint feedforward, LQR on the Maggi/QR projection (LTI, LTV, or designed online at every sample), descriptor LQR after Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman filter that uses the cable-force measurements. Samples at t = k Ts, zero-order hold, no direct feedthrough." version="0.1.0" license="MIT OR Apache-2.0" generationTool="mbs-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CableRobotController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -52,6 +52,7 @@
         <Item name="maggi_ltv" value="2" description="Feedforward plus LQR on the Maggi/QR projection, LTV along the reference (differential Riccati)"/>
         <Item name="descriptor_lti" value="3" description="Feedforward plus descriptor LQR (Bender and Laub 1987), LTI"/>
         <Item name="ode_minimal_lti" value="4" description="Feedforward plus LQR on the minimal-coordinate ODE model (synchronous cables only), LTI"/>
+        <Item name="maggi_online" value="5" description="Feedforward plus LQR on the Maggi/QR projection, designed online at every sample&apos;s desired state (CARE warm-started from the previous sample)"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="ModelVariant" description="The model the controller is designed on">
@@ -73,6 +74,7 @@
     <Category name="logObserver" description="Observer start, restarts and losses, and while the estimate is not valid"/>
     <Category name="logLimits" description="Commands clipped to u_s_max or u_l_max: when it starts and when it ends"/>
     <Category name="logTiming" description="Communication steps that are neither multiples nor divisors of Ts"/>
+    <Category name="logDesign" description="The online design (controller = 5) failing at a sample: when it starts and when it ends"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="20.0" stepSize="0.01"/>
   <ModelVariables>

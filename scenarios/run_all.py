@@ -22,7 +22,7 @@ import s3_tracking  # noqa: E402
 SCENARIOS = {
     "S1": ("S1 platform orientation (paper Fig. 3)", s1_orientation),
     "S2": ("S2 sway damping, DAE- against ODE-based LQR (paper Fig. 6)", s2_sway),
-    "S3": ("S3 trajectory tracking, feedforward / LTI / LTV (paper Fig. 7)", s3_tracking),
+    "S3": ("S3 trajectory tracking, feedforward / LTI / LTV / online (paper Fig. 7)", s3_tracking),
 }
 
 

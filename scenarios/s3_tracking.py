@@ -5,9 +5,11 @@ Straight line of the platform from (x_p, z_p) = (4, 4) to (6, 6) m with the
 degree-9 rest-to-rest law over 10 s, then held; full model; the plant starts
 on the reference with the initial error x_p' = -0.5 m/s; the controller is
 told only the reference (its observer starts from the first readings, at
-rest, and learns the velocity error from them). Three controllers:
+rest, and learns the velocity error from them). Four controllers:
 feedforward u_d alone (controller = 0), feedforward plus LTI LQR
-(controller = 1), feedforward plus LTV LQR (controller = 2). 0-20 s.
+(controller = 1), feedforward plus LTV LQR (controller = 2), and
+feedforward plus the LQR designed online at every sample's desired state
+(controller = 5, the paper's real-time scheme). 0-20 s.
 """
 
 from __future__ import annotations
@@ -23,7 +25,7 @@ T_END = 20.0
 LATE_FROM = 15.0  # the late position error is the largest over [LATE_FROM, T_END]
 Q = [1, 1, 1, 10, 10, 10, 0.1, 0.1, 0.1, 1, 1, 1]  # on [y, y'], y = [s, l1, l2, x_p, z_p, delta_p]
 R = [1, 1, 1]
-CONTROLLERS = {"feedforward only": 0, "LTI": 1, "LTV": 2}
+CONTROLLERS = {"feedforward only": 0, "LTI": 1, "LTV": 2, "online": 5}
 
 START = {"s_start": 4.0, "x_p_start": 4.0, "z_p_start": 4.0, "v_x_p_start": -0.5}
 PLANT_PARAMS = {**START, "noise_seed": 1}
@@ -51,6 +53,8 @@ EXPECTED = {
     "feedforward only": {"rms": "23.9 cm", "late": "34 cm (never damped)", "J": "-", "tilt": "-"},
     "LTI": {"rms": "4.05 cm", "late": "< 0.1 mm", "J": "0.935", "tilt": "1.06 deg"},
     "LTV": {"rms": "4.65 cm", "late": "< 0.1 mm", "J": "0.861 (lower than LTI)", "tilt": "0.91 deg (lower than LTI)"},
+    # not in scenarios.md: the frozen-time design along the reference
+    "online": {"rms": "-", "late": "< 0.1 mm", "J": "between LTV and LTI", "tilt": "-"},
 }
 
 
@@ -141,6 +145,8 @@ def metrics(runs: dict) -> list[tuple[str, str, str]]:
         ]  # fmt: skip
     if "LTI" in s and "LTV" in s:
         rows.append(("J(LTV) / J(LTI)", f"{s['LTV']['J'] / s['LTI']['J']:.3f}", "0.921 (< 1)"))
+    if "LTI" in s and "online" in s:
+        rows.append(("J(online) / J(LTI)", f"{s['online']['J'] / s['LTI']['J']:.3f}", "-"))
     return rows
 
 
@@ -155,7 +161,7 @@ def plot(runs: dict, out: Path) -> Path:
     first = next(iter(runs.values()))
     ax_path.plot(first["x_p_d"], first["z_p_d"], "k:", lw=1.0, label="reference")
     ax_tilt.plot(first["t"], np.degrees(first["delta_p_d"]), "k:", lw=1.0, label="desired")
-    colors = {"feedforward only": "C0", "LTI": "C1", "LTV": "C2"}
+    colors = {"feedforward only": "C0", "LTI": "C1", "LTV": "C2", "online": "C3"}
     for label, r in runs.items():
         c = colors.get(label)
         ax_path.plot(r["x_p"], r["z_p"], color=c, lw=0.9, label=label)

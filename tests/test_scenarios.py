@@ -137,7 +137,7 @@ def test_s3_feedforward_alone_keeps_swinging(s3_summary):
     assert late > 0.05, f"feedforward only: largest error at 15-20 s {100 * late:.1f} cm (expected undamped)"
 
 
-@pytest.mark.parametrize("label", ["LTI", "LTV"])
+@pytest.mark.parametrize("label", ["LTI", "LTV", "online"])
 def test_s3_feedback_tracks(s3_summary, label):
     late = s3_summary[1][label]["late"]
     assert late < 0.005, f"{label}: largest error at 15-20 s {1000 * late:.2f} mm"
@@ -149,6 +149,19 @@ def test_s3_ltv_cost_not_larger_than_lti(s3_summary):
     print(f"position RMS: LTI {100 * s['LTI']['rms']:.2f} cm, LTV {100 * s['LTV']['rms']:.2f} cm (not asserted)")
     print(f"largest tilt error: LTI {s['LTI']['tilt']:.2f} deg, LTV {s['LTV']['tilt']:.2f} deg")
     assert s["LTV"]["J"] <= s["LTI"]["J"]
+
+
+def test_s3_online_design_works_along_the_reference(s3_summary):
+    """Mode 5 designs at every sample's desired state: at the final point it
+    is the LTI design, along the move it sees the local linearisation like
+    LTV, without LTV's look-ahead. Its cost is reported; it must track (see
+    test_s3_feedback_tracks) and stay within the LTI-LTV range widened by
+    10 %."""
+    s = s3_summary[1]
+    j = {k: s[k]["J"] for k in ("LTI", "LTV", "online")}
+    print(f"\nJ: LTI {j['LTI']:.4f}, LTV {j['LTV']:.4f}, online {j['online']:.4f}; RMS online {100 * s['online']['rms']:.2f} cm")
+    lo, hi = min(j["LTI"], j["LTV"]), max(j["LTI"], j["LTV"])
+    assert 0.9 * lo <= j["online"] <= 1.1 * hi
 
 
 def test_s3_reference_ends_at_the_target(s3_summary):

@@ -9,15 +9,15 @@ use mbs_numerics::equilibrium::static_equilibrium;
 use mbs_numerics::inverse::{solve_inverse, InverseSettings};
 use mbs_numerics::lqr::{maggi_lti, maggi_ltv};
 use mbs_numerics::reference::RestToRest;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DVector, SMatrix, SVector};
 
-fn weights() -> (DMatrix<f64>, DMatrix<f64>) {
+fn weights() -> (SMatrix<f64, 12, 12>, SMatrix<f64, 3, 3>) {
     let q = [
         1.0, 1.0, 1.0, 10.0, 10.0, 10.0, 0.1, 0.1, 0.1, 1.0, 1.0, 1.0,
     ];
     (
-        DMatrix::from_diagonal(&DVector::from_row_slice(&q)),
-        DMatrix::identity(3, 3),
+        SMatrix::from_diagonal(&SVector::from(q)),
+        SMatrix::identity(),
     )
 }
 
@@ -38,8 +38,9 @@ fn lti_at_new_point(c: &mut Criterion) {
                     ..StartPose::default()
                 };
                 let (y, _) = consistent_state(&m, &pose).unwrap();
-                let u = DVector::from_vec(vec![0.0, -0.0046, -0.0046]);
-                maggi_lti(&m, &y, &DVector::zeros(6), &u, &q, &r).unwrap()
+                let u = SVector::<f64, 3>::new(0.0, -0.0046, -0.0046);
+                maggi_lti::<_, 6, 2, 3, 4, 12, 8, 15>(&m, &y, &SVector::zeros(), &u, &q, &r)
+                    .unwrap()
             })
         },
     );
@@ -48,13 +49,18 @@ fn lti_at_new_point(c: &mut Criterion) {
 fn ltv_table_s3(c: &mut Criterion) {
     let m = CableRobot::new(CableRobotParams::default());
     let (q, r) = weights();
-    let z0 = DVector::from_vec(vec![4.0, 4.0, 0.0]);
-    let zf = DVector::from_vec(vec![6.0, 6.0, 0.0]);
-    let guess = DVector::from_vec(vec![4.0, 3.82, 3.82, 4.0, 4.0, 0.0]);
+    let z0 = SVector::<f64, 3>::new(4.0, 4.0, 0.0);
+    let zf = SVector::<f64, 3>::new(6.0, 6.0, 0.0);
+    let guess = SVector::<f64, 6>::new(4.0, 3.82, 3.82, 4.0, 4.0, 0.0);
     let eq = static_equilibrium(&m, &z0, &guess).unwrap();
     let table = solve_inverse(
         &m,
-        &RestToRest::new(z0, zf, 0.0, 10.0),
+        &RestToRest::new(
+            DVector::from_column_slice(z0.as_slice()),
+            DVector::from_column_slice(zf.as_slice()),
+            0.0,
+            10.0,
+        ),
         &eq.y,
         0.0,
         20.0,
@@ -62,13 +68,13 @@ fn ltv_table_s3(c: &mut Criterion) {
     )
     .unwrap();
     let traj: Vec<_> = (0..table.len())
-        .map(|k| (table.y[k].clone(), table.yd[k].clone(), table.u[k].clone()))
+        .map(|k| (table.y[k], table.yd[k], table.u[k]))
         .collect();
     let mut group = c.benchmark_group("S3");
     group.sample_size(10);
     group.bench_function(
         "LTV gain table 0-20 s on the 10 ms grid (DRE backwards)",
-        |b| b.iter(|| maggi_ltv(&m, &traj, 0.0, 0.01, &q, &r).unwrap()),
+        |b| b.iter(|| maggi_ltv::<_, 6, 2, 3, 4, 12, 8, 15>(&m, &traj, 0.0, 0.01, &q, &r).unwrap()),
     );
     group.finish();
 }

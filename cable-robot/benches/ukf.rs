@@ -7,7 +7,7 @@ use cable_robot::{
 };
 use criterion::{criterion_group, criterion_main, Criterion};
 use mbs_numerics::maggi;
-use nalgebra::DVector;
+use nalgebra::SVector;
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
@@ -18,7 +18,7 @@ fn bench(c: &mut Criterion) {
         ..StartPose::default()
     };
     let (y, yd) = consistent_state(&model, &pose).unwrap();
-    let u = DVector::from_vec(vec![0.1, 0.0, 0.0]);
+    let u = SVector::<f64, 3>::new(0.1, 0.0, 0.0);
     let r = maggi::rhs(&model, &y, &yd, &u, 0.0);
     let z: SensorReadings = sensors::exact_readings(&model.p, &y, &yd, &r.ydd, &r.lambda);
     let obs = CableRobotObserver::new(model, &y, &yd, ObserverSettings::default()).unwrap();

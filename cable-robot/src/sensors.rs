@@ -1,7 +1,7 @@
 //! What the robot's instruments and the user see: the sway angle, the IMU's
 //! specific force in platform axes, and seeded sensor noise.
 
-use nalgebra::DVector;
+use nalgebra::SVector;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
@@ -13,7 +13,7 @@ use mbs_numerics::parameters;
 /// Sway angle `phi`: from the vertical to the line from the trolley midpoint
 /// `(s, 0)` to the attachment midpoint `(x_p, z_p) + R(delta)(0, -h)`,
 /// positive towards `+x` (z points down).
-pub fn sway_angle(p: &CableRobotParams, y: &DVector<f64>) -> f64 {
+pub fn sway_angle(p: &CableRobotParams, y: &SVector<f64, 6>) -> f64 {
     let d = y[idx::DELTA];
     let mx = y[idx::XP] + p.h * d.sin();
     let mz = y[idx::ZP] - p.h * d.cos();
@@ -23,7 +23,7 @@ pub fn sway_angle(p: &CableRobotParams, y: &DVector<f64>) -> f64 {
 /// IMU at the platform centre of gravity: specific force in IMU axes
 /// (`x` along the platform, `z` up out of it) and the rate.
 /// At rest `acc_z = g cos(delta)`, `acc_x = -g sin(delta)`.
-pub fn imu(p: &CableRobotParams, y: &DVector<f64>, ydd: &DVector<f64>) -> (f64, f64) {
+pub fn imu(p: &CableRobotParams, y: &SVector<f64, 6>, ydd: &SVector<f64, 6>) -> (f64, f64) {
     let d = y[idx::DELTA];
     // Specific force in the world frame (z down): a - g_vec, g_vec = (0, g).
     let f = [ydd[idx::XP], ydd[idx::ZP] - p.g];
@@ -146,10 +146,10 @@ impl SensorReadings {
 /// Exact sensor values at a state with its accelerations and tensions.
 pub fn exact_readings(
     p: &CableRobotParams,
-    y: &DVector<f64>,
-    yd: &DVector<f64>,
-    ydd: &DVector<f64>,
-    lambda: &DVector<f64>,
+    y: &SVector<f64, 6>,
+    yd: &SVector<f64, 6>,
+    ydd: &SVector<f64, 6>,
+    lambda: &SVector<f64, 2>,
 ) -> SensorReadings {
     let (acc_x, acc_z) = imu(p, y, ydd);
     SensorReadings {

@@ -6,16 +6,16 @@ use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
 use mbs_numerics::maggi::{self, QrProjection};
 use mbs_numerics::model::MultibodyModel;
 use mbs_numerics::simulate::{SimSettings, Simulator};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{SMatrix, SVector};
 use num_dual::Dual64;
 
 fn robot() -> CableRobot {
     CableRobot::new(CableRobotParams::default())
 }
 
-fn generic_state() -> (DVector<f64>, DVector<f64>) {
-    let y = DVector::from_vec(vec![15.7, 5.2, 5.45, 16.3, 5.4, 0.07]);
-    let yd = DVector::from_vec(vec![0.21, -0.03, 0.05, -0.4, 0.12, 0.3]);
+fn generic_state() -> (SVector<f64, 6>, SVector<f64, 6>) {
+    let y = SVector::<f64, 6>::from([15.7, 5.2, 5.45, 16.3, 5.4, 0.07]);
+    let yd = SVector::<f64, 6>::from([0.21, -0.03, 0.05, -0.4, 0.12, 0.3]);
     (y, yd)
 }
 
@@ -26,22 +26,19 @@ fn jacobian_matches_central_differences_and_dual_numbers() {
     let c = m.constraint_jacobian(&y);
     let h = 1e-6;
     for j in 0..6 {
-        let mut yp = y.clone();
-        let mut ym = y.clone();
+        let mut yp = y;
+        let mut ym = y;
         yp[j] += h;
         ym[j] -= h;
         let fd = (m.constraints(&yp) - m.constraints(&ym)) / (2.0 * h);
         // Dual numbers give the exact column.
-        let yj: DVector<Dual64> = DVector::from_iterator(
-            6,
-            y.iter().enumerate().map(|(k, &v)| {
-                if k == j {
-                    Dual64::from_re(v).derivative()
-                } else {
-                    Dual64::from_re(v)
-                }
-            }),
-        );
+        let yj: SVector<Dual64, 6> = SVector::from_iterator(y.iter().enumerate().map(|(k, &v)| {
+            if k == j {
+                Dual64::from_re(v).derivative()
+            } else {
+                Dual64::from_re(v)
+            }
+        }));
         let ad = m.constraints(&yj).map(|d| d.eps);
         for i in 0..2 {
             assert!((c[(i, j)] - fd[i]).abs() < 1e-8, "C[{i},{j}] vs FD");
@@ -55,13 +52,13 @@ fn convective_term_is_the_time_derivative_of_the_jacobian() {
     let m = robot();
     let (y, yd) = generic_state();
     // d/de [C(y + e y') y'] at e = 0, by dual numbers and by differences.
-    let yy: DVector<Dual64> =
-        DVector::from_iterator(6, y.iter().zip(yd.iter()).map(|(&a, &b)| Dual64::new(a, b)));
-    let ydd: DVector<Dual64> = yd.map(Dual64::from_re);
+    let yy: SVector<Dual64, 6> =
+        SVector::from_iterator(y.iter().zip(yd.iter()).map(|(&a, &b)| Dual64::new(a, b)));
+    let ydd: SVector<Dual64, 6> = yd.map(Dual64::from_re);
     let ad = (m.constraint_jacobian(&yy) * ydd).map(|d| d.eps);
     let h = 1e-6;
-    let fd = (m.constraint_jacobian(&(&y + &yd * h)) * &yd
-        - m.constraint_jacobian(&(&y - &yd * h)) * &yd)
+    let fd = (m.constraint_jacobian(&(y + yd * h)) * yd
+        - m.constraint_jacobian(&(y - yd * h)) * yd)
         / (2.0 * h);
     let conv = m.convective(&y, &yd);
     for i in 0..2 {
@@ -88,7 +85,7 @@ fn static_tensions_carry_half_the_weight_each() {
     let (y, yd) = consistent_state(&m, &StartPose::default()).unwrap();
     let t = p.m_p * p.g / 2.0;
     // The winch commands that cancel the droop T / k_w hold the platform.
-    let u = DVector::from_vec(vec![0.0, -t / p.k_w, -t / p.k_w]);
+    let u = SVector::<f64, 3>::new(0.0, -t / p.k_w, -t / p.k_w);
     let r = maggi::rhs(&m, &y, &yd, &u, 0.0);
     assert!((r.lambda[0] - t).abs() < 1e-9, "{}", r.lambda[0]);
     assert!((r.lambda[1] - t).abs() < 1e-9);
@@ -101,10 +98,11 @@ fn qr_projection_spans_the_tangent_space() {
     let (y, _) = generic_state();
     let c = m.constraint_jacobian(&y);
     let qr = QrProjection::new(&c);
-    assert!((&c * &qr.j).amax() < 1e-14, "C J = 0");
-    let jtj = qr.j.transpose() * &qr.j;
-    assert!((jtj - DMatrix::identity(4, 4)).amax() < 1e-14);
-    let rec = &qr.q1 * &qr.r1;
+    let j = qr.j::<4>();
+    assert!((c * j).amax() < 1e-14, "C J = 0");
+    let jtj = j.transpose() * j;
+    assert!((jtj - SMatrix::<f64, 4, 4>::identity()).amax() < 1e-14);
+    let rec = qr.q1() * qr.r1();
     assert!((rec - c.transpose()).amax() < 1e-14, "C^T = Q1 R1");
 }
 
@@ -113,19 +111,20 @@ fn maggi_accelerations_equal_the_index_one_solution() {
     // [M -C^T; C 0][y''; lambda] = [q + B u; -Cdot y'] solved directly.
     let m = robot();
     let (y, mut yd) = generic_state();
-    let qr = QrProjection::new(&m.constraint_jacobian(&y));
-    yd = &qr.j * (qr.j.transpose() * &yd);
-    let u = DVector::from_vec(vec![0.1, -0.02, 0.03]);
+    let j = QrProjection::new(&m.constraint_jacobian(&y)).j::<4>();
+    yd = j * (j.transpose() * yd);
+    let u = SVector::<f64, 3>::new(0.1, -0.02, 0.03);
     let r = maggi::rhs(&m, &y, &yd, &u, 0.0);
     let c = m.constraint_jacobian(&y);
-    let mut k = DMatrix::zeros(8, 8);
-    k.view_mut((0, 0), (6, 6)).copy_from(&m.mass_matrix(&y));
-    k.view_mut((0, 6), (6, 2)).copy_from(&(-c.transpose()));
-    k.view_mut((6, 0), (2, 6)).copy_from(&c);
-    let mut rhs = DVector::zeros(8);
-    rhs.rows_mut(0, 6)
-        .copy_from(&(m.forces(&y, &yd) + m.input_matrix(&y) * &u));
-    rhs.rows_mut(6, 2).copy_from(&(-m.convective(&y, &yd)));
+    let mut k = SMatrix::<f64, 8, 8>::zeros();
+    k.fixed_view_mut::<6, 6>(0, 0).copy_from(&m.mass_matrix(&y));
+    k.fixed_view_mut::<6, 2>(0, 6).copy_from(&(-c.transpose()));
+    k.fixed_view_mut::<2, 6>(6, 0).copy_from(&c);
+    let mut rhs = SVector::<f64, 8>::zeros();
+    rhs.fixed_rows_mut::<6>(0)
+        .copy_from(&(m.forces(&y, &yd) + m.input_matrix(&y) * u));
+    rhs.fixed_rows_mut::<2>(6)
+        .copy_from(&(-m.convective(&y, &yd)));
     let sol = k.lu().solve(&rhs).unwrap();
     for i in 0..6 {
         assert!((sol[i] - r.ydd[i]).abs() < 1e-10);
@@ -143,7 +142,7 @@ fn largest_tilt(p: CableRobotParams) -> (f64, f64) {
     for k in 0..500 {
         let t = k as f64 * 0.01;
         let ul = 0.05 * (0.5 * t).sin();
-        let u = DVector::from_vec(vec![0.3 * (0.7 * t).sin(), ul, ul]);
+        let u = SVector::<f64, 3>::new(0.3 * (0.7 * t).sin(), ul, ul);
         sim.advance(&u, 0.01).unwrap();
         worst = worst.max(sim.y[5].abs());
     }
@@ -188,11 +187,11 @@ fn energy_changes_by_the_drive_work() {
     let mut sim = Simulator::new(m, SimSettings::default(), 0.0, y, yd);
     for k in 0..300 {
         let t = k as f64 * 0.01;
-        let u = DVector::from_vec(vec![
+        let u = SVector::<f64, 3>::new(
             0.3 * (0.7 * t).sin(),
             0.05 * (0.5 * t).sin(),
             -0.04 * (0.9 * t + 0.3).sin(),
-        ]);
+        );
         sim.advance(&u, 0.01).unwrap();
         assert!(sim.constraint_residual() < 1e-9);
     }

@@ -3,61 +3,73 @@
 //! reduced variants, against the independent reference numbers of
 //! `scenarios.md`.
 
+use cable_robot::model::DesignModel;
 use cable_robot::{
     consistent_state, sensors, CableRobot, CableRobotParams, FixedTrolley, MinimalSway, StartPose,
-    SynchronousCables, Variant,
+    SynchronousCables,
 };
 use mbs_numerics::equilibrium::static_equilibrium;
 use mbs_numerics::lqr::{descriptor_lti, maggi_lti};
 use mbs_numerics::maggi;
 use mbs_numerics::simulate::{SimSettings, Simulator};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{SMatrix, SVector};
 
 const TS: f64 = 0.01;
 
-fn diag(v: &[f64]) -> DMatrix<f64> {
-    DMatrix::from_diagonal(&DVector::from_row_slice(v))
+type Plant = Simulator<CableRobot, 6, 2, 3>;
+
+fn diag<const N: usize>(v: [f64; N]) -> SMatrix<f64, N, N> {
+    SMatrix::from_diagonal(&SVector::from(v))
 }
 
-fn plant() -> Simulator<CableRobot> {
+fn plant() -> Plant {
     let m = CableRobot::new(CableRobotParams::default());
     let (y, yd) = consistent_state(&m, &StartPose::default()).unwrap();
     Simulator::new(m, SimSettings::default(), 0.0, y, yd)
 }
 
-/// `u = u_d - K (x - x_d)` in the variant's coordinates.
-struct Law {
-    variant: Variant,
-    k: DMatrix<f64>,
-    x_d: DVector<f64>,
-    u_d: DVector<f64>,
+/// `u = u_d - K (x - x_d)` in the coordinates of the design model `D`.
+struct Law<D, const NY: usize, const NC: usize, const NU: usize, const NX: usize> {
+    model: D,
+    k: SMatrix<f64, NU, NX>,
+    x_d: SVector<f64, NX>,
+    u_d: SVector<f64, NU>,
 }
 
-impl Law {
-    fn command(&self, sim: &Simulator<CableRobot>) -> DVector<f64> {
-        let (y, yd) = self.variant.project(&sim.model.p, &sim.y, &sim.yd);
+/// The three drive commands of a law at the plant's state.
+trait Command {
+    fn command(&self, sim: &Plant) -> SVector<f64, 3>;
+}
+
+impl<D, const NY: usize, const NC: usize, const NU: usize, const NX: usize> Command
+    for Law<D, NY, NC, NU, NX>
+where
+    D: DesignModel<NY, NC, NU>,
+{
+    fn command(&self, sim: &Plant) -> SVector<f64, 3> {
+        let (y, yd) = self.model.reduce_state(&sim.y, &sim.yd);
         let x = maggi::join(&y, &yd);
-        self.variant
-            .expand_input(&(&self.u_d - &self.k * (x - &self.x_d)))
+        self.model
+            .expand_input(&(self.u_d - self.k * (x - self.x_d)))
     }
 }
 
-fn s1_law(descriptor: bool) -> Law {
+fn s1_law(descriptor: bool) -> Law<FixedTrolley, 5, 2, 2, 10> {
     let p = CableRobotParams::default();
     let m = FixedTrolley::new(p, 16.0);
-    let guess = DVector::from_vec(vec![5.35, 5.35, 16.0, 5.53, 0.0]);
-    let z = DVector::from_vec(vec![5.53, 5f64.to_radians()]);
+    let guess = SVector::<f64, 5>::new(5.35, 5.35, 16.0, 5.53, 0.0);
+    let z = SVector::<f64, 2>::new(5.53, 5f64.to_radians());
     let eq = static_equilibrium(&m, &z, &guess).unwrap();
-    let q = diag(&[1.87, 7.95, 6.03, 2.58, 2.03, 0.20, 1.59, 6.15, 2.68, 1.23]);
-    let r = diag(&[8000.0, 8000.0]);
-    let rest = DVector::zeros(5);
+    let q = diag([1.87, 7.95, 6.03, 2.58, 2.03, 0.20, 1.59, 6.15, 2.68, 1.23]);
+    let r = diag([8000.0, 8000.0]);
+    let rest = SVector::<f64, 5>::zeros();
     let k = if descriptor {
         descriptor_lti(&m, &eq.y, &rest, &rest, &eq.lambda, &eq.u, &q, &r).unwrap()
     } else {
-        maggi_lti(&m, &eq.y, &rest, &eq.u, &q, &r).unwrap()
+        maggi_lti::<_, 5, 2, 2, 3, 10, 6, 12>(&m, &eq.y, &rest, &eq.u, &q, &r).unwrap()
     };
     Law {
-        variant: Variant::FixedTrolley,
+        model: m,
         k,
         x_d: maggi::join(&eq.y, &rest),
         u_d: eq.u,
@@ -65,7 +77,7 @@ fn s1_law(descriptor: bool) -> Law {
 }
 
 /// `delta_p(t)` in degrees on the 10 ms grid over 0-90 s.
-fn s1_run(law: &Law) -> Vec<f64> {
+fn s1_run(law: &impl Command) -> Vec<f64> {
     let mut sim = plant();
     let mut out = vec![sim.y[5].to_degrees()];
     for _ in 0..9000 {
@@ -114,7 +126,7 @@ fn s2_run(ode: bool) -> (f64, f64, f64) {
     let p = CableRobotParams::default();
     let mut sim = plant();
     let t_on = 5.5;
-    let mut law: Option<Law> = None;
+    let mut law: Option<Box<dyn Command>> = None;
     let (mut sway, mut e_u, mut e_phi) = (0.0f64, 0.0, 0.0);
     for k in 0..4000 {
         let t = k as f64 * TS;
@@ -125,35 +137,42 @@ fn s2_run(ode: bool) -> (f64, f64, f64) {
         if law.is_none() && t >= t_on - 1e-9 {
             // Latch the trolley position and cable length; hang at rest below.
             let (s_d, l_d) = (sim.y[0], 0.5 * (sim.y[1] + sim.y[2]));
-            let z = DVector::from_vec(vec![s_d, l_d + p.h]);
-            let (variant, eq_y, eq_u, k) = if ode {
+            let z = SVector::<f64, 2>::new(s_d, l_d + p.h);
+            law = Some(if ode {
                 let m = MinimalSway::new(p);
                 let eq =
-                    static_equilibrium(&m, &z, &DVector::from_vec(vec![s_d, l_d, 0.0])).unwrap();
-                let q = diag(&[0.0025, 2.168, 2.5274, 0.0024, 2.168, 0.0009]);
-                let r = diag(&[0.019, 2.4023]);
-                let k = maggi_lti(&m, &eq.y, &DVector::zeros(3), &eq.u, &q, &r).unwrap();
-                (Variant::Minimal, eq.y, eq.u, k)
+                    static_equilibrium(&m, &z, &SVector::<f64, 3>::new(s_d, l_d, 0.0)).unwrap();
+                let q = diag([0.0025, 2.168, 2.5274, 0.0024, 2.168, 0.0009]);
+                let r = diag([0.019, 2.4023]);
+                let rest = SVector::<f64, 3>::zeros();
+                let k =
+                    maggi_lti::<_, 3, 0, 2, 3, 6, 6, 8>(&m, &eq.y, &rest, &eq.u, &q, &r).unwrap();
+                Box::new(Law {
+                    model: m,
+                    k,
+                    x_d: maggi::join(&eq.y, &rest),
+                    u_d: eq.u,
+                })
             } else {
                 let m = SynchronousCables::new(p);
-                let guess = DVector::from_vec(vec![s_d, l_d, s_d, l_d + p.h]);
+                let guess = SVector::<f64, 4>::new(s_d, l_d, s_d, l_d + p.h);
                 let eq = static_equilibrium(&m, &z, &guess).unwrap();
-                let q = diag(&[1.87, 7.95, 6.03, 2.58, 0.2, 1.6, 6.15, 2.69]);
-                let r = diag(&[30.0, 30.0]);
-                let k = maggi_lti(&m, &eq.y, &DVector::zeros(4), &eq.u, &q, &r).unwrap();
-                (Variant::Synchronous, eq.y, eq.u, k)
-            };
-            let rest = DVector::zeros(eq_y.len());
-            law = Some(Law {
-                variant,
-                k,
-                x_d: maggi::join(&eq_y, &rest),
-                u_d: eq_u,
+                let q = diag([1.87, 7.95, 6.03, 2.58, 0.2, 1.6, 6.15, 2.69]);
+                let r = diag([30.0, 30.0]);
+                let rest = SVector::<f64, 4>::zeros();
+                let k =
+                    maggi_lti::<_, 4, 1, 2, 3, 8, 6, 10>(&m, &eq.y, &rest, &eq.u, &q, &r).unwrap();
+                Box::new(Law {
+                    model: m,
+                    k,
+                    x_d: maggi::join(&eq.y, &rest),
+                    u_d: eq.u,
+                })
             });
         }
         let u = match &law {
             Some(l) => l.command(&sim),
-            None => DVector::from_vec(vec![if t < 2.0 { -0.5 } else { 0.0 }, 0.0, 0.0]),
+            None => SVector::<f64, 3>::new(if t < 2.0 { -0.5 } else { 0.0 }, 0.0, 0.0),
         };
         if law.is_some() {
             // Both integrals over [t_on, 40 s]; the command is held.
@@ -187,18 +206,18 @@ fn ltv_design_on_a_constant_trajectory_is_the_lti_design() {
     let p = CableRobotParams::default();
     let m = CableRobot::new(p);
     let (y0, _) = consistent_state(&m, &StartPose::default()).unwrap();
-    let z = DVector::from_vec(vec![16.0, 5.53, 0.0]);
+    let z = SVector::<f64, 3>::new(16.0, 5.53, 0.0);
     let eq = static_equilibrium(&m, &z, &y0).unwrap();
-    let q = diag(&[
+    let q = diag([
         1.0, 1.0, 1.0, 10.0, 10.0, 10.0, 0.1, 0.1, 0.1, 1.0, 1.0, 1.0,
     ]);
-    let r = diag(&[1.0, 1.0, 1.0]);
-    let rest = DVector::zeros(6);
-    let k_lti = maggi_lti(&m, &eq.y, &rest, &eq.u, &q, &r).unwrap();
-    let traj = vec![(eq.y.clone(), rest.clone(), eq.u.clone()); 201];
-    let table = maggi_ltv(&m, &traj, 0.0, TS, &q, &r).unwrap();
+    let r = diag([1.0, 1.0, 1.0]);
+    let rest = SVector::<f64, 6>::zeros();
+    let k_lti = maggi_lti::<_, 6, 2, 3, 4, 12, 8, 15>(&m, &eq.y, &rest, &eq.u, &q, &r).unwrap();
+    let traj = vec![(eq.y, rest, eq.u); 201];
+    let table = maggi_ltv::<_, 6, 2, 3, 4, 12, 8, 15>(&m, &traj, 0.0, TS, &q, &r).unwrap();
     for (k, g) in table.k.iter().enumerate() {
-        let rel = (g - &k_lti).amax() / k_lti.amax();
+        let rel = (g - k_lti).amax() / k_lti.amax();
         assert!(rel < 1e-6, "K({k}) differs from the LTI gain by {rel:e}");
     }
     // Along a moving trajectory the gains vary smoothly (continuous basis).
@@ -210,14 +229,14 @@ fn ltv_design_on_a_constant_trajectory_is_the_lti_design() {
                 ..StartPose::default()
             };
             let (y, _) = consistent_state(&m, &pose).unwrap();
-            (y, DVector::zeros(6), eq.u.clone())
+            (y, SVector::<f64, 6>::zeros(), eq.u)
         })
         .collect();
-    let table = maggi_ltv(&m, &traj, 0.0, TS, &q, &r).unwrap();
+    let table = maggi_ltv::<_, 6, 2, 3, 4, 12, 8, 15>(&m, &traj, 0.0, TS, &q, &r).unwrap();
     let jump = table
         .k
         .windows(2)
-        .map(|w| (&w[1] - &w[0]).amax())
+        .map(|w| (w[1] - w[0]).amax())
         .fold(0.0, f64::max);
     assert!(jump < 1e-2 * k_lti.amax(), "gain jumps by {jump}");
 }
@@ -231,13 +250,14 @@ fn riccati_on_the_redundant_coordinates_has_no_stabilising_solution() {
     let p = CableRobotParams::default();
     let m = CableRobot::new(p);
     let (y0, _) = consistent_state(&m, &StartPose::default()).unwrap();
-    let z = DVector::from_vec(vec![16.0, 5.53, 0.0]);
+    let z = SVector::<f64, 3>::new(16.0, 5.53, 0.0);
     let eq = static_equilibrium(&m, &z, &y0).unwrap();
-    let lin = linearise(&m, &maggi::join(&eq.y, &DVector::zeros(6)), &eq.u, 0.0);
-    let q = DMatrix::identity(12, 12);
-    let r = DMatrix::identity(3, 3);
+    let rest = SVector::<f64, 6>::zeros();
+    let lin = linearise::<_, 6, 2, 3, 12, 15>(&m, &maggi::join(&eq.y, &rest), &eq.u, 0.0);
+    let q = SMatrix::<f64, 12, 12>::identity();
+    let r = SMatrix::<f64, 3, 3>::identity();
     let e = care(&lin.a, &lin.b, &q, &r, None).unwrap_err();
     println!("full redundant system refused: {e}");
     // On the tangent coordinates the same weights work.
-    assert!(maggi_lti(&m, &eq.y, &DVector::zeros(6), &eq.u, &q, &r).is_ok());
+    assert!(maggi_lti::<_, 6, 2, 3, 4, 12, 8, 15>(&m, &eq.y, &rest, &eq.u, &q, &r).is_ok());
 }

@@ -2,21 +2,21 @@
 //! propagation against the error-controlled simulator, and 10^4 samples
 //! with a symmetric positive definite covariance on the constraints.
 
-use cable_robot::observer::{CableRobotObserver, ObserverSettings};
+use cable_robot::observer::{CableRobotObserver, FullDaeObserver, ObserverSettings};
 use cable_robot::{
     consistent_state, sensors, CableRobot, CableRobotParams, SensorNoise, SensorReadings, StartPose,
 };
 use mbs_numerics::maggi;
 use mbs_numerics::model::MultibodyModel;
 use mbs_numerics::simulate::{SimSettings, Simulator};
-use mbs_numerics::ukf::{DaeObserver, DaeObserverSettings};
-use nalgebra::{DMatrix, DVector};
+use mbs_numerics::ukf::DaeObserverSettings;
+use nalgebra::{SMatrix, SVector};
 
-fn is_spd(p: &DMatrix<f64>) -> bool {
-    p.clone().cholesky().is_some()
+fn is_spd(p: &SMatrix<f64, 8, 8>) -> bool {
+    p.cholesky().is_some()
 }
 
-fn asymmetry(p: &DMatrix<f64>) -> f64 {
+fn asymmetry(p: &SMatrix<f64, 8, 8>) -> f64 {
     (p - p.transpose()).amax()
 }
 
@@ -42,18 +42,18 @@ fn rk4_propagation_matches_the_simulator() {
             ..DaeObserverSettings::default()
         };
         let obs =
-            DaeObserver::new(model, &y0, &yd0, DMatrix::identity(8, 8) * 1e-4, settings).unwrap();
-        let mut sim = Simulator::new(model, SimSettings::default(), 0.0, y0.clone(), yd0.clone());
+            FullDaeObserver::new(model, &y0, &yd0, SMatrix::identity() * 1e-4, settings).unwrap();
+        let mut sim = Simulator::new(model, SimSettings::default(), 0.0, y0, yd0);
         let mut x = maggi::join(&y0, &yd0);
         let mut worst_y: f64 = 0.0;
         let mut worst_v: f64 = 0.0;
         for k in 0..200 {
             let t = k as f64 * 0.01;
-            let u = DVector::from_vec(vec![0.5 * (2.0 * t).sin(), 0.1 * t.cos(), -0.1 * t.sin()]);
+            let u = SVector::<f64, 3>::new(0.5 * (2.0 * t).sin(), 0.1 * t.cos(), -0.1 * t.sin());
             x = obs.propagate(&x, &u).unwrap();
             sim.advance(&u, 0.01).unwrap();
-            let ey = (x.rows(0, 6) - &sim.y).amax();
-            let ev = (x.rows(6, 6) - &sim.yd).amax();
+            let ey = (x.fixed_rows::<6>(0) - sim.y).amax();
+            let ev = (x.fixed_rows::<6>(6) - sim.yd).amax();
             worst_y = worst_y.max(ey);
             worst_v = worst_v.max(ev);
         }
@@ -70,17 +70,17 @@ fn ten_thousand_samples_of_the_cable_robot_stay_spd_and_consistent() {
     let model = CableRobot::new(CableRobotParams::default());
     let (y0, yd0) = consistent_state(&model, &StartPose::default()).unwrap();
     let mut obs = CableRobotObserver::new(model, &y0, &yd0, ObserverSettings::default()).unwrap();
-    let mut sim = Simulator::new(model, SimSettings::default(), 0.0, y0.clone(), yd0.clone());
+    let mut sim = Simulator::new(model, SimSettings::default(), 0.0, y0, yd0);
     let mut noise = SensorNoise::new(obs.settings().sigmas, 5);
     let (mut worst_c, mut worst_v, mut worst_rel_asym): (f64, f64, f64) = (0.0, 0.0, 0.0);
     let mut min_eig = f64::INFINITY;
     for k in 0..10_000 {
         let t = k as f64 * 0.01;
-        let u = DVector::from_vec(vec![
+        let u = SVector::<f64, 3>::new(
             0.3 * (0.4 * t).sin(),
             0.05 * (0.3 * t).sin(),
             0.05 * (0.25 * t).cos(),
-        ]);
+        );
         sim.advance(&u, 0.01).unwrap();
         let r = sim.evaluate(&u);
         let exact =
@@ -93,12 +93,12 @@ fn ten_thousand_samples_of_the_cable_robot_stay_spd_and_consistent() {
         obs.step(&u, &SensorReadings::from_array(z)).unwrap();
         let (ye, yde) = obs.estimate();
         worst_c = worst_c.max(model.constraints(&ye).amax());
-        worst_v = worst_v.max((model.constraint_jacobian(&ye) * &yde).amax());
+        worst_v = worst_v.max((model.constraint_jacobian(&ye) * yde).amax());
         let p = obs.covariance();
         worst_rel_asym = worst_rel_asym.max(asymmetry(p) / p.amax());
         if k % 10 == 0 {
             assert!(is_spd(p), "covariance not positive definite at sample {k}");
-            min_eig = min_eig.min(p.clone().symmetric_eigen().eigenvalues.min());
+            min_eig = min_eig.min(p.symmetric_eigen().eigenvalues.min());
         }
     }
     println!(

@@ -8,7 +8,7 @@ use cable_robot::observer::ObserverSettings;
 use cable_robot::sensors::{exact_readings, SensorNoise, SensorReadings, SensorSigmas};
 use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose, Variant};
 use mbs_numerics::simulate::{SimSettings, Simulator};
-use nalgebra::DVector;
+use nalgebra::SVector;
 
 fn s3_config(mode: Mode) -> ControllerConfig {
     ControllerConfig {
@@ -54,7 +54,7 @@ fn s3_error(mode: Mode) -> f64 {
     let (y, yd) = consistent_state(&model, &pose).unwrap();
     let mut sim = Simulator::new(model, SimSettings::default(), 0.0, y, yd);
     let mut noise = SensorNoise::new(SensorSigmas::default(), 1);
-    let mut u = DVector::zeros(3);
+    let mut u = SVector::<f64, 3>::zeros();
     let mut worst: f64 = 0.0;
     for k in 0..2000 {
         let t = k as f64 * 0.01;
@@ -64,7 +64,7 @@ fn s3_error(mode: Mode) -> f64 {
         let z = SensorReadings::from_array(std::array::from_fn(|i| exact[i] + n[i]));
         ctrl.sample(t, Some(&z), true, [0.0; 3]).unwrap();
         let out = ctrl.outputs();
-        u = DVector::from_row_slice(&out.u);
+        u = SVector::from(out.u);
         if t >= 15.0 {
             let e = ((sim.y[3] - out.y_d[3]).powi(2) + (sim.y[4] - out.y_d[4]).powi(2)).sqrt();
             worst = worst.max(e);

@@ -19,7 +19,7 @@ use cable_robot::{
 use mbs_numerics::maggi::{self, QrProjection};
 use mbs_numerics::model::MultibodyModel;
 use mbs_numerics::simulate::{SimSettings, Simulator};
-use nalgebra::DVector;
+use nalgebra::SVector;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
@@ -32,7 +32,7 @@ fn robot() -> CableRobot {
 
 /// The plant with sensor noise and, if `q > 0`, the tangent disturbance.
 struct Truth {
-    sim: Simulator<CableRobot>,
+    sim: Simulator<CableRobot, 6, 2, 3>,
     noise: SensorNoise,
     rng: ChaCha8Rng,
     q: f64,
@@ -51,7 +51,7 @@ impl Truth {
     }
 
     /// One sample under `u`; returns the noisy readings at its end.
-    fn advance(&mut self, u: &DVector<f64>) -> SensorReadings {
+    fn advance(&mut self, u: &SVector<f64, 3>) -> SensorReadings {
         self.sim.advance(u, TS).unwrap();
         if self.q > 0.0 {
             // (xi_i, eta_i) ~ N(0, q [[Ts^3/3, Ts^2/2], [Ts^2/2, Ts]]):
@@ -59,17 +59,17 @@ impl Truth {
             let a = (self.q * TS.powi(3) / 3.0).sqrt();
             let b = self.q * TS.powi(2) / 2.0 / a;
             let c = (self.q * TS - b * b).sqrt();
-            let j = QrProjection::new(&self.sim.model.constraint_jacobian(&self.sim.y)).j;
-            let mut xi = DVector::zeros(4);
-            let mut eta = DVector::zeros(4);
+            let j = QrProjection::new(&self.sim.model.constraint_jacobian(&self.sim.y)).j::<4>();
+            let mut xi = SVector::<f64, 4>::zeros();
+            let mut eta = SVector::<f64, 4>::zeros();
             for i in 0..4 {
                 let n1: f64 = self.rng.sample(StandardNormal);
                 let n2: f64 = self.rng.sample(StandardNormal);
                 xi[i] = a * n1;
                 eta[i] = b * n1 + c * n2;
             }
-            self.sim.y += &j * xi;
-            self.sim.yd += &j * eta;
+            self.sim.y += j * xi;
+            self.sim.yd += j * eta;
             maggi::project_onto_manifold(&self.sim.model, &mut self.sim.y, &mut self.sim.yd, 1e-12)
                 .unwrap();
         }
@@ -98,13 +98,13 @@ impl Truth {
 /// Tangent error at the estimate and the NEES `e^T P^{-1} e`.
 fn nees(obs: &CableRobotObserver, truth: &Truth) -> f64 {
     let (ye, yde) = obs.estimate();
-    let j = QrProjection::new(&obs.model().constraint_jacobian(&ye)).j;
-    let mut e = DVector::zeros(8);
-    e.rows_mut(0, 4)
-        .copy_from(&(j.transpose() * (&truth.sim.y - &ye)));
-    e.rows_mut(4, 4)
-        .copy_from(&(j.transpose() * (&truth.sim.yd - &yde)));
-    let p = obs.covariance().clone();
+    let j = QrProjection::new(&obs.model().constraint_jacobian(&ye)).j::<4>();
+    let mut e = SVector::<f64, 8>::zeros();
+    e.fixed_rows_mut::<4>(0)
+        .copy_from(&(j.transpose() * (truth.sim.y - ye)));
+    e.fixed_rows_mut::<4>(4)
+        .copy_from(&(j.transpose() * (truth.sim.yd - yde)));
+    let p = *obs.covariance();
     e.dot(&p.cholesky().expect("covariance SPD").solve(&e))
 }
 
@@ -121,31 +121,31 @@ fn perturbed_start(
     pose: &StartPose,
     settings: &ObserverSettings,
     rng: &mut ChaCha8Rng,
-) -> (DVector<f64>, DVector<f64>) {
+) -> (SVector<f64, 6>, SVector<f64, 6>) {
     let model = robot();
     let (mut y, mut yd) = consistent_state(&model, pose).unwrap();
-    let j = QrProjection::new(&model.constraint_jacobian(&y)).j;
-    let xi = DVector::from_fn(4, |_, _| {
+    let j = QrProjection::new(&model.constraint_jacobian(&y)).j::<4>();
+    let xi = SVector::<f64, 4>::from_fn(|_, _| {
         settings.init_sigma_position * rng.sample::<f64, _>(StandardNormal)
     });
-    let eta = DVector::from_fn(4, |_, _| {
+    let eta = SVector::<f64, 4>::from_fn(|_, _| {
         settings.init_sigma_velocity * rng.sample::<f64, _>(StandardNormal)
     });
-    y += &j * xi;
-    yd += &j * eta;
+    y += j * xi;
+    yd += j * eta;
     maggi::project_onto_manifold(&model, &mut y, &mut yd, 1e-12).unwrap();
     (y, yd)
 }
 
 /// The commands of the Monte-Carlo runs: a trolley motion that makes the
 /// platform sway and a small differential winch motion that tilts it.
-fn command(k: usize) -> DVector<f64> {
+fn command(k: usize) -> SVector<f64, 3> {
     let t = k as f64 * TS;
-    DVector::from_vec(vec![
+    SVector::<f64, 3>::new(
         0.4 * (0.8 * t).sin(),
         0.03 * (0.5 * t).sin(),
         -0.03 * (0.5 * t).sin(),
-    ])
+    )
 }
 
 #[test]
@@ -227,7 +227,7 @@ fn wrong_initial_estimate_converges() {
     let mut errs = Vec::new();
     let (mut tail_x, mut tail_phi) = (0.0, 0.0);
     for k in 0..samples {
-        let u = DVector::zeros(3);
+        let u = SVector::<f64, 3>::zeros();
         let z = truth.advance(&u);
         obs.step(&u, &z).unwrap();
         let (ye, _) = obs.estimate();
@@ -284,7 +284,7 @@ fn force_sensors_reduce_the_sway_error() {
         // The sway excitation of the paper's second experiment.
         for k in 0..1000 {
             let u_s = if k < 200 { -0.5 } else { 0.0 };
-            let u = DVector::from_vec(vec![u_s, 0.0, 0.0]);
+            let u = SVector::<f64, 3>::new(u_s, 0.0, 0.0);
             let z = truth.advance(&u);
             a.step(&u, &z).unwrap();
             b.step(&u, &z).unwrap();
@@ -316,7 +316,7 @@ fn saved_state_restores_bit_for_bit() {
     let mut truth = Truth::new(&pose, 0.0, 8);
     let (y0, yd0) = consistent_state(&robot(), &pose).unwrap();
     let mut obs = CableRobotObserver::new(robot(), &y0, &yd0, settings).unwrap();
-    let inputs: Vec<(DVector<f64>, SensorReadings)> = (0..100)
+    let inputs: Vec<(SVector<f64, 3>, SensorReadings)> = (0..100)
         .map(|k| {
             let u = command(k);
             let z = truth.advance(&u);

@@ -10,14 +10,14 @@ use mbs_numerics::linearise::{align_basis, linearise, restrict, tangent_basis};
 use mbs_numerics::maggi::{self, join, QrProjection};
 use mbs_numerics::model::MultibodyModel;
 use mbs_numerics::simulate::{SimSettings, Simulator};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{SMatrix, SVector};
 
 #[test]
 fn orientation_reference_of_scenario_s1() {
     // scenarios.md, S1: x_p,d = 15.98424, l1,d = 5.30711, l2,d = 5.39426.
     let m = FixedTrolley::new(CableRobotParams::default(), 16.0);
-    let guess = DVector::from_vec(vec![5.35, 5.35, 16.0, 5.53, 0.0]);
-    let z = DVector::from_vec(vec![5.53, 5f64.to_radians()]);
+    let guess = SVector::<f64, 5>::new(5.35, 5.35, 16.0, 5.53, 0.0);
+    let z = SVector::<f64, 2>::new(5.53, 5f64.to_radians());
     let eq = static_equilibrium(&m, &z, &guess).unwrap();
     assert!((eq.y[2] - 15.98424).abs() < 5e-6, "x_p = {}", eq.y[2]);
     assert!((eq.y[0] - 5.30711).abs() < 5e-6, "l1 = {}", eq.y[0]);
@@ -36,7 +36,7 @@ fn full_model_equilibrium_at_the_default_pose() {
     let p = CableRobotParams::default();
     let m = CableRobot::new(p);
     let (y0, _) = consistent_state(&m, &StartPose::default()).unwrap();
-    let z = DVector::from_vec(vec![16.0, 5.53, 0.0]);
+    let z = SVector::<f64, 3>::new(16.0, 5.53, 0.0);
     let eq = static_equilibrium(&m, &z, &y0).unwrap();
     assert!((eq.y[0] - 16.0).abs() < 1e-10, "trolley above the platform");
     for i in 0..2 {
@@ -49,25 +49,41 @@ fn full_model_equilibrium_at_the_default_pose() {
 #[test]
 fn unreachable_output_is_refused() {
     // With two cables of a fixed trolley the platform cannot be held at a
-    // height above the trolley.
+    // height above the trolley (z points down: z_p < 0).
+    //
+    // (A reference with more outputs than the variant has inputs, which the
+    // heap API refused at run time, no longer compiles: the output count is
+    // the model's const parameter `NU`.) The equilibrium equations do not
+    // know that cables only pull: above the trolley Newton may find a
+    // balance with the cables in compression, which holds nothing.
     let m = FixedTrolley::new(CableRobotParams::default(), 16.0);
-    let guess = DVector::from_vec(vec![5.35, 5.35, 16.0, 5.53, 0.0]);
-    let z = DVector::from_vec(vec![5.53, 5f64.to_radians(), 1.0]);
-    assert!(static_equilibrium(&m, &z, &guess).is_err());
+    let guess = SVector::<f64, 5>::new(5.35, 5.35, 16.0, 5.53, 0.0);
+    let z = SVector::<f64, 2>::new(-1.0, 5f64.to_radians());
+    match static_equilibrium(&m, &z, &guess) {
+        Err(_) => {}
+        Ok(eq) => assert!(
+            eq.lambda.iter().any(|&t| t <= 0.0),
+            "both cables taut above the trolley: {}",
+            eq.lambda
+        ),
+    }
 }
 
-fn sway_run<M: MultibodyModel>(
+fn sway_run<M, const NY: usize, const NC: usize, const NU: usize>(
     m: M,
-    y: DVector<f64>,
-    yd: DVector<f64>,
-    us: impl Fn(f64) -> DVector<f64>,
-) -> Vec<DVector<f64>> {
+    y: SVector<f64, NY>,
+    yd: SVector<f64, NY>,
+    us: impl Fn(f64) -> SVector<f64, NU>,
+) -> Vec<SVector<f64, NY>>
+where
+    M: MultibodyModel<NY, NC, NU>,
+{
     let mut sim = Simulator::new(m, SimSettings::default(), 0.0, y, yd);
     let mut out = Vec::new();
     for k in 0..500 {
         let t = k as f64 * 0.01;
         sim.advance(&us(t), 0.01).unwrap();
-        out.push(sim.y.clone());
+        out.push(sim.y);
     }
     out
 }
@@ -75,17 +91,17 @@ fn sway_run<M: MultibodyModel>(
 #[test]
 fn minimal_ode_and_synchronous_dae_describe_the_same_motion() {
     let p = CableRobotParams::default();
-    let exc = |t: f64| DVector::from_vec(vec![if t < 2.0 { -0.5 } else { 0.0 }, 0.01]);
+    let exc = |t: f64| SVector::<f64, 2>::new(if t < 2.0 { -0.5 } else { 0.0 }, 0.01);
     let dae = sway_run(
         SynchronousCables::new(p),
-        DVector::from_vec(vec![16.0, 5.35, 16.0, 5.53]),
-        DVector::zeros(4),
+        SVector::<f64, 4>::new(16.0, 5.35, 16.0, 5.53),
+        SVector::zeros(),
         exc,
     );
     let ode = sway_run(
         MinimalSway::new(p),
-        DVector::from_vec(vec![16.0, 5.35, 0.0]),
-        DVector::zeros(3),
+        SVector::<f64, 3>::new(16.0, 5.35, 0.0),
+        SVector::zeros(),
         exc,
     );
     let mut largest: f64 = 0.0;
@@ -116,15 +132,15 @@ fn full_model_with_level_attachments_is_the_synchronous_model() {
     let exc = |t: f64| (if t < 2.0 { -0.5 } else { 0.0 }, 0.02 * (t).sin());
     let a = sway_run(full, y, yd, |t| {
         let (us, ul) = exc(t);
-        DVector::from_vec(vec![us, ul, ul])
+        SVector::<f64, 3>::new(us, ul, ul)
     });
     let b = sway_run(
         SynchronousCables::new(p),
-        DVector::from_vec(vec![16.0, 5.35, 16.0, 5.35]),
-        DVector::zeros(4),
+        SVector::<f64, 4>::new(16.0, 5.35, 16.0, 5.35),
+        SVector::zeros(),
         |t| {
             let (us, ul) = exc(t);
-            DVector::from_vec(vec![us, ul])
+            SVector::<f64, 2>::new(us, ul)
         },
     );
     for (fa, sb) in a.iter().zip(&b) {
@@ -135,7 +151,7 @@ fn full_model_with_level_attachments_is_the_synchronous_model() {
     }
 }
 
-fn moving_state() -> (DVector<f64>, DVector<f64>, DVector<f64>) {
+fn moving_state() -> (SVector<f64, 6>, SVector<f64, 6>, SVector<f64, 3>) {
     let m = CableRobot::new(CableRobotParams::default());
     let pose = StartPose {
         s: 15.8,
@@ -148,21 +164,23 @@ fn moving_state() -> (DVector<f64>, DVector<f64>, DVector<f64>) {
         omega_p: 0.2,
     };
     let (y, yd) = consistent_state(&m, &pose).unwrap();
-    (y, yd, DVector::from_vec(vec![0.1, -0.01, 0.02]))
+    (y, yd, SVector::<f64, 3>::new(0.1, -0.01, 0.02))
 }
 
 #[test]
 fn linearisation_matches_central_differences() {
     let m = CableRobot::new(CableRobotParams::default());
     let (y, yd, u) = moving_state();
-    let x = join(&y, &yd);
-    let lin = linearise(&m, &x, &u, 0.0);
-    let f = |x: &DVector<f64>, u: &DVector<f64>| maggi::state_derivative(&m, x, u, 0.0);
+    let x: SVector<f64, 12> = join(&y, &yd);
+    let lin = linearise::<_, 6, 2, 3, 12, 15>(&m, &x, &u, 0.0);
+    let f = |x: &SVector<f64, 12>, u: &SVector<f64, 3>| {
+        maggi::state_derivative::<_, f64, 6, 2, 3, 12>(&m, x, u, 0.0)
+    };
     let h = 1e-6;
     let mut worst: f64 = 0.0;
     for k in 0..12 {
-        let mut xp = x.clone();
-        let mut xm = x.clone();
+        let mut xp = x;
+        let mut xm = x;
         xp[k] += h;
         xm[k] -= h;
         let col = (f(&xp, &u) - f(&xm, &u)) / (2.0 * h);
@@ -170,8 +188,8 @@ fn linearisation_matches_central_differences() {
         worst = worst.max((col - lin.a.column(k)).amax() / scale);
     }
     for k in 0..3 {
-        let mut up = u.clone();
-        let mut um = u.clone();
+        let mut up = u;
+        let mut um = u;
         up[k] += h;
         um[k] -= h;
         let col = (f(&x, &up) - f(&x, &um)) / (2.0 * h);
@@ -187,38 +205,37 @@ fn tangent_restriction_keeps_the_tangent_dynamics() {
     // derivative as the full linearisation projected onto the tangent space.
     let m = CableRobot::new(CableRobotParams::default());
     let (y, yd, u) = moving_state();
-    let lin = linearise(&m, &join(&y, &yd), &u, 0.0);
-    let j = tangent_basis(&m, &y);
-    let ts = restrict(&lin, &j);
+    let lin = linearise::<_, 6, 2, 3, 12, 15>(&m, &join(&y, &yd), &u, 0.0);
+    let j = tangent_basis::<_, 6, 2, 3, 4>(&m, &y);
+    let ts = restrict::<6, 4, 12, 8, 3>(&lin, &j);
     assert_eq!(ts.sys.a.shape(), (8, 8));
     assert_eq!(ts.sys.b.shape(), (8, 3));
-    let xi = DVector::from_vec(vec![0.1, -0.2, 0.05, 0.3, -0.1, 0.2, 0.0, 0.4]);
-    let dx = &lin.a * (&ts.t * &xi);
-    let lhs = &ts.sys.a * &xi;
+    let xi = SVector::<f64, 8>::from([0.1, -0.2, 0.05, 0.3, -0.1, 0.2, 0.0, 0.4]);
+    let dx = lin.a * (ts.t * xi);
+    let lhs = ts.sys.a * xi;
     let rhs = ts.t.transpose() * dx;
     assert!((lhs - rhs).amax() < 1e-12);
     // T^T T = I: the gain map K = K_t T^T is well defined.
-    assert!((ts.t.transpose() * &ts.t - DMatrix::identity(8, 8)).amax() < 1e-13);
+    assert!((ts.t.transpose() * ts.t - SMatrix::<f64, 8, 8>::identity()).amax() < 1e-13);
 }
 
 #[test]
 fn aligned_basis_varies_continuously() {
     let m = CableRobot::new(CableRobotParams::default());
     let (y, yd, _) = moving_state();
-    let j0 = tangent_basis(&m, &y);
-    let mut j_prev = j0.clone();
+    let mut j_prev = tangent_basis::<_, 6, 2, 3, 4>(&m, &y);
     let mut worst: f64 = 0.0;
     for k in 1..=100 {
-        let yk = &y + &yd * (0.01 * k as f64);
+        let yk = y + yd * (0.01 * k as f64);
         let c = m.constraint_jacobian(&yk);
         // A basis from another QR (of a permuted, sign-flipped C^T) spans
         // the same space but is not continuous with the last one.
-        let mut flipped = QrProjection::new(&c).j;
+        let mut flipped = QrProjection::new(&c).j::<4>();
         flipped.column_mut(0).neg_mut();
         flipped.swap_columns(1, 2);
         let j = align_basis(&flipped, &j_prev);
-        assert!((&c * &j).amax() < 1e-12, "still a tangent basis");
-        worst = worst.max((&j - &j_prev).amax());
+        assert!((c * j).amax() < 1e-12, "still a tangent basis");
+        worst = worst.max((j - j_prev).amax());
         j_prev = j;
     }
     assert!(worst < 0.05, "largest jump {worst}");

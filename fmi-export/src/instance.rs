@@ -225,7 +225,7 @@ impl<M: CoSimModel> Instance<M> {
             }
             Err(e) => return Err(e.into()),
         };
-        self.check_finite("after initialisation")?;
+        self.check_finite(|| "after initialisation".into())?;
         self.dirty = false;
         self.state = State::StepComplete;
         Ok(status)
@@ -268,10 +268,12 @@ impl<M: CoSimModel> Instance<M> {
             _ => return Ok(()),
         }
         self.dirty = false;
-        self.check_finite("while updating outputs after a set")
+        self.check_finite(|| "while updating outputs after a set".into())
     }
 
-    fn check_finite(&self, when: &str) -> Result<(), Failure> {
+    /// Refuses a non-finite real the model left; `when` says when (built
+    /// only then, so a step allocates nothing).
+    fn check_finite(&self, when: impl FnOnce() -> String) -> Result<(), Failure> {
         if let Some((vr, x)) = self
             .store
             .reals
@@ -284,7 +286,8 @@ impl<M: CoSimModel> Instance<M> {
                 .map(|v| v.name.clone())
                 .unwrap_or_default();
             return Err(Failure::error(format!(
-                "the model left a non-finite value {when}: '{name}' = {x} (t = {})",
+                "the model left a non-finite value {}: '{name}' = {x} (t = {})",
+                when(),
                 self.time
             )));
         }
@@ -293,14 +296,18 @@ impl<M: CoSimModel> Instance<M> {
 
     // ---- get / set --------------------------------------------------------
 
-    /// Looks every value reference up first, so a bad one fails the whole call.
-    fn lookup_all(&self, kind: Kind, vrs: &[u32]) -> Result<Vec<usize>, Failure> {
-        vrs.iter()
-            .map(|&vr| {
-                self.lookup(kind, vr)?;
-                Ok(vr as usize)
-            })
-            .collect()
+    /// Looks every value reference up first, so a bad one fails the whole
+    /// call; then the store indices (a value reference is its index), with
+    /// nothing allocated.
+    fn lookup_all<'v>(
+        &self,
+        kind: Kind,
+        vrs: &'v [u32],
+    ) -> Result<impl Iterator<Item = usize> + 'v, Failure> {
+        for &vr in vrs {
+            self.lookup(kind, vr)?;
+        }
+        Ok(vrs.iter().map(|&vr| vr as usize))
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome {
@@ -516,7 +523,7 @@ impl<M: CoSimModel> Instance<M> {
             }
             Err(e) => return Err(e.into()),
         };
-        self.check_finite(&format!("in the step from t = {t}"))?;
+        self.check_finite(|| format!("in the step from t = {t}"))?;
         self.dirty = false;
         self.time = t + h;
         Ok(status)

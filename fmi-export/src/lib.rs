@@ -16,6 +16,7 @@ pub mod docs;
 mod export;
 pub mod fmu_state;
 mod hash;
+pub mod host;
 mod instance;
 pub mod logger;
 pub mod model;

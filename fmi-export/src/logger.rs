@@ -128,14 +128,20 @@ impl Logger {
         Ok(())
     }
 
-    /// Logs `message` under `category` with `status`, subject to filtering.
-    pub fn log(&self, status: Status, category: &str, message: impl AsRef<str>) {
+    /// Whether a message of `category` with `status` reaches the host: a
+    /// logger callback exists and the filters let it pass. A caller that
+    /// builds a message only then allocates nothing while nobody listens.
+    pub fn shown(&self, status: Status, category: &str) -> bool {
         let always =
             status >= Status::Error || (status >= Status::Warning && self.warnings_shown(category));
-        if !(always || self.enabled(category)) {
-            return;
+        self.callback.is_some() && (always || self.enabled(category))
+    }
+
+    /// Logs `message` under `category` with `status`, subject to filtering.
+    pub fn log(&self, status: Status, category: &str, message: impl AsRef<str>) {
+        if self.shown(status, category) {
+            self.emit(status, category, message.as_ref());
         }
-        self.emit(status, category, message.as_ref());
     }
 
     /// Informational message (status OK).

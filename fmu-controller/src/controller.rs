@@ -14,8 +14,8 @@ use cable_robot::sensors::SensorReadings;
 use cable_robot::{CableRobotParams, SensorSigmas, StartPose, Variant};
 use fmi_export::conditions::{Condition, Report};
 use fmi_export::{
-    CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, StateReader, StateWriter, Store,
-    Table,
+    CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, StateReader, StateWriter, Status,
+    Store, Table,
 };
 
 use crate::variables::{declare, enumeration_types, Vars};
@@ -24,6 +24,8 @@ use crate::variables::{declare, enumeration_types, Vars};
 pub const LOG_READINGS: &str = "logReadings";
 pub const LOG_OBSERVER: &str = "logObserver";
 pub const LOG_LIMITS: &str = "logLimits";
+/// Category of the design made at run time.
+pub const LOG_DESIGN: &str = "logDesign";
 pub const LOG_TIMING: &str = "logTiming";
 
 /// The conditions logged when they start and end.
@@ -36,6 +38,7 @@ struct Conditions {
     lost: Condition,
     held: Condition,
     saturated: Condition,
+    design_failed: Condition,
     /// A step that is neither a multiple nor a divisor of `Ts` was reported.
     warned_step: bool,
 }
@@ -50,7 +53,8 @@ impl Default for Conditions {
             restarted: c.clone(),
             lost: c.clone(),
             held: c.clone(),
-            saturated: c,
+            saturated: c.clone(),
+            design_failed: c,
             warned_step: false,
         }
     }
@@ -182,6 +186,11 @@ const SATURATED: Cause = Cause {
     what: "command at its limit",
     warning: true,
 };
+const DESIGN_FAILED: Cause = Cause {
+    category: LOG_DESIGN,
+    what: "online design failed, previous gain kept",
+    warning: true,
+};
 
 fn emit(log: &Logger, cause: &Cause, text: String) {
     if cause.warning {
@@ -201,6 +210,15 @@ fn note(
     detail: impl FnOnce() -> String,
 ) {
     if let Some(rep) = c.update(t, present) {
+        let status = if cause.warning {
+            Status::Warning
+        } else {
+            Status::Ok
+        };
+        if !log.shown(status, cause.category) {
+            // Nobody listens: build no message.
+            return;
+        }
         let detail = match rep {
             Report::Started { .. } | Report::Repeated { active: true, .. } => detail(),
             _ => String::new(),
@@ -283,6 +301,14 @@ impl Conditions {
                 limits.u_s_max, limits.u_l_max
             )
         });
+        note(
+            log,
+            &DESIGN_FAILED,
+            &mut self.design_failed,
+            t,
+            r.design_failed.is_some(),
+            || r.design_failed.clone().unwrap_or_default(),
+        );
     }
 
     /// At the end of the run: what is still going on.
@@ -295,6 +321,7 @@ impl Conditions {
             (&mut self.lost, &LOST),
             (&mut self.held, &HELD),
             (&mut self.saturated, &SATURATED),
+            (&mut self.design_failed, &DESIGN_FAILED),
         ] {
             for rep in c.finish(t) {
                 let text = Condition::describe(&rep, cause.what, "");
@@ -319,7 +346,7 @@ impl CoSimModel for Controller {
         mbs_fmu::model_info(
             "CableRobotController",
             "Two-degree-of-freedom controller of the planar cable robot: servo-constraint \
-             feedforward, LQR on the Maggi/QR projection (LTI or LTV), descriptor LQR after \
+             feedforward, LQR on the Maggi/QR projection (LTI, LTV, or designed online at every sample), descriptor LQR after \
              Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman \
              filter that uses the cable-force measurements. Samples at t = k Ts, \
              zero-order hold, no direct feedthrough.",
@@ -331,6 +358,7 @@ impl CoSimModel for Controller {
         .log_category(LOG_OBSERVER, "Observer start, restarts and losses, and while the estimate is not valid")
         .log_category(LOG_LIMITS, "Commands clipped to u_s_max or u_l_max: when it starts and when it ends")
         .log_category(LOG_TIMING, "Communication steps that are neither multiples nor divisors of Ts")
+        .log_category(LOG_DESIGN, "The online design (controller = 5) failing at a sample: when it starts and when it ends")
     }
 
     fn declare(t: &mut Table) -> Vars {

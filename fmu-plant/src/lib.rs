@@ -7,6 +7,6 @@
 pub mod plant;
 
 /// The FMU's model type.
-pub type Model = mbs_fmu::MultibodyPlant<plant::CableRobotPlant>;
+pub type Model = mbs_fmu::MultibodyPlant<plant::CableRobotPlant, 6, 2, 3>;
 
 fmi_export::export_fmu!(crate::Model);

@@ -36,14 +36,14 @@ pub struct Noise {
 /// The cable robot as a [`Plant`].
 pub struct CableRobotPlant;
 
-impl Plant for CableRobotPlant {
+impl Plant<6, 2, 3> for CableRobotPlant {
     type Model = CableRobot;
     type Vars = Vars;
     type Extra = Noise;
 
-    const INPUTS: &'static [Quantity] = &INPUTS;
-    const COORDINATES: &'static [Coordinate] = &COORDINATES;
-    const REACTIONS: &'static [Quantity] = &TENSIONS;
+    const INPUTS: [Quantity; 3] = INPUTS;
+    const COORDINATES: [Coordinate; 6] = COORDINATES;
+    const REACTIONS: [Quantity; 2] = TENSIONS;
     const CABLES: bool = true;
 
     fn info() -> ModelInfo {
@@ -104,7 +104,7 @@ impl Plant for CableRobotPlant {
         }
     }
 
-    fn start(store: &Store, vars: &Vars) -> Result<Start<Self>, String> {
+    fn start(store: &Store, vars: &Vars) -> Result<Start<Self, 6, 2, 3>, String> {
         let params = vars.model.read(store, CableRobotParams::default())?;
         let pose = vars.start.read(store, StartPose::default())?;
         let sigmas = vars.sigmas.read(store, SensorSigmas::default())?;
@@ -123,7 +123,7 @@ impl Plant for CableRobotPlant {
         })
     }
 
-    fn write_outputs(store: &mut Store, vars: &Vars, v: &PlantView<Self>) {
+    fn write_outputs(store: &mut Store, vars: &Vars, v: &PlantView<Self, 6, 2, 3>) {
         let p = &v.model.p;
         let exact = sensors::exact_readings(p, v.y, v.yd, &v.rhs.ydd, &v.rhs.lambda).to_array();
         let noisy: [f64; 8] = std::array::from_fn(|i| exact[i] + v.extra.now[i]);

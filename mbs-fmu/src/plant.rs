@@ -22,7 +22,7 @@
 //! - the FMU state: the simulator, the model's extra state and the slack
 //!   bookkeeping, through serde.
 
-use nalgebra::DVector;
+use nalgebra::SVector;
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
@@ -41,40 +41,41 @@ use crate::units::quantity;
 pub use mbs_numerics::quantity::{Coordinate, Quantity};
 
 /// What a plant starts from at `fmi2ExitInitializationMode`.
-pub struct Start<P: Plant> {
+pub struct Start<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> {
     pub model: P::Model,
     /// Consistent coordinates and velocities.
-    pub y: DVector<f64>,
-    pub yd: DVector<f64>,
+    pub y: SVector<f64, NY>,
+    pub yd: SVector<f64, NY>,
     pub extra: P::Extra,
 }
 
 /// What the plant's outputs are written from.
-pub struct PlantView<'a, P: Plant> {
+pub struct PlantView<'a, P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> {
     pub model: &'a P::Model,
     pub t: f64,
-    pub y: &'a DVector<f64>,
-    pub yd: &'a DVector<f64>,
-    pub u: &'a DVector<f64>,
+    pub y: &'a SVector<f64, NY>,
+    pub yd: &'a SVector<f64, NY>,
+    pub u: &'a SVector<f64, NU>,
     /// Accelerations and reaction forces at `(y, y', u)` (Eqs. 9, 19).
-    pub rhs: &'a MaggiRhs<f64>,
+    pub rhs: &'a MaggiRhs<f64, NY, NC>,
     pub extra: &'a P::Extra,
 }
 
-/// What a multibody FMU writes itself.
-pub trait Plant: Sized + Send + 'static {
-    type Model: MultibodyModel + Clone + Send + Serialize + DeserializeOwned + 'static;
+/// What a multibody FMU writes itself, for a model with `NY` coordinates,
+/// `NC` constraints and `NU` inputs.
+pub trait Plant<const NY: usize, const NC: usize, const NU: usize>: Sized + Send + 'static {
+    type Model: MultibodyModel<NY, NC, NU> + Clone + Send + Serialize + DeserializeOwned + 'static;
     /// Handles of the plant's own variables.
     type Vars: Clone + Send + 'static;
     /// State the plant keeps beyond the simulator (e.g. a noise generator).
     type Extra: Clone + Send + Serialize + DeserializeOwned + 'static;
 
     /// The inputs, in the order of the model's input vector `u`.
-    const INPUTS: &'static [Quantity];
+    const INPUTS: [Quantity; NU];
     /// The coordinates `y` with their velocities, in the model's order.
-    const COORDINATES: &'static [Coordinate];
+    const COORDINATES: [Coordinate; NY];
     /// The reaction forces, one per constraint, in the model's order.
-    const REACTIONS: &'static [Quantity];
+    const REACTIONS: [Quantity; NC];
     /// The reaction forces are cable tensions that must stay positive.
     const CABLES: bool;
     /// See [`CoSimModel::STATE_LAYOUT`]; the kit's own layout is added.
@@ -88,10 +89,10 @@ pub trait Plant: Sized + Send + 'static {
 
     /// The model and its consistent start from the parameters; the error
     /// names the parameter.
-    fn start(store: &Store, vars: &Self::Vars) -> Result<Start<Self>, String>;
+    fn start(store: &Store, vars: &Self::Vars) -> Result<Start<Self, NY, NC, NU>, String>;
 
     /// Writes the plant's own outputs.
-    fn write_outputs(store: &mut Store, vars: &Self::Vars, view: &PlantView<Self>);
+    fn write_outputs(store: &mut Store, vars: &Self::Vars, view: &PlantView<Self, NY, NC, NU>);
 
     /// A new communication point was reached (e.g. draw fresh noise).
     fn next_point(_extra: &mut Self::Extra) {}
@@ -126,8 +127,8 @@ pub struct Handles<V> {
 /// What exists once the plant is initialised.
 #[derive(Serialize, Deserialize)]
 #[serde(bound = "")]
-struct Running<P: Plant> {
-    sim: Simulator<P::Model>,
+struct Running<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> {
+    sim: Simulator<P::Model, NY, NC, NU>,
     extra: P::Extra,
     tension_min: f64,
     /// Per cable: slack, reported when it starts and ends.
@@ -136,9 +137,9 @@ struct Running<P: Plant> {
 }
 
 /// A co-simulation model for the multibody plant `P`.
-pub struct MultibodyPlant<P: Plant> {
+pub struct MultibodyPlant<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> {
     vars: Handles<P::Vars>,
-    run: Option<Running<P>>,
+    run: Option<Running<P, NY, NC, NU>>,
 }
 
 /// Category of the slack messages.
@@ -269,13 +270,15 @@ fn read_settings(store: &Store, k: &KitVars) -> Result<SimSettings, String> {
     })
 }
 
-fn inputs(store: &Store, k: &KitVars) -> DVector<f64> {
-    DVector::from_row_slice(store.reals(k.inputs))
+fn inputs<const NU: usize>(store: &Store, k: &KitVars) -> SVector<f64, NU> {
+    SVector::from_column_slice(store.reals(k.inputs))
 }
 
-impl<P: Plant> MultibodyPlant<P> {
+impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize>
+    MultibodyPlant<P, NY, NC, NU>
+{
     /// Build the running plant from the parameters in the store.
-    fn start(&self, store: &Store) -> Result<Running<P>, String> {
+    fn start(&self, store: &Store) -> Result<Running<P, NY, NC, NU>, String> {
         let k = &self.vars.kit;
         let settings = read_settings(store, k)?;
         let tension_min = match k.tension_min {
@@ -313,15 +316,20 @@ impl<P: Plant> MultibodyPlant<P> {
 
     /// Every output, with the accelerations and reaction forces `r` at the
     /// current state and inputs.
-    fn write_with(&self, run: &Running<P>, store: &mut Store, u: &DVector<f64>, r: &MaggiRhs<f64>) {
+    fn write_with(
+        &self,
+        run: &Running<P, NY, NC, NU>,
+        store: &mut Store,
+        u: &SVector<f64, NU>,
+        r: &MaggiRhs<f64, NY, NC>,
+    ) {
         let k = &self.vars.kit;
         let sim = &run.sim;
         store.set_reals(k.y, sim.y.as_slice());
         store.set_reals(k.yd, sim.yd.as_slice());
         store.set_reals(k.reactions, r.lambda.as_slice());
         store.set_real(k.constraint_residual, sim.constraint_residual());
-        let cv = sim.model.constraint_jacobian(&sim.y) * &sim.yd;
-        store.set_real(k.velocity_residual, cv.amax());
+        store.set_real(k.velocity_residual, sim.velocity_residual());
         store.set_real(k.energy, sim.model.energy(&sim.y, &sim.yd));
         store.set_real(k.drive_work, sim.work);
         if let Some(h) = k.cable_slack {
@@ -339,7 +347,7 @@ impl<P: Plant> MultibodyPlant<P> {
         P::write_outputs(store, &self.vars.plant, &view);
     }
 
-    fn write_outputs(&self, run: &Running<P>, store: &mut Store) {
+    fn write_outputs(&self, run: &Running<P, NY, NC, NU>, store: &mut Store) {
         let u = inputs(store, &self.vars.kit);
         let r = run.sim.evaluate(&u);
         self.write_with(run, store, &u, &r);
@@ -347,7 +355,11 @@ impl<P: Plant> MultibodyPlant<P> {
 }
 
 /// Raise `cable_slack` and log each cable's slack episodes.
-fn check_slack<P: Plant>(run: &mut Running<P>, lambda: &DVector<f64>, log: &Logger) {
+fn check_slack<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize>(
+    run: &mut Running<P, NY, NC, NU>,
+    lambda: &SVector<f64, NC>,
+    log: &Logger,
+) {
     if !P::CABLES {
         return;
     }
@@ -372,7 +384,9 @@ fn check_slack<P: Plant>(run: &mut Running<P>, lambda: &DVector<f64>, log: &Logg
     }
 }
 
-impl<P: Plant> CoSimModel for MultibodyPlant<P> {
+impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> CoSimModel
+    for MultibodyPlant<P, NY, NC, NU>
+{
     type Vars = Handles<P::Vars>;
     const STATE_LAYOUT: u32 = 1000 + P::STATE_LAYOUT;
 
@@ -397,7 +411,7 @@ impl<P: Plant> CoSimModel for MultibodyPlant<P> {
             )
         }));
         let plant = P::declare(t, &names);
-        let kit = declare_kit(t, inputs, P::CABLES, P::COORDINATES, P::REACTIONS, &names);
+        let kit = declare_kit(t, inputs, P::CABLES, &P::COORDINATES, &P::REACTIONS, &names);
         Handles { kit, plant }
     }
 
@@ -491,14 +505,15 @@ impl<P: Plant> CoSimModel for MultibodyPlant<P> {
     }
 
     fn load_state(&mut self, r: &mut StateReader) -> Result<(), ModelError> {
-        let run: Option<Running<P>> = r.get()?;
+        // The sizes are fixed by the types; a state of another size does
+        // not deserialise.
+        let run: Option<Running<P, NY, NC, NU>> = r.get()?;
         if let Some(run) = &run {
             let s = &run.sim;
             let finite = s.y.iter().chain(s.yd.iter()).all(|v| v.is_finite())
                 && s.t.is_finite()
                 && s.work.is_finite();
-            let sizes = s.y.len() == P::COORDINATES.len() && s.yd.len() == P::COORDINATES.len();
-            if !(finite && sizes) {
+            if !finite {
                 return Err(ModelError::new(
                     "FMU state: the simulator state is not a finite state of this model",
                 ));

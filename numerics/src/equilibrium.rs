@@ -4,25 +4,23 @@
 //! `q(y, 0) + C^T lambda + B u = 0` (Eq. 1 at rest), `h(y) = z_d` (Eq. 10).
 //! The input found cancels the drives' droop under the static load.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, SVector};
 use num_dual::Dual64;
 
-use crate::dual::jacobian;
+use crate::dual::jacobian_dyn;
 use crate::model::{OutputModel, Scalar};
 
 /// A static equilibrium of the model.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Equilibrium {
-    pub y: DVector<f64>,
-    pub lambda: DVector<f64>,
-    pub u: DVector<f64>,
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Equilibrium<const NY: usize, const NC: usize, const NU: usize> {
+    pub y: SVector<f64, NY>,
+    pub lambda: SVector<f64, NC>,
+    pub u: SVector<f64, NU>,
 }
 
 /// Why no equilibrium was found.
 #[derive(Clone, Debug, PartialEq)]
 pub enum EquilibriumError {
-    /// The number of outputs differs from the number of inputs.
-    NotSquare { outputs: usize, inputs: usize },
     /// Newton's method did not converge (the output may be unreachable).
     NotConverged { residual: f64 },
 }
@@ -30,10 +28,6 @@ pub enum EquilibriumError {
 impl std::fmt::Display for EquilibriumError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            EquilibriumError::NotSquare { outputs, inputs } => write!(
-                f,
-                "{outputs} prescribed outputs but {inputs} inputs: the static problem is not square"
-            ),
             EquilibriumError::NotConverged { residual } => write!(
                 f,
                 "no static equilibrium reaches the reference (residual {residual:e})"
@@ -44,41 +38,44 @@ impl std::fmt::Display for EquilibriumError {
 
 impl std::error::Error for EquilibriumError {}
 
-fn residual<M: OutputModel, T: Scalar>(
+/// `[c(y); q(y, 0) + C^T lambda + B u; h(y) - z_d]` at `w = [y, lambda, u]`
+/// (whose size `NY + NC + NU` is a run-time one here).
+fn residual<M, T, const NY: usize, const NC: usize, const NU: usize>(
     model: &M,
     w: &DVector<T>,
-    z_d: &DVector<f64>,
-) -> DVector<T> {
-    let (ny, nc, nu) = (model.n_coords(), model.n_constraints(), model.n_inputs());
-    let y = w.rows(0, ny).into_owned();
-    let lambda = w.rows(ny, nc).into_owned();
-    let u = w.rows(ny + nc, nu).into_owned();
-    let rest = DVector::zeros(ny);
+    z_d: &SVector<f64, NU>,
+) -> DVector<T>
+where
+    M: OutputModel<NY, NC, NU>,
+    T: Scalar,
+{
+    let y = SVector::<T, NY>::from_column_slice(w.rows(0, NY).as_slice());
+    let lambda = SVector::<T, NC>::from_column_slice(w.rows(NY, NC).as_slice());
+    let u = SVector::<T, NU>::from_column_slice(w.rows(NY + NC, NU).as_slice());
+    let rest = SVector::<T, NY>::zeros();
     let c = model.constraints(&y);
     let force = model.forces(&y, &rest)
         + model.constraint_jacobian(&y).transpose() * lambda
         + model.input_matrix(&y) * u;
     let z = model.outputs(&y) - z_d.map(nalgebra::convert::<f64, T>);
-    let mut r = DVector::zeros(nc + ny + z.len());
-    r.rows_mut(0, nc).copy_from(&c);
-    r.rows_mut(nc, ny).copy_from(&force);
-    r.rows_mut(nc + ny, z.len()).copy_from(&z);
+    let mut r = DVector::zeros(NC + NY + NU);
+    r.rows_mut(0, NC).copy_from(&c);
+    r.rows_mut(NC, NY).copy_from(&force);
+    r.rows_mut(NC + NY, NU).copy_from(&z);
     r
 }
 
-/// Newton's method from `y_guess` (multipliers and inputs start at zero).
-pub fn static_equilibrium<M: OutputModel>(
+/// Newton's method from `y_guess` (multipliers and inputs start from the
+/// least-squares force balance at the guess).
+pub fn static_equilibrium<M, const NY: usize, const NC: usize, const NU: usize>(
     model: &M,
-    z_d: &DVector<f64>,
-    y_guess: &DVector<f64>,
-) -> Result<Equilibrium, EquilibriumError> {
-    let (ny, nc, nu) = (model.n_coords(), model.n_constraints(), model.n_inputs());
-    if model.n_outputs() != nu || z_d.len() != nu {
-        return Err(EquilibriumError::NotSquare {
-            outputs: z_d.len(),
-            inputs: nu,
-        });
-    }
+    z_d: &SVector<f64, NU>,
+    y_guess: &SVector<f64, NY>,
+) -> Result<Equilibrium<NY, NC, NU>, EquilibriumError>
+where
+    M: OutputModel<NY, NC, NU>,
+{
+    let (ny, nc, nu) = (NY, NC, NU);
     let mut w = DVector::zeros(ny + nc + nu);
     w.rows_mut(0, ny).copy_from(y_guess);
     // Start the multipliers and inputs from the least-squares force balance
@@ -89,14 +86,14 @@ pub fn static_equilibrium<M: OutputModel>(
         .copy_from(&model.constraint_jacobian(y_guess).transpose());
     g.view_mut((0, nc), (ny, nu))
         .copy_from(&model.input_matrix(y_guess));
-    let q0 = -model.forces(y_guess, &DVector::zeros(ny));
+    let q0 = -DVector::from_column_slice(model.forces(y_guess, &SVector::zeros()).as_slice());
     if let Ok(lu) = g.svd(true, true).solve(&q0, 1e-12) {
         w.rows_mut(ny, nc + nu).copy_from(&lu);
     }
     let mut res = f64::INFINITY;
     for _ in 0..50 {
         let (r, jac): (DVector<f64>, DMatrix<f64>) =
-            jacobian(|w: &DVector<Dual64>| residual(model, w, z_d), &w);
+            jacobian_dyn(|w: &DVector<Dual64>| residual(model, w, z_d), &w);
         res = r.amax();
         if !res.is_finite() {
             break;
@@ -106,12 +103,12 @@ pub fn static_equilibrium<M: OutputModel>(
         };
         w -= &dw;
         if dw.amax() < 1e-13 * (1.0 + w.amax()) {
-            res = residual::<M, f64>(model, &w, z_d).amax();
+            res = residual::<M, f64, NY, NC, NU>(model, &w, z_d).amax();
             if res < 1e-8 {
                 return Ok(Equilibrium {
-                    y: w.rows(0, ny).into_owned(),
-                    lambda: w.rows(ny, nc).into_owned(),
-                    u: w.rows(ny + nc, nu).into_owned(),
+                    y: SVector::from_column_slice(w.rows(0, ny).as_slice()),
+                    lambda: SVector::from_column_slice(w.rows(ny, nc).as_slice()),
+                    u: SVector::from_column_slice(w.rows(ny + nc, nu).as_slice()),
                 });
             }
         }

@@ -2,8 +2,45 @@
 //! 5(4) pair (Dormand and Prince 1980; Hairer, Nørsett, Wanner, "Solving
 //! Ordinary Differential Equations I", sec. II.5), order 5 with a 4th-order
 //! embedded error estimate, used for the Maggi ODE (Eq. 9).
+//!
+//! The state is any [`OdeState`], e.g. a stack `SVector`, so that a step
+//! allocates nothing.
 
-use nalgebra::DVector;
+use nalgebra::SVector;
+
+/// What the integrators need of a state: in-place linear combinations and
+/// its components, for error norms.
+pub trait OdeState: Clone {
+    /// `self += a x`.
+    fn axpy(&mut self, a: f64, x: &Self);
+    /// `self *= a`.
+    fn scale(&mut self, a: f64);
+    /// The components, in a fixed order.
+    fn values(&self) -> impl Iterator<Item = f64> + '_;
+    /// Number of components.
+    fn dim(&self) -> usize {
+        self.values().count()
+    }
+    /// Whether every component is finite.
+    fn all_finite(&self) -> bool {
+        self.values().all(f64::is_finite)
+    }
+}
+
+impl<const N: usize> OdeState for SVector<f64, N> {
+    fn axpy(&mut self, a: f64, x: &Self) {
+        nalgebra::Matrix::axpy(self, a, x, 1.0);
+    }
+    fn scale(&mut self, a: f64) {
+        self.scale_mut(a);
+    }
+    fn values(&self) -> impl Iterator<Item = f64> + '_ {
+        self.iter().copied()
+    }
+    fn dim(&self) -> usize {
+        N
+    }
+}
 
 /// Step-size controller settings.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -117,15 +154,16 @@ impl Dopri5 {
     }
 
     /// Integrate `x' = f(t, x)` from `t0` to `t1`, landing exactly on `t1`.
-    pub fn integrate<F>(
+    pub fn integrate<S, F>(
         &mut self,
         mut f: F,
         t0: f64,
-        x0: &DVector<f64>,
+        x0: &S,
         t1: f64,
-    ) -> Result<(DVector<f64>, StepStats), IntegrationError>
+    ) -> Result<(S, StepStats), IntegrationError>
     where
-        F: FnMut(f64, &DVector<f64>) -> DVector<f64>,
+        S: OdeState,
+        F: FnMut(f64, &S) -> S,
     {
         let mut stats = StepStats::default();
         let mut t = t0;
@@ -136,7 +174,7 @@ impl Dopri5 {
         }
         let mut k0 = f(t, &x);
         stats.evaluations += 1;
-        if !k0.iter().all(|v| v.is_finite()) {
+        if !k0.all_finite() {
             return Err(IntegrationError::NonFinite { t });
         }
         let mut h = if self.h_next > 0.0 {
@@ -147,6 +185,9 @@ impl Dopri5 {
         h = h.min(self.tol.h_max);
         let mut last_rejected = false;
         let max_steps = 1_000_000;
+        let n = x.dim() as f64;
+        // Stage derivatives, reused from step to step.
+        let mut k: [S; 7] = std::array::from_fn(|_| k0.clone());
         while t < t1 {
             if stats.accepted + stats.rejected > max_steps {
                 return Err(IntegrationError::TooManySteps { t });
@@ -164,45 +205,45 @@ impl Dopri5 {
             if hs <= 1e-14 * t.abs().max(1.0) {
                 return Err(IntegrationError::StepTooSmall { t });
             }
-            let mut k: Vec<DVector<f64>> = Vec::with_capacity(7);
-            k.push(k0.clone());
+            k[0] = k0.clone();
             for s in 1..7 {
                 let mut xs = x.clone();
                 for (j, kj) in k.iter().enumerate().take(s) {
                     let a = A[s][j];
                     if a != 0.0 {
-                        xs.axpy(hs * a, kj, 1.0);
+                        xs.axpy(hs * a, kj);
                     }
                 }
-                let ks = f(t + C[s] * hs, &xs);
+                k[s] = f(t + C[s] * hs, &xs);
                 stats.evaluations += 1;
-                k.push(ks);
             }
             // Stage 7 is evaluated at the 5th-order solution (FSAL).
             let mut x_new = x.clone();
             for (j, kj) in k.iter().enumerate().take(6) {
                 let a = A[6][j];
                 if a != 0.0 {
-                    x_new.axpy(hs * a, kj, 1.0);
+                    x_new.axpy(hs * a, kj);
+                }
+            }
+            let mut e = k[0].clone();
+            e.scale(E[0]);
+            for (j, kj) in k.iter().enumerate().skip(1) {
+                if E[j] != 0.0 {
+                    e.axpy(E[j], kj);
                 }
             }
             let mut err2 = 0.0;
             let mut finite = true;
-            for i in 0..x.len() {
-                let mut e = 0.0;
-                for (j, kj) in k.iter().enumerate() {
-                    e += E[j] * kj[i];
-                }
-                e *= hs;
-                let sc = self.tol.atol + self.tol.rtol * x[i].abs().max(x_new[i].abs());
-                let r = e / sc;
+            for ((ei, xi), xni) in e.values().zip(x.values()).zip(x_new.values()) {
+                let sc = self.tol.atol + self.tol.rtol * xi.abs().max(xni.abs());
+                let r = hs * ei / sc;
                 if !r.is_finite() {
                     finite = false;
                 }
                 err2 += r * r;
             }
             let err = if finite {
-                (err2 / x.len() as f64).sqrt()
+                (err2 / n).sqrt()
             } else {
                 f64::INFINITY
             };
@@ -210,7 +251,7 @@ impl Dopri5 {
                 stats.accepted += 1;
                 t = if last { t1 } else { t + hs };
                 x = x_new;
-                k0 = k.pop().expect("seven stages");
+                k0 = k[6].clone();
                 let fac = if err == 0.0 {
                     5.0
                 } else {
@@ -232,22 +273,22 @@ impl Dopri5 {
             }
         }
         self.h_next = h;
-        if !x.iter().all(|v| v.is_finite()) {
+        if !x.all_finite() {
             return Err(IntegrationError::NonFinite { t });
         }
         Ok((x, stats))
     }
 
     /// Starting step after Hairer, Nørsett, Wanner (II.4), simplified.
-    fn initial_step(&self, x: &DVector<f64>, k0: &DVector<f64>, span: f64) -> f64 {
+    fn initial_step<S: OdeState>(&self, x: &S, k0: &S, span: f64) -> f64 {
         let mut d0 = 0.0;
         let mut d1 = 0.0;
-        for i in 0..x.len() {
-            let sc = self.tol.atol + self.tol.rtol * x[i].abs();
-            d0 += (x[i] / sc).powi(2);
-            d1 += (k0[i] / sc).powi(2);
+        for (xi, ki) in x.values().zip(k0.values()) {
+            let sc = self.tol.atol + self.tol.rtol * xi.abs();
+            d0 += (xi / sc).powi(2);
+            d1 += (ki / sc).powi(2);
         }
-        let n = x.len() as f64;
+        let n = x.dim() as f64;
         let (d0, d1) = ((d0 / n).sqrt(), (d1 / n).sqrt());
         let h = if d0 < 1e-5 || d1 < 1e-5 {
             1e-6
@@ -269,9 +310,14 @@ mod tests {
             atol: 1e-13,
             h_max: 1.0,
         });
-        let x0 = DVector::from_vec(vec![1.0, 0.0]);
+        let x0 = SVector::<f64, 2>::new(1.0, 0.0);
         let (x, stats) = rk
-            .integrate(|_, x| DVector::from_vec(vec![x[1], -x[0]]), 0.0, &x0, 10.0)
+            .integrate(
+                |_, x: &SVector<f64, 2>| SVector::<f64, 2>::new(x[1], -x[0]),
+                0.0,
+                &x0,
+                10.0,
+            )
             .unwrap();
         assert!((x[0] - 10f64.cos()).abs() < 1e-9, "{}", x[0] - 10f64.cos());
         assert!((x[1] + 10f64.sin()).abs() < 1e-9);
@@ -288,8 +334,10 @@ mod tests {
                 h_max: h,
             });
             rk.h_next = h;
-            let x0 = DVector::from_vec(vec![1.0]);
-            let (x, _) = rk.integrate(|t, x| x * t.cos(), 0.0, &x0, 2.0).unwrap();
+            let x0 = SVector::<f64, 1>::new(1.0);
+            let (x, _) = rk
+                .integrate(|t, x: &SVector<f64, 1>| x * t.cos(), 0.0, &x0, 2.0)
+                .unwrap();
             (x[0] - 2f64.sin().exp()).abs()
         };
         let (e1, e2) = (run(0.1), run(0.05));
@@ -300,13 +348,13 @@ mod tests {
     #[test]
     fn lands_exactly_on_end_point_and_reports_nan() {
         let mut rk = Dopri5::new(Tolerances::default());
-        let x0 = DVector::from_vec(vec![0.0]);
+        let x0 = SVector::<f64, 1>::new(0.0);
         let (x, _) = rk
-            .integrate(|_, _| DVector::from_vec(vec![1.0]), 0.0, &x0, 0.0137)
+            .integrate(|_, _| SVector::<f64, 1>::new(1.0), 0.0, &x0, 0.0137)
             .unwrap();
         assert!((x[0] - 0.0137).abs() < 1e-15);
         let err = rk
-            .integrate(|_, _| DVector::from_vec(vec![f64::NAN]), 0.0, &x0, 1.0)
+            .integrate(|_, _| SVector::<f64, 1>::new(f64::NAN), 0.0, &x0, 1.0)
             .unwrap_err();
         assert_eq!(err, IntegrationError::NonFinite { t: 0.0 });
     }

@@ -8,94 +8,140 @@
 //! coordinates `x = T xi`, `T = blockdiag(J, J)`, `J = Q_2` (Eq. 6), the
 //! system is `xi' = T^T A T xi + T^T B u`; a gain `K_t` found there acts on
 //! the redundant state as `K = K_t T^T`, so the weights stay physical.
+//!
+//! Sizes: `NY` coordinates, `NC` constraints, `NU` inputs of the model;
+//! `N = NY - NC`, `NX = 2 NY`, `NT = 2 N`, `NW = NX + NU` (the arguments of
+//! `f(x, u)`), checked at compile time.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, SMatrix, SVector};
 use num_dual::Dual64;
 
-use crate::dual::jacobian;
+use crate::dual::{jacobian, jacobian_dyn};
 use crate::maggi::{self, QrProjection};
 use crate::model::MultibodyModel;
 
 /// `x' = A x + B u` (deviations from the linearisation point).
-#[derive(Clone, Debug, PartialEq)]
-pub struct LinearSystem {
-    pub a: DMatrix<f64>,
-    pub b: DMatrix<f64>,
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinearSystem<const NX: usize, const NU: usize> {
+    pub a: SMatrix<f64, NX, NX>,
+    pub b: SMatrix<f64, NX, NU>,
 }
 
-/// Exact `A = df/dx`, `B = df/du` of Eq. 9 at `x = [y, y']`, `u`, by dual
-/// numbers through the QR decomposition.
-pub fn linearise<M: MultibodyModel>(
+/// Exact `A = df/dx`, `B = df/du` of Eq. 9 at `x = [y, y']`, `u`, by one
+/// pass of vector dual numbers through the QR decomposition.
+pub fn linearise<
+    M,
+    const NY: usize,
+    const NC: usize,
+    const NU: usize,
+    const NX: usize,
+    const NW: usize,
+>(
     model: &M,
-    x: &DVector<f64>,
-    u: &DVector<f64>,
+    x: &SVector<f64, NX>,
+    u: &SVector<f64, NU>,
     baumgarte: f64,
-) -> LinearSystem {
-    let nx = x.len();
-    let nu = u.len();
-    let mut w = DVector::zeros(nx + nu);
-    w.rows_mut(0, nx).copy_from(x);
-    w.rows_mut(nx, nu).copy_from(u);
-    let f = |w: &DVector<Dual64>| {
-        let xd = w.rows(0, nx).into_owned();
-        let ud = w.rows(nx, nu).into_owned();
-        maggi::state_derivative(model, &xd, &ud, baumgarte)
-    };
-    let (_, jac) = jacobian(f, &w);
+) -> LinearSystem<NX, NU>
+where
+    M: MultibodyModel<NY, NC, NU>,
+{
+    const { assert!(NX == 2 * NY && NW == NX + NU, "NX = 2 NY, NW = NX + NU") };
+    let mut w = SVector::<f64, NW>::zeros();
+    w.fixed_rows_mut::<NX>(0).copy_from(x);
+    w.fixed_rows_mut::<NU>(NX).copy_from(u);
+    let (_, jac) = jacobian(
+        |w| {
+            let xd = w.fixed_rows::<NX>(0).into_owned();
+            let ud = w.fixed_rows::<NU>(NX).into_owned();
+            maggi::state_derivative(model, &xd, &ud, baumgarte)
+        },
+        &w,
+    );
     LinearSystem {
-        a: jac.columns(0, nx).into_owned(),
-        b: jac.columns(nx, nu).into_owned(),
+        a: jac.fixed_columns::<NX>(0).into_owned(),
+        b: jac.fixed_columns::<NU>(NX).into_owned(),
     }
 }
 
 /// Tangent basis `J = Q_2` at `y`.
-pub fn tangent_basis<M: MultibodyModel>(model: &M, y: &DVector<f64>) -> DMatrix<f64> {
-    QrProjection::new(&model.constraint_jacobian(y)).j
+pub fn tangent_basis<M, const NY: usize, const NC: usize, const NU: usize, const N: usize>(
+    model: &M,
+    y: &SVector<f64, NY>,
+) -> SMatrix<f64, NY, N>
+where
+    M: MultibodyModel<NY, NC, NU>,
+{
+    QrProjection::new(&model.constraint_jacobian(y)).j::<N>()
+}
+
+/// The orthogonal matrix nearest to the nearly orthogonal `m` (its polar
+/// factor), by the Newton-Schulz iteration `X <- X (3 I - X^T X) / 2`,
+/// which converges quadratically when the singular values of `m` are near 1.
+pub fn polar_factor<const N: usize>(m: &SMatrix<f64, N, N>) -> SMatrix<f64, N, N> {
+    let eye = SMatrix::<f64, N, N>::identity();
+    let mut x = *m;
+    for _ in 0..20 {
+        let defect = x.tr_mul(&x) - eye;
+        if defect.amax() < 1e-15 {
+            break;
+        }
+        x = x * (eye * 1.5 - x.tr_mul(&x) * 0.5);
+    }
+    x
 }
 
 /// Rotate the basis `j` of the tangent space so it is as close as possible
 /// to `j_ref` (orthogonal Procrustes): QR fixes the null-space basis only up
 /// to signs and rotations, and an LTV gain must not jump with it.
-pub fn align_basis(j: &DMatrix<f64>, j_ref: &DMatrix<f64>) -> DMatrix<f64> {
-    let m = j.transpose() * j_ref;
-    let svd = m.svd(true, true);
-    match (svd.u, svd.v_t) {
-        (Some(u), Some(v_t)) => j * (u * v_t),
-        _ => j.clone(),
-    }
+pub fn align_basis<const NY: usize, const N: usize>(
+    j: &SMatrix<f64, NY, N>,
+    j_ref: &SMatrix<f64, NY, N>,
+) -> SMatrix<f64, NY, N> {
+    j * polar_factor(&j.tr_mul(j_ref))
 }
 
 /// `T = blockdiag(J, J)`.
-pub fn tangent_map(j: &DMatrix<f64>) -> DMatrix<f64> {
-    let (ny, n) = j.shape();
-    let mut t = DMatrix::zeros(2 * ny, 2 * n);
-    t.view_mut((0, 0), (ny, n)).copy_from(j);
-    t.view_mut((ny, n), (ny, n)).copy_from(j);
+pub fn tangent_map<const NY: usize, const N: usize, const NX: usize, const NT: usize>(
+    j: &SMatrix<f64, NY, N>,
+) -> SMatrix<f64, NX, NT> {
+    const { assert!(NX == 2 * NY && NT == 2 * N, "T is 2 NY x 2 N") };
+    let mut t = SMatrix::<f64, NX, NT>::zeros();
+    t.fixed_view_mut::<NY, N>(0, 0).copy_from(j);
+    t.fixed_view_mut::<NY, N>(NY, N).copy_from(j);
     t
 }
 
 /// The linear system in tangent coordinates, `T^T A T`, `T^T B`, with `T`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct TangentSystem {
-    pub sys: LinearSystem,
-    pub t: DMatrix<f64>,
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TangentSystem<const NX: usize, const NT: usize, const NU: usize> {
+    pub sys: LinearSystem<NT, NU>,
+    pub t: SMatrix<f64, NX, NT>,
 }
 
 /// Restrict `lin` to the tangent space spanned by `j`.
-pub fn restrict(lin: &LinearSystem, j: &DMatrix<f64>) -> TangentSystem {
-    let t = tangent_map(j);
-    let tt = t.transpose();
+pub fn restrict<
+    const NY: usize,
+    const N: usize,
+    const NX: usize,
+    const NT: usize,
+    const NU: usize,
+>(
+    lin: &LinearSystem<NX, NU>,
+    j: &SMatrix<f64, NY, N>,
+) -> TangentSystem<NX, NT, NU> {
+    let t = tangent_map::<NY, N, NX, NT>(j);
     TangentSystem {
         sys: LinearSystem {
-            a: &tt * &lin.a * &t,
-            b: &tt * &lin.b,
+            a: t.tr_mul(&(lin.a * t)),
+            b: t.tr_mul(&lin.b),
         },
         t,
     }
 }
 
 /// The linearised DAE of paper Eq. 5, `E x' = A x + B u`, with
-/// `x = [y, y', lambda]` (deviations), `E = blockdiag(I, M, 0)`.
+/// `x = [y, y', lambda]` (deviations), `E = blockdiag(I, M, 0)`. Its size
+/// `2 NY + NC` is a run-time one: the descriptor design is made once.
 #[derive(Clone, Debug, PartialEq)]
 pub struct DescriptorSystem {
     pub e: DMatrix<f64>,
@@ -105,15 +151,18 @@ pub struct DescriptorSystem {
 
 /// Linearise Eqs. 1-2 at `(y, y', y'', lambda, u)` by dual numbers:
 /// `y' = v`, `M(y) v' = q(y, v) + C(y)^T lambda + B(y) u`, `0 = c(y)`.
-pub fn linearise_dae<M: MultibodyModel>(
+pub fn linearise_dae<M, const NY: usize, const NC: usize, const NU: usize>(
     model: &M,
-    y: &DVector<f64>,
-    yd: &DVector<f64>,
-    ydd: &DVector<f64>,
-    lambda: &DVector<f64>,
-    u: &DVector<f64>,
-) -> DescriptorSystem {
-    let (ny, nc, nu) = (model.n_coords(), model.n_constraints(), model.n_inputs());
+    y: &SVector<f64, NY>,
+    yd: &SVector<f64, NY>,
+    ydd: &SVector<f64, NY>,
+    lambda: &SVector<f64, NC>,
+    u: &SVector<f64, NU>,
+) -> DescriptorSystem
+where
+    M: MultibodyModel<NY, NC, NU>,
+{
+    let (ny, nc, nu) = (NY, NC, NU);
     let nx = 2 * ny + nc;
     let mut w = DVector::zeros(nx + nu);
     w.rows_mut(0, ny).copy_from(y);
@@ -123,11 +172,11 @@ pub fn linearise_dae<M: MultibodyModel>(
     let acc = ydd.map(Dual64::from_re);
     // Residual of the dynamics, M v' - q - C^T lambda - B u, and of c.
     let f = |w: &DVector<Dual64>| {
-        let yy = w.rows(0, ny).into_owned();
-        let vv = w.rows(ny, ny).into_owned();
-        let ll = w.rows(2 * ny, nc).into_owned();
-        let uu = w.rows(nx, nu).into_owned();
-        let dyn_res = model.mass_matrix(&yy) * &acc
+        let yy = SVector::<Dual64, NY>::from_column_slice(w.rows(0, ny).as_slice());
+        let vv = SVector::<Dual64, NY>::from_column_slice(w.rows(ny, ny).as_slice());
+        let ll = SVector::<Dual64, NC>::from_column_slice(w.rows(2 * ny, nc).as_slice());
+        let uu = SVector::<Dual64, NU>::from_column_slice(w.rows(nx, nu).as_slice());
+        let dyn_res = model.mass_matrix(&yy) * acc
             - model.forces(&yy, &vv)
             - model.constraint_jacobian(&yy).transpose() * ll
             - model.input_matrix(&yy) * uu;
@@ -136,7 +185,7 @@ pub fn linearise_dae<M: MultibodyModel>(
         r.rows_mut(ny, nc).copy_from(&model.constraints(&yy));
         r
     };
-    let (_, jac) = jacobian(f, &w);
+    let (_, jac) = jacobian_dyn(f, &w);
     let mut e = DMatrix::zeros(nx, nx);
     let mut a = DMatrix::zeros(nx, nx);
     let mut b = DMatrix::zeros(nx, nu);

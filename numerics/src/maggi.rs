@@ -1,79 +1,109 @@
 //! Maggi's formulation with a QR decomposition of the constraint Jacobian
 //! (paper Eqs. 6-9, after Kim and Vanderploeg 1986) and the reaction forces
-//! of Eq. 19.
+//! of Eq. 19, on stack matrices.
 //!
 //! `C^T = Q R = [Q_1 Q_2] [R_1; 0]`; `J = Q_2` spans the tangent space of the
 //! constraint manifold, so `J^T C^T lambda = 0` and the multipliers drop out.
+//!
+//! The projected mass matrix `J^T M J` of Eq. 9 is the trailing block of
+//! `Q^T M Q`. It is factorised in place inside the full `NY x NY` matrix,
+//! whose leading `NC` rows and columns are set to the identity, so that no
+//! size derived from the model's (`N = NY - NC`) appears in a type here.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{Const, SMatrix, SVector};
 
+use crate::linalg::{CholeskyFactor, HouseholderQr};
 use crate::model::{cst, MultibodyModel, Scalar};
 
 /// The QR split of `C^T` (Eq. 6).
 #[derive(Clone, Debug)]
-pub struct QrProjection<T: Scalar> {
-    /// Orthonormal basis of the column space of `C^T` ((n + n_c) x n_c).
-    pub q1: DMatrix<T>,
-    /// Upper triangular factor (n_c x n_c).
-    pub r1: DMatrix<T>,
-    /// `J = Q_2`, orthonormal basis of the tangent space ((n + n_c) x n).
-    pub j: DMatrix<T>,
+pub struct QrProjection<T: Scalar, const NY: usize, const NC: usize> {
+    qr: HouseholderQr<Const<NY>, Const<NC>, T>,
+    /// `Q = [Q_1 Q_2]`: `Q_1` (first `NC` columns) spans the constraint
+    /// directions, `J = Q_2` the tangent space.
+    pub q: SMatrix<T, NY, NY>,
 }
 
-impl<T: Scalar> QrProjection<T> {
-    /// Householder QR of `C^T`; the full `Q` comes from applying the
-    /// reflectors to the identity, since nalgebra returns only the thin factor.
-    pub fn new(c: &DMatrix<T>) -> Self {
-        let (nc, ny) = c.shape();
-        if nc == 0 {
-            // An ODE model: the whole space is tangent.
-            return Self {
-                q1: DMatrix::zeros(ny, 0),
-                r1: DMatrix::zeros(0, 0),
-                j: DMatrix::identity(ny, ny),
-            };
-        }
-        let qr = c.transpose().qr();
-        let mut qt = DMatrix::<T>::identity(ny, ny);
-        qr.q_tr_mul(&mut qt);
-        let q = qt.transpose();
-        let r1 = qr.r();
-        Self {
-            q1: q.columns(0, nc).into_owned(),
-            r1,
-            j: q.columns(nc, ny - nc).into_owned(),
-        }
+impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
+    /// Householder QR of `C^T` with the full orthogonal factor.
+    pub fn new(c: &SMatrix<T, NC, NY>) -> Self {
+        let qr = HouseholderQr::new(c.transpose());
+        let q = qr.q();
+        Self { qr, q }
+    }
+
+    /// `Q_1`, an orthonormal basis of the constraint directions.
+    pub fn q1(&self) -> SMatrix<T, NY, NC> {
+        self.q.fixed_columns::<NC>(0).into_owned()
+    }
+
+    /// `J = Q_2`, an orthonormal basis of the tangent space (`N = NY - NC`).
+    pub fn j<const N: usize>(&self) -> SMatrix<T, NY, N> {
+        const { assert!(N + NC == NY, "J has NY - NC columns") };
+        self.q.fixed_columns::<N>(NC).into_owned()
+    }
+
+    /// `R_1` (upper triangular).
+    pub fn r1(&self) -> SMatrix<T, NC, NC> {
+        self.qr.r1()
     }
 
     /// `-Q_1 R_1^{-T} v`, the minimum-norm `x` with `C x = -v` (the `beta`,
-    /// `gamma` of Eq. 9).
-    pub fn min_norm(&self, v: &DVector<T>) -> DVector<T> {
-        let w = self
-            .r1
-            .transpose()
-            .solve_lower_triangular(v)
-            .unwrap_or_else(|| DVector::from_element(v.len(), cst(f64::NAN)));
-        -(&self.q1 * w)
+    /// `gamma` of Eq. 9); NaN when `C` has lost rank.
+    pub fn min_norm(&self, v: &SVector<T, NC>) -> SVector<T, NY> {
+        let mut w = *v;
+        if !self.qr.solve_r1_transpose_mut(&mut w) {
+            return SVector::from_element(cst(f64::NAN));
+        }
+        -(self.q.fixed_columns::<NC>(0) * w)
     }
 
     /// `R_1^{-1} Q_1^T v` (the left inverse of `C^T` used in Eq. 19).
-    pub fn reaction(&self, v: &DVector<T>) -> DVector<T> {
-        let w = self.q1.transpose() * v;
-        self.r1
-            .solve_upper_triangular(&w)
-            .unwrap_or_else(|| DVector::from_element(w.len(), cst(f64::NAN)))
+    pub fn reaction(&self, v: &SVector<T, NY>) -> SVector<T, NC> {
+        let mut w = self.q.fixed_columns::<NC>(0).tr_mul(v);
+        if !self.qr.solve_r1_mut(&mut w) {
+            return SVector::from_element(cst(f64::NAN));
+        }
+        w
+    }
+
+    /// `J J^T v = v - Q_1 Q_1^T v`, the tangent part of `v`.
+    pub fn tangent_part(&self, v: &SVector<T, NY>) -> SVector<T, NY> {
+        let q1 = self.q.fixed_columns::<NC>(0);
+        v - q1 * q1.tr_mul(v)
+    }
+
+    /// The solution `a` of `J^T K J a = J^T r` as `J a`, for a symmetric
+    /// positive definite `K` (Eq. 9 with `K = M`); NaN if `J^T K J` is not
+    /// positive definite.
+    pub fn solve_tangent(&self, k: &SMatrix<T, NY, NY>, r: &SVector<T, NY>) -> SVector<T, NY> {
+        let mut z = self.q.tr_mul(&(k * self.q));
+        let mut w = self.q.tr_mul(r);
+        for i in 0..NC {
+            z.row_mut(i).fill(T::zero());
+            z.column_mut(i).fill(T::zero());
+            z[(i, i)] = T::one();
+            w[i] = T::zero();
+        }
+        match CholeskyFactor::new(&z) {
+            Some(ch) => {
+                ch.solve_mut(&mut w);
+                self.q * w
+            }
+            None => SVector::from_element(cst(f64::NAN)),
+        }
     }
 }
 
 /// Right-hand side of Eq. 9 with its by-products.
-#[derive(Clone, Debug)]
-pub struct MaggiRhs<T: Scalar> {
+#[derive(Clone, Copy, Debug)]
+pub struct MaggiRhs<T: Scalar, const NY: usize, const NC: usize> {
     /// `J J^T y' + beta`.
-    pub yd: DVector<T>,
+    pub yd: SVector<T, NY>,
     /// `y''`.
-    pub ydd: DVector<T>,
+    pub ydd: SVector<T, NY>,
     /// Reaction forces `lambda` (Eq. 19), the cable tensions for the robot.
-    pub lambda: DVector<T>,
+    pub lambda: SVector<T, NC>,
 }
 
 /// Evaluate Eq. 9 (and Eq. 19) at `(y, y', u)`.
@@ -81,65 +111,74 @@ pub struct MaggiRhs<T: Scalar> {
 /// `baumgarte` is the rate `alpha` (1/s) of an optional Baumgarte term: with
 /// `alpha > 0` the position residual decays like `c' = -alpha c` and the
 /// velocity residual like `(C y')' = -alpha C y'`; `alpha = 0` is plain Eq. 9.
-pub fn rhs<M: MultibodyModel, T: Scalar>(
+pub fn rhs<M, T, const NY: usize, const NC: usize, const NU: usize>(
     model: &M,
-    y: &DVector<T>,
-    yd: &DVector<T>,
-    u: &DVector<T>,
+    y: &SVector<T, NY>,
+    yd: &SVector<T, NY>,
+    u: &SVector<T, NU>,
     baumgarte: f64,
-) -> MaggiRhs<T> {
+) -> MaggiRhs<T, NY, NC>
+where
+    M: MultibodyModel<NY, NC, NU>,
+    T: Scalar,
+{
     let c = model.constraint_jacobian(y);
     let qr = QrProjection::new(&c);
     let mut ctt = model.convective(y, yd);
-    let mut ct = DVector::<T>::zeros(model.n_constraints());
+    let mut ct = SVector::<T, NC>::zeros();
     if baumgarte > 0.0 {
         let alpha: T = cst(baumgarte);
-        ctt += (&c * yd) * alpha;
+        ctt += (c * yd) * alpha;
         ct += model.constraints(y) * alpha;
     }
     let beta = qr.min_norm(&ct);
     let gamma = qr.min_norm(&ctt);
     let m = model.mass_matrix(y);
     let f = model.forces(y, yd) + model.input_matrix(y) * u;
-    let jt = qr.j.transpose();
-    let jmj = &jt * &m * &qr.j;
-    let rhs_t = &jt * (&f - &m * &gamma);
-    let acc_t = jmj
-        .lu()
-        .solve(&rhs_t)
-        .unwrap_or_else(|| DVector::from_element(rhs_t.len(), cst(f64::NAN)));
-    let ydd = &qr.j * acc_t + gamma;
-    let lambda = qr.reaction(&(&m * &ydd - &f));
-    let yd_proj = &qr.j * (&jt * yd) + beta;
+    let ydd = qr.solve_tangent(&m, &(f - m * gamma)) + gamma;
+    let lambda = qr.reaction(&(m * ydd - f));
     MaggiRhs {
-        yd: yd_proj,
+        yd: qr.tangent_part(yd) + beta,
         ydd,
         lambda,
     }
 }
 
-/// Split a first-order state `x = [y, y']`.
-pub fn split<T: Scalar>(x: &DVector<T>) -> (DVector<T>, DVector<T>) {
-    let n = x.len() / 2;
-    (x.rows(0, n).into_owned(), x.rows(n, n).into_owned())
+/// Split a first-order state `x = [y, y']` (`NX = 2 NY`).
+pub fn split<T: Scalar, const NY: usize, const NX: usize>(
+    x: &SVector<T, NX>,
+) -> (SVector<T, NY>, SVector<T, NY>) {
+    const { assert!(NX == 2 * NY, "x = [y, y'] has 2 NY entries") };
+    (
+        x.fixed_rows::<NY>(0).into_owned(),
+        x.fixed_rows::<NY>(NY).into_owned(),
+    )
 }
 
-/// Join `[y, y']` into a first-order state.
-pub fn join<T: Scalar>(y: &DVector<T>, yd: &DVector<T>) -> DVector<T> {
-    let mut x = DVector::zeros(y.len() + yd.len());
-    x.rows_mut(0, y.len()).copy_from(y);
-    x.rows_mut(y.len(), yd.len()).copy_from(yd);
+/// Join `[y, y']` into a first-order state (`NX = 2 NY`).
+pub fn join<T: Scalar, const NY: usize, const NX: usize>(
+    y: &SVector<T, NY>,
+    yd: &SVector<T, NY>,
+) -> SVector<T, NX> {
+    const { assert!(NX == 2 * NY, "x = [y, y'] has 2 NY entries") };
+    let mut x = SVector::<T, NX>::zeros();
+    x.fixed_rows_mut::<NY>(0).copy_from(y);
+    x.fixed_rows_mut::<NY>(NY).copy_from(yd);
     x
 }
 
 /// The first-order ODE `x' = f(x, u)` of Eq. 9 with `x = [y, y']`.
-pub fn state_derivative<M: MultibodyModel, T: Scalar>(
+pub fn state_derivative<M, T, const NY: usize, const NC: usize, const NU: usize, const NX: usize>(
     model: &M,
-    x: &DVector<T>,
-    u: &DVector<T>,
+    x: &SVector<T, NX>,
+    u: &SVector<T, NU>,
     baumgarte: f64,
-) -> DVector<T> {
-    let (y, yd) = split(x);
+) -> SVector<T, NX>
+where
+    M: MultibodyModel<NY, NC, NU>,
+    T: Scalar,
+{
+    let (y, yd) = split::<T, NY, NX>(x);
     let r = rhs(model, &y, &yd, u, baumgarte);
     join(&r.yd, &r.ydd)
 }
@@ -165,12 +204,15 @@ impl std::fmt::Display for ProjectionError {
 /// Project positions onto `c(y) = 0` (Gauss-Newton with the minimum-norm
 /// correction) and velocities onto `C y' = 0`, as done at the end of every
 /// integration step to remove drift.
-pub fn project_onto_manifold<M: MultibodyModel>(
+pub fn project_onto_manifold<M, const NY: usize, const NC: usize, const NU: usize>(
     model: &M,
-    y: &mut DVector<f64>,
-    yd: &mut DVector<f64>,
+    y: &mut SVector<f64, NY>,
+    yd: &mut SVector<f64, NY>,
     tol: f64,
-) -> Result<(), ProjectionError> {
+) -> Result<(), ProjectionError>
+where
+    M: MultibodyModel<NY, NC, NU>,
+{
     let mut res = f64::INFINITY;
     for _ in 0..20 {
         let c = model.constraints(y);
@@ -178,15 +220,73 @@ pub fn project_onto_manifold<M: MultibodyModel>(
         if !res.is_finite() {
             break;
         }
+        let qr = QrProjection::new(&model.constraint_jacobian(y));
         // Relative to the coordinates' size: round-off limits |c| to that.
         if res <= tol * (1.0 + y.amax()) {
-            let qr = QrProjection::new(&model.constraint_jacobian(y));
-            let v = &qr.q1.transpose() * &*yd;
-            *yd -= &qr.q1 * v;
+            *yd = qr.tangent_part(yd);
             return Ok(());
         }
-        let qr = QrProjection::new(&model.constraint_jacobian(y));
         *y += qr.min_norm(&c);
     }
     Err(ProjectionError::NotConverged { residual: res })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A point mass on a rod of length 2 about the origin, y = [x, z].
+    struct Rod;
+
+    impl MultibodyModel<2, 1, 1> for Rod {
+        fn mass_matrix<T: Scalar>(&self, _y: &SVector<T, 2>) -> SMatrix<T, 2, 2> {
+            SMatrix::identity() * cst::<T>(3.0)
+        }
+        fn forces<T: Scalar>(&self, _y: &SVector<T, 2>, _yd: &SVector<T, 2>) -> SVector<T, 2> {
+            SVector::<T, 2>::new(T::zero(), cst(3.0 * 9.81))
+        }
+        fn input_matrix<T: Scalar>(&self, _y: &SVector<T, 2>) -> SMatrix<T, 2, 1> {
+            SMatrix::<T, 2, 1>::new(T::one(), T::zero())
+        }
+        fn constraints<T: Scalar>(&self, y: &SVector<T, 2>) -> SVector<T, 1> {
+            SVector::<T, 1>::new((y[0] * y[0] + y[1] * y[1] - cst(4.0)) * cst(0.5))
+        }
+        fn constraint_jacobian<T: Scalar>(&self, y: &SVector<T, 2>) -> SMatrix<T, 1, 2> {
+            SMatrix::<T, 1, 2>::new(y[0], y[1])
+        }
+        fn convective<T: Scalar>(&self, _y: &SVector<T, 2>, yd: &SVector<T, 2>) -> SVector<T, 1> {
+            SVector::<T, 1>::new(yd[0] * yd[0] + yd[1] * yd[1])
+        }
+    }
+
+    #[test]
+    fn pendulum_acceleration_and_rod_force_in_closed_form() {
+        // At angle phi from the vertical with rate w: tangential
+        // acceleration -g sin(phi), centripetal w^2 l, rod force
+        // m (g cos(phi) + w^2 l) along the rod (lambda = -that / l with
+        // c = (x^2 + z^2 - l^2) / 2).
+        let (l, phi, w, m, g) = (2.0_f64, 0.3_f64, 0.7_f64, 3.0, 9.81);
+        let y = SVector::<f64, 2>::new(l * phi.sin(), l * phi.cos());
+        let yd = SVector::<f64, 2>::new(l * w * phi.cos(), -l * w * phi.sin());
+        let r = rhs(&Rod, &y, &yd, &SVector::<f64, 1>::zeros(), 0.0);
+        let tangent = SVector::<f64, 2>::new(phi.cos(), -phi.sin());
+        let radial = y / l;
+        assert!((r.ydd.dot(&tangent) + g * phi.sin()).abs() < 1e-12);
+        assert!((r.ydd.dot(&radial) + w * w * l).abs() < 1e-12);
+        let tension = m * (g * phi.cos() + w * w * l);
+        assert!((r.lambda[0] + tension / l).abs() < 1e-10, "{}", r.lambda[0]);
+        // On the manifold the velocity is unchanged by the projection.
+        assert!((r.yd - yd).amax() < 1e-14);
+        let j = QrProjection::new(&Rod.constraint_jacobian(&y)).j::<1>();
+        assert!((j.column(0).dot(&radial)).abs() < 1e-14);
+    }
+
+    #[test]
+    fn projection_returns_to_the_constraints() {
+        let mut y = SVector::<f64, 2>::new(1.3, 1.7);
+        let mut yd = SVector::<f64, 2>::new(0.4, -0.2);
+        project_onto_manifold(&Rod, &mut y, &mut yd, 1e-13).unwrap();
+        assert!((y.norm() - 2.0).abs() < 1e-12);
+        assert!(y.dot(&yd).abs() < 1e-14);
+    }
 }

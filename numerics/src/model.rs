@@ -2,12 +2,21 @@
 //!
 //! `M(y) y'' = q(y, y') + C(y)^T lambda + B(y) u`, `c(y) = 0`, `C = dc/dy`.
 //!
-//! Every method is generic over the scalar so that the same equations run in
-//! `f64` for simulation and in dual numbers for exact derivatives
-//! (linearisation, Jacobian checks). Constraints are scleronomic (no explicit
-//! time), so in Eqs. 7-8 `c_t = 0` and `c_tt = Cdot y'`, the convective term.
+//! A model has a fixed number of coordinates `NY = n + n_c`, constraints
+//! `NC` and inputs `NU`, the const parameters of the trait, so that every
+//! vector and matrix of the numerics is a stack `SVector`/`SMatrix`: no heap
+//! allocation in a simulation or filter step. Sizes derived from them (the
+//! `N = NY - NC` degrees of freedom, the `2 NY` first-order state, the `2 N`
+//! tangent coordinates) are further const parameters of the routines that
+//! need them, checked at compile time ([`check_sizes`]).
+//!
+//! Every method is generic over the scalar so that the same equations run
+//! in `f64` for simulation and in dual numbers for exact derivatives
+//! (linearisation, Jacobian checks). Constraints are scleronomic (no
+//! explicit time), so in Eqs. 7-8 `c_t = 0` and `c_tt = Cdot y'`, the
+//! convective term.
 
-use nalgebra::{DMatrix, DVector, RealField};
+use nalgebra::{RealField, SMatrix, SVector};
 
 /// Scalar the model equations are written in: `f64`, or a dual number.
 pub trait Scalar: RealField + Copy {}
@@ -19,46 +28,52 @@ pub fn cst<T: Scalar>(v: f64) -> T {
     nalgebra::convert(v)
 }
 
-/// A holonomic multibody system in redundant coordinates.
-pub trait MultibodyModel {
-    /// Number of redundant coordinates, `n + n_c`.
-    fn n_coords(&self) -> usize;
-    /// Number of constraints `n_c`.
-    fn n_constraints(&self) -> usize;
-    /// Number of inputs `m`.
-    fn n_inputs(&self) -> usize;
-    /// Degrees of freedom `n`.
-    fn dof(&self) -> usize {
-        self.n_coords() - self.n_constraints()
-    }
-
+/// A holonomic multibody system with `NY` redundant coordinates, `NC`
+/// constraints and `NU` inputs.
+pub trait MultibodyModel<const NY: usize, const NC: usize, const NU: usize> {
     /// Mass matrix `M(y)`.
-    fn mass_matrix<T: Scalar>(&self, y: &DVector<T>) -> DMatrix<T>;
+    fn mass_matrix<T: Scalar>(&self, y: &SVector<T, NY>) -> SMatrix<T, NY, NY>;
     /// Generalised applied forces `q(y, y')` (gravity, damping, drive loops).
-    fn forces<T: Scalar>(&self, y: &DVector<T>, yd: &DVector<T>) -> DVector<T>;
+    fn forces<T: Scalar>(&self, y: &SVector<T, NY>, yd: &SVector<T, NY>) -> SVector<T, NY>;
     /// Input map `B(y)`.
-    fn input_matrix<T: Scalar>(&self, y: &DVector<T>) -> DMatrix<T>;
+    fn input_matrix<T: Scalar>(&self, y: &SVector<T, NY>) -> SMatrix<T, NY, NU>;
     /// Constraints `c(y)` (Eq. 2).
-    fn constraints<T: Scalar>(&self, y: &DVector<T>) -> DVector<T>;
+    fn constraints<T: Scalar>(&self, y: &SVector<T, NY>) -> SVector<T, NC>;
     /// Constraint Jacobian `C(y) = dc/dy` (Eq. 3).
-    fn constraint_jacobian<T: Scalar>(&self, y: &DVector<T>) -> DMatrix<T>;
+    fn constraint_jacobian<T: Scalar>(&self, y: &SVector<T, NY>) -> SMatrix<T, NC, NY>;
     /// Convective term `Cdot(y, y') y'` (the `c_tt` of Eq. 8).
-    fn convective<T: Scalar>(&self, y: &DVector<T>, yd: &DVector<T>) -> DVector<T>;
+    fn convective<T: Scalar>(&self, y: &SVector<T, NY>, yd: &SVector<T, NY>) -> SVector<T, NC>;
 
     /// Kinetic plus potential energy; used for energy-balance checks.
-    fn energy(&self, y: &DVector<f64>, yd: &DVector<f64>) -> f64 {
+    fn energy(&self, y: &SVector<f64, NY>, yd: &SVector<f64, NY>) -> f64 {
         0.5 * yd.dot(&(self.mass_matrix(y) * yd))
     }
     /// Power the actuators feed into the system at `(y, y', u)`.
-    fn actuator_power(&self, _y: &DVector<f64>, _yd: &DVector<f64>, _u: &DVector<f64>) -> f64 {
+    fn actuator_power(
+        &self,
+        _y: &SVector<f64, NY>,
+        _yd: &SVector<f64, NY>,
+        _u: &SVector<f64, NU>,
+    ) -> f64 {
         0.0
     }
 }
 
-/// A model with a controlled output `z = h(y)` (paper Eq. 4).
-pub trait OutputModel: MultibodyModel {
-    /// Number of outputs (equal to the number of inputs for the inverse model).
-    fn n_outputs(&self) -> usize;
+/// A model with as many controlled outputs `z = h(y)` (paper Eq. 4) as
+/// inputs, the square case of the inverse model and the static equilibria.
+pub trait OutputModel<const NY: usize, const NC: usize, const NU: usize>:
+    MultibodyModel<NY, NC, NU>
+{
     /// `z = h(y)`.
-    fn outputs<T: Scalar>(&self, y: &DVector<T>) -> DVector<T>;
+    fn outputs<T: Scalar>(&self, y: &SVector<T, NY>) -> SVector<T, NU>;
+}
+
+/// Compile-time check of the sizes a routine derives from a model's: `N`
+/// degrees of freedom, `NX = 2 NY` first-order states, `NT = 2 N` tangent
+/// coordinates. Used as `const { check_sizes(NY, NC, N, NX, NT) }`.
+pub const fn check_sizes(ny: usize, nc: usize, n: usize, nx: usize, nt: usize) {
+    assert!(nc <= ny, "more constraints than coordinates");
+    assert!(n + nc == ny, "N must be NY - NC");
+    assert!(nx == 2 * ny, "NX must be 2 NY");
+    assert!(nt == 2 * n, "NT must be 2 N");
 }

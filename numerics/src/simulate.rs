@@ -2,16 +2,19 @@
 //! (Eq. 9): an error-controlled Runge-Kutta step on `[y, y']`, then
 //! projection of positions and velocities onto the constraint manifold.
 //! The actuators' work is integrated alongside as a quadrature state so
-//! energy balances can be checked.
+//! energy balances can be checked. Everything lives on the stack.
 
-use nalgebra::DVector;
+use std::marker::PhantomData;
 
-use crate::integrate::{Dopri5, IntegrationError, StepStats, Tolerances};
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+
+use crate::integrate::{Dopri5, IntegrationError, OdeState, StepStats, Tolerances};
 use crate::maggi::{self, MaggiRhs, ProjectionError};
 use crate::model::MultibodyModel;
 
 /// Settings of the simulator.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SimSettings {
     pub tol: Tolerances,
     /// Baumgarte rate (1/s); 0 switches it off.
@@ -48,27 +51,64 @@ impl std::fmt::Display for SimError {
 
 impl std::error::Error for SimError {}
 
+/// `[y, y', work]`, what the integrator advances.
+#[derive(Clone, Copy, Debug)]
+struct WithWork<const NY: usize> {
+    y: SVector<f64, NY>,
+    yd: SVector<f64, NY>,
+    work: f64,
+}
+
+impl<const NY: usize> OdeState for WithWork<NY> {
+    fn axpy(&mut self, a: f64, x: &Self) {
+        self.y.axpy(a, &x.y, 1.0);
+        self.yd.axpy(a, &x.yd, 1.0);
+        self.work += a * x.work;
+    }
+    fn scale(&mut self, a: f64) {
+        self.y.scale_mut(a);
+        self.yd.scale_mut(a);
+        self.work *= a;
+    }
+    fn values(&self) -> impl Iterator<Item = f64> + '_ {
+        self.y
+            .iter()
+            .chain(self.yd.iter())
+            .copied()
+            .chain(std::iter::once(self.work))
+    }
+    fn dim(&self) -> usize {
+        2 * NY + 1
+    }
+}
+
 /// State of a running simulation (serialisable when the model is).
-#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct Simulator<M: MultibodyModel> {
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(bound(serialize = "M: Serialize", deserialize = "M: Deserialize<'de>"))]
+pub struct Simulator<M, const NY: usize, const NC: usize, const NU: usize> {
     pub model: M,
     pub settings: SimSettings,
     pub t: f64,
-    pub y: DVector<f64>,
-    pub yd: DVector<f64>,
+    pub y: SVector<f64, NY>,
+    pub yd: SVector<f64, NY>,
     /// Work done by the actuators since the start (J).
     pub work: f64,
     pub integrator: Dopri5,
+    #[serde(skip)]
+    sizes: PhantomData<([(); NC], [(); NU])>,
 }
 
-impl<M: MultibodyModel> Simulator<M> {
+impl<M, const NY: usize, const NC: usize, const NU: usize> Simulator<M, NY, NC, NU>
+where
+    M: MultibodyModel<NY, NC, NU>,
+{
     /// Start at a consistent `(y, y')`.
     pub fn new(
         model: M,
         settings: SimSettings,
         t0: f64,
-        y: DVector<f64>,
-        yd: DVector<f64>,
+        y: SVector<f64, NY>,
+        yd: SVector<f64, NY>,
     ) -> Self {
         Self {
             model,
@@ -78,50 +118,55 @@ impl<M: MultibodyModel> Simulator<M> {
             yd,
             work: 0.0,
             integrator: Dopri5::new(settings.tol),
+            sizes: PhantomData,
         }
     }
 
-    /// Advance by `h` with the input `u` held constant.
-    pub fn advance(&mut self, u: &DVector<f64>, h: f64) -> Result<StepStats, SimError> {
-        let n = self.y.len();
-        let mut x = DVector::zeros(2 * n + 1);
-        x.rows_mut(0, n).copy_from(&self.y);
-        x.rows_mut(n, n).copy_from(&self.yd);
-        x[2 * n] = self.work;
+    /// Advance by `h` with the input `u` held constant; the state is left
+    /// untouched when the step fails.
+    pub fn advance(&mut self, u: &SVector<f64, NU>, h: f64) -> Result<StepStats, SimError> {
+        let x = WithWork {
+            y: self.y,
+            yd: self.yd,
+            work: self.work,
+        };
         let model = &self.model;
         let alpha = self.settings.baumgarte;
-        let f = |_t: f64, x: &DVector<f64>| {
-            let y = x.rows(0, n).into_owned();
-            let yd = x.rows(n, n).into_owned();
-            let r = maggi::rhs(model, &y, &yd, u, alpha);
-            let mut dx = DVector::zeros(2 * n + 1);
-            dx.rows_mut(0, n).copy_from(&r.yd);
-            dx.rows_mut(n, n).copy_from(&r.ydd);
-            dx[2 * n] = model.actuator_power(&y, &yd, u);
-            dx
+        let f = |_t: f64, x: &WithWork<NY>| {
+            let r = maggi::rhs(model, &x.y, &x.yd, u, alpha);
+            WithWork {
+                y: r.yd,
+                yd: r.ydd,
+                work: model.actuator_power(&x.y, &x.yd, u),
+            }
         };
-        let (x1, stats) = self
-            .integrator
+        let mut integrator = self.integrator.clone();
+        let (x1, stats) = integrator
             .integrate(f, self.t, &x, self.t + h)
             .map_err(SimError::Integration)?;
-        let mut y = x1.rows(0, n).into_owned();
-        let mut yd = x1.rows(n, n).into_owned();
+        let (mut y, mut yd) = (x1.y, x1.yd);
         maggi::project_onto_manifold(&self.model, &mut y, &mut yd, self.settings.projection_tol)
             .map_err(SimError::Projection)?;
+        self.integrator = integrator;
         self.y = y;
         self.yd = yd;
-        self.work = x1[2 * n];
+        self.work = x1.work;
         self.t += h;
         Ok(stats)
     }
 
     /// Accelerations and reaction forces at the current state under `u`.
-    pub fn evaluate(&self, u: &DVector<f64>) -> MaggiRhs<f64> {
+    pub fn evaluate(&self, u: &SVector<f64, NU>) -> MaggiRhs<f64, NY, NC> {
         maggi::rhs(&self.model, &self.y, &self.yd, u, self.settings.baumgarte)
     }
 
     /// Largest `|c_i(y)|`.
     pub fn constraint_residual(&self) -> f64 {
         self.model.constraints(&self.y).amax()
+    }
+
+    /// Largest `|(C y')_i|`.
+    pub fn velocity_residual(&self) -> f64 {
+        (self.model.constraint_jacobian(&self.y) * self.yd).amax()
     }
 }

@@ -3,10 +3,7 @@
 //! thread around CARE solves (cold and warm), a Lyapunov solve, a DRE
 //! interval, a QR and a Cholesky factorisation on `SMatrix` inputs.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::sync::atomic::{AtomicUsize, Ordering};
-
+use alloc_count::{allocations, installed, CountingAllocator};
 use mbs_numerics::linalg::{CholeskyFactor, HouseholderQr};
 use mbs_numerics::riccati::{
     care, care_warm, dre_step_back, matrix_sign, solve_lyapunov, CareOptions, CareStart,
@@ -14,46 +11,8 @@ use mbs_numerics::riccati::{
 };
 use nalgebra::{SMatrix, SVector};
 
-struct CountingAllocator;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-thread_local! {
-    // `const` initialisation and no destructor: reading it never allocates.
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-}
-
-unsafe impl GlobalAlloc for CountingAllocator {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        if COUNTING.with(Cell::get) {
-            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        }
-        unsafe { System.alloc(layout) }
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        if COUNTING.with(Cell::get) {
-            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        }
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
 #[global_allocator]
 static GLOBAL: CountingAllocator = CountingAllocator;
-
-/// Heap allocations made by `f` on this thread.
-fn allocations<T>(f: impl FnOnce() -> T) -> (T, usize) {
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
-    COUNTING.with(|c| c.set(true));
-    let out = f();
-    COUNTING.with(|c| c.set(false));
-    (out, ALLOCATIONS.load(Ordering::Relaxed) - before)
-}
 
 fn uniform(state: &mut u64) -> f64 {
     *state ^= *state << 13;
@@ -64,6 +23,7 @@ fn uniform(state: &mut u64) -> f64 {
 
 #[test]
 fn fixed_size_kernels_do_not_allocate() {
+    assert!(installed(), "the counting allocator counts");
     let mut s = 0x2545_f491_4f6c_dd1d;
     let a = SMatrix::<f64, 8, 8>::from_fn(|_, _| uniform(&mut s));
     let b = SMatrix::<f64, 8, 3>::from_fn(|_, _| uniform(&mut s));

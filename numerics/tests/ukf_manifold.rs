@@ -5,7 +5,7 @@
 
 use mbs_numerics::model::{cst, MultibodyModel, Scalar};
 use mbs_numerics::ukf::{ConstraintManifold, ProcessNoise, SigmaParams, StateSpace, Ukf};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{SMatrix, SVector};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
@@ -19,44 +19,33 @@ struct Pendulum {
     g: f64,
 }
 
-impl MultibodyModel for Pendulum {
-    fn n_coords(&self) -> usize {
-        2
+impl MultibodyModel<2, 1, 1> for Pendulum {
+    fn mass_matrix<T: Scalar>(&self, _y: &SVector<T, 2>) -> SMatrix<T, 2, 2> {
+        SMatrix::<T, 2, 2>::identity() * cst::<T>(self.m)
     }
-    fn n_constraints(&self) -> usize {
-        1
+    fn forces<T: Scalar>(&self, _y: &SVector<T, 2>, _yd: &SVector<T, 2>) -> SVector<T, 2> {
+        SVector::<T, 2>::new(T::zero(), cst(self.m * self.g))
     }
-    fn n_inputs(&self) -> usize {
-        1
+    fn input_matrix<T: Scalar>(&self, _y: &SVector<T, 2>) -> SMatrix<T, 2, 1> {
+        SMatrix::<T, 2, 1>::new(T::one(), T::zero())
     }
-    fn mass_matrix<T: Scalar>(&self, _y: &DVector<T>) -> DMatrix<T> {
-        DMatrix::identity(2, 2) * cst::<T>(self.m)
-    }
-    fn forces<T: Scalar>(&self, _y: &DVector<T>, _yd: &DVector<T>) -> DVector<T> {
-        DVector::from_vec(vec![T::zero(), cst(self.m * self.g)])
-    }
-    fn input_matrix<T: Scalar>(&self, _y: &DVector<T>) -> DMatrix<T> {
-        DMatrix::from_vec(2, 1, vec![T::one(), T::zero()])
-    }
-    fn constraints<T: Scalar>(&self, y: &DVector<T>) -> DVector<T> {
+    fn constraints<T: Scalar>(&self, y: &SVector<T, 2>) -> SVector<T, 1> {
         let half: T = cst(0.5);
-        DVector::from_vec(vec![
-            half * (y[0] * y[0] + y[1] * y[1] - cst(self.l * self.l)),
-        ])
+        SVector::<T, 1>::new(half * (y[0] * y[0] + y[1] * y[1] - cst(self.l * self.l)))
     }
-    fn constraint_jacobian<T: Scalar>(&self, y: &DVector<T>) -> DMatrix<T> {
-        DMatrix::from_vec(1, 2, vec![y[0], y[1]])
+    fn constraint_jacobian<T: Scalar>(&self, y: &SVector<T, 2>) -> SMatrix<T, 1, 2> {
+        SMatrix::<T, 1, 2>::new(y[0], y[1])
     }
-    fn convective<T: Scalar>(&self, _y: &DVector<T>, yd: &DVector<T>) -> DVector<T> {
-        DVector::from_vec(vec![yd[0] * yd[0] + yd[1] * yd[1]])
+    fn convective<T: Scalar>(&self, _y: &SVector<T, 2>, yd: &SVector<T, 2>) -> SVector<T, 1> {
+        SVector::<T, 1>::new(yd[0] * yd[0] + yd[1] * yd[1])
     }
 }
 
-fn is_spd(p: &DMatrix<f64>) -> bool {
-    p.clone().cholesky().is_some()
+fn is_spd(p: &SMatrix<f64, 2, 2>) -> bool {
+    p.cholesky().is_some()
 }
 
-fn asymmetry(p: &DMatrix<f64>) -> f64 {
+fn asymmetry(p: &SMatrix<f64, 2, 2>) -> f64 {
     (p - p.transpose()).amax()
 }
 
@@ -73,25 +62,26 @@ fn a_million_steps_on_the_pendulum_manifold_stay_spd_and_consistent() {
         l: 1.0,
         g: 0.0,
     };
-    let space = ConstraintManifold::new(model, 1e-12);
+    let space: ConstraintManifold<Pendulum, 2, 1, 1, 1, 4, 2> =
+        ConstraintManifold::new(model, 1e-12);
     let dt = 0.01;
     // Rotation about the origin by omega dt: positions and velocities.
-    let rotate = |x: &DVector<f64>| {
+    let rotate = |x: &SVector<f64, 4>| {
         let (x0, z0, vx, vz) = (x[0], x[1], x[2], x[3]);
         let om = (x0 * vz - z0 * vx) / (x0 * x0 + z0 * z0);
         let (s, c) = (om * dt).sin_cos();
-        DVector::from_vec(vec![
+        SVector::<f64, 4>::new(
             c * x0 - s * z0,
             s * x0 + c * z0,
             c * vx - s * vz,
             s * vx + c * vz,
-        ])
+        )
     };
-    let x0 = DVector::from_vec(vec![0.0, 1.0, -1.0, 0.0]);
-    let p0 = DMatrix::from_diagonal(&DVector::from_vec(vec![0.05, 0.05]));
-    let mut ukf = Ukf::new(space.clone(), SigmaParams::default(), x0.clone(), p0).unwrap();
-    let q = ProcessNoise::WhiteAcceleration(1e-4).covariance(dt, 1);
-    let r = DMatrix::from_element(1, 1, 1e-4);
+    let x0 = SVector::<f64, 4>::new(0.0, 1.0, -1.0, 0.0);
+    let p0 = SMatrix::<f64, 2, 2>::from_diagonal(&SVector::<f64, 2>::new(0.05, 0.05));
+    let mut ukf: Ukf<_, 4, 2, 5> = Ukf::new(space.clone(), SigmaParams::default(), x0, p0).unwrap();
+    let q = ProcessNoise::<2>::WhiteAcceleration(1e-4).covariance(dt);
+    let r = SMatrix::<f64, 1, 1>::new(1e-4);
     let mut truth = x0;
     let mut rng = ChaCha8Rng::seed_from_u64(3);
     let (mut worst_c, mut worst_v, mut worst_asym): (f64, f64, f64) = (0.0, 0.0, 0.0);
@@ -100,23 +90,23 @@ fn a_million_steps_on_the_pendulum_manifold_stay_spd_and_consistent() {
     let steps = 1_000_000;
     for k in 0..steps {
         truth = rotate(&truth);
-        let z = DVector::from_element(1, truth[0] + 1e-2 * rng.sample::<f64, _>(StandardNormal));
+        let z = SVector::<f64, 1>::new(truth[0] + 1e-2 * rng.sample::<f64, _>(StandardNormal));
         ukf.predict(|x| Ok(rotate(x)), &q).unwrap();
-        ukf.update(|x| Ok(DVector::from_element(1, x[0])), &z, &r)
+        ukf.update(|x| Ok(SVector::<f64, 1>::new(x[0])), &z, &r)
             .unwrap();
         if k % 97 == 0 || k == steps - 1 {
             let x = ukf.mean();
-            let y = x.rows(0, 2).into_owned();
-            let yd = x.rows(2, 2).into_owned();
+            let y = x.fixed_rows::<2>(0).into_owned();
+            let yd = x.fixed_rows::<2>(2).into_owned();
             worst_c = worst_c.max(model.constraints(&y).amax());
-            worst_v = worst_v.max((model.constraint_jacobian(&y) * &yd).amax());
+            worst_v = worst_v.max((model.constraint_jacobian(&y) * yd).amax());
             let p = ukf.covariance();
             worst_asym = worst_asym.max(asymmetry(p) / p.amax());
             assert!(
                 is_spd(p),
                 "covariance not positive definite at step {k}: {p}"
             );
-            let e = p.clone().symmetric_eigen().eigenvalues;
+            let e = p.symmetric_eigen().eigenvalues;
             min_eig = min_eig.min(e.min());
             max_eig = max_eig.max(e.max());
             err_sum += space.difference(x, &truth).norm();

@@ -1,7 +1,6 @@
 //! What the controller is built from, and the checks that refuse a
 //! configuration that cannot work, naming the parameter.
 
-use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
 
 use mbs_numerics::params::Fields;
@@ -22,17 +21,21 @@ pub enum Mode {
     Descriptor,
     /// LQR on the minimal-coordinate ODE model (synchronous cables only).
     OdeMinimal,
+    /// LQR on the Maggi/QR projection designed at every sample's desired
+    /// state, the CARE warm-started from the previous sample's solution.
+    MaggiOnline,
 }
 
 impl Mode {
     /// Every mode with its index, name and description (the choices of the
     /// FMU's `controller` enumeration).
-    pub const ALL: [(Mode, i32, &'static str, &'static str); 5] = [
+    pub const ALL: [(Mode, i32, &'static str, &'static str); 6] = [
         (Mode::FeedforwardOnly, 0, "feedforward_only", "Servo-constraint feedforward u_d alone"),
         (Mode::MaggiLti, 1, "maggi_lti", "Feedforward plus LQR on the Maggi/QR projection, LTI at the final reference point"),
         (Mode::MaggiLtv, 2, "maggi_ltv", "Feedforward plus LQR on the Maggi/QR projection, LTV along the reference (differential Riccati)"),
         (Mode::Descriptor, 3, "descriptor_lti", "Feedforward plus descriptor LQR (Bender and Laub 1987), LTI"),
         (Mode::OdeMinimal, 4, "ode_minimal_lti", "Feedforward plus LQR on the minimal-coordinate ODE model (synchronous cables only), LTI"),
+        (Mode::MaggiOnline, 5, "maggi_online", "Feedforward plus LQR on the Maggi/QR projection, designed online at every sample's desired state (CARE warm-started from the previous sample)"),
     ];
 
     pub fn from_index(i: i32) -> Option<Mode> {
@@ -190,25 +193,6 @@ impl ControllerConfig {
         match self.variant {
             Variant::Full => 3,
             _ => 2,
-        }
-    }
-
-    /// The prescribed outputs of the variant from `[x_p, z_p, delta_p]`.
-    pub(crate) fn variant_outputs(&self, z: &[f64; 3]) -> DVector<f64> {
-        match self.variant {
-            Variant::Full => DVector::from_row_slice(z),
-            Variant::FixedTrolley => DVector::from_vec(vec![z[1], z[2]]),
-            _ => DVector::from_vec(vec![z[0], z[1]]),
-        }
-    }
-
-    /// A starting guess of the variant's coordinates hanging at `z`.
-    pub(crate) fn guess(&self, z: &[f64; 3]) -> DVector<f64> {
-        let l = z[1] - self.params.h;
-        match self.variant {
-            Variant::Full => DVector::from_vec(vec![z[0], l, l, z[0], z[1], z[2]]),
-            Variant::FixedTrolley => DVector::from_vec(vec![l, l, self.start.s, z[1], z[2]]),
-            _ => DVector::from_vec(vec![z[0], l, z[0], z[1]]),
         }
     }
 

@@ -6,14 +6,12 @@
 //! the controller is inactive; every command is clipped to the drives'
 //! limits.
 
-use nalgebra::DVector;
+use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
-use mbs_numerics::maggi;
-
-use super::config::{err, ConfigError, ControllerConfig, Mode};
-use super::design::{design, synchronous_to_minimal, Design, Gain};
-use crate::model::{consistent_state, idx, CableRobot, FixedTrolley, Variant};
+use super::config::{err, ConfigError, ControllerConfig};
+use super::design::{Design, OnlineState};
+use crate::model::{consistent_state, idx, CableRobot, Variant};
 use crate::observer::{Assessment, Estimator, EstimatorState, Restart};
 use crate::sensors::{self, SensorReadings};
 
@@ -58,6 +56,9 @@ pub struct SampleReport {
     pub held: bool,
     /// The command was clipped to its limits.
     pub saturated: bool,
+    /// The online design failed at this sample (the previous gain was
+    /// kept), and why.
+    pub design_failed: Option<String>,
 }
 
 /// What evolves between samples (the tables follow from the
@@ -69,6 +70,8 @@ pub struct RuntimeState {
     pub latched: Option<[f64; 3]>,
     pub rail_offset: f64,
     pub out: ControllerOutputs,
+    /// The online design (mode 5).
+    pub online: Option<OnlineState>,
 }
 
 /// The sampled two-degree-of-freedom controller.
@@ -89,17 +92,23 @@ pub struct TwoDofController {
     report: SampleReport,
 }
 
-fn to_array<const N: usize>(v: &DVector<f64>) -> [f64; N] {
-    let mut a = [0.0; N];
-    a.copy_from_slice(v.as_slice());
-    a
+fn to_array<const N: usize>(v: &SVector<f64, N>) -> [f64; N] {
+    (*v).into()
+}
+
+/// A full state moved by `ds` along the rail (trolley and platform).
+fn along_rail(y: &SVector<f64, 6>, ds: f64) -> SVector<f64, 6> {
+    let mut y = *y;
+    y[idx::S] += ds;
+    y[idx::XP] += ds;
+    y
 }
 
 impl TwoDofController {
     /// Check the configuration and compute the feedforward and gain tables.
     pub fn new(config: ControllerConfig) -> Result<Self, ConfigError> {
         config.check()?;
-        let design = design(&config, None)?;
+        let design = Design::new(&config, None)?;
         let model = CableRobot::new(config.params);
         let observer = |e: mbs_numerics::ukf::UkfError| err("observer", e.to_string());
         let estimator = if config.init_from_readings {
@@ -162,22 +171,9 @@ impl TwoDofController {
     }
 
     /// The desired state of the full model and the feedforward at `t`.
-    fn desired_full(&self, t: f64) -> (DVector<f64>, DVector<f64>, DVector<f64>) {
-        let (y, yd, u) = self.design.ff.at(t);
-        let v = self.config.variant;
-        let full = |x: &DVector<f64>, s: f64| -> DVector<f64> {
-            match v {
-                Variant::Full => x.clone(),
-                Variant::FixedTrolley => FixedTrolley::embed(x, s),
-                _ => DVector::from_vec(vec![x[0], x[1], x[1], x[2], x[3], 0.0]),
-            }
-        };
-        let mut y_full = full(y, self.config.start.s);
-        if v == Variant::FixedTrolley {
-            y_full[idx::S] += self.rail_offset;
-            y_full[idx::XP] += self.rail_offset;
-        }
-        (y_full, full(yd, 0.0), v.expand_input(u))
+    fn desired_full(&self, t: f64) -> (SVector<f64, 6>, SVector<f64, 6>, SVector<f64, 3>) {
+        let (y, yd, u) = self.design.desired(t);
+        (along_rail(&y, self.rail_offset), yd, u)
     }
 
     fn refresh_outputs(&mut self, t: f64) {
@@ -204,10 +200,10 @@ impl TwoDofController {
 
     /// Latch the estimated trolley position and cable length: the platform
     /// hanging at rest below them becomes the constant reference.
-    fn latch(&mut self, y: &DVector<f64>) -> Result<(), ConfigError> {
+    fn latch(&mut self, y: &SVector<f64, 6>) -> Result<(), ConfigError> {
         let l = 0.5 * (y[1] + y[2]);
         let z = [y[0], l + self.config.params.h, 0.0];
-        self.design = design(&self.config, Some(&z))?;
+        self.design = Design::new(&self.config, Some(&z))?;
         self.latched = Some(z);
         Ok(())
     }
@@ -224,7 +220,7 @@ impl TwoDofController {
         enable: bool,
         manual: [f64; 3],
     ) -> Result<(), String> {
-        let applied = DVector::from_row_slice(&self.out.u);
+        let applied = SVector::from(self.out.u);
         self.report = SampleReport::default();
         if self.samples > 0 {
             self.report.prediction_failed = self.estimator.predict(&applied);
@@ -249,7 +245,7 @@ impl TwoDofController {
         let active = enable && t >= self.config.t_on - 1e-9 * self.config.ts;
         let valid = self.estimator.valid(t);
         // Feedforward alone needs no estimate.
-        let can_act = valid || self.config.mode == Mode::FeedforwardOnly;
+        let can_act = valid || !self.design.needs_estimate();
         if active && valid && self.config.hold_at_on && self.latched.is_none() {
             let (y, _) = self.estimator.estimate().expect("a valid estimate");
             self.latch(&y)
@@ -257,7 +253,7 @@ impl TwoDofController {
         }
         self.refresh_outputs(t);
         let wanted = match (active, can_act) {
-            (true, true) => to_array(&self.command(t)),
+            (true, true) => to_array(&self.command(t, valid)),
             (true, false) => [0.0; 3],
             (false, _) => manual,
         };
@@ -274,34 +270,23 @@ impl TwoDofController {
         Ok(())
     }
 
-    /// `u = u_d - K (x_hat - x_d)` on the design's coordinates.
-    fn command(&self, t: f64) -> DVector<f64> {
-        let cfg = &self.config;
-        let (y_d, yd_d, u_d) = self.design.ff.at(t);
-        let k = match &self.design.gain {
-            Gain::None => return cfg.variant.expand_input(u_d),
-            Gain::Constant(k) => k,
-            Gain::Table(tab) => tab.at(t),
-        };
-        let (y, yd) = self.estimator.estimate().expect("a valid estimate");
-        let (x, x_d) = if cfg.mode == Mode::OdeMinimal {
-            let (q, qd) = Variant::Minimal.project(&cfg.params, &y, &yd);
-            let (qd_, qdd_) = synchronous_to_minimal(&cfg.params, y_d, yd_d);
-            (maggi::join(&q, &qd), maggi::join(&qd_, &qdd_))
-        } else {
-            let (yv, ydv) = cfg.variant.project(&cfg.params, &y, &yd);
-            let mut y_d = y_d.clone();
-            if cfg.variant == Variant::FixedTrolley {
-                // y = [l1, l2, x_p, z_p, delta_p]
-                y_d[2] += self.rail_offset;
-            }
-            (maggi::join(&yv, &ydv), maggi::join(&y_d, yd_d))
-        };
-        cfg.variant.expand_input(&(u_d - k * (x - x_d)))
+    /// `u = u_d - K (x_hat - x_d)` on the design's coordinates, with the
+    /// estimate moved into the design's frame along the rail.
+    fn command(&mut self, t: f64, valid: bool) -> SVector<f64, 3> {
+        let estimate = self
+            .estimator
+            .estimate()
+            .filter(|_| valid)
+            .map(|(y, yd)| (along_rail(&y, -self.rail_offset), yd));
+        let (u, failed) = self
+            .design
+            .command(t, estimate.as_ref().map(|(y, yd)| (y, yd)));
+        self.report.design_failed = failed;
+        u
     }
 
     /// The estimated sway angle of a full state (rad).
-    pub fn sway_of(&self, y: &DVector<f64>) -> f64 {
+    pub fn sway_of(&self, y: &SVector<f64, 6>) -> f64 {
         sensors::sway_angle(&self.config.params, y)
     }
 
@@ -313,6 +298,7 @@ impl TwoDofController {
             latched: self.latched,
             rail_offset: self.rail_offset,
             out: self.out.clone(),
+            online: self.design.online(),
         }
     }
 
@@ -320,7 +306,11 @@ impl TwoDofController {
     /// then continues bit for bit.
     pub fn restore_state(&mut self, s: &RuntimeState) -> Result<(), String> {
         if s.latched != self.latched {
-            self.design = design(&self.config, s.latched.as_ref()).map_err(|e| e.to_string())?;
+            self.design =
+                Design::new(&self.config, s.latched.as_ref()).map_err(|e| e.to_string())?;
+        }
+        if let Some(on) = &s.online {
+            self.design.restore_online(on)?;
         }
         self.estimator
             .restore_state(&s.estimator)

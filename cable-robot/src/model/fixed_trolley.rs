@@ -3,7 +3,7 @@
 //! held at `s`. Its equations are the full model's with the trolley row and
 //! column removed.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{SMatrix, SVector};
 
 use super::full::CableRobot;
 use super::params::CableRobotParams;
@@ -26,68 +26,56 @@ impl FixedTrolley {
     }
 
     /// Full coordinates with the trolley inserted (`s`, or 0 for a velocity).
-    pub fn embed<T: Scalar>(v: &DVector<T>, s: T) -> DVector<T> {
-        let mut out = DVector::zeros(6);
+    pub fn embed<T: Scalar>(v: &SVector<T, 5>, s: T) -> SVector<T, 6> {
+        let mut out = SVector::<T, 6>::zeros();
         out[0] = s;
-        out.rows_mut(1, 5).copy_from(v);
+        out.fixed_rows_mut::<5>(1).copy_from(v);
         out
     }
 
-    fn pos<T: Scalar>(&self, y: &DVector<T>) -> DVector<T> {
+    fn pos<T: Scalar>(&self, y: &SVector<T, 5>) -> SVector<T, 6> {
         Self::embed(y, cst(self.s))
     }
 }
 
-impl MultibodyModel for FixedTrolley {
-    fn n_coords(&self) -> usize {
-        5
-    }
-    fn n_constraints(&self) -> usize {
-        2
-    }
-    fn n_inputs(&self) -> usize {
-        2
-    }
-    fn mass_matrix<T: Scalar>(&self, y: &DVector<T>) -> DMatrix<T> {
+impl MultibodyModel<5, 2, 2> for FixedTrolley {
+    fn mass_matrix<T: Scalar>(&self, y: &SVector<T, 5>) -> SMatrix<T, 5, 5> {
         self.full
             .mass_matrix(&self.pos(y))
-            .view((1, 1), (5, 5))
+            .fixed_view::<5, 5>(1, 1)
             .into_owned()
     }
-    fn forces<T: Scalar>(&self, y: &DVector<T>, yd: &DVector<T>) -> DVector<T> {
+    fn forces<T: Scalar>(&self, y: &SVector<T, 5>, yd: &SVector<T, 5>) -> SVector<T, 5> {
         let f = self.full.forces(&self.pos(y), &Self::embed(yd, T::zero()));
-        f.rows(1, 5).into_owned()
+        f.fixed_rows::<5>(1).into_owned()
     }
-    fn input_matrix<T: Scalar>(&self, y: &DVector<T>) -> DMatrix<T> {
+    fn input_matrix<T: Scalar>(&self, y: &SVector<T, 5>) -> SMatrix<T, 5, 2> {
         self.full
             .input_matrix(&self.pos(y))
-            .view((1, 1), (5, 2))
+            .fixed_view::<5, 2>(1, 1)
             .into_owned()
     }
-    fn constraints<T: Scalar>(&self, y: &DVector<T>) -> DVector<T> {
+    fn constraints<T: Scalar>(&self, y: &SVector<T, 5>) -> SVector<T, 2> {
         self.full.constraints(&self.pos(y))
     }
-    fn constraint_jacobian<T: Scalar>(&self, y: &DVector<T>) -> DMatrix<T> {
+    fn constraint_jacobian<T: Scalar>(&self, y: &SVector<T, 5>) -> SMatrix<T, 2, 5> {
         self.full
             .constraint_jacobian(&self.pos(y))
-            .view((0, 1), (2, 5))
+            .fixed_view::<2, 5>(0, 1)
             .into_owned()
     }
-    fn convective<T: Scalar>(&self, y: &DVector<T>, yd: &DVector<T>) -> DVector<T> {
+    fn convective<T: Scalar>(&self, y: &SVector<T, 5>, yd: &SVector<T, 5>) -> SVector<T, 2> {
         self.full
             .convective(&self.pos(y), &Self::embed(yd, T::zero()))
     }
-    fn energy(&self, y: &DVector<f64>, yd: &DVector<f64>) -> f64 {
+    fn energy(&self, y: &SVector<f64, 5>, yd: &SVector<f64, 5>) -> f64 {
         self.full.energy(&self.pos(y), &Self::embed(yd, 0.0))
     }
 }
 
-impl OutputModel for FixedTrolley {
-    fn n_outputs(&self) -> usize {
-        2
-    }
+impl OutputModel<5, 2, 2> for FixedTrolley {
     /// `z = [z_p, delta_p]`.
-    fn outputs<T: Scalar>(&self, y: &DVector<T>) -> DVector<T> {
-        DVector::from_vec(vec![y[3], y[4]])
+    fn outputs<T: Scalar>(&self, y: &SVector<T, 5>) -> SVector<T, 2> {
+        SVector::<T, 2>::new(y[3], y[4])
     }
 }

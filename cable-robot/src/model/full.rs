@@ -2,7 +2,7 @@
 //! (paper Eq. 20), with two cable constraints `c_i = l_i - |P_i - A_i|`
 //! whose multipliers are the cable tensions.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{SMatrix, SVector};
 
 use super::params::CableRobotParams;
 use mbs_numerics::model::{cst, MultibodyModel, Scalar};
@@ -101,35 +101,29 @@ impl CableRobot {
         [make(cst(-1.0)), make(cst(1.0))]
     }
 
-    fn cables_of<T: Scalar>(&self, y: &DVector<T>) -> [Cable<T>; 2] {
+    fn cables_of<T: Scalar>(&self, y: &SVector<T, 6>) -> [Cable<T>; 2] {
         self.cables(y[idx::S], y[idx::XP], y[idx::ZP], y[idx::DELTA])
     }
 }
 
-impl MultibodyModel for CableRobot {
-    fn n_coords(&self) -> usize {
-        6
-    }
-    fn n_constraints(&self) -> usize {
-        2
-    }
-    fn n_inputs(&self) -> usize {
-        3
+/// `y = [s, l1, l2, x_p, z_p, delta_p]`, two cable constraints, inputs
+/// `[u_s, u_l1, u_l2]`.
+impl MultibodyModel<6, 2, 3> for CableRobot {
+    fn mass_matrix<T: Scalar>(&self, _y: &SVector<T, 6>) -> SMatrix<T, 6, 6> {
+        let p = &self.p;
+        SMatrix::from_diagonal(&SVector::<T, 6>::from_column_slice(&[
+            cst(p.m_s),
+            cst(p.m_w),
+            cst(p.m_w),
+            cst(p.m_p),
+            cst(p.m_p),
+            cst(p.i_p),
+        ]))
     }
 
-    fn mass_matrix<T: Scalar>(&self, _y: &DVector<T>) -> DMatrix<T> {
+    fn forces<T: Scalar>(&self, _y: &SVector<T, 6>, yd: &SVector<T, 6>) -> SVector<T, 6> {
         let p = &self.p;
-        DMatrix::from_diagonal(&DVector::from_vec(
-            [p.m_s, p.m_w, p.m_w, p.m_p, p.m_p, p.i_p]
-                .iter()
-                .map(|&v| cst(v))
-                .collect(),
-        ))
-    }
-
-    fn forces<T: Scalar>(&self, _y: &DVector<T>, yd: &DVector<T>) -> DVector<T> {
-        let p = &self.p;
-        DVector::from_vec(vec![
+        SVector::<T, 6>::from_column_slice(&[
             -cst::<T>(p.k_s) * yd[0],
             -cst::<T>(p.k_w) * yd[1],
             -cst::<T>(p.k_w) * yd[2],
@@ -139,22 +133,22 @@ impl MultibodyModel for CableRobot {
         ])
     }
 
-    fn input_matrix<T: Scalar>(&self, _y: &DVector<T>) -> DMatrix<T> {
-        let mut b = DMatrix::zeros(6, 3);
+    fn input_matrix<T: Scalar>(&self, _y: &SVector<T, 6>) -> SMatrix<T, 6, 3> {
+        let mut b = SMatrix::<T, 6, 3>::zeros();
         b[(0, 0)] = cst(self.p.k_s);
         b[(1, 1)] = cst(self.p.k_w);
         b[(2, 2)] = cst(self.p.k_w);
         b
     }
 
-    fn constraints<T: Scalar>(&self, y: &DVector<T>) -> DVector<T> {
+    fn constraints<T: Scalar>(&self, y: &SVector<T, 6>) -> SVector<T, 2> {
         let cab = self.cables_of(y);
-        DVector::from_vec(vec![y[idx::L1] - cab[0].len, y[idx::L2] - cab[1].len])
+        SVector::<T, 2>::new(y[idx::L1] - cab[0].len, y[idx::L2] - cab[1].len)
     }
 
-    fn constraint_jacobian<T: Scalar>(&self, y: &DVector<T>) -> DMatrix<T> {
+    fn constraint_jacobian<T: Scalar>(&self, y: &SVector<T, 6>) -> SMatrix<T, 2, 6> {
         let cab = self.cables_of(y);
-        let mut c = DMatrix::zeros(2, 6);
+        let mut c = SMatrix::<T, 2, 6>::zeros();
         for (i, k) in cab.iter().enumerate() {
             let e = [k.d[0] / k.len, k.d[1] / k.len];
             // dP/d delta = R'(delta)(xi, zeta) = (-arm_z, arm_x)
@@ -168,13 +162,13 @@ impl MultibodyModel for CableRobot {
         c
     }
 
-    fn convective<T: Scalar>(&self, y: &DVector<T>, yd: &DVector<T>) -> DVector<T> {
+    fn convective<T: Scalar>(&self, y: &SVector<T, 6>, yd: &SVector<T, 6>) -> SVector<T, 2> {
         // c_i = l_i - |d_i|: the second derivative of |d| along y' gives
         // Cdot y' = -e . (Ddot y') - (|d'|^2 - (e . d')^2) / |d|,
         // with Ddot y' = -delta'^2 R(delta)(xi, zeta).
         let cab = self.cables_of(y);
         let om = yd[idx::DELTA];
-        let mut out = DVector::zeros(2);
+        let mut out = SVector::<T, 2>::zeros();
         for (i, k) in cab.iter().enumerate() {
             let e = [k.d[0] / k.len, k.d[1] / k.len];
             let dd = [
@@ -188,25 +182,27 @@ impl MultibodyModel for CableRobot {
         out
     }
 
-    fn energy(&self, y: &DVector<f64>, yd: &DVector<f64>) -> f64 {
+    fn energy(&self, y: &SVector<f64, 6>, yd: &SVector<f64, 6>) -> f64 {
         let kinetic = 0.5 * yd.dot(&(self.mass_matrix(y) * yd));
         // z points down, so the potential is -m g z.
         kinetic - self.p.m_p * self.p.g * y[idx::ZP]
     }
 
-    fn actuator_power(&self, _y: &DVector<f64>, yd: &DVector<f64>, u: &DVector<f64>) -> f64 {
+    fn actuator_power(
+        &self,
+        _y: &SVector<f64, 6>,
+        yd: &SVector<f64, 6>,
+        u: &SVector<f64, 3>,
+    ) -> f64 {
         self.p.k_s * (u[0] - yd[0]) * yd[0]
             + self.p.k_w * (u[1] - yd[1]) * yd[1]
             + self.p.k_w * (u[2] - yd[2]) * yd[2]
     }
 }
 
-impl mbs_numerics::model::OutputModel for CableRobot {
-    fn n_outputs(&self) -> usize {
-        3
-    }
+impl mbs_numerics::model::OutputModel<6, 2, 3> for CableRobot {
     /// `z = [x_p, z_p, delta_p]` (paper Eq. 21).
-    fn outputs<T: Scalar>(&self, y: &DVector<T>) -> DVector<T> {
-        DVector::from_vec(vec![y[idx::XP], y[idx::ZP], y[idx::DELTA]])
+    fn outputs<T: Scalar>(&self, y: &SVector<T, 6>) -> SVector<T, 3> {
+        SVector::<T, 3>::new(y[idx::XP], y[idx::ZP], y[idx::DELTA])
     }
 }

@@ -1,7 +1,7 @@
 //! Consistent initial states from the independent coordinates
 //! `s, x_p, z_p, delta_p` and their velocities.
 
-use nalgebra::DVector;
+use nalgebra::SVector;
 
 use super::full::{idx, CableRobot};
 use mbs_numerics::model::MultibodyModel;
@@ -27,7 +27,7 @@ parameters! {
 pub fn consistent_state(
     model: &CableRobot,
     pose: &StartPose,
-) -> Result<(DVector<f64>, DVector<f64>), String> {
+) -> Result<(SVector<f64, 6>, SVector<f64, 6>), String> {
     let cab = model.cables(pose.s, pose.x_p, pose.z_p, pose.delta_p);
     for (i, k) in cab.iter().enumerate() {
         if !(k.len > 1e-6) || !k.len.is_finite() {
@@ -45,7 +45,7 @@ pub fn consistent_state(
             ));
         }
     }
-    let y = DVector::from_vec(vec![
+    let y = SVector::<f64, 6>::from_column_slice(&[
         pose.s,
         cab[0].len,
         cab[1].len,
@@ -53,7 +53,7 @@ pub fn consistent_state(
         pose.z_p,
         pose.delta_p,
     ]);
-    let mut yd = DVector::from_vec(vec![
+    let mut yd = SVector::<f64, 6>::from_column_slice(&[
         pose.v_s,
         0.0,
         0.0,
@@ -63,7 +63,7 @@ pub fn consistent_state(
     ]);
     // C y' = 0 with dc_i/dl_i = 1 gives l_i' = -(C y')_i at l' = 0.
     let c = model.constraint_jacobian(&y);
-    let r = &c * &yd;
+    let r = c * yd;
     yd[idx::L1] = -r[0];
     yd[idx::L2] = -r[1];
     Ok((y, yd))

@@ -3,7 +3,7 @@
 //! `z_p = h + l cos(phi)`, synchronous cables, `delta_p = 0`.
 //! It has no constraints, so Maggi's projection is the identity.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{SMatrix, SVector};
 
 use super::params::CableRobotParams;
 use mbs_numerics::model::{cst, MultibodyModel, OutputModel, Scalar};
@@ -19,43 +19,30 @@ impl MinimalSway {
     }
 
     /// Jacobian of the platform position `(x_p, z_p)` with respect to `q`.
-    fn platform_jacobian<T: Scalar>(&self, q: &DVector<T>) -> [[T; 3]; 2] {
+    fn platform_jacobian<T: Scalar>(&self, q: &SVector<T, 3>) -> [[T; 3]; 2] {
         let (l, sp, cp) = (q[1], q[2].sin(), q[2].cos());
         [[T::one(), sp, l * cp], [T::zero(), cp, -l * sp]]
     }
 }
 
-impl MultibodyModel for MinimalSway {
-    fn n_coords(&self) -> usize {
-        3
-    }
-    fn n_constraints(&self) -> usize {
-        0
-    }
-    fn n_inputs(&self) -> usize {
-        2
-    }
-    fn mass_matrix<T: Scalar>(&self, q: &DVector<T>) -> DMatrix<T> {
+impl MultibodyModel<3, 0, 2> for MinimalSway {
+    fn mass_matrix<T: Scalar>(&self, q: &SVector<T, 3>) -> SMatrix<T, 3, 3> {
         let p = &self.p;
         let mp = cst::<T>(p.m_p);
         let (l, sp, cp) = (q[1], q[2].sin(), q[2].cos());
-        DMatrix::from_row_slice(
-            3,
-            3,
-            &[
-                cst::<T>(p.m_s) + mp,
-                mp * sp,
-                mp * l * cp,
-                mp * sp,
-                cst::<T>(2.0 * p.m_w) + mp,
-                T::zero(),
-                mp * l * cp,
-                T::zero(),
-                mp * l * l,
-            ],
-        )
+        SMatrix::<T, 3, 3>::from_row_slice(&[
+            cst::<T>(p.m_s) + mp,
+            mp * sp,
+            mp * l * cp,
+            mp * sp,
+            cst::<T>(2.0 * p.m_w) + mp,
+            T::zero(),
+            mp * l * cp,
+            T::zero(),
+            mp * l * l,
+        ])
     }
-    fn forces<T: Scalar>(&self, q: &DVector<T>, qd: &DVector<T>) -> DVector<T> {
+    fn forces<T: Scalar>(&self, q: &SVector<T, 3>, qd: &SVector<T, 3>) -> SVector<T, 3> {
         let p = &self.p;
         let (l, sp, cp) = (q[1], q[2].sin(), q[2].cos());
         let (ld, pd) = (qd[1], qd[2]);
@@ -73,7 +60,7 @@ impl MultibodyModel for MinimalSway {
         let mp = cst::<T>(p.m_p);
         let fx = -mp * conv[0] - cst::<T>(p.d_x) * v[0];
         let fz = cst::<T>(p.m_p * p.g) - mp * conv[1] - cst::<T>(p.d_z) * v[1];
-        let mut f = DVector::zeros(3);
+        let mut f = SVector::<T, 3>::zeros();
         for i in 0..3 {
             f[i] = jr[0][i] * fx + jr[1][i] * fz;
         }
@@ -81,34 +68,31 @@ impl MultibodyModel for MinimalSway {
         f[1] -= cst::<T>(2.0 * p.k_w) * ld;
         f
     }
-    fn input_matrix<T: Scalar>(&self, _q: &DVector<T>) -> DMatrix<T> {
-        let mut b = DMatrix::zeros(3, 2);
+    fn input_matrix<T: Scalar>(&self, _q: &SVector<T, 3>) -> SMatrix<T, 3, 2> {
+        let mut b = SMatrix::<T, 3, 2>::zeros();
         b[(0, 0)] = cst(self.p.k_s);
         b[(1, 1)] = cst(2.0 * self.p.k_w);
         b
     }
-    fn constraints<T: Scalar>(&self, _q: &DVector<T>) -> DVector<T> {
-        DVector::zeros(0)
+    fn constraints<T: Scalar>(&self, _q: &SVector<T, 3>) -> SVector<T, 0> {
+        SVector::zeros()
     }
-    fn constraint_jacobian<T: Scalar>(&self, _q: &DVector<T>) -> DMatrix<T> {
-        DMatrix::zeros(0, 3)
+    fn constraint_jacobian<T: Scalar>(&self, _q: &SVector<T, 3>) -> SMatrix<T, 0, 3> {
+        SMatrix::zeros()
     }
-    fn convective<T: Scalar>(&self, _q: &DVector<T>, _qd: &DVector<T>) -> DVector<T> {
-        DVector::zeros(0)
+    fn convective<T: Scalar>(&self, _q: &SVector<T, 3>, _qd: &SVector<T, 3>) -> SVector<T, 0> {
+        SVector::zeros()
     }
-    fn energy(&self, q: &DVector<f64>, qd: &DVector<f64>) -> f64 {
+    fn energy(&self, q: &SVector<f64, 3>, qd: &SVector<f64, 3>) -> f64 {
         0.5 * qd.dot(&(self.mass_matrix(q) * qd))
             - self.p.m_p * self.p.g * (self.p.h + q[1] * q[2].cos())
     }
 }
 
-impl OutputModel for MinimalSway {
-    fn n_outputs(&self) -> usize {
-        2
-    }
+impl OutputModel<3, 0, 2> for MinimalSway {
     /// `z = [x_p, z_p]`.
-    fn outputs<T: Scalar>(&self, q: &DVector<T>) -> DVector<T> {
+    fn outputs<T: Scalar>(&self, q: &SVector<T, 3>) -> SVector<T, 2> {
         let (l, p) = (q[1], q[2]);
-        DVector::from_vec(vec![q[0] + l * p.sin(), cst::<T>(self.p.h) + l * p.cos()])
+        SVector::<T, 2>::new(q[0] + l * p.sin(), cst::<T>(self.p.h) + l * p.cos())
     }
 }

@@ -16,4 +16,4 @@ pub use initial::{consistent_state, StartPose};
 pub use minimal::MinimalSway;
 pub use params::{CableRobotParams, Fields, ParamError};
 pub use synchronous::SynchronousCables;
-pub use variant::Variant;
+pub use variant::{DesignModel, Variant};

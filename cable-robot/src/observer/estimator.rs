@@ -39,12 +39,14 @@
 //! [`MAX_PREDICTION_TIME`] old (a dropout of the sensors is bridged by the
 //! model's prediction for that long).
 
-use nalgebra::DVector;
+use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 use mbs_numerics::ukf::UkfError;
 
-use super::filter::{CableRobotObserver, ObserverSettings, ObserverState};
+use super::filter::{
+    CableRobotObserver, ObserverSettings, ObserverState, FORCE_SENSORS, SENSOR_COUNT,
+};
 use super::readings::{hanging_state, implausibility};
 use crate::model::CableRobot;
 use crate::sensors::{SensorReadings, SENSORS};
@@ -59,8 +61,6 @@ pub const SETTLE_SAMPLES: u32 = 5;
 /// Longest time the model's prediction stands in for readings (s).
 pub const MAX_PREDICTION_TIME: f64 = 2.0;
 
-/// Indices of the force sensors in [`SensorReadings`] order.
-const FORCES: [usize; 2] = [3, 4];
 /// The encoders (trolley and winches) as outlier bits.
 const ENCODER_BITS: u8 = 0b111;
 
@@ -153,8 +153,8 @@ impl Estimator {
     pub fn at(
         model: CableRobot,
         settings: ObserverSettings,
-        y0: &DVector<f64>,
-        yd0: &DVector<f64>,
+        y0: &SVector<f64, 6>,
+        yd0: &SVector<f64, 6>,
     ) -> Result<Self, UkfError> {
         let mut e = Self::from_readings(model, settings)?;
         e.filter = Some(CableRobotObserver::new(model, y0, yd0, settings)?);
@@ -169,7 +169,7 @@ impl Estimator {
     }
 
     /// The estimate `(y, y')`, when there is one.
-    pub fn estimate(&self) -> Option<(DVector<f64>, DVector<f64>)> {
+    pub fn estimate(&self) -> Option<(SVector<f64, 6>, SVector<f64, 6>)> {
         self.filter.as_ref().map(|f| f.estimate())
     }
 
@@ -185,7 +185,7 @@ impl Estimator {
 
     /// The prediction over one sample with the command held during it. A
     /// failure leaves no estimate (returned, for the log).
-    pub fn predict(&mut self, u_applied: &DVector<f64>) -> Option<String> {
+    pub fn predict(&mut self, u_applied: &SVector<f64, 3>) -> Option<String> {
         let f = self.filter.as_mut()?;
         match f.predict(u_applied) {
             Ok(()) => None,
@@ -197,7 +197,7 @@ impl Estimator {
     }
 
     /// The readings `z` at `t`, taken while `u` acts.
-    pub fn correct(&mut self, t: f64, u: &DVector<f64>, z: &SensorReadings) -> Assessment {
+    pub fn correct(&mut self, t: f64, u: &SVector<f64, 3>, z: &SensorReadings) -> Assessment {
         let mut a = Assessment::default();
         let s = &self.settings;
         if let Some(why) = implausibility(&self.model.p, &s.sigmas, s.use_force_sensors, z) {
@@ -238,7 +238,7 @@ impl Estimator {
     fn restart_and_correct(
         &mut self,
         t: f64,
-        u: &DVector<f64>,
+        u: &SVector<f64, 3>,
         z: &SensorReadings,
         a: &mut Assessment,
     ) {
@@ -277,26 +277,26 @@ impl Estimator {
     fn gated_correction(
         &mut self,
         t: f64,
-        u: &DVector<f64>,
+        u: &SVector<f64, 3>,
         z: &SensorReadings,
     ) -> Result<Gate, UkfError> {
         let fresh = self.corrections == 0 && self.settle > 1;
         let f = self.filter.as_mut().expect("a filter to correct");
         let mp = f.predict_measurement(u, z)?;
-        let used = f.settings().sensor_indices();
-        let mut ignore = [false; 8];
+        let unused = f.settings().unused();
+        let mut ignore = [false; SENSOR_COUNT];
         let mut outliers = 0u8;
-        for (k, &sensor) in used.iter().enumerate() {
-            if fresh && FORCES.contains(&sensor) {
+        for sensor in (0..SENSOR_COUNT).filter(|&i| !unused[i]) {
+            if fresh && FORCE_SENSORS.contains(&sensor) {
                 // The start's wide covariance would let tensions that the
                 // model cannot explain (a wrong mass) bend the pose the
                 // encoders fix; they join from the next sample, gated.
-                ignore[k] = true;
+                ignore[sensor] = true;
                 continue;
             }
-            let n = mp.normalised(k);
+            let n = mp.normalised(sensor);
             if !(n <= COMPONENT_GATE) {
-                ignore[k] = true;
+                ignore[sensor] = true;
                 outliers |= 1 << sensor;
             }
         }
@@ -305,12 +305,12 @@ impl Estimator {
         } else {
             self.encoders_out = 0;
         }
+        let used = unused.iter().filter(|&&x| !x).count();
         let left_out = ignore.iter().filter(|&&x| x).count();
-        if 2 * left_out > used.len() || self.encoders_out > MAX_REFUSED {
+        if 2 * left_out > used || self.encoders_out > MAX_REFUSED {
             return Ok(Gate::Refused(outliers));
         }
-        let ignore = &ignore[..used.len()];
-        f.correct(u, &mp, (left_out > 0).then_some(ignore))?;
+        f.correct(u, &mp, &ignore)?;
         self.corrections = self.corrections.saturating_add(1);
         self.refused = 0;
         self.last_correction = Some(t);
@@ -338,9 +338,9 @@ impl Estimator {
                 let mut f = match self.filter.take() {
                     Some(f) => f,
                     None => {
-                        let y = DVector::from_column_slice(fs.mean.get(..6).unwrap_or(&[0.0; 6]));
+                        let y = SVector::from_column_slice(fs.mean.get(..6).unwrap_or(&[0.0; 6]));
                         let yd =
-                            DVector::from_column_slice(fs.mean.get(6..12).unwrap_or(&[0.0; 6]));
+                            SVector::from_column_slice(fs.mean.get(6..12).unwrap_or(&[0.0; 6]));
                         CableRobotObserver::new(self.model, &y, &yd, self.settings)?
                     }
                 };

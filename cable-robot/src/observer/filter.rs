@@ -14,12 +14,11 @@
 //! sample, evaluated with the same `u` (the plant's outputs at that instant
 //! are computed with the input held over the step that ends there).
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{SMatrix, SVector};
 
 use crate::model::CableRobot;
 use crate::sensors::{self, SensorReadings, SensorSigmas};
 use mbs_numerics::maggi;
-use mbs_numerics::model::MultibodyModel;
 use mbs_numerics::ukf::{
     DaeObserver, DaeObserverSettings, Innovation, MeasurementPoint, MeasurementPrediction,
     ProcessNoise, SigmaParams, UkfError,
@@ -29,6 +28,19 @@ use mbs_numerics::ukf::{
 pub const TANGENT_DIM: usize = 8;
 /// Length of `[y, y']`.
 pub const STATE_DIM: usize = 12;
+/// Sensor signals, [`SensorReadings`] order.
+pub const SENSOR_COUNT: usize = 8;
+/// The force sensors in [`SensorReadings`] order.
+pub const FORCE_SENSORS: [usize; 2] = [3, 4];
+
+/// The DAE filter of the full model: 6 coordinates, 2 constraints, 3
+/// inputs, 4 degrees of freedom, 12 states, 8 tangent coordinates and 17
+/// sigma points.
+pub type FullDaeObserver = DaeObserver<CableRobot, 6, 2, 3, 4, STATE_DIM, TANGENT_DIM, 17>;
+/// One correction's innovation, all eight sensors.
+pub type SensorInnovation = Innovation<SENSOR_COUNT>;
+/// One correction's predicted readings.
+pub type SensorPrediction = MeasurementPrediction<TANGENT_DIM, SENSOR_COUNT>;
 
 /// Tuning of the cable robot's observer.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -122,34 +134,39 @@ impl ObserverSettings {
         }
     }
 
-    /// Indices into [`SensorReadings::to_array`] of the sensors in use.
-    pub fn sensor_indices(&self) -> &'static [usize] {
-        if self.use_force_sensors {
-            &[0, 1, 2, 3, 4, 5, 6, 7]
-        } else {
-            &[0, 1, 2, 5, 6, 7]
+    /// Which of the eight sensors ([`SensorReadings::to_array`] order) the
+    /// filter never uses: the force sensors when `use_force_sensors` is
+    /// off. They are left out of every correction exactly as if they were
+    /// not measured ([`mbs_numerics::ukf::Ukf::correct`]).
+    pub fn unused(&self) -> [bool; SENSOR_COUNT] {
+        let mut m = [false; SENSOR_COUNT];
+        if !self.use_force_sensors {
+            m[FORCE_SENSORS[0]] = true;
+            m[FORCE_SENSORS[1]] = true;
         }
+        m
     }
 
-    /// Measurement noise covariance `R` of the sensors in use.
-    pub fn measurement_noise(&self) -> DMatrix<f64> {
+    /// Measurement noise covariance `R = diag(sigma^2)`; an unused sensor
+    /// gets variance 1 (it is masked out of every correction).
+    pub fn measurement_noise(&self) -> SMatrix<f64, SENSOR_COUNT, SENSOR_COUNT> {
         let s = &self.sigmas;
         let all = [
             s.encoder, s.encoder, s.encoder, s.force, s.force, s.acc, s.acc, s.gyro,
         ];
-        let d: Vec<f64> = self
-            .sensor_indices()
-            .iter()
-            .map(|&i| all[i] * all[i])
-            .collect();
-        DMatrix::from_diagonal(&DVector::from_vec(d))
+        let unused = self.unused();
+        SMatrix::from_fn(|i, j| match (i == j, unused[i]) {
+            (false, _) => 0.0,
+            (true, true) => 1.0,
+            (true, false) => all[i] * all[i],
+        })
     }
 
     /// Initial covariance, isotropic in the position and in the velocity
     /// tangent coordinates.
-    pub fn initial_covariance(&self) -> DMatrix<f64> {
+    pub fn initial_covariance(&self) -> SMatrix<f64, TANGENT_DIM, TANGENT_DIM> {
         let n = TANGENT_DIM / 2;
-        let mut p = DMatrix::zeros(TANGENT_DIM, TANGENT_DIM);
+        let mut p = SMatrix::zeros();
         for i in 0..n {
             p[(i, i)] = self.init_sigma_position.powi(2);
             p[(n + i, n + i)] = self.init_sigma_velocity.powi(2);
@@ -175,11 +192,12 @@ pub struct ObserverState {
 #[derive(Clone, Debug)]
 pub struct CableRobotObserver {
     settings: ObserverSettings,
-    r: DMatrix<f64>,
-    dae: DaeObserver<CableRobot>,
-    u_last: DVector<f64>,
+    r: SMatrix<f64, SENSOR_COUNT, SENSOR_COUNT>,
+    unused: [bool; SENSOR_COUNT],
+    dae: FullDaeObserver,
+    u_last: SVector<f64, 3>,
     steps: u64,
-    last_innovation: Option<Innovation>,
+    last_innovation: Option<SensorInnovation>,
 }
 
 impl CableRobotObserver {
@@ -187,8 +205,8 @@ impl CableRobotObserver {
     /// with the initial covariance of `settings`.
     pub fn new(
         model: CableRobot,
-        y0: &DVector<f64>,
-        yd0: &DVector<f64>,
+        y0: &SVector<f64, 6>,
+        yd0: &SVector<f64, 6>,
         settings: ObserverSettings,
     ) -> Result<Self, UkfError> {
         settings.validate()?;
@@ -202,9 +220,10 @@ impl CableRobotObserver {
         let dae = DaeObserver::new(model, y0, yd0, settings.initial_covariance(), dae_settings)?;
         Ok(Self {
             r: settings.measurement_noise(),
+            unused: settings.unused(),
             settings,
             dae,
-            u_last: DVector::zeros(model.n_inputs()),
+            u_last: SVector::zeros(),
             steps: 0,
             last_innovation: None,
         })
@@ -221,35 +240,34 @@ impl CableRobotObserver {
     }
 
     /// The underlying DAE observer.
-    pub fn dae(&self) -> &DaeObserver<CableRobot> {
+    pub fn dae(&self) -> &FullDaeObserver {
         &self.dae
     }
 
-    /// Measurement function: the sensors in use at one sigma point.
-    fn measure(
-        settings: &ObserverSettings,
-        model: &CableRobot,
-        pt: &MeasurementPoint,
-    ) -> DVector<f64> {
-        let all = sensors::exact_readings(&model.p, pt.y, pt.yd, pt.ydd, pt.lambda).to_array();
-        DVector::from_iterator(
-            settings.sensor_indices().len(),
-            settings.sensor_indices().iter().map(|&i| all[i]),
-        )
+    /// Measurement function: the eight sensors at one sigma point.
+    fn measure(model: &CableRobot, pt: &MeasurementPoint<6, 2, 3>) -> SVector<f64, SENSOR_COUNT> {
+        SVector::from(sensors::exact_readings(&model.p, pt.y, pt.yd, pt.ydd, pt.lambda).to_array())
     }
 
-    /// The readings as the filter's measurement vector.
-    pub fn measurement_vector(&self, z: &SensorReadings) -> DVector<f64> {
-        let a = z.to_array();
-        DVector::from_iterator(
-            self.settings.sensor_indices().len(),
-            self.settings.sensor_indices().iter().map(|&i| a[i]),
-        )
+    /// The readings as the filter's measurement vector; a sensor the
+    /// filter does not use reads 0 (whatever it sent).
+    pub fn measurement_vector(&self, z: &SensorReadings) -> SVector<f64, SENSOR_COUNT> {
+        let mut v = SVector::from(z.to_array());
+        for (x, &off) in v.iter_mut().zip(&self.unused) {
+            if off {
+                *x = 0.0;
+            }
+        }
+        v
     }
 
     /// Predict over one sample with the command `u_applied` held during it,
     /// then correct with the readings at its end.
-    pub fn step(&mut self, u_applied: &DVector<f64>, z: &SensorReadings) -> Result<(), UkfError> {
+    pub fn step(
+        &mut self,
+        u_applied: &SVector<f64, 3>,
+        z: &SensorReadings,
+    ) -> Result<(), UkfError> {
         self.predict(u_applied)?;
         self.update(u_applied, z)?;
         self.steps += 1;
@@ -257,61 +275,63 @@ impl CableRobotObserver {
     }
 
     /// Prediction alone (Eqs. 13-14 in unscented form).
-    pub fn predict(&mut self, u_applied: &DVector<f64>) -> Result<(), UkfError> {
+    pub fn predict(&mut self, u_applied: &SVector<f64, 3>) -> Result<(), UkfError> {
         self.dae.predict(u_applied)?;
-        self.u_last.copy_from(u_applied);
+        self.u_last = *u_applied;
         Ok(())
     }
 
     /// Correction alone (Eqs. 15-17) with the readings `z` taken while `u`
     /// acts.
-    pub fn update(&mut self, u: &DVector<f64>, z: &SensorReadings) -> Result<(), UkfError> {
+    pub fn update(&mut self, u: &SVector<f64, 3>, z: &SensorReadings) -> Result<(), UkfError> {
         let mp = self.predict_measurement(u, z)?;
-        self.correct(u, &mp, None)
+        self.correct(u, &mp, &[false; SENSOR_COUNT])
     }
 
     /// The readings the filter expects at its estimate under `u`, against
     /// the readings `z` (the first half of the correction, for gating).
     pub fn predict_measurement(
         &self,
-        u: &DVector<f64>,
+        u: &SVector<f64, 3>,
         z: &SensorReadings,
-    ) -> Result<MeasurementPrediction, UkfError> {
+    ) -> Result<SensorPrediction, UkfError> {
         let zv = self.measurement_vector(z);
         if !zv.iter().all(|v| v.is_finite()) {
             return Err(UkfError::NonFinite {
                 what: "sensor reading",
             });
         }
-        let settings = self.settings;
-        let model = *self.dae.model();
+        let model = self.dae.model();
         self.dae
-            .predict_measurement(u, &zv, &self.r, |pt| Self::measure(&settings, &model, pt))
+            .predict_measurement(u, &zv, &self.r, |pt| Self::measure(model, pt))
     }
 
     /// Applies a measurement predicted by
     /// [`CableRobotObserver::predict_measurement`] under the same `u`,
-    /// leaving out the components (in [`ObserverSettings::sensor_indices`]
-    /// order) marked in `ignore`.
+    /// leaving out the sensors ([`SensorReadings`] order) marked in
+    /// `ignore` and those the settings do not use.
     pub fn correct(
         &mut self,
-        u: &DVector<f64>,
-        mp: &MeasurementPrediction,
-        ignore: Option<&[bool]>,
+        u: &SVector<f64, 3>,
+        mp: &SensorPrediction,
+        ignore: &[bool; SENSOR_COUNT],
     ) -> Result<(), UkfError> {
-        let inn = self.dae.correct(mp, ignore)?;
-        self.u_last.copy_from(u);
+        let mask: [bool; SENSOR_COUNT] = std::array::from_fn(|i| ignore[i] || self.unused[i]);
+        let inn = self
+            .dae
+            .correct(mp, mask.contains(&true).then_some(&mask))?;
+        self.u_last = *u;
         self.last_innovation = Some(inn);
         Ok(())
     }
 
     /// The estimate `(y, y')`.
-    pub fn estimate(&self) -> (DVector<f64>, DVector<f64>) {
+    pub fn estimate(&self) -> (SVector<f64, 6>, SVector<f64, 6>) {
         self.dae.estimate()
     }
 
     /// The covariance in tangent coordinates at the estimate (8 x 8).
-    pub fn covariance(&self) -> &DMatrix<f64> {
+    pub fn covariance(&self) -> &SMatrix<f64, TANGENT_DIM, TANGENT_DIM> {
         self.dae.covariance()
     }
 
@@ -325,14 +345,12 @@ impl CableRobotObserver {
 
     /// Estimated sway angle (rad, [`sensors::sway_angle`]).
     pub fn sway(&self) -> f64 {
-        sensors::sway_angle(
-            &self.dae.model().p,
-            &self.dae.mean().rows(0, 6).into_owned(),
-        )
+        sensors::sway_angle(&self.dae.model().p, &self.estimate().0)
     }
 
-    /// The innovation of the last correction.
-    pub fn last_innovation(&self) -> Option<&Innovation> {
+    /// The innovation of the last correction (zero for the sensors left
+    /// out).
+    pub fn last_innovation(&self) -> Option<&SensorInnovation> {
         self.last_innovation.as_ref()
     }
 
@@ -354,24 +372,28 @@ impl CableRobotObserver {
     /// Restore a state saved by [`CableRobotObserver::save_state`]; the
     /// observer then continues bit for bit as the saved one would have.
     pub fn restore_state(&mut self, s: &ObserverState) -> Result<(), UkfError> {
-        if s.u_last.len() != 3 {
-            return Err(UkfError::Dimension {
-                what: "saved command",
-                expected: 3,
-                got: s.u_last.len(),
-            });
+        let sizes = [
+            ("saved estimate", STATE_DIM, s.mean.len()),
+            (
+                "saved covariance",
+                TANGENT_DIM * TANGENT_DIM,
+                s.covariance.len(),
+            ),
+            ("saved command", 3, s.u_last.len()),
+        ];
+        for (what, expected, got) in sizes {
+            if expected != got {
+                return Err(UkfError::Dimension {
+                    what,
+                    expected,
+                    got,
+                });
+            }
         }
-        if s.covariance.len() != TANGENT_DIM * TANGENT_DIM {
-            return Err(UkfError::Dimension {
-                what: "saved covariance",
-                expected: TANGENT_DIM * TANGENT_DIM,
-                got: s.covariance.len(),
-            });
-        }
-        let x = DVector::from_column_slice(&s.mean);
-        let p = DMatrix::from_column_slice(TANGENT_DIM, TANGENT_DIM, &s.covariance);
+        let x = SVector::from_column_slice(&s.mean);
+        let p = SMatrix::from_column_slice(&s.covariance);
         self.dae.set_state(x, p)?;
-        self.u_last = DVector::from_column_slice(&s.u_last);
+        self.u_last = SVector::from_column_slice(&s.u_last);
         self.steps = s.steps;
         self.last_innovation = None;
         Ok(())

@@ -8,5 +8,8 @@ pub mod filter;
 pub mod readings;
 
 pub use estimator::{Assessment, Estimator, EstimatorState, Restart};
-pub use filter::{CableRobotObserver, ObserverSettings, ObserverState, STATE_DIM, TANGENT_DIM};
+pub use filter::{
+    CableRobotObserver, FullDaeObserver, ObserverSettings, ObserverState, SensorInnovation,
+    SensorPrediction, FORCE_SENSORS, SENSOR_COUNT, STATE_DIM, TANGENT_DIM,
+};
 pub use readings::{hanging_state, implausibility};

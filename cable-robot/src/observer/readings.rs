@@ -17,7 +17,7 @@
 //! balance, found by [`mbs_numerics::equilibrium::static_equilibrium`]
 //! with the encoder values as the prescribed outputs), at rest.
 
-use nalgebra::DVector;
+use nalgebra::{SMatrix, SVector};
 
 use mbs_numerics::equilibrium::static_equilibrium;
 use mbs_numerics::model::{MultibodyModel, OutputModel, Scalar};
@@ -96,42 +96,30 @@ pub fn implausibility(
 /// below them.
 struct AtDrives(CableRobot);
 
-impl MultibodyModel for AtDrives {
-    fn n_coords(&self) -> usize {
-        self.0.n_coords()
-    }
-    fn n_constraints(&self) -> usize {
-        self.0.n_constraints()
-    }
-    fn n_inputs(&self) -> usize {
-        self.0.n_inputs()
-    }
-    fn mass_matrix<T: Scalar>(&self, y: &DVector<T>) -> nalgebra::DMatrix<T> {
+impl MultibodyModel<6, 2, 3> for AtDrives {
+    fn mass_matrix<T: Scalar>(&self, y: &SVector<T, 6>) -> SMatrix<T, 6, 6> {
         self.0.mass_matrix(y)
     }
-    fn forces<T: Scalar>(&self, y: &DVector<T>, yd: &DVector<T>) -> DVector<T> {
+    fn forces<T: Scalar>(&self, y: &SVector<T, 6>, yd: &SVector<T, 6>) -> SVector<T, 6> {
         self.0.forces(y, yd)
     }
-    fn input_matrix<T: Scalar>(&self, y: &DVector<T>) -> nalgebra::DMatrix<T> {
+    fn input_matrix<T: Scalar>(&self, y: &SVector<T, 6>) -> SMatrix<T, 6, 3> {
         self.0.input_matrix(y)
     }
-    fn constraints<T: Scalar>(&self, y: &DVector<T>) -> DVector<T> {
+    fn constraints<T: Scalar>(&self, y: &SVector<T, 6>) -> SVector<T, 2> {
         self.0.constraints(y)
     }
-    fn constraint_jacobian<T: Scalar>(&self, y: &DVector<T>) -> nalgebra::DMatrix<T> {
+    fn constraint_jacobian<T: Scalar>(&self, y: &SVector<T, 6>) -> SMatrix<T, 2, 6> {
         self.0.constraint_jacobian(y)
     }
-    fn convective<T: Scalar>(&self, y: &DVector<T>, yd: &DVector<T>) -> DVector<T> {
+    fn convective<T: Scalar>(&self, y: &SVector<T, 6>, yd: &SVector<T, 6>) -> SVector<T, 2> {
         self.0.convective(y, yd)
     }
 }
 
-impl OutputModel for AtDrives {
-    fn n_outputs(&self) -> usize {
-        3
-    }
-    fn outputs<T: Scalar>(&self, y: &DVector<T>) -> DVector<T> {
-        DVector::from_vec(vec![y[idx::S], y[idx::L1], y[idx::L2]])
+impl OutputModel<6, 2, 3> for AtDrives {
+    fn outputs<T: Scalar>(&self, y: &SVector<T, 6>) -> SVector<T, 3> {
+        SVector::<T, 3>::new(y[idx::S], y[idx::L1], y[idx::L2])
     }
 }
 
@@ -142,7 +130,7 @@ impl OutputModel for AtDrives {
 pub fn hanging_state(
     model: &CableRobot,
     z: &SensorReadings,
-) -> Result<(DVector<f64>, DVector<f64>), String> {
+) -> Result<(SVector<f64, 6>, SVector<f64, 6>), String> {
     let p = &model.p;
     // A guess below the trolley, tilted towards the longer cable.
     let l = 0.5 * (z.l1 + z.l2);
@@ -151,8 +139,8 @@ pub fn hanging_state(
     } else {
         0.0
     };
-    let guess = DVector::from_vec(vec![z.s, z.l1, z.l2, z.s, l + p.h, tilt]);
-    let target = DVector::from_vec(vec![z.s, z.l1, z.l2]);
+    let guess = SVector::<f64, 6>::from([z.s, z.l1, z.l2, z.s, l + p.h, tilt]);
+    let target = SVector::<f64, 3>::new(z.s, z.l1, z.l2);
     let eq = static_equilibrium(&AtDrives(*model), &target, &guess).map_err(|e| {
         format!(
             "no pose of the platform hangs below s = {:.4} m with l1 = {:.4} m, l2 = {:.4} m: {e}",
@@ -174,7 +162,7 @@ pub fn hanging_state(
             z.l1, z.l2
         ));
     }
-    Ok((eq.y, DVector::zeros(6)))
+    Ok((eq.y, SVector::zeros()))
 }
 
 #[cfg(test)]
@@ -186,7 +174,7 @@ mod tests {
 
     fn readings_at(model: &CableRobot, pose: &StartPose) -> SensorReadings {
         let (y, yd) = consistent_state(model, pose).unwrap();
-        let u = DVector::zeros(3);
+        let u = SVector::zeros();
         let r = maggi::rhs(model, &y, &yd, &u, 0.0);
         sensors::exact_readings(&model.p, &y, &yd, &r.ydd, &r.lambda)
     }
@@ -198,7 +186,7 @@ mod tests {
         let z = readings_at(&model, &StartPose::default());
         let (y, yd) = hanging_state(&model, &z).unwrap();
         let (y0, _) = consistent_state(&model, &StartPose::default()).unwrap();
-        assert!((&y - &y0).amax() < 1e-9, "{y} vs {y0}");
+        assert!((y - y0).amax() < 1e-9, "{y} vs {y0}");
         assert_eq!(yd.amax(), 0.0);
         assert!(model.constraints(&y).amax() < 1e-12);
     }

@@ -18,11 +18,21 @@
 //! Gear-Gupta-Leimkuhler stabilisation (1985) applied on both levels with
 //! the multipliers eliminated, i.e. a minimal extension in projected form.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, SMatrix, SVector};
 
 use super::output_jets::JetScalar;
-use crate::model::{cst, OutputModel};
+use crate::model::{cst, OutputModel, Scalar};
 use crate::reference::OutputJet;
+
+/// A run-time vector as the model's fixed-size one.
+fn fixed<T: Scalar, const K: usize>(v: &DVector<T>) -> SVector<T, K> {
+    SVector::from_column_slice(v.as_slice())
+}
+
+/// A fixed-size matrix as a run-time one.
+fn dynamic<T: Scalar, const R: usize, const C: usize>(m: &SMatrix<T, R, C>) -> DMatrix<T> {
+    DMatrix::from_column_slice(R, C, m.as_slice())
+}
 
 /// The data of one step that do not depend on the unknowns.
 #[derive(Clone, Debug)]
@@ -63,8 +73,15 @@ fn project<T: JetScalar>(g: &DMatrix<T>, x_hat: DVector<T>, b: &DVector<T>) -> D
 }
 
 /// `G = [C; H]` at `y`.
-fn stacked_jacobian<M: OutputModel, T: JetScalar>(model: &M, y: &DVector<T>) -> DMatrix<T> {
-    let c = model.constraint_jacobian(y);
+fn stacked_jacobian<M, T, const NY: usize, const NC: usize, const NU: usize>(
+    model: &M,
+    y: &DVector<T>,
+) -> DMatrix<T>
+where
+    M: OutputModel<NY, NC, NU>,
+    T: JetScalar,
+{
+    let c = dynamic(&model.constraint_jacobian(&fixed::<T, NY>(y)));
     let hj = T::output_jacobian(model, y);
     let (nc, ny) = c.shape();
     let m = hj.nrows();
@@ -75,13 +92,17 @@ fn stacked_jacobian<M: OutputModel, T: JetScalar>(model: &M, y: &DVector<T>) -> 
 }
 
 /// Velocity and acceleration at `t_n` for positions `y` (steps 1 and 2 above).
-pub fn kinematics<M: OutputModel, T: JetScalar>(
+pub fn kinematics<M, T, const NY: usize, const NC: usize, const NU: usize>(
     model: &M,
     d: &StepData,
     y: &DVector<T>,
-) -> Kinematics<T> {
-    let nc = model.n_constraints();
-    let m = model.n_outputs();
+) -> Kinematics<T>
+where
+    M: OutputModel<NY, NC, NU>,
+    T: JetScalar,
+{
+    let nc = NC;
+    let m = NU;
     let inv_h: T = cst(1.0 / d.h);
     let alpha0: T = cst(d.alpha0);
     let g = stacked_jacobian(model, y);
@@ -93,7 +114,8 @@ pub fn kinematics<M: OutputModel, T: JetScalar>(
 
     let a_hat = (&v * alpha0 + lift::<T>(&d.v_hist)) * inv_h;
     let mut b_a = DVector::zeros(nc + m);
-    b_a.rows_mut(0, nc).copy_from(&(-model.convective(y, &v)));
+    b_a.rows_mut(0, nc)
+        .copy_from(&(-model.convective(&fixed::<T, NY>(y), &fixed::<T, NY>(&v))));
     let curv = T::output_curvature(model, y, &v);
     b_a.rows_mut(nc, m)
         .copy_from(&(lift::<T>(&d.jet.d[2]) - curv));
@@ -102,11 +124,10 @@ pub fn kinematics<M: OutputModel, T: JetScalar>(
 }
 
 /// Split `w = [y, lambda, u]`.
-pub fn split<M: OutputModel, T: JetScalar>(
-    model: &M,
+pub fn split<T: JetScalar, const NY: usize, const NC: usize, const NU: usize>(
     w: &DVector<T>,
 ) -> (DVector<T>, DVector<T>, DVector<T>) {
-    let (ny, nc, nu) = (model.n_coords(), model.n_constraints(), model.n_inputs());
+    let (ny, nc, nu) = (NY, NC, NU);
     (
         w.rows(0, ny).into_owned(),
         w.rows(ny, nc).into_owned(),
@@ -115,22 +136,27 @@ pub fn split<M: OutputModel, T: JetScalar>(
 }
 
 /// `[c(y); h(y) - z_d; M a - q(y, v) - C^T lambda - B u]`.
-pub fn residual<M: OutputModel, T: JetScalar>(
+pub fn residual<M, T, const NY: usize, const NC: usize, const NU: usize>(
     model: &M,
     d: &StepData,
     w: &DVector<T>,
-) -> DVector<T> {
-    let (y, lambda, u) = split(model, w);
-    let (ny, nc, m) = (model.n_coords(), model.n_constraints(), model.n_outputs());
+) -> DVector<T>
+where
+    M: OutputModel<NY, NC, NU>,
+    T: JetScalar,
+{
+    let (y, lambda, u) = split::<T, NY, NC, NU>(w);
+    let (ny, nc, m) = (NY, NC, NU);
     let k = kinematics(model, d, &y);
-    let dyn_res = model.mass_matrix(&y) * &k.a
-        - model.forces(&y, &k.v)
-        - model.constraint_jacobian(&y).transpose() * lambda
-        - model.input_matrix(&y) * u;
+    let ys = fixed::<T, NY>(&y);
+    let dyn_res = model.mass_matrix(&ys) * fixed::<T, NY>(&k.a)
+        - model.forces(&ys, &fixed::<T, NY>(&k.v))
+        - model.constraint_jacobian(&ys).transpose() * fixed::<T, NC>(&lambda)
+        - model.input_matrix(&ys) * fixed::<T, NU>(&u);
     let mut r = DVector::zeros(nc + m + ny);
-    r.rows_mut(0, nc).copy_from(&model.constraints(&y));
+    r.rows_mut(0, nc).copy_from(&model.constraints(&ys));
     r.rows_mut(nc, m)
-        .copy_from(&(model.outputs(&y) - lift::<T>(&d.jet.d[0])));
+        .copy_from(&(model.outputs(&ys) - fixed::<T, NU>(&lift::<T>(&d.jet.d[0]))));
     r.rows_mut(nc + m, ny).copy_from(&dyn_res);
     r
 }

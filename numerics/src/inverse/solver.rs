@@ -4,13 +4,13 @@
 
 use std::collections::VecDeque;
 
-use nalgebra::{DMatrix, DVector, Dyn, LU};
+use nalgebra::{DMatrix, DVector, Dyn, SVector, LU};
 use num_dual::Dual64;
 
 use super::bdf;
 use super::residual::{kinematics, residual, split, StepData};
-use super::table::InverseTable;
-use crate::dual::jacobian;
+use super::table::{InverseSample, InverseTable};
+use crate::dual::jacobian_dyn;
 use crate::equilibrium::{static_equilibrium, EquilibriumError};
 use crate::model::OutputModel;
 use crate::reference::OutputTrajectory;
@@ -162,26 +162,34 @@ fn relative_size(dw: &DVector<f64>, w: &DVector<f64>) -> f64 {
 /// [`OutputTrajectory::rest_until`]); if the reference is already moving at
 /// `t0`, the integration starts earlier, at rest, and the samples before
 /// `t0` are dropped.
-pub fn solve_inverse<M: OutputModel, R: OutputTrajectory>(
+pub fn solve_inverse<M, R, const NY: usize, const NC: usize, const NU: usize>(
     model: &M,
     reference: &R,
-    y_guess: &DVector<f64>,
+    y_guess: &SVector<f64, NY>,
     t0: f64,
     t_end: f64,
     settings: &InverseSettings,
-) -> Result<InverseTable, InverseError> {
+) -> Result<InverseTable<NY, NC, NU>, InverseError>
+where
+    M: OutputModel<NY, NC, NU>,
+    R: OutputTrajectory,
+{
     solve_inverse_with_stats(model, reference, y_guess, t0, t_end, settings).map(|(t, _)| t)
 }
 
 /// [`solve_inverse`] with its work counters.
-pub fn solve_inverse_with_stats<M: OutputModel, R: OutputTrajectory>(
+pub fn solve_inverse_with_stats<M, R, const NY: usize, const NC: usize, const NU: usize>(
     model: &M,
     reference: &R,
-    y_guess: &DVector<f64>,
+    y_guess: &SVector<f64, NY>,
     t0: f64,
     t_end: f64,
     settings: &InverseSettings,
-) -> Result<(InverseTable, InverseStats), InverseError> {
+) -> Result<(InverseTable<NY, NC, NU>, InverseStats), InverseError>
+where
+    M: OutputModel<NY, NC, NU>,
+    R: OutputTrajectory,
+{
     let s = settings;
     if !(s.dt.is_finite() && s.dt > 0.0) {
         return Err(InverseError::Settings(format!(
@@ -204,10 +212,10 @@ pub fn solve_inverse_with_stats<M: OutputModel, R: OutputTrajectory>(
             "need finite t0 <= t_end, got {t0} and {t_end}"
         )));
     }
-    let (ny, nc, nu) = (model.n_coords(), model.n_constraints(), model.n_inputs());
-    if model.n_outputs() != nu || reference.n_outputs() != nu {
+    let (ny, nc, nu) = (NY, NC, NU);
+    if reference.n_outputs() != nu {
         return Err(InverseError::NotSquare {
-            outputs: model.n_outputs(),
+            outputs: NU,
             inputs: nu,
             reference: reference.n_outputs(),
         });
@@ -223,37 +231,34 @@ pub fn solve_inverse_with_stats<M: OutputModel, R: OutputTrajectory>(
     };
     let t_begin = t0 - lead_in as f64 * s.dt;
     let n_grid = ((t_end - t0) / s.dt + 1e-9).floor() as usize;
-    let eq = static_equilibrium(model, reference.jet(t_begin).value(), y_guess)
-        .map_err(InverseError::Equilibrium)?;
+    let z_begin = SVector::<f64, NU>::from_column_slice(reference.jet(t_begin).value().as_slice());
+    let eq = static_equilibrium(model, &z_begin, y_guess).map_err(InverseError::Equilibrium)?;
+    let eq_y = DVector::from_column_slice(eq.y.as_slice());
+    let eq_lambda = DVector::from_column_slice(eq.lambda.as_slice());
+    let eq_u = DVector::from_column_slice(eq.u.as_slice());
 
-    let cap = n_grid + 1;
-    let mut table = InverseTable {
-        t0,
-        dt: s.dt,
-        y: Vec::with_capacity(cap),
-        yd: Vec::with_capacity(cap),
-        ydd: Vec::with_capacity(cap),
-        lambda: Vec::with_capacity(cap),
-        u: Vec::with_capacity(cap),
-    };
+    let mut table = InverseTable::with_capacity(t0, s.dt, n_grid + 1);
     let zero = DVector::<f64>::zeros(ny);
     if lead_in == 0 {
-        table.y.push(eq.y.clone());
-        table.yd.push(zero.clone());
-        table.ydd.push(zero.clone());
-        table.lambda.push(eq.lambda.clone());
-        table.u.push(eq.u.clone());
+        table.push(&InverseSample {
+            t: t0,
+            y: eq.y,
+            yd: SVector::zeros(),
+            ydd: SVector::zeros(),
+            lambda: eq.lambda,
+            u: eq.u,
+        });
     }
 
     let h = s.dt / s.substeps as f64;
     let alpha = bdf::coefficients(s.order);
     let predictor = bdf::extrapolation(s.order.min(3));
     let mut w = DVector::zeros(ny + nc + nu);
-    w.rows_mut(0, ny).copy_from(&eq.y);
-    w.rows_mut(ny, nc).copy_from(&eq.lambda);
-    w.rows_mut(ny + nc, nu).copy_from(&eq.u);
+    w.rows_mut(0, ny).copy_from(&eq_y);
+    w.rows_mut(ny, nc).copy_from(&eq_lambda);
+    w.rows_mut(ny + nc, nu).copy_from(&eq_u);
     // Most recent first.
-    let mut y_hist: VecDeque<DVector<f64>> = std::iter::repeat_n(eq.y.clone(), s.order).collect();
+    let mut y_hist: VecDeque<DVector<f64>> = std::iter::repeat_n(eq_y.clone(), s.order).collect();
     let mut v_hist: VecDeque<DVector<f64>> = std::iter::repeat_n(zero.clone(), s.order).collect();
     let mut w_hist: VecDeque<DVector<f64>> =
         std::iter::repeat_n(w.clone(), predictor.len()).collect();
@@ -284,8 +289,8 @@ pub fn solve_inverse_with_stats<M: OutputModel, R: OutputTrajectory>(
         newton_step(model, &data, &mut w, &mut newton, s, t, &mut stats)?;
         stats.steps += 1;
 
-        let (y, lambda, u) = split(model, &w);
-        let k = kinematics::<M, f64>(model, &data, &y);
+        let (y, lambda, u) = split::<f64, NY, NC, NU>(&w);
+        let k = kinematics::<M, f64, NY, NC, NU>(model, &data, &y);
         y_hist.pop_back();
         y_hist.push_front(y.clone());
         v_hist.pop_back();
@@ -293,11 +298,14 @@ pub fn solve_inverse_with_stats<M: OutputModel, R: OutputTrajectory>(
         w_hist.pop_back();
         w_hist.push_front(w.clone());
         if n % s.substeps == 0 && n / s.substeps >= lead_in {
-            table.y.push(y);
-            table.yd.push(k.v);
-            table.ydd.push(k.a);
-            table.lambda.push(lambda);
-            table.u.push(u);
+            table.push(&InverseSample {
+                t,
+                y: SVector::from_column_slice(y.as_slice()),
+                yd: SVector::from_column_slice(k.v.as_slice()),
+                ydd: SVector::from_column_slice(k.a.as_slice()),
+                lambda: SVector::from_column_slice(lambda.as_slice()),
+                u: SVector::from_column_slice(u.as_slice()),
+            });
         }
     }
     Ok((table, stats))
@@ -306,7 +314,8 @@ pub fn solve_inverse_with_stats<M: OutputModel, R: OutputTrajectory>(
 /// Simplified Newton iteration: the factorised matrix is kept from step to
 /// step (the step size is constant and the trajectory smooth) and
 /// recomputed, exactly by dual numbers, when the iteration contracts slowly.
-fn newton_step<M: OutputModel>(
+#[allow(clippy::too_many_arguments)]
+fn newton_step<M, const NY: usize, const NC: usize, const NU: usize>(
     model: &M,
     data: &StepData,
     w: &mut DVector<f64>,
@@ -314,13 +323,16 @@ fn newton_step<M: OutputModel>(
     s: &InverseSettings,
     t: f64,
     stats: &mut InverseStats,
-) -> Result<(), InverseError> {
+) -> Result<(), InverseError>
+where
+    M: OutputModel<NY, NC, NU>,
+{
     let refresh = |w: &DVector<f64>, stats: &mut InverseStats| {
         stats.jacobians += 1;
-        let (_, j) = jacobian(|x: &DVector<Dual64>| residual(model, data, x), w);
+        let (_, j) = jacobian_dyn(|x: &DVector<Dual64>| residual(model, data, x), w);
         NewtonMatrix::new(j).ok_or(InverseError::Singular { t })
     };
-    let ny = model.n_coords();
+    let ny = NY;
     let mut fresh = false;
     if newton.is_none() {
         *newton = Some(refresh(w, stats)?);
@@ -330,7 +342,7 @@ fn newton_step<M: OutputModel>(
     let mut size = f64::INFINITY;
     for _ in 0..s.max_iter {
         stats.newton_iterations += 1;
-        let r = residual::<M, f64>(model, data, w);
+        let r = residual::<M, f64, NY, NC, NU>(model, data, w);
         if !r.iter().all(|x| x.is_finite()) {
             return Err(InverseError::NotConverged {
                 t,

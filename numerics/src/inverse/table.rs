@@ -1,45 +1,69 @@
 //! The inverse model's result on the controller's grid, with lookup by time.
 
-use nalgebra::DVector;
+use nalgebra::SVector;
 
-use crate::maggi::join;
+use crate::maggi;
 
-/// Desired state, multipliers and input at one instant.
-#[derive(Clone, Debug, PartialEq)]
-pub struct InverseSample {
+/// Desired state, multipliers and input at one instant, on the stack.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InverseSample<const NY: usize, const NC: usize, const NU: usize> {
     pub t: f64,
     /// `y_d`.
-    pub y: DVector<f64>,
+    pub y: SVector<f64, NY>,
     /// `y'_d`.
-    pub yd: DVector<f64>,
+    pub yd: SVector<f64, NY>,
     /// `y''_d`.
-    pub ydd: DVector<f64>,
+    pub ydd: SVector<f64, NY>,
     /// `lambda_d` (for the cable robot: the cable tensions, N).
-    pub lambda: DVector<f64>,
+    pub lambda: SVector<f64, NC>,
     /// `u_d`, the feedforward input.
-    pub u: DVector<f64>,
+    pub u: SVector<f64, NU>,
 }
 
-impl InverseSample {
-    /// `x_d = [y_d, y'_d]`, the state the feedback of Eq. 30 compares with.
-    pub fn state(&self) -> DVector<f64> {
-        join(&self.y, &self.yd)
+impl<const NY: usize, const NC: usize, const NU: usize> InverseSample<NY, NC, NU> {
+    /// `x_d = [y_d, y'_d]` (`NX = 2 NY`), the state the feedback of Eq. 30
+    /// compares with.
+    pub fn state<const NX: usize>(&self) -> SVector<f64, NX> {
+        maggi::join(&self.y, &self.yd)
     }
 }
 
 /// `y_d, y'_d, y''_d, lambda_d, u_d` at `t_k = t0 + k dt`, `k = 0..len`.
 #[derive(Clone, Debug, PartialEq)]
-pub struct InverseTable {
+pub struct InverseTable<const NY: usize, const NC: usize, const NU: usize> {
     pub t0: f64,
     pub dt: f64,
-    pub y: Vec<DVector<f64>>,
-    pub yd: Vec<DVector<f64>>,
-    pub ydd: Vec<DVector<f64>>,
-    pub lambda: Vec<DVector<f64>>,
-    pub u: Vec<DVector<f64>>,
+    pub y: Vec<SVector<f64, NY>>,
+    pub yd: Vec<SVector<f64, NY>>,
+    pub ydd: Vec<SVector<f64, NY>>,
+    pub lambda: Vec<SVector<f64, NC>>,
+    pub u: Vec<SVector<f64, NU>>,
 }
 
-impl InverseTable {
+impl<const NY: usize, const NC: usize, const NU: usize> InverseTable<NY, NC, NU> {
+    /// An empty table on the grid `t0 + k dt` with room for `capacity`
+    /// points.
+    pub fn with_capacity(t0: f64, dt: f64, capacity: usize) -> Self {
+        Self {
+            t0,
+            dt,
+            y: Vec::with_capacity(capacity),
+            yd: Vec::with_capacity(capacity),
+            ydd: Vec::with_capacity(capacity),
+            lambda: Vec::with_capacity(capacity),
+            u: Vec::with_capacity(capacity),
+        }
+    }
+
+    /// Append the next grid point.
+    pub fn push(&mut self, s: &InverseSample<NY, NC, NU>) {
+        self.y.push(s.y);
+        self.yd.push(s.yd);
+        self.ydd.push(s.ydd);
+        self.lambda.push(s.lambda);
+        self.u.push(s.u);
+    }
+
     /// Number of grid points.
     pub fn len(&self) -> usize {
         self.y.len()
@@ -72,27 +96,27 @@ impl InverseTable {
     }
 
     /// Everything at grid point `k`.
-    pub fn at_index(&self, k: usize) -> InverseSample {
+    pub fn at_index(&self, k: usize) -> InverseSample<NY, NC, NU> {
         InverseSample {
             t: self.time(k),
-            y: self.y[k].clone(),
-            yd: self.yd[k].clone(),
-            ydd: self.ydd[k].clone(),
-            lambda: self.lambda[k].clone(),
-            u: self.u[k].clone(),
+            y: self.y[k],
+            yd: self.yd[k],
+            ydd: self.ydd[k],
+            lambda: self.lambda[k],
+            u: self.u[k],
         }
     }
 
     /// Zero-order hold: the grid point at or before `t` (what a controller
     /// sampled on this grid applies over `[t_k, t_k + dt)`).
-    pub fn sample(&self, t: f64) -> InverseSample {
+    pub fn sample(&self, t: f64) -> InverseSample<NY, NC, NU> {
         self.at_index(self.index_at(t))
     }
 
     /// Linear interpolation between the neighbouring grid points (clamped).
     /// Between grid points the interpolated `y` lies off the constraint
     /// manifold by `O(dt^2)`; on the grid it is exact.
-    pub fn interpolate(&self, t: f64) -> InverseSample {
+    pub fn interpolate(&self, t: f64) -> InverseSample<NY, NC, NU> {
         let k = self.index_at(t);
         if k + 1 >= self.len() || t <= self.t0 {
             let mut s = self.at_index(k);
@@ -100,19 +124,19 @@ impl InverseTable {
             return s;
         }
         let f = ((t - self.time(k)) / self.dt).clamp(0.0, 1.0);
-        let mix = |v: &[DVector<f64>]| &v[k] * (1.0 - f) + &v[k + 1] * f;
+        let (a, b) = (self.at_index(k), self.at_index(k + 1));
         InverseSample {
             t,
-            y: mix(&self.y),
-            yd: mix(&self.yd),
-            ydd: mix(&self.ydd),
-            lambda: mix(&self.lambda),
-            u: mix(&self.u),
+            y: a.y * (1.0 - f) + b.y * f,
+            yd: a.yd * (1.0 - f) + b.yd * f,
+            ydd: a.ydd * (1.0 - f) + b.ydd * f,
+            lambda: a.lambda * (1.0 - f) + b.lambda * f,
+            u: a.u * (1.0 - f) + b.u * f,
         }
     }
 
     /// `x_d = [y_d, y'_d]` at grid point `k`.
-    pub fn state(&self, k: usize) -> DVector<f64> {
-        join(&self.y[k], &self.yd[k])
+    pub fn state<const NX: usize>(&self, k: usize) -> SVector<f64, NX> {
+        maggi::join(&self.y[k], &self.yd[k])
     }
 }

@@ -8,18 +8,19 @@
 
 use nalgebra::allocator::Allocator;
 use nalgebra::storage::{Storage, StorageMut};
-use nalgebra::{DefaultAllocator, Dim, Matrix, OMatrix};
+use nalgebra::{DefaultAllocator, Dim, Matrix, OMatrix, RealField};
 
-/// The lower triangular factor `L` of `M = L L^T` (strict upper triangle zero).
+/// The lower triangular factor `L` of `M = L L^T` (strict upper triangle
+/// zero), with entries of type `T` (`f64`, or dual numbers).
 #[derive(Clone, Debug, PartialEq)]
-pub struct CholeskyFactor<D: Dim>
+pub struct CholeskyFactor<D: Dim, T: RealField + Copy = f64>
 where
     DefaultAllocator: Allocator<D, D>,
 {
-    l: OMatrix<f64, D, D>,
+    l: OMatrix<T, D, D>,
 }
 
-impl<D: Dim> CholeskyFactor<D>
+impl<D: Dim, T: RealField + Copy> CholeskyFactor<D, T>
 where
     DefaultAllocator: Allocator<D, D>,
 {
@@ -27,11 +28,11 @@ where
     ///
     /// `None` if a pivot is not positive (`m` not positive definite to
     /// working precision) or an entry is not finite.
-    pub fn new<S: Storage<f64, D, D>>(m: &Matrix<f64, D, D, S>) -> Option<Self> {
+    pub fn new<S: Storage<T, D, D>>(m: &Matrix<T, D, D, S>) -> Option<Self> {
         let n = m.nrows();
         assert_eq!(n, m.ncols(), "Cholesky of a non-square matrix");
         let (rows, cols) = m.shape_generic();
-        let mut l = OMatrix::<f64, D, D>::zeros_generic(rows, cols);
+        let mut l = OMatrix::<T, D, D>::zeros_generic(rows, cols);
         for j in 0..n {
             for i in j..n {
                 l[(i, j)] = m[(i, j)];
@@ -40,7 +41,7 @@ where
         for j in 0..n {
             let d = l[(j, j)];
             // `!(d > 0)` also refuses NaN.
-            if !(d > 0.0 && d.is_finite()) {
+            if !(d > T::zero() && d.is_finite()) {
                 return None;
             }
             let ljj = d.sqrt();
@@ -51,7 +52,8 @@ where
             for k in j + 1..n {
                 let lkj = l[(k, j)];
                 for i in k..n {
-                    l[(i, k)] -= l[(i, j)] * lkj;
+                    let lij = l[(i, j)];
+                    l[(i, k)] -= lij * lkj;
                 }
             }
         }
@@ -63,19 +65,19 @@ where
     }
 
     /// The lower triangular factor `L`.
-    pub fn l(&self) -> &OMatrix<f64, D, D> {
+    pub fn l(&self) -> &OMatrix<T, D, D> {
         &self.l
     }
 
     /// The lower triangular factor `L`, by value.
-    pub fn unpack(self) -> OMatrix<f64, D, D> {
+    pub fn unpack(self) -> OMatrix<T, D, D> {
         self.l
     }
 
     /// Overwrite `b` with `L^{-1} b`.
-    pub fn solve_lower_mut<R2: Dim, C2: Dim, S2: StorageMut<f64, R2, C2>>(
+    pub fn solve_lower_mut<R2: Dim, C2: Dim, S2: StorageMut<T, R2, C2>>(
         &self,
-        b: &mut Matrix<f64, R2, C2, S2>,
+        b: &mut Matrix<T, R2, C2, S2>,
     ) {
         let n = self.l.nrows();
         assert_eq!(b.nrows(), n, "Cholesky solve: wrong number of rows");
@@ -91,9 +93,9 @@ where
     }
 
     /// Overwrite `b` with `L^{-T} b`.
-    pub fn solve_upper_mut<R2: Dim, C2: Dim, S2: StorageMut<f64, R2, C2>>(
+    pub fn solve_upper_mut<R2: Dim, C2: Dim, S2: StorageMut<T, R2, C2>>(
         &self,
-        b: &mut Matrix<f64, R2, C2, S2>,
+        b: &mut Matrix<T, R2, C2, S2>,
     ) {
         let n = self.l.nrows();
         assert_eq!(b.nrows(), n, "Cholesky solve: wrong number of rows");
@@ -109,19 +111,19 @@ where
     }
 
     /// Overwrite `b` with `M^{-1} b = L^{-T} L^{-1} b`.
-    pub fn solve_mut<R2: Dim, C2: Dim, S2: StorageMut<f64, R2, C2>>(
+    pub fn solve_mut<R2: Dim, C2: Dim, S2: StorageMut<T, R2, C2>>(
         &self,
-        b: &mut Matrix<f64, R2, C2, S2>,
+        b: &mut Matrix<T, R2, C2, S2>,
     ) {
         self.solve_lower_mut(b);
         self.solve_upper_mut(b);
     }
 
     /// `M^{-1} b`.
-    pub fn solve<C2: Dim, S2: Storage<f64, D, C2>>(
+    pub fn solve<C2: Dim, S2: Storage<T, D, C2>>(
         &self,
-        b: &Matrix<f64, D, C2, S2>,
-    ) -> OMatrix<f64, D, C2>
+        b: &Matrix<T, D, C2, S2>,
+    ) -> OMatrix<T, D, C2>
     where
         DefaultAllocator: Allocator<D, C2>,
     {

@@ -17,44 +17,50 @@
 
 use nalgebra::allocator::Allocator;
 use nalgebra::storage::{Storage, StorageMut};
-use nalgebra::{DefaultAllocator, Dim, DimDiff, DimSub, Matrix, OMatrix, OVector, U1};
+use nalgebra::{DefaultAllocator, Dim, DimDiff, DimSub, Matrix, OMatrix, OVector, RealField, U1};
 
-/// Compact Householder QR of a tall `R x C` matrix (`R >= C`).
+/// Compact Householder QR of a tall `R x C` matrix (`R >= C`), with entries
+/// of type `T` (`f64`, or dual numbers for exact derivatives).
 #[derive(Clone, Debug, PartialEq)]
-pub struct HouseholderQr<R: Dim, C: Dim>
+pub struct HouseholderQr<R: Dim, C: Dim, T: RealField + Copy = f64>
 where
     DefaultAllocator: Allocator<R, C> + Allocator<C>,
 {
     /// Strict upper triangle: that of `R1`; on and below the diagonal of
     /// column `j`: the unit reflector axis `v_j` (zero for a zero column).
-    factors: OMatrix<f64, R, C>,
+    factors: OMatrix<T, R, C>,
     /// Diagonal of `R1` (non-negative).
-    r1_diagonal: OVector<f64, C>,
+    r1_diagonal: OVector<T, C>,
     /// `s_j`, the sign applied with reflection `j`.
-    signs: OVector<f64, C>,
+    signs: OVector<T, C>,
 }
 
-impl<R: Dim, C: Dim> HouseholderQr<R, C>
+impl<R: Dim, C: Dim, T: RealField + Copy> HouseholderQr<R, C, T>
 where
     DefaultAllocator: Allocator<R, C> + Allocator<C>,
 {
     /// Factorise a tall matrix. Panics if it has more columns than rows.
-    pub fn new(mut m: OMatrix<f64, R, C>) -> Self {
+    pub fn new(mut m: OMatrix<T, R, C>) -> Self {
         let (rows, cols) = m.shape_generic();
         let (nr, nc) = (rows.value(), cols.value());
         assert!(
             nr >= nc,
             "HouseholderQr needs rows >= columns, got {nr} x {nc}"
         );
-        let mut r1_diagonal = OVector::<f64, C>::zeros_generic(cols, U1);
-        let mut signs = OVector::<f64, C>::from_element_generic(cols, U1, 1.0);
+        let mut r1_diagonal = OVector::<T, C>::zeros_generic(cols, U1);
+        let mut signs = OVector::<T, C>::from_element_generic(cols, U1, T::one());
+        let two = T::one() + T::one();
         for j in 0..nc {
             let norm = m.view_range(j.., j).norm();
-            if norm == 0.0 {
+            if norm == T::zero() {
                 // Nothing to eliminate: identity (zero axis), zero pivot.
                 continue;
             }
-            let sigma = if m[(j, j)] >= 0.0 { 1.0 } else { -1.0 };
+            let sigma = if m[(j, j)] >= T::zero() {
+                T::one()
+            } else {
+                -T::one()
+            };
             // H x = -sigma ||x|| e_1; with s = -sigma the pivot is ||x|| >= 0.
             m[(j, j)] += sigma * norm;
             let axis_norm = m.view_range(j.., j).norm();
@@ -65,8 +71,8 @@ where
             let axis = axis.rows_range(j..);
             for k in 0..rest.ncols() {
                 let mut y = rest.view_range_mut(j.., k);
-                let f = 2.0 * axis.dot(&y);
-                y.axpy(-f, &axis, 1.0);
+                let f = two * axis.dot(&y);
+                y.axpy(-f, &axis, T::one());
                 y.scale_mut(-sigma);
             }
         }
@@ -88,47 +94,48 @@ where
     }
 
     /// Diagonal of `R1` (non-negative; a zero means rank deficiency).
-    pub fn r1_diagonal(&self) -> &OVector<f64, C> {
+    pub fn r1_diagonal(&self) -> &OVector<T, C> {
         &self.r1_diagonal
     }
 
     /// `min_j r_jj / max_j r_jj`, a cheap rank indicator (0 for a zero matrix).
-    pub fn diagonal_ratio(&self) -> f64 {
-        let max = self.r1_diagonal.iter().cloned().fold(0.0, f64::max);
-        let min = self
-            .r1_diagonal
-            .iter()
-            .cloned()
-            .fold(f64::INFINITY, f64::min);
-        if max > 0.0 {
+    pub fn diagonal_ratio(&self) -> T {
+        let mut max = T::zero();
+        let mut min = self.r1_diagonal.iter().copied().next().unwrap_or(T::zero());
+        for &d in self.r1_diagonal.iter() {
+            max = max.max(d);
+            min = min.min(d);
+        }
+        if max > T::zero() {
             min / max
         } else {
-            0.0
+            T::zero()
         }
     }
 
     /// Apply reflection `j` to the rows `j..` of every column of `b`.
-    fn reflect<R2: Dim, C2: Dim, S2: StorageMut<f64, R2, C2>>(
+    fn reflect<R2: Dim, C2: Dim, S2: StorageMut<T, R2, C2>>(
         &self,
         j: usize,
-        b: &mut Matrix<f64, R2, C2, S2>,
+        b: &mut Matrix<T, R2, C2, S2>,
     ) {
         let axis = self.factors.view_range(j.., j);
         let s = self.signs[j];
+        let two = T::one() + T::one();
         for k in 0..b.ncols() {
             let mut y = b.view_range_mut(j.., k);
-            let f = 2.0 * axis.dot(&y);
-            y.axpy(-f, &axis, 1.0);
-            if s < 0.0 {
+            let f = two * axis.dot(&y);
+            y.axpy(-f, &axis, T::one());
+            if s < T::zero() {
                 y.neg_mut();
             }
         }
     }
 
     /// Overwrite `b` (`R` rows) with `Q^T b`.
-    pub fn qt_mul_mut<R2: Dim, C2: Dim, S2: StorageMut<f64, R2, C2>>(
+    pub fn qt_mul_mut<R2: Dim, C2: Dim, S2: StorageMut<T, R2, C2>>(
         &self,
-        b: &mut Matrix<f64, R2, C2, S2>,
+        b: &mut Matrix<T, R2, C2, S2>,
     ) {
         assert_eq!(b.nrows(), self.nrows(), "Q^T b: wrong number of rows");
         for j in 0..self.ncols() {
@@ -137,9 +144,9 @@ where
     }
 
     /// Overwrite `b` (`R` rows) with `Q b`.
-    pub fn q_mul_mut<R2: Dim, C2: Dim, S2: StorageMut<f64, R2, C2>>(
+    pub fn q_mul_mut<R2: Dim, C2: Dim, S2: StorageMut<T, R2, C2>>(
         &self,
-        b: &mut Matrix<f64, R2, C2, S2>,
+        b: &mut Matrix<T, R2, C2, S2>,
     ) {
         assert_eq!(b.nrows(), self.nrows(), "Q b: wrong number of rows");
         for j in (0..self.ncols()).rev() {
@@ -148,40 +155,40 @@ where
     }
 
     /// The triangular factor `R1` (`C x C`, upper triangular).
-    pub fn r1(&self) -> OMatrix<f64, C, C>
+    pub fn r1(&self) -> OMatrix<T, C, C>
     where
         DefaultAllocator: Allocator<C, C>,
     {
         let cols = self.factors.shape_generic().1;
-        OMatrix::<f64, C, C>::from_fn_generic(cols, cols, |i, j| match i.cmp(&j) {
+        OMatrix::<T, C, C>::from_fn_generic(cols, cols, |i, j| match i.cmp(&j) {
             std::cmp::Ordering::Less => self.factors[(i, j)],
             std::cmp::Ordering::Equal => self.r1_diagonal[i],
-            std::cmp::Ordering::Greater => 0.0,
+            std::cmp::Ordering::Greater => T::zero(),
         })
     }
 
     /// The full orthogonal factor `Q = [Q1 Q2]` (`R x R`).
-    pub fn q(&self) -> OMatrix<f64, R, R>
+    pub fn q(&self) -> OMatrix<T, R, R>
     where
         DefaultAllocator: Allocator<R, R>,
     {
         let rows = self.factors.shape_generic().0;
-        let mut q = OMatrix::<f64, R, R>::identity_generic(rows, rows);
+        let mut q = OMatrix::<T, R, R>::identity_generic(rows, rows);
         self.q_mul_mut(&mut q);
         q
     }
 
     /// `Q1` (`R x C`): orthonormal basis of the column space.
-    pub fn q1(&self) -> OMatrix<f64, R, C> {
+    pub fn q1(&self) -> OMatrix<T, R, C> {
         let (rows, cols) = self.factors.shape_generic();
-        let mut q1 = OMatrix::<f64, R, C>::identity_generic(rows, cols);
+        let mut q1 = OMatrix::<T, R, C>::identity_generic(rows, cols);
         self.q_mul_mut(&mut q1);
         q1
     }
 
     /// `Q2` (`R x (R - C)`): orthonormal basis of the orthogonal complement
     /// of the column space.
-    pub fn q2(&self) -> OMatrix<f64, R, DimDiff<R, C>>
+    pub fn q2(&self) -> OMatrix<T, R, DimDiff<R, C>>
     where
         R: DimSub<C>,
         DefaultAllocator: Allocator<R, DimDiff<R, C>>,
@@ -189,9 +196,9 @@ where
         let (rows, cols) = self.factors.shape_generic();
         let rest = rows.sub(cols);
         let nc = cols.value();
-        let mut q2 = OMatrix::<f64, R, DimDiff<R, C>>::zeros_generic(rows, rest);
+        let mut q2 = OMatrix::<T, R, DimDiff<R, C>>::zeros_generic(rows, rest);
         for i in 0..rest.value() {
-            q2[(nc + i, i)] = 1.0;
+            q2[(nc + i, i)] = T::one();
         }
         self.q_mul_mut(&mut q2);
         q2
@@ -199,13 +206,13 @@ where
 
     /// Overwrite `b` (`C` rows) with `R1^{-1} b`; `false` (and `b` left
     /// unchanged) if `R1` has a zero on its diagonal.
-    pub fn solve_r1_mut<R2: Dim, C2: Dim, S2: StorageMut<f64, R2, C2>>(
+    pub fn solve_r1_mut<R2: Dim, C2: Dim, S2: StorageMut<T, R2, C2>>(
         &self,
-        b: &mut Matrix<f64, R2, C2, S2>,
+        b: &mut Matrix<T, R2, C2, S2>,
     ) -> bool {
         let n = self.ncols();
         assert_eq!(b.nrows(), n, "R1 solve: wrong number of rows");
-        if self.r1_diagonal.iter().any(|&d| d == 0.0) {
+        if self.r1_diagonal.iter().any(|&d| d == T::zero()) {
             return false;
         }
         for c in 0..b.ncols() {
@@ -222,13 +229,13 @@ where
 
     /// Overwrite `b` (`C` rows) with `R1^{-T} b`; `false` (and `b` left
     /// unchanged) if `R1` has a zero on its diagonal.
-    pub fn solve_r1_transpose_mut<R2: Dim, C2: Dim, S2: StorageMut<f64, R2, C2>>(
+    pub fn solve_r1_transpose_mut<R2: Dim, C2: Dim, S2: StorageMut<T, R2, C2>>(
         &self,
-        b: &mut Matrix<f64, R2, C2, S2>,
+        b: &mut Matrix<T, R2, C2, S2>,
     ) -> bool {
         let n = self.ncols();
         assert_eq!(b.nrows(), n, "R1^T solve: wrong number of rows");
-        if self.r1_diagonal.iter().any(|&d| d == 0.0) {
+        if self.r1_diagonal.iter().any(|&d| d == T::zero()) {
             return false;
         }
         for c in 0..b.ncols() {
@@ -246,11 +253,11 @@ where
     /// Least-squares solution of `M X = B` (`B` with `R` rows): the first
     /// `C` rows of `Q^T B`, solved with `R1`. `None` if `M` is numerically
     /// rank deficient, `min r_jj <= rank_tol * max r_jj`.
-    pub fn solve_least_squares<C2: Dim, S2: Storage<f64, R, C2>>(
+    pub fn solve_least_squares<C2: Dim, S2: Storage<T, R, C2>>(
         &self,
-        b: &Matrix<f64, R, C2, S2>,
-        rank_tol: f64,
-    ) -> Option<OMatrix<f64, C, C2>>
+        b: &Matrix<T, R, C2, S2>,
+        rank_tol: T,
+    ) -> Option<OMatrix<T, C, C2>>
     where
         DefaultAllocator: Allocator<R, C2> + Allocator<C, C2>,
     {

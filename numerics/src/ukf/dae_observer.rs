@@ -16,20 +16,19 @@
 //!   `lambda = R_1^{-1} Q_1^T (M y'' - q - B u)`, so measured reaction forces
 //!   (the cable tensions of the robot) enter like any other sensor.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{SMatrix, SVector};
 
 use super::error::UkfError;
 use super::filter::{Innovation, MeasurementPrediction, Ukf};
 use super::fixed_step::rk4;
 use super::manifold::ConstraintManifold;
-use super::state_space::StateSpace;
 use super::unscented::SigmaParams;
 use crate::maggi::{self, project_onto_manifold};
-use crate::model::MultibodyModel;
+use crate::model::{check_sizes, MultibodyModel};
 
 /// The process-noise model, in the tangent coordinates `[xi, eta]`.
 #[derive(Clone, Debug, PartialEq)]
-pub enum ProcessNoise {
+pub enum ProcessNoise<const NT: usize> {
     /// White acceleration noise of spectral density `q` (units of the
     /// coordinates squared per s^3) in each of the `n` tangent directions,
     /// integrated exactly over one sample:
@@ -37,17 +36,17 @@ pub enum ProcessNoise {
     /// Isotropic in the tangent space, so it does not depend on which
     /// orthonormal basis `J` the QR decomposition returns.
     WhiteAcceleration(f64),
-    /// A fixed covariance (`2n x 2n`) in the tangent coordinates.
-    Covariance(DMatrix<f64>),
+    /// A fixed covariance in the tangent coordinates.
+    Covariance(SMatrix<f64, NT, NT>),
 }
 
-impl ProcessNoise {
-    /// The covariance `Q` added per sample of length `ts` for `n` degrees
-    /// of freedom.
-    pub fn covariance(&self, ts: f64, n: usize) -> DMatrix<f64> {
+impl<const NT: usize> ProcessNoise<NT> {
+    /// The covariance `Q` added per sample of length `ts`.
+    pub fn covariance(&self, ts: f64) -> SMatrix<f64, NT, NT> {
         match self {
             ProcessNoise::WhiteAcceleration(q) => {
-                let mut m = DMatrix::zeros(2 * n, 2 * n);
+                let n = NT / 2;
+                let mut m = SMatrix::<f64, NT, NT>::zeros();
                 for i in 0..n {
                     m[(i, i)] = q * ts.powi(3) / 3.0;
                     m[(i, n + i)] = q * ts.powi(2) / 2.0;
@@ -56,14 +55,14 @@ impl ProcessNoise {
                 }
                 m
             }
-            ProcessNoise::Covariance(m) => m.clone(),
+            ProcessNoise::Covariance(m) => *m,
         }
     }
 }
 
 /// Settings of the DAE observer.
 #[derive(Clone, Debug, PartialEq)]
-pub struct DaeObserverSettings {
+pub struct DaeObserverSettings<const NT: usize> {
     /// Sample time `Ts` (s).
     pub ts: f64,
     /// Runge-Kutta steps per sample.
@@ -71,12 +70,12 @@ pub struct DaeObserverSettings {
     /// Sigma-point parameters.
     pub sigma: SigmaParams,
     /// Process noise.
-    pub process_noise: ProcessNoise,
+    pub process_noise: ProcessNoise<NT>,
     /// Target of the projection onto the constraints (m).
     pub projection_tol: f64,
 }
 
-impl Default for DaeObserverSettings {
+impl<const NT: usize> Default for DaeObserverSettings<NT> {
     fn default() -> Self {
         Self {
             ts: 0.01,
@@ -90,38 +89,61 @@ impl Default for DaeObserverSettings {
 
 /// What a measurement function sees at one sigma point.
 #[derive(Clone, Copy, Debug)]
-pub struct MeasurementPoint<'a> {
+pub struct MeasurementPoint<'a, const NY: usize, const NC: usize, const NU: usize> {
     /// Positions `y`.
-    pub y: &'a DVector<f64>,
+    pub y: &'a SVector<f64, NY>,
     /// Velocities `y'`.
-    pub yd: &'a DVector<f64>,
+    pub yd: &'a SVector<f64, NY>,
     /// Accelerations `y''` (Eq. 9).
-    pub ydd: &'a DVector<f64>,
+    pub ydd: &'a SVector<f64, NY>,
     /// Reaction forces `lambda` (Eq. 19).
-    pub lambda: &'a DVector<f64>,
+    pub lambda: &'a SVector<f64, NC>,
     /// The input acting at the instant of the measurement.
-    pub u: &'a DVector<f64>,
+    pub u: &'a SVector<f64, NU>,
 }
 
-/// The DAE unscented Kalman filter of a multibody model.
+/// The DAE unscented Kalman filter of a multibody model with `NY`
+/// coordinates, `NC` constraints and `NU` inputs: `N = NY - NC`,
+/// `NX = 2 NY`, `NT = 2 N` tangent coordinates and `NS = 2 NT + 1` sigma
+/// points, all on the stack.
 #[derive(Clone, Debug)]
-pub struct DaeObserver<M: MultibodyModel + Clone> {
+pub struct DaeObserver<
+    M,
+    const NY: usize,
+    const NC: usize,
+    const NU: usize,
+    const N: usize,
+    const NX: usize,
+    const NT: usize,
+    const NS: usize,
+> {
     model: M,
-    settings: DaeObserverSettings,
-    q: DMatrix<f64>,
-    ukf: Ukf<ConstraintManifold<M>>,
+    settings: DaeObserverSettings<NT>,
+    q: SMatrix<f64, NT, NT>,
+    ukf: Ukf<ConstraintManifold<M, NY, NC, NU, N, NX, NT>, NX, NT, NS>,
 }
 
-impl<M: MultibodyModel + Clone> DaeObserver<M> {
+impl<
+        M: MultibodyModel<NY, NC, NU> + Clone,
+        const NY: usize,
+        const NC: usize,
+        const NU: usize,
+        const N: usize,
+        const NX: usize,
+        const NT: usize,
+        const NS: usize,
+    > DaeObserver<M, NY, NC, NU, N, NX, NT, NS>
+{
     /// Start at `(y0, y0')` (projected onto the constraints) with the
-    /// covariance `p0` in tangent coordinates (`2n x 2n`).
+    /// covariance `p0` in tangent coordinates.
     pub fn new(
         model: M,
-        y0: &DVector<f64>,
-        yd0: &DVector<f64>,
-        p0: DMatrix<f64>,
-        settings: DaeObserverSettings,
+        y0: &SVector<f64, NY>,
+        yd0: &SVector<f64, NY>,
+        p0: SMatrix<f64, NT, NT>,
+        settings: DaeObserverSettings<NT>,
     ) -> Result<Self, UkfError> {
+        const { check_sizes(NY, NC, N, NX, NT) };
         if !(settings.ts.is_finite() && settings.ts > 0.0) {
             return Err(UkfError::InvalidSetting {
                 name: "Ts",
@@ -142,27 +164,10 @@ impl<M: MultibodyModel + Clone> DaeObserver<M> {
                 });
             }
         }
-        let ny = model.n_coords();
-        for (what, v) in [("initial positions", y0), ("initial velocities", yd0)] {
-            if v.len() != ny {
-                return Err(UkfError::Dimension {
-                    what,
-                    expected: ny,
-                    got: v.len(),
-                });
-            }
-        }
-        let (mut y, mut yd) = (y0.clone(), yd0.clone());
+        let (mut y, mut yd) = (*y0, *yd0);
         project_onto_manifold(&model, &mut y, &mut yd, settings.projection_tol)?;
-        let q = settings.process_noise.covariance(settings.ts, model.dof());
+        let q = settings.process_noise.covariance(settings.ts);
         let space = ConstraintManifold::new(model.clone(), settings.projection_tol);
-        if q.nrows() != space.tangent_dim() || q.ncols() != space.tangent_dim() {
-            return Err(UkfError::Dimension {
-                what: "process noise covariance",
-                expected: space.tangent_dim(),
-                got: q.nrows(),
-            });
-        }
         let ukf = Ukf::new(space, settings.sigma, maggi::join(&y, &yd), p0)?;
         Ok(Self {
             model,
@@ -178,57 +183,58 @@ impl<M: MultibodyModel + Clone> DaeObserver<M> {
     }
 
     /// The settings.
-    pub fn settings(&self) -> &DaeObserverSettings {
+    pub fn settings(&self) -> &DaeObserverSettings<NT> {
         &self.settings
     }
 
     /// The filter (mean, covariance, weights).
-    pub fn filter(&self) -> &Ukf<ConstraintManifold<M>> {
+    pub fn filter(&self) -> &Ukf<ConstraintManifold<M, NY, NC, NU, N, NX, NT>, NX, NT, NS> {
         &self.ukf
     }
 
     /// The process-noise covariance added per sample.
-    pub fn process_noise_covariance(&self) -> &DMatrix<f64> {
+    pub fn process_noise_covariance(&self) -> &SMatrix<f64, NT, NT> {
         &self.q
     }
 
     /// The estimate `[y, y']`.
-    pub fn mean(&self) -> &DVector<f64> {
+    pub fn mean(&self) -> &SVector<f64, NX> {
         self.ukf.mean()
     }
 
     /// The covariance in tangent coordinates at the estimate.
-    pub fn covariance(&self) -> &DMatrix<f64> {
+    pub fn covariance(&self) -> &SMatrix<f64, NT, NT> {
         self.ukf.covariance()
     }
 
     /// The estimate split into `(y, y')`.
-    pub fn estimate(&self) -> (DVector<f64>, DVector<f64>) {
+    pub fn estimate(&self) -> (SVector<f64, NY>, SVector<f64, NY>) {
         maggi::split(self.ukf.mean())
     }
 
     /// Replace mean and covariance (restoring a saved state; no projection,
     /// so a saved state comes back bit for bit).
-    pub fn set_state(&mut self, x: DVector<f64>, p: DMatrix<f64>) -> Result<(), UkfError> {
+    pub fn set_state(
+        &mut self,
+        x: SVector<f64, NX>,
+        p: SMatrix<f64, NT, NT>,
+    ) -> Result<(), UkfError> {
         self.ukf.set_state(x, p)
     }
 
     /// One sample of the model from `x = [y, y']` under the held input `u`:
     /// fixed-step RK4 on Eq. 9, then projection onto the constraints.
-    pub fn propagate(&self, x: &DVector<f64>, u: &DVector<f64>) -> Result<DVector<f64>, UkfError> {
+    pub fn propagate(
+        &self,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+    ) -> Result<SVector<f64, NX>, UkfError> {
         propagate(&self.model, &self.settings, x, u)
     }
 
     /// Prediction over one sample with the command `u` that is actually
     /// applied during it.
-    pub fn predict(&mut self, u: &DVector<f64>) -> Result<(), UkfError> {
-        if u.len() != self.model.n_inputs() {
-            return Err(UkfError::Dimension {
-                what: "input",
-                expected: self.model.n_inputs(),
-                got: u.len(),
-            });
-        }
+    pub fn predict(&mut self, u: &SVector<f64, NU>) -> Result<(), UkfError> {
         let (model, settings) = (&self.model, &self.settings);
         self.ukf
             .predict(|x| propagate(model, settings, x, u), &self.q)
@@ -237,15 +243,15 @@ impl<M: MultibodyModel + Clone> DaeObserver<M> {
     /// Correction with the measurement `z`, its noise covariance `r` and
     /// the measurement function `h`; `u` is the input acting at the instant
     /// of the measurement (it enters `y''` and `lambda`).
-    pub fn update<H>(
+    pub fn update<H, const NZ: usize>(
         &mut self,
-        u: &DVector<f64>,
-        z: &DVector<f64>,
-        r: &DMatrix<f64>,
+        u: &SVector<f64, NU>,
+        z: &SVector<f64, NZ>,
+        r: &SMatrix<f64, NZ, NZ>,
         h: H,
-    ) -> Result<Innovation, UkfError>
+    ) -> Result<Innovation<NZ>, UkfError>
     where
-        H: FnMut(&MeasurementPoint) -> DVector<f64>,
+        H: FnMut(&MeasurementPoint<NY, NC, NU>) -> SVector<f64, NZ>,
     {
         let mp = self.predict_measurement(u, z, r, h)?;
         self.ukf.correct(&mp, None)
@@ -254,22 +260,20 @@ impl<M: MultibodyModel + Clone> DaeObserver<M> {
     /// The measurement predicted at the current estimate (see
     /// [`Ukf::predict_measurement`]), to be gated and then applied by
     /// [`DaeObserver::correct`].
-    pub fn predict_measurement<H>(
+    pub fn predict_measurement<H, const NZ: usize>(
         &self,
-        u: &DVector<f64>,
-        z: &DVector<f64>,
-        r: &DMatrix<f64>,
+        u: &SVector<f64, NU>,
+        z: &SVector<f64, NZ>,
+        r: &SMatrix<f64, NZ, NZ>,
         mut h: H,
-    ) -> Result<MeasurementPrediction, UkfError>
+    ) -> Result<MeasurementPrediction<NT, NZ>, UkfError>
     where
-        H: FnMut(&MeasurementPoint) -> DVector<f64>,
+        H: FnMut(&MeasurementPoint<NY, NC, NU>) -> SVector<f64, NZ>,
     {
         let model = &self.model;
-        let ny = model.n_coords();
         self.ukf.predict_measurement(
             |x| {
-                let y = x.rows(0, ny).into_owned();
-                let yd = x.rows(ny, ny).into_owned();
+                let (y, yd) = maggi::split::<f64, NY, NX>(x);
                 let r = maggi::rhs(model, &y, &yd, u, 0.0);
                 Ok(h(&MeasurementPoint {
                     y: &y,
@@ -286,21 +290,31 @@ impl<M: MultibodyModel + Clone> DaeObserver<M> {
 
     /// Applies a measurement predicted by [`DaeObserver::predict_measurement`],
     /// leaving out the components marked in `ignore`.
-    pub fn correct(
+    pub fn correct<const NZ: usize>(
         &mut self,
-        mp: &MeasurementPrediction,
-        ignore: Option<&[bool]>,
-    ) -> Result<Innovation, UkfError> {
+        mp: &MeasurementPrediction<NT, NZ>,
+        ignore: Option<&[bool; NZ]>,
+    ) -> Result<Innovation<NZ>, UkfError> {
         self.ukf.correct(mp, ignore)
     }
 }
 
-fn propagate<M: MultibodyModel>(
+fn propagate<
+    M,
+    const NY: usize,
+    const NC: usize,
+    const NU: usize,
+    const NX: usize,
+    const NT: usize,
+>(
     model: &M,
-    settings: &DaeObserverSettings,
-    x: &DVector<f64>,
-    u: &DVector<f64>,
-) -> Result<DVector<f64>, UkfError> {
+    settings: &DaeObserverSettings<NT>,
+    x: &SVector<f64, NX>,
+    u: &SVector<f64, NU>,
+) -> Result<SVector<f64, NX>, UkfError>
+where
+    M: MultibodyModel<NY, NC, NU>,
+{
     let x1 = rk4(
         |x| maggi::state_derivative(model, x, u, 0.0),
         x,
@@ -312,7 +326,7 @@ fn propagate<M: MultibodyModel>(
             what: "propagated sigma point",
         });
     }
-    let (mut y, mut yd) = maggi::split(&x1);
+    let (mut y, mut yd) = maggi::split::<f64, NY, NX>(&x1);
     project_onto_manifold(model, &mut y, &mut yd, settings.projection_tol)?;
     Ok(maggi::join(&y, &yd))
 }

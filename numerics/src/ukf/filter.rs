@@ -18,7 +18,7 @@
 //! Every covariance is symmetrised after it is formed and carried to the
 //! tangent coordinates of the new mean ([`StateSpace::transport`]).
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{SMatrix, SVector};
 
 use super::error::UkfError;
 use super::state_space::StateSpace;
@@ -26,17 +26,17 @@ use super::unscented::{cholesky_lower, symmetrise, SigmaParams, SigmaWeights};
 
 /// Innovation of one correction, for consistency checks (NIS).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Innovation {
+pub struct Innovation<const NZ: usize> {
     /// `z - z_hat`.
-    pub residual: DVector<f64>,
+    pub residual: SVector<f64, NZ>,
     /// Its predicted covariance `S`.
-    pub covariance: DMatrix<f64>,
+    pub covariance: SMatrix<f64, NZ, NZ>,
 }
 
-impl Innovation {
+impl<const NZ: usize> Innovation<NZ> {
     /// Normalised innovation squared `nu^T S^{-1} nu`.
     pub fn nis(&self) -> f64 {
-        match self.covariance.clone().cholesky() {
+        match crate::linalg::CholeskyFactor::new(&self.covariance) {
             Some(c) => self.residual.dot(&c.solve(&self.residual)),
             None => f64::NAN,
         }
@@ -45,16 +45,16 @@ impl Innovation {
 
 /// The predicted measurement of one correction before it is applied.
 #[derive(Clone, Debug, PartialEq)]
-pub struct MeasurementPrediction {
+pub struct MeasurementPrediction<const NT: usize, const NZ: usize> {
     /// `z - z_hat`.
-    pub residual: DVector<f64>,
+    pub residual: SVector<f64, NZ>,
     /// Its covariance `S` (measurement noise included).
-    pub covariance: DMatrix<f64>,
+    pub covariance: SMatrix<f64, NZ, NZ>,
     /// Cross covariance `P_xz` of the state (tangent) and the measurement.
-    pub cross_covariance: DMatrix<f64>,
+    pub cross_covariance: SMatrix<f64, NT, NZ>,
 }
 
-impl MeasurementPrediction {
+impl<const NT: usize, const NZ: usize> MeasurementPrediction<NT, NZ> {
     /// The innovation of component `i` in standard deviations,
     /// `|nu_i| / sqrt(S_ii)`.
     pub fn normalised(&self, i: usize) -> f64 {
@@ -62,15 +62,16 @@ impl MeasurementPrediction {
     }
 }
 
-/// An unscented Kalman filter with mean `x` on the space `S` and covariance
-/// `P` in the tangent coordinates at `x`.
+/// An unscented Kalman filter with mean `x` (`NP` numbers) on the space
+/// `S` and covariance `P` in the `NT` tangent coordinates at `x`, with
+/// `NS = 2 NT + 1` sigma points; everything on the stack.
 #[derive(Clone, Debug)]
-pub struct Ukf<S: StateSpace> {
+pub struct Ukf<S, const NP: usize, const NT: usize, const NS: usize> {
     pub space: S,
     params: SigmaParams,
-    weights: SigmaWeights,
-    x: DVector<f64>,
-    p: DMatrix<f64>,
+    weights: SigmaWeights<NT, NS>,
+    x: SVector<f64, NP>,
+    p: SMatrix<f64, NT, NT>,
 }
 
 /// Iterations of the mean on a curved space; the second one already moves
@@ -81,23 +82,22 @@ const MEAN_ITERATIONS: usize = 3;
 /// spread of the points.
 const MEAN_TOLERANCE: f64 = 1e-10;
 
-impl<S: StateSpace> Ukf<S> {
+impl<S: StateSpace<NP, NT>, const NP: usize, const NT: usize, const NS: usize> Ukf<S, NP, NT, NS> {
     /// Start from the mean `x0` with covariance `p0` (tangent coordinates at
     /// `x0`, symmetric positive definite).
     pub fn new(
         space: S,
         params: SigmaParams,
-        x0: DVector<f64>,
-        p0: DMatrix<f64>,
+        x0: SVector<f64, NP>,
+        p0: SMatrix<f64, NT, NT>,
     ) -> Result<Self, UkfError> {
-        let n = space.tangent_dim();
-        let weights = SigmaWeights::new(n, &params)?;
+        let weights = SigmaWeights::new(&params)?;
         let mut f = Self {
             space,
             params,
             weights,
-            x: DVector::zeros(0),
-            p: DMatrix::zeros(0, 0),
+            x: SVector::zeros(),
+            p: SMatrix::zeros(),
         };
         f.set_state(x0, p0)?;
         Ok(f)
@@ -109,38 +109,27 @@ impl<S: StateSpace> Ukf<S> {
     }
 
     /// The weights in use.
-    pub fn weights(&self) -> &SigmaWeights {
+    pub fn weights(&self) -> &SigmaWeights<NT, NS> {
         &self.weights
     }
 
     /// The mean.
-    pub fn mean(&self) -> &DVector<f64> {
+    pub fn mean(&self) -> &SVector<f64, NP> {
         &self.x
     }
 
     /// The covariance in tangent coordinates at the mean.
-    pub fn covariance(&self) -> &DMatrix<f64> {
+    pub fn covariance(&self) -> &SMatrix<f64, NT, NT> {
         &self.p
     }
 
     /// Replace mean and covariance (e.g. to restore a saved state); the
     /// covariance must be symmetric positive definite.
-    pub fn set_state(&mut self, x: DVector<f64>, p: DMatrix<f64>) -> Result<(), UkfError> {
-        let n = self.space.tangent_dim();
-        if x.len() != self.space.point_dim() {
-            return Err(UkfError::Dimension {
-                what: "mean",
-                expected: self.space.point_dim(),
-                got: x.len(),
-            });
-        }
-        if p.nrows() != n || p.ncols() != n {
-            return Err(UkfError::Dimension {
-                what: "covariance",
-                expected: n,
-                got: p.nrows(),
-            });
-        }
+    pub fn set_state(
+        &mut self,
+        x: SVector<f64, NP>,
+        p: SMatrix<f64, NT, NT>,
+    ) -> Result<(), UkfError> {
         if !x.iter().all(|v| v.is_finite()) {
             return Err(UkfError::NonFinite { what: "mean" });
         }
@@ -151,48 +140,38 @@ impl<S: StateSpace> Ukf<S> {
     }
 
     /// Sigma offsets (tangent, columns) and points of the current state.
-    fn sigma_points(&self) -> Result<(DMatrix<f64>, Vec<DVector<f64>>), UkfError> {
+    fn sigma_points(&self) -> Result<(SMatrix<f64, NT, NS>, [SVector<f64, NP>; NS]), UkfError> {
         let l = cholesky_lower(&self.p).ok_or(UkfError::NotPositiveDefinite {
             what: "state covariance",
         })?;
         let off = self.weights.offsets(&l);
-        let mut pts = Vec::with_capacity(self.weights.count());
-        pts.push(self.x.clone());
-        for i in 1..self.weights.count() {
-            pts.push(self.space.retract(&self.x, &off.column(i).into_owned())?);
+        let mut pts = [self.x; NS];
+        for (i, pt) in pts.iter_mut().enumerate().skip(1) {
+            *pt = self.space.retract(&self.x, &off.column(i).into_owned())?;
         }
         Ok((off, pts))
     }
 
     /// Prediction (unscented Eqs. 13-14): propagate the sigma points by `f`
     /// and add the process noise `q` (tangent coordinates at the new mean).
-    pub fn predict<F>(&mut self, mut f: F, q: &DMatrix<f64>) -> Result<(), UkfError>
+    pub fn predict<F>(&mut self, mut f: F, q: &SMatrix<f64, NT, NT>) -> Result<(), UkfError>
     where
-        F: FnMut(&DVector<f64>) -> Result<DVector<f64>, UkfError>,
+        F: FnMut(&SVector<f64, NP>) -> Result<SVector<f64, NP>, UkfError>,
     {
-        let n = self.space.tangent_dim();
-        if q.nrows() != n || q.ncols() != n {
-            return Err(UkfError::Dimension {
-                what: "process noise covariance",
-                expected: n,
-                got: q.nrows(),
-            });
-        }
         let (_, pts) = self.sigma_points()?;
-        let mut ys = Vec::with_capacity(pts.len());
-        for x in &pts {
-            let y = f(x)?;
+        let mut ys = [SVector::<f64, NP>::zeros(); NS];
+        for (y, x) in ys.iter_mut().zip(&pts) {
+            *y = f(x)?;
             if !y.iter().all(|v| v.is_finite()) {
                 return Err(UkfError::NonFinite {
                     what: "propagated sigma point",
                 });
             }
-            ys.push(y);
         }
         let (mean, ds, dm) = self.mean_of(&ys[0], &ys)?;
-        let mut p = q.clone();
+        let mut p = *q;
         for (d, &wc) in ds.iter().zip(&self.weights.wc) {
-            let c = d - &dm;
+            let c = d - dm;
             p.ger(wc, &c, &c, 1.0);
         }
         symmetrise(&mut p);
@@ -211,10 +190,10 @@ impl<S: StateSpace> Ukf<S> {
     #[allow(clippy::type_complexity)]
     fn mean_of(
         &self,
-        start: &DVector<f64>,
-        ys: &[DVector<f64>],
-    ) -> Result<(DVector<f64>, Vec<DVector<f64>>, DVector<f64>), UkfError> {
-        let mut m = start.clone();
+        start: &SVector<f64, NP>,
+        ys: &[SVector<f64, NP>; NS],
+    ) -> Result<(SVector<f64, NP>, [SVector<f64, NT>; NS], SVector<f64, NT>), UkfError> {
+        let mut m = *start;
         let mut ds = self.space.differences(&m, ys);
         let mut dm = self.weighted_mean(&ds);
         for _ in 0..MEAN_ITERATIONS {
@@ -229,8 +208,8 @@ impl<S: StateSpace> Ukf<S> {
         Ok((m, ds, dm))
     }
 
-    fn weighted_mean(&self, ds: &[DVector<f64>]) -> DVector<f64> {
-        let mut s = DVector::zeros(ds[0].len());
+    fn weighted_mean(&self, ds: &[SVector<f64, NT>; NS]) -> SVector<f64, NT> {
+        let mut s = SVector::<f64, NT>::zeros();
         for (d, &w) in ds.iter().zip(&self.weights.wm) {
             s.axpy(w, d, 1.0);
         }
@@ -239,14 +218,14 @@ impl<S: StateSpace> Ukf<S> {
 
     /// Correction (unscented Eqs. 15-17) with the measurement `z`, the
     /// measurement function `h` and the measurement noise covariance `r`.
-    pub fn update<H>(
+    pub fn update<H, const NZ: usize>(
         &mut self,
         h: H,
-        z: &DVector<f64>,
-        r: &DMatrix<f64>,
-    ) -> Result<Innovation, UkfError>
+        z: &SVector<f64, NZ>,
+        r: &SMatrix<f64, NZ, NZ>,
+    ) -> Result<Innovation<NZ>, UkfError>
     where
-        H: FnMut(&DVector<f64>) -> Result<DVector<f64>, UkfError>,
+        H: FnMut(&SVector<f64, NP>) -> Result<SVector<f64, NZ>, UkfError>,
     {
         let mp = self.predict_measurement(h, z, r)?;
         self.correct(&mp, None)
@@ -256,58 +235,41 @@ impl<S: StateSpace> Ukf<S> {
     /// innovation `z - z_hat` and its covariance `S`, and the cross
     /// covariance `P_xz` (unscented Eq. 15), without changing the state.
     /// The caller may then gate the innovation before [`Ukf::correct`].
-    pub fn predict_measurement<H>(
+    pub fn predict_measurement<H, const NZ: usize>(
         &self,
         mut h: H,
-        z: &DVector<f64>,
-        r: &DMatrix<f64>,
-    ) -> Result<MeasurementPrediction, UkfError>
+        z: &SVector<f64, NZ>,
+        r: &SMatrix<f64, NZ, NZ>,
+    ) -> Result<MeasurementPrediction<NT, NZ>, UkfError>
     where
-        H: FnMut(&DVector<f64>) -> Result<DVector<f64>, UkfError>,
+        H: FnMut(&SVector<f64, NP>) -> Result<SVector<f64, NZ>, UkfError>,
     {
-        let m = z.len();
-        if r.nrows() != m || r.ncols() != m {
-            return Err(UkfError::Dimension {
-                what: "measurement noise covariance",
-                expected: m,
-                got: r.nrows(),
-            });
-        }
         let (off, pts) = self.sigma_points()?;
-        let mut zs = Vec::with_capacity(pts.len());
-        for x in &pts {
-            let zi = h(x)?;
-            if zi.len() != m {
-                return Err(UkfError::Dimension {
-                    what: "predicted measurement",
-                    expected: m,
-                    got: zi.len(),
-                });
-            }
+        let mut zs = [SVector::<f64, NZ>::zeros(); NS];
+        for (zi, x) in zs.iter_mut().zip(&pts) {
+            *zi = h(x)?;
             if !zi.iter().all(|v| v.is_finite()) {
                 return Err(UkfError::NonFinite {
                     what: "predicted measurement",
                 });
             }
-            zs.push(zi);
         }
-        let mut zm = DVector::zeros(m);
+        let mut zm = SVector::<f64, NZ>::zeros();
         for (zi, &w) in zs.iter().zip(&self.weights.wm) {
             zm.axpy(w, zi, 1.0);
         }
-        let n = self.space.tangent_dim();
-        let mut s = r.clone();
-        let mut pxz = DMatrix::zeros(n, m);
+        let mut s = *r;
+        let mut pxz = SMatrix::<f64, NT, NZ>::zeros();
         for (i, (zi, &wc)) in zs.iter().zip(&self.weights.wc).enumerate() {
-            let dz = zi - &zm;
+            let dz = zi - zm;
             s.ger(wc, &dz, &dz, 1.0);
             if i > 0 {
-                pxz.ger(wc, &off.column(i).into_owned(), &dz, 1.0);
+                pxz.ger(wc, &off.column(i), &dz, 1.0);
             }
         }
         symmetrise(&mut s);
         Ok(MeasurementPrediction {
-            residual: z - &zm,
+            residual: z - zm,
             covariance: s,
             cross_covariance: pxz,
         })
@@ -320,14 +282,14 @@ impl<S: StateSpace> Ukf<S> {
     /// identity, their columns of `P_xz` and their innovation zero, so the
     /// gain has zero columns for them and the other components are
     /// weighted as in the reduced update.
-    pub fn correct(
+    pub fn correct<const NZ: usize>(
         &mut self,
-        mp: &MeasurementPrediction,
-        ignore: Option<&[bool]>,
-    ) -> Result<Innovation, UkfError> {
-        let mut s = mp.covariance.clone();
-        let mut pxz = mp.cross_covariance.clone();
-        let mut nu = mp.residual.clone();
+        mp: &MeasurementPrediction<NT, NZ>,
+        ignore: Option<&[bool; NZ]>,
+    ) -> Result<Innovation<NZ>, UkfError> {
+        let mut s = mp.covariance;
+        let mut pxz = mp.cross_covariance;
+        let mut nu = mp.residual;
         if let Some(ignore) = ignore {
             for (i, _) in ignore.iter().enumerate().filter(|(_, &x)| x) {
                 s.row_mut(i).fill(0.0);
@@ -337,15 +299,15 @@ impl<S: StateSpace> Ukf<S> {
                 nu[i] = 0.0;
             }
         }
-        let chol = s.clone().cholesky().ok_or(UkfError::NotPositiveDefinite {
+        let chol = crate::linalg::CholeskyFactor::new(&s).ok_or(UkfError::NotPositiveDefinite {
             what: "innovation covariance",
         })?;
         // K = P_xz S^{-1}, i.e. K^T = S^{-1} P_xz^T (Eq. 15).
         let k = chol.solve(&pxz.transpose()).transpose();
-        let dx = &k * &nu;
+        let dx = k * nu;
         let x_new = self.space.retract(&self.x, &dx)?;
         // Eq. 17 in the form Sigma - K S K^T = Sigma - K P_xz^T.
-        let p = &self.p - &k * pxz.transpose();
+        let p = self.p - k * pxz.transpose();
         let mut p = self.space.transport(&self.x, &x_new, p);
         symmetrise(&mut p);
         if !p.iter().all(|v| v.is_finite()) {

@@ -29,14 +29,14 @@
 //! filter produces satisfies the constraints to the projection tolerance.
 
 use std::cell::RefCell;
-use std::sync::Arc;
+use std::marker::PhantomData;
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{SMatrix, SVector};
 
 use super::error::UkfError;
 use super::state_space::StateSpace;
 use crate::maggi::{project_onto_manifold, QrProjection};
-use crate::model::MultibodyModel;
+use crate::model::{check_sizes, MultibodyModel};
 
 /// Number of QR factorisations kept.
 const CACHE: usize = 4;
@@ -44,93 +44,117 @@ const CACHE: usize = 4;
 /// Chord iterations before the full projection.
 const CHORD_ITERATIONS: usize = 12;
 
-/// Recently used positions with their QR factors.
-type QrCache = Vec<(DVector<f64>, Arc<QrProjection<f64>>)>;
-
-/// `[y, y']` on the constraint manifold of `model`.
+/// Recently used positions with their QR factors, newest last.
 #[derive(Clone, Debug)]
-pub struct ConstraintManifold<M> {
+struct QrCache<const NY: usize, const NC: usize> {
+    entries: [Option<(SVector<f64, NY>, QrProjection<f64, NY, NC>)>; CACHE],
+    /// Slot written next.
+    next: usize,
+}
+
+/// `[y, y']` on the constraint manifold of `model`: `NX = 2 NY` numbers a
+/// point, `NT = 2 N` tangent coordinates (`N = NY - NC`).
+#[derive(Clone, Debug)]
+pub struct ConstraintManifold<
+    M,
+    const NY: usize,
+    const NC: usize,
+    const NU: usize,
+    const N: usize,
+    const NX: usize,
+    const NT: usize,
+> {
     pub model: M,
     /// Target of the position projection, `max |c_i(y)|` (m).
     pub projection_tol: f64,
-    /// QR factors at recently used positions, newest last.
-    cache: RefCell<QrCache>,
+    /// QR factors at recently used positions.
+    cache: RefCell<QrCache<NY, NC>>,
+    sizes: PhantomData<[(); NU]>,
 }
 
-impl<M: MultibodyModel> ConstraintManifold<M> {
+impl<
+        M: MultibodyModel<NY, NC, NU>,
+        const NY: usize,
+        const NC: usize,
+        const NU: usize,
+        const N: usize,
+        const NX: usize,
+        const NT: usize,
+    > ConstraintManifold<M, NY, NC, NU, N, NX, NT>
+{
     /// The manifold of `model`, projecting to `projection_tol`.
     pub fn new(model: M, projection_tol: f64) -> Self {
+        const { check_sizes(NY, NC, N, NX, NT) };
         Self {
             model,
             projection_tol,
-            cache: RefCell::new(Vec::with_capacity(CACHE)),
+            cache: RefCell::new(QrCache {
+                entries: std::array::from_fn(|_| None),
+                next: 0,
+            }),
+            sizes: PhantomData,
         }
     }
 
     /// The QR split of `C(y)^T` (Eq. 6), from the cache when `y` was seen
     /// recently (bit-identical positions give bit-identical factors).
-    pub fn qr_at(&self, y: &DVector<f64>) -> Arc<QrProjection<f64>> {
+    pub fn qr_at(&self, y: &SVector<f64, NY>) -> QrProjection<f64, NY, NC> {
         let mut cache = self.cache.borrow_mut();
-        if let Some(i) = cache.iter().position(|(k, _)| k == y) {
-            let qr = cache[i].1.clone();
-            if i + 1 != cache.len() {
-                let hit = cache.remove(i);
-                cache.push(hit);
-            }
-            return qr;
+        if let Some((_, qr)) = cache.entries.iter().flatten().find(|(k, _)| k == y) {
+            return qr.clone();
         }
-        let qr = Arc::new(QrProjection::new(&self.model.constraint_jacobian(y)));
-        if cache.len() == CACHE {
-            cache.remove(0);
-        }
-        cache.push((y.clone(), qr.clone()));
+        let qr = QrProjection::new(&self.model.constraint_jacobian(y));
+        let slot = cache.next;
+        cache.entries[slot] = Some((*y, qr.clone()));
+        cache.next = (slot + 1) % CACHE;
         qr
     }
 
     /// `J = Q_2` at the positions `y` (Eq. 6).
-    pub fn tangent_basis(&self, y: &DVector<f64>) -> DMatrix<f64> {
-        self.qr_at(y).j.clone()
-    }
-
-    fn n_coords(&self) -> usize {
-        self.model.n_coords()
+    pub fn tangent_basis(&self, y: &SVector<f64, NY>) -> SMatrix<f64, NY, N> {
+        self.qr_at(y).j::<N>()
     }
 
     /// Tangent vector at `x_ref` (basis `j`) towards `x`.
     fn difference_with(
-        &self,
-        j: &DMatrix<f64>,
-        x_ref: &DVector<f64>,
-        x: &DVector<f64>,
-    ) -> DVector<f64> {
-        let ny = self.n_coords();
-        let n = j.ncols();
-        let mut d = DVector::zeros(2 * n);
-        let dy = x.rows(0, ny) - x_ref.rows(0, ny);
-        let dv = x.rows(ny, ny) - x_ref.rows(ny, ny);
-        d.rows_mut(0, n).gemv_tr(1.0, j, &dy, 0.0);
-        d.rows_mut(n, n).gemv_tr(1.0, j, &dv, 0.0);
+        j: &SMatrix<f64, NY, N>,
+        x_ref: &SVector<f64, NX>,
+        x: &SVector<f64, NX>,
+    ) -> SVector<f64, NT> {
+        let mut d = SVector::<f64, NT>::zeros();
+        let dy = x.fixed_rows::<NY>(0) - x_ref.fixed_rows::<NY>(0);
+        let dv = x.fixed_rows::<NY>(NY) - x_ref.fixed_rows::<NY>(NY);
+        d.fixed_rows_mut::<N>(0).copy_from(&j.tr_mul(&dy));
+        d.fixed_rows_mut::<N>(N).copy_from(&j.tr_mul(&dv));
         d
+    }
+
+    fn positions(x: &SVector<f64, NX>) -> SVector<f64, NY> {
+        x.fixed_rows::<NY>(0).into_owned()
     }
 }
 
-impl<M: MultibodyModel> StateSpace for ConstraintManifold<M> {
-    fn point_dim(&self) -> usize {
-        2 * self.n_coords()
-    }
-
-    fn tangent_dim(&self) -> usize {
-        2 * self.model.dof()
-    }
-
-    fn retract(&self, x: &DVector<f64>, delta: &DVector<f64>) -> Result<DVector<f64>, UkfError> {
-        let ny = self.n_coords();
-        let n = self.model.dof();
-        let mut y = x.rows(0, ny).into_owned();
-        let mut yd = x.rows(ny, ny).into_owned();
+impl<
+        M: MultibodyModel<NY, NC, NU>,
+        const NY: usize,
+        const NC: usize,
+        const NU: usize,
+        const N: usize,
+        const NX: usize,
+        const NT: usize,
+    > StateSpace<NX, NT> for ConstraintManifold<M, NY, NC, NU, N, NX, NT>
+{
+    fn retract(
+        &self,
+        x: &SVector<f64, NX>,
+        delta: &SVector<f64, NT>,
+    ) -> Result<SVector<f64, NX>, UkfError> {
+        let mut y = Self::positions(x);
+        let mut yd = x.fixed_rows::<NY>(NY).into_owned();
         let qr = self.qr_at(&y);
-        y.gemv(1.0, &qr.j, &delta.rows(0, n), 1.0);
-        yd.gemv(1.0, &qr.j, &delta.rows(n, n), 1.0);
+        let j = qr.j::<N>();
+        y += j * delta.fixed_rows::<N>(0);
+        yd += j * delta.fixed_rows::<N>(N);
         // Chord iterations: Newton's minimum-norm step with the factors of
         // the base point.
         for _ in 0..CHORD_ITERATIONS {
@@ -142,43 +166,37 @@ impl<M: MultibodyModel> StateSpace for ConstraintManifold<M> {
             y += qr.min_norm(&c);
         }
         project_onto_manifold(&self.model, &mut y, &mut yd, self.projection_tol)?;
-        let mut out = DVector::zeros(2 * ny);
-        out.rows_mut(0, ny).copy_from(&y);
-        out.rows_mut(ny, ny).copy_from(&yd);
-        Ok(out)
+        Ok(crate::maggi::join(&y, &yd))
     }
 
-    fn difference(&self, x_ref: &DVector<f64>, x: &DVector<f64>) -> DVector<f64> {
-        let j_qr = self.qr_at(&x_ref.rows(0, self.n_coords()).into_owned());
-        let j = &j_qr.j;
-        self.difference_with(j, x_ref, x)
+    fn difference(&self, x_ref: &SVector<f64, NX>, x: &SVector<f64, NX>) -> SVector<f64, NT> {
+        let j = self.tangent_basis(&Self::positions(x_ref));
+        Self::difference_with(&j, x_ref, x)
     }
 
-    fn differences(&self, x_ref: &DVector<f64>, xs: &[DVector<f64>]) -> Vec<DVector<f64>> {
-        let j_qr = self.qr_at(&x_ref.rows(0, self.n_coords()).into_owned());
-        let j = &j_qr.j;
-        xs.iter()
-            .map(|x| self.difference_with(j, x_ref, x))
-            .collect()
+    fn differences<const S: usize>(
+        &self,
+        x_ref: &SVector<f64, NX>,
+        xs: &[SVector<f64, NX>; S],
+    ) -> [SVector<f64, NT>; S] {
+        let j = self.tangent_basis(&Self::positions(x_ref));
+        std::array::from_fn(|i| Self::difference_with(&j, x_ref, &xs[i]))
     }
 
-    fn transport(&self, from: &DVector<f64>, to: &DVector<f64>, p: DMatrix<f64>) -> DMatrix<f64> {
-        let ny = self.n_coords();
-        let n = self.model.dof();
-        let j_from_qr = self.qr_at(&from.rows(0, ny).into_owned());
-        let j_from = &j_from_qr.j;
-        let j_to_qr = self.qr_at(&to.rows(0, ny).into_owned());
-        let j_to = &j_to_qr.j;
+    fn transport(
+        &self,
+        from: &SVector<f64, NX>,
+        to: &SVector<f64, NX>,
+        p: SMatrix<f64, NT, NT>,
+    ) -> SMatrix<f64, NT, NT> {
+        let j_from = self.tangent_basis(&Self::positions(from));
+        let j_to = self.tangent_basis(&Self::positions(to));
         // The rotation nearest to J_to^T J_from (its polar factor), so
         // the transport neither adds nor removes spread.
-        let svd = (j_to.transpose() * j_from).svd(true, true);
-        let g = match (svd.u, svd.v_t) {
-            (Some(u), Some(v_t)) => u * v_t,
-            _ => return p,
-        };
-        let mut t = DMatrix::zeros(2 * n, 2 * n);
-        t.view_mut((0, 0), (n, n)).copy_from(&g);
-        t.view_mut((n, n), (n, n)).copy_from(&g);
-        &t * p * t.transpose()
+        let g = crate::linearise::polar_factor(&j_to.tr_mul(&j_from));
+        let mut t = SMatrix::<f64, NT, NT>::zeros();
+        t.fixed_view_mut::<N, N>(0, 0).copy_from(&g);
+        t.fixed_view_mut::<N, N>(N, N).copy_from(&g);
+        t * p * t.transpose()
     }
 }

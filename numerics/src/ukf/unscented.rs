@@ -13,9 +13,10 @@
 //! The transform replaces the linear propagation of the paper's Eqs. 13-14
 //! and the covariances `H Sigma H^T`, `Sigma H^T` of Eq. 15.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{Const, SMatrix, SVector};
 
 use super::error::UkfError;
+use crate::linalg::CholeskyFactor;
 
 /// The scaling parameters of the sigma points.
 ///
@@ -31,7 +32,7 @@ use super::error::UkfError;
 /// constraints by the same factor. `kappa = 3 - n = -5` (Julier and Uhlmann's
 /// choice for Gaussian priors) makes `W_0^m = -5 / 3`, again negative.
 /// `beta = 2` is optimal for Gaussian distributions.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SigmaParams {
     /// Spread of the points around the mean, `0 < alpha <= 1` typically.
     pub alpha: f64,
@@ -51,24 +52,24 @@ impl Default for SigmaParams {
     }
 }
 
-/// Weights and spread of the `2n + 1` sigma points for one dimension.
+/// Weights and spread of the `NS = 2 NT + 1` sigma points of a tangent
+/// dimension `NT`.
 #[derive(Clone, Debug, PartialEq)]
-pub struct SigmaWeights {
-    /// Tangent dimension `n`.
-    pub n: usize,
+pub struct SigmaWeights<const NT: usize, const NS: usize> {
     /// `lambda = alpha^2 (n + kappa) - n`.
     pub lambda: f64,
     /// `sqrt(n + lambda)`, the factor on the columns of `L`.
     pub gamma: f64,
-    /// Mean weights, `2n + 1` of them, summing to 1.
-    pub wm: Vec<f64>,
+    /// Mean weights, summing to 1.
+    pub wm: [f64; NS],
     /// Covariance weights.
-    pub wc: Vec<f64>,
+    pub wc: [f64; NS],
 }
 
-impl SigmaWeights {
-    /// Weights for dimension `n`; refuses parameters with `n + lambda <= 0`.
-    pub fn new(n: usize, p: &SigmaParams) -> Result<Self, UkfError> {
+impl<const NT: usize, const NS: usize> SigmaWeights<NT, NS> {
+    /// Weights for dimension `NT`; refuses parameters with `n + lambda <= 0`.
+    pub fn new(p: &SigmaParams) -> Result<Self, UkfError> {
+        const { assert!(NS == 2 * NT + 1, "NS = 2 NT + 1 sigma points") };
         if !(p.alpha.is_finite() && p.alpha > 0.0) {
             return Err(UkfError::InvalidSetting {
                 name: "alpha",
@@ -81,12 +82,12 @@ impl SigmaWeights {
                 reason: format!("must be finite, got {}", p.beta),
             });
         }
-        let nf = n as f64;
+        let nf = NT as f64;
         if !(p.kappa.is_finite() && nf + p.kappa > 0.0) {
             return Err(UkfError::InvalidSetting {
                 name: "kappa",
                 reason: format!(
-                    "n + kappa must be positive (n = {n}), got kappa = {}",
+                    "n + kappa must be positive (n = {NT}), got kappa = {}",
                     p.kappa
                 ),
             });
@@ -94,12 +95,11 @@ impl SigmaWeights {
         let lambda = p.alpha * p.alpha * (nf + p.kappa) - nf;
         let c = nf + lambda;
         let wi = 0.5 / c;
-        let mut wm = vec![wi; 2 * n + 1];
-        let mut wc = vec![wi; 2 * n + 1];
+        let mut wm = [wi; NS];
+        let mut wc = [wi; NS];
         wm[0] = lambda / c;
         wc[0] = lambda / c + 1.0 - p.alpha * p.alpha + p.beta;
         Ok(Self {
-            n,
             lambda,
             gamma: c.sqrt(),
             wm,
@@ -107,22 +107,21 @@ impl SigmaWeights {
         })
     }
 
-    /// Number of sigma points, `2n + 1`.
+    /// Number of sigma points, `2 NT + 1`.
     pub fn count(&self) -> usize {
-        2 * self.n + 1
+        NS
     }
 
     /// The sigma offsets `0, +gamma L_1, ..., +gamma L_n, -gamma L_1, ...`
-    /// as the columns of an `n x (2n + 1)` matrix, from a lower triangular
+    /// as the columns of an `NT x NS` matrix, from a lower triangular
     /// square root `L` of the covariance.
-    pub fn offsets(&self, l: &DMatrix<f64>) -> DMatrix<f64> {
-        let n = self.n;
-        let mut off = DMatrix::zeros(n, 2 * n + 1);
-        for j in 0..n {
-            for i in j..n {
+    pub fn offsets(&self, l: &SMatrix<f64, NT, NT>) -> SMatrix<f64, NT, NS> {
+        let mut off = SMatrix::<f64, NT, NS>::zeros();
+        for j in 0..NT {
+            for i in j..NT {
                 let v = self.gamma * l[(i, j)];
                 off[(i, 1 + j)] = v;
-                off[(i, 1 + n + j)] = -v;
+                off[(i, 1 + NT + j)] = -v;
             }
         }
         off
@@ -130,10 +129,9 @@ impl SigmaWeights {
 }
 
 /// Symmetrise in place: `P <- (P + P^T) / 2`.
-pub fn symmetrise(p: &mut DMatrix<f64>) {
-    let n = p.nrows();
-    for i in 0..n {
-        for j in (i + 1)..n {
+pub fn symmetrise<const N: usize>(p: &mut SMatrix<f64, N, N>) {
+    for i in 0..N {
+        for j in (i + 1)..N {
             let v = 0.5 * (p[(i, j)] + p[(j, i)]);
             p[(i, j)] = v;
             p[(j, i)] = v;
@@ -143,54 +141,49 @@ pub fn symmetrise(p: &mut DMatrix<f64>) {
 
 /// Lower triangular Cholesky factor of a symmetric positive definite
 /// matrix, or `None`.
-pub fn cholesky_lower(p: &DMatrix<f64>) -> Option<DMatrix<f64>> {
-    if !p.iter().all(|v| v.is_finite()) {
-        return None;
-    }
-    p.clone().cholesky().map(|c| c.unpack())
+pub fn cholesky_lower<const N: usize>(p: &SMatrix<f64, N, N>) -> Option<SMatrix<f64, N, N>> {
+    CholeskyFactor::<Const<N>>::new(p).map(|c| c.unpack())
 }
 
 /// Moments from the unscented transform.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Moments {
+pub struct Moments<const N: usize, const M: usize> {
     /// Mean of `f(x)`.
-    pub mean: DVector<f64>,
+    pub mean: SVector<f64, M>,
     /// Covariance of `f(x)`.
-    pub covariance: DMatrix<f64>,
+    pub covariance: SMatrix<f64, M, M>,
     /// Cross covariance of `x` and `f(x)`.
-    pub cross_covariance: DMatrix<f64>,
+    pub cross_covariance: SMatrix<f64, N, M>,
 }
 
 /// The unscented transform of `N(mean, cov)` through `f` in Euclidean
 /// coordinates: mean and covariance of `f(x)` and the cross covariance of
-/// `x` and `f(x)`.
-pub fn unscented_transform<F>(
-    mean: &DVector<f64>,
-    cov: &DMatrix<f64>,
+/// `x` and `f(x)`, with `NS = 2 N + 1` sigma points.
+pub fn unscented_transform<F, const N: usize, const M: usize, const NS: usize>(
+    mean: &SVector<f64, N>,
+    cov: &SMatrix<f64, N, N>,
     params: &SigmaParams,
     mut f: F,
-) -> Result<Moments, UkfError>
+) -> Result<Moments<N, M>, UkfError>
 where
-    F: FnMut(&DVector<f64>) -> DVector<f64>,
+    F: FnMut(&SVector<f64, N>) -> SVector<f64, M>,
 {
-    let n = mean.len();
-    let w = SigmaWeights::new(n, params)?;
+    let w = SigmaWeights::<N, NS>::new(params)?;
     let l = cholesky_lower(cov).ok_or(UkfError::NotPositiveDefinite {
         what: "input covariance",
     })?;
     let off = w.offsets(&l);
-    let ys: Vec<DVector<f64>> = (0..w.count()).map(|i| f(&(mean + off.column(i)))).collect();
-    let m = ys[0].len();
-    let mut ym = DVector::zeros(m);
+    let ys: [SVector<f64, M>; NS] = std::array::from_fn(|i| f(&(mean + off.column(i))));
+    let mut ym = SVector::<f64, M>::zeros();
     for (y, &wm) in ys.iter().zip(&w.wm) {
         ym.axpy(wm, y, 1.0);
     }
-    let mut pyy = DMatrix::zeros(m, m);
-    let mut pxy = DMatrix::zeros(n, m);
+    let mut pyy = SMatrix::<f64, M, M>::zeros();
+    let mut pxy = SMatrix::<f64, N, M>::zeros();
     for (i, (y, &wc)) in ys.iter().zip(&w.wc).enumerate() {
-        let dy = y - &ym;
+        let dy = y - ym;
         pyy.ger(wc, &dy, &dy, 1.0);
-        pxy.ger(wc, &off.column(i).into_owned(), &dy, 1.0);
+        pxy.ger(wc, &off.column(i), &dy, 1.0);
     }
     symmetrise(&mut pyy);
     Ok(Moments {
