@@ -5,13 +5,17 @@
 //! everything FMI: the C ABI ([`abi`]), the state machine
 //! ([`state_machine`]), the value [`Store`], logging ([`Logger`]), FMU
 //! states ([`fmu_state`]), `modelDescription.xml` ([`xml`]) and the HTML
-//! documentation ([`docs`]). It knows no physics.
+//! documentation ([`docs`]), the describe binaries' `main` ([`describe`])
+//! and the list of exported functions ([`FMI2_FUNCTIONS`]). It knows no
+//! physics.
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod abi;
 pub mod demo;
+pub mod describe;
 pub mod docs;
 mod export;
+mod fmi2_functions;
 pub mod fmu_state;
 mod hash;
 mod instance;
@@ -24,6 +28,7 @@ pub mod types;
 pub mod variables;
 pub mod xml;
 
+pub use fmi2_functions::FMI2_FUNCTIONS;
 pub use fmu_state::{StateReader, StateWriter};
 pub use hash::guid_of;
 pub use logger::Logger;
