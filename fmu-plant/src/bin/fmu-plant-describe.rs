@@ -1,0 +1,7 @@
+//! Prints this FMU's modelDescription.xml or documentation (for `cargo xtask`).
+fn main() -> std::process::ExitCode {
+    fmi_export::describe::main(
+        fmu_plant::model_description_xml,
+        fmu_plant::documentation_html,
+    )
+}
