@@ -1,48 +1,153 @@
 //! Project tasks (`cargo xtask <task>`):
 //!
-//! * `fmu [--demo]`: build every shipped FMU crate in release and package
+//! * `fmu [--demo] [--platform linux64,win64]`: build every FMU crate (the
+//!   packages with `[package.metadata.fmu]`) for each platform and package
 //!   `target/fmu/<modelIdentifier>.fmu` (`--demo`: the export layer's
-//!   reference FMU instead).
+//!   reference FMU instead). Default platforms: linux64 (glibc 2.17) and
+//!   win64 on Linux, this machine's platform elsewhere.
 //! * `xml`: write `modelDescription/<modelIdentifier>.xml`, the committed
 //!   copies of the generated XML.
 //! * `check-xml`: fail if the committed copies differ from the generated XML.
+//! * `cross <platform> <cargo command> [args]`: run a cargo command (e.g.
+//!   `build --release -p x`) with the toolchain that builds the FMUs for that
+//!   platform.
+//!
+//! The XML and documentation come from each FMU's describe binary, built
+//! for this machine; this tool links no FMU crate.
 
+mod describe;
+mod exports;
 mod fmus;
+mod libraries;
 mod package;
+mod platform;
 mod workspace;
 mod xml_files;
+mod zigbuild;
 
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use workspace::Workspace;
+use fmus::FmuSet;
+use package::Binary;
+use platform::{Platform, Toolchain};
+use workspace::{cargo, run, Workspace};
+use xml_files::Generated;
 
-const USAGE: &str = "usage: cargo xtask <fmu [--demo] | xml | check-xml>";
+const USAGE: &str = "usage: cargo xtask <fmu [--demo] [--platform linux64,win64,darwin64] | xml | check-xml | cross <platform> <cargo command> [args]>";
 
-fn run(args: &[String]) -> Result<ExitCode, String> {
+/// Where the export layer's reference FMU lives (its own workspace).
+const DEMO_MANIFEST: &str = "fmi-export/demo/Cargo.toml";
+
+struct FmuOptions {
+    demo: bool,
+    platforms: Vec<Platform>,
+}
+
+fn fmu_options(args: &[&str]) -> Result<FmuOptions, String> {
+    let mut demo = false;
+    let mut platforms = None;
+    let mut rest = args.iter();
+    while let Some(&a) = rest.next() {
+        match a {
+            "--demo" => demo = true,
+            "--platform" => {
+                let list = rest.next().ok_or(USAGE)?;
+                platforms = Some(platform::parse_list(list)?);
+            }
+            _ => return Err(USAGE.to_owned()),
+        }
+    }
+    Ok(FmuOptions {
+        demo,
+        platforms: match platforms {
+            Some(p) => p,
+            None => Platform::defaults()?,
+        },
+    })
+}
+
+/// Builds and runs the describe binaries of `set`.
+fn describe_all(ws: &Workspace, set: &FmuSet) -> Result<Vec<describe::Description>, String> {
+    describe::build(ws, set)?;
+    set.fmus.iter().map(|f| describe::describe(ws, f)).collect()
+}
+
+/// `cargo xtask fmu`: returns the archives written.
+fn package_all(ws: &Workspace, opts: &FmuOptions) -> Result<Vec<PathBuf>, String> {
+    let manifest = opts.demo.then(|| ws.path(DEMO_MANIFEST));
+    let set = fmus::discover(manifest.as_deref())?;
+    if set.fmus.is_empty() {
+        eprintln!("no package declares [package.metadata.fmu]");
+    }
+    let descriptions = describe_all(ws, &set)?;
+    let mut binaries: Vec<Vec<Binary>> = set.fmus.iter().map(|_| Vec::new()).collect();
+    for &p in &opts.platforms {
+        let libs = libraries::build(ws, &set, p)?;
+        for (list, path) in binaries.iter_mut().zip(libs) {
+            list.push(Binary { platform: p, path });
+        }
+    }
+    let mut out = Vec::new();
+    for ((fmu, description), bins) in set.fmus.iter().zip(&descriptions).zip(&binaries) {
+        let id = &fmu.model_identifier;
+        let path = ws.target.join("fmu").join(format!("{id}.fmu"));
+        package::write_fmu(&path, id, description, bins)?;
+        out.push(path);
+    }
+    Ok(out)
+}
+
+fn generated_xml(ws: &Workspace) -> Result<Vec<Generated>, String> {
+    let set = fmus::discover(Some(&ws.path("Cargo.toml")))?;
+    let descriptions = describe_all(ws, &set)?;
+    Ok(set
+        .fmus
+        .iter()
+        .zip(descriptions)
+        .map(|(f, d)| Generated {
+            identifier: f.model_identifier.clone(),
+            xml: d.xml,
+        })
+        .collect())
+}
+
+/// `cargo xtask cross <platform> <cargo command> [args]`.
+fn cross(root: &Path, platform: &str, command: &str, args: &[&str]) -> Result<(), String> {
+    let platform = Platform::parse(platform)?;
+    let mut cmd = match platform.toolchain()? {
+        Toolchain::Zig(target) => {
+            let mut c = zigbuild::command(root, command)?;
+            c.args(["--target", target]);
+            c
+        }
+        Toolchain::Native => {
+            let mut c = cargo();
+            c.arg(command);
+            c
+        }
+    };
+    cmd.current_dir(root).args(args);
+    run(cmd, &format!("cargo {command} for {}", platform.folder()))
+}
+
+fn run_task(args: &[String]) -> Result<ExitCode, String> {
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     let ws = Workspace::locate()?;
     match args.as_slice() {
         ["fmu", rest @ ..] => {
-            let list = match rest {
-                [] => fmus::shipped(),
-                ["--demo"] => vec![fmus::demo()],
-                _ => return Err(USAGE.to_owned()),
-            };
-            if list.is_empty() {
-                eprintln!("no FMU is listed in xtask/src/fmus.rs yet");
-            }
-            for fmu in &list {
-                let out = package::package(&ws, fmu)?;
-                println!("{}", out.display());
+            let opts = fmu_options(rest)?;
+            for path in package_all(&ws, &opts)? {
+                println!("{}", path.display());
             }
             Ok(ExitCode::SUCCESS)
         }
         ["xml"] => {
-            xml_files::write_all(&ws, &fmus::shipped())?;
+            xml_files::write_all(&ws, &generated_xml(&ws)?)?;
             Ok(ExitCode::SUCCESS)
         }
         ["check-xml"] => {
-            let problems = xml_files::check_all(&ws, &fmus::shipped())?;
+            let problems = xml_files::check_all(&ws, &generated_xml(&ws)?);
             if problems.is_empty() {
                 println!("modelDescription/: up to date");
                 return Ok(ExitCode::SUCCESS);
@@ -53,17 +158,35 @@ fn run(args: &[String]) -> Result<ExitCode, String> {
             eprintln!("run `cargo xtask xml` and commit the result");
             Ok(ExitCode::FAILURE)
         }
+        ["cross", platform, command, rest @ ..] => {
+            cross(&ws.root, platform, command, rest)?;
+            Ok(ExitCode::SUCCESS)
+        }
         _ => Err(USAGE.to_owned()),
     }
 }
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    match run(&args) {
+    match run_task(&args) {
         Ok(code) => code,
         Err(e) => {
             eprintln!("xtask: {e}");
             ExitCode::FAILURE
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fmu_arguments() {
+        let o = fmu_options(&["--demo", "--platform", "win64"]).unwrap();
+        assert!(o.demo);
+        assert_eq!(o.platforms, vec![Platform::Win64]);
+        assert!(fmu_options(&["--platform"]).is_err());
+        assert!(fmu_options(&["--release"]).is_err());
     }
 }

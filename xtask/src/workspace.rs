@@ -1,8 +1,10 @@
-//! Where things are: the workspace root and target directory (from
-//! `cargo metadata`, or `CARGO_TARGET_DIR`), and running cargo.
+//! Where things are (the workspace root and target directory, from
+//! `cargo metadata`) and running cargo.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
+
+use cargo_metadata::{Metadata, MetadataCommand};
 
 pub struct Workspace {
     pub root: PathBuf,
@@ -13,56 +15,25 @@ pub fn cargo() -> Command {
     Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
 }
 
-/// A string field of cargo's JSON output (no JSON crate needed for two
-/// path fields).
-fn json_string(json: &str, field: &str) -> Option<String> {
-    let key = format!("\"{field}\":\"");
-    let start = json.find(&key)? + key.len();
-    let mut out = String::new();
-    let mut chars = json[start..].chars();
-    while let Some(c) = chars.next() {
-        match c {
-            '"' => return Some(out),
-            '\\' => match chars.next()? {
-                'n' => out.push('\n'),
-                't' => out.push('\t'),
-                'u' => {
-                    let hex: String = chars.by_ref().take(4).collect();
-                    out.push(char::from_u32(u32::from_str_radix(&hex, 16).ok()?)?);
-                }
-                other => out.push(other),
-            },
-            c => out.push(c),
-        }
+/// `cargo metadata --no-deps` of a manifest (`None`: the current workspace).
+pub fn metadata(manifest: Option<&Path>) -> Result<Metadata, String> {
+    let mut cmd = MetadataCommand::new();
+    cmd.no_deps();
+    if let Some(m) = manifest {
+        cmd.manifest_path(m);
     }
-    None
+    cmd.exec()
+        .map_err(|e| format!("cargo metadata failed: {e}"))
 }
 
 impl Workspace {
     pub fn locate() -> Result<Workspace, String> {
-        let out = cargo()
-            .args(["metadata", "--format-version", "1", "--no-deps"])
-            .output()
-            .map_err(|e| format!("cannot run cargo metadata: {e}"))?;
-        if !out.status.success() {
-            return Err(format!(
-                "cargo metadata failed:\n{}",
-                String::from_utf8_lossy(&out.stderr)
-            ));
-        }
-        let json = String::from_utf8_lossy(&out.stdout);
-        let root = PathBuf::from(
-            json_string(&json, "workspace_root").ok_or("no workspace_root in cargo metadata")?,
-        );
-        // Cargo reports CARGO_TARGET_DIR here too when it is set.
-        let target = match std::env::var_os("CARGO_TARGET_DIR") {
-            Some(t) => std::env::current_dir().map_err(|e| e.to_string())?.join(t),
-            None => PathBuf::from(
-                json_string(&json, "target_directory")
-                    .ok_or("no target_directory in cargo metadata")?,
-            ),
-        };
-        Ok(Workspace { root, target })
+        let meta = metadata(None)?;
+        // Cargo reports CARGO_TARGET_DIR here when it is set.
+        Ok(Workspace {
+            root: meta.workspace_root.into_std_path_buf(),
+            target: meta.target_directory.into_std_path_buf(),
+        })
     }
 
     pub fn path(&self, rel: &str) -> PathBuf {
@@ -70,23 +41,16 @@ impl Workspace {
     }
 }
 
-/// `cargo build --release` of one package into the workspace's target dir.
-pub fn build_release(ws: &Workspace, package: &str, manifest: Option<&str>) -> Result<(), String> {
-    let mut cmd = cargo();
-    cmd.current_dir(&ws.root).args(["build", "--release"]);
-    match manifest {
-        Some(m) => cmd.arg("--manifest-path").arg(ws.path(m)),
-        None => cmd.args(["-p", package]),
-    };
-    cmd.arg("--target-dir").arg(&ws.target);
-    eprintln!("building {package} (release)");
-    let status = cmd.status().map_err(|e| format!("cannot run cargo: {e}"))?;
+/// Runs a prepared cargo (or cargo-zigbuild) command.
+pub fn run(mut cmd: Command, what: &str) -> Result<(), String> {
+    eprintln!("{what}");
+    let status = cmd
+        .status()
+        .map_err(|e| format!("{what}: cannot run {:?}: {e}", cmd.get_program()))?;
     if status.success() {
         Ok(())
     } else {
-        Err(format!(
-            "cargo build --release of {package} failed ({status})"
-        ))
+        Err(format!("{what}: failed ({status})"))
     }
 }
 
@@ -96,20 +60,4 @@ pub fn write(path: &Path, content: &[u8]) -> Result<(), String> {
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     }
     std::fs::write(path, content).map_err(|e| format!("cannot write {}: {e}", path.display()))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn json_fields() {
-        let j = r#"{"packages":[],"target_directory":"/a/b \"c\"\\d","workspace_root":"/a\u00e9"}"#;
-        assert_eq!(
-            json_string(j, "target_directory").as_deref(),
-            Some("/a/b \"c\"\\d")
-        );
-        assert_eq!(json_string(j, "workspace_root").as_deref(), Some("/aé"));
-        assert_eq!(json_string(j, "nope"), None);
-    }
 }

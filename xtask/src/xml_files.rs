@@ -2,22 +2,25 @@
 
 use std::path::PathBuf;
 
-use crate::fmus::Fmu;
 use crate::workspace::{write, Workspace};
 
 pub const DIR: &str = "modelDescription";
 
-fn committed_path(ws: &Workspace, fmu: &Fmu) -> Result<PathBuf, String> {
-    Ok(ws
-        .path(DIR)
-        .join(format!("{}.xml", fmu.model_identifier()?)))
+/// A generated modelDescription.xml and its FMU's identifier.
+pub struct Generated {
+    pub identifier: String,
+    pub xml: String,
+}
+
+fn committed_path(ws: &Workspace, identifier: &str) -> PathBuf {
+    ws.path(DIR).join(format!("{identifier}.xml"))
 }
 
 /// `cargo xtask xml`.
-pub fn write_all(ws: &Workspace, fmus: &[Fmu]) -> Result<(), String> {
-    for fmu in fmus {
-        let path = committed_path(ws, fmu)?;
-        write(&path, (fmu.xml)().as_bytes())?;
+pub fn write_all(ws: &Workspace, generated: &[Generated]) -> Result<(), String> {
+    for g in generated {
+        let path = committed_path(ws, &g.identifier);
+        write(&path, g.xml.as_bytes())?;
         println!("wrote {}", path.display());
     }
     Ok(())
@@ -49,17 +52,16 @@ pub fn first_difference(committed: &str, generated: &str) -> Option<String> {
 }
 
 /// `cargo xtask check-xml`: the list of problems (empty: all up to date).
-pub fn check_all(ws: &Workspace, fmus: &[Fmu]) -> Result<Vec<String>, String> {
+pub fn check_all(ws: &Workspace, generated: &[Generated]) -> Vec<String> {
     let mut problems = Vec::new();
     let mut expected_files = Vec::new();
-    for fmu in fmus {
-        let path = committed_path(ws, fmu)?;
+    for g in generated {
+        let path = committed_path(ws, &g.identifier);
         expected_files.push(path.clone());
-        let generated = (fmu.xml)();
         match std::fs::read_to_string(&path) {
             Err(e) => problems.push(format!("{}: cannot read ({e})", path.display())),
             Ok(committed) => {
-                if let Some(diff) = first_difference(&committed, &generated) {
+                if let Some(diff) = first_difference(&committed, &g.xml) {
                     problems.push(format!(
                         "{} differs from the generated XML; {diff}",
                         path.display()
@@ -76,7 +78,7 @@ pub fn check_all(ws: &Workspace, fmus: &[Fmu]) -> Result<Vec<String>, String> {
             }
         }
     }
-    Ok(problems)
+    problems
 }
 
 #[cfg(test)]
@@ -93,5 +95,29 @@ mod tests {
         );
         let d = first_difference("a\n", "a\nb\n").unwrap();
         assert!(d.contains("line 2") && d.contains("(end of file)"), "{d}");
+    }
+
+    #[test]
+    fn check_reports_stale_missing_and_orphan_files() {
+        let root = std::env::temp_dir().join(format!("xtask-xml-{}", std::process::id()));
+        let ws = Workspace {
+            root: root.clone(),
+            target: root.join("target"),
+        };
+        let gen = |id: &str, xml: &str| Generated {
+            identifier: id.into(),
+            xml: xml.into(),
+        };
+        write_all(&ws, &[gen("A", "<a/>\n"), gen("Old", "<o/>\n")]).unwrap();
+        assert!(check_all(&ws, &[gen("A", "<a/>\n"), gen("Old", "<o/>\n")]).is_empty());
+        let problems = check_all(&ws, &[gen("A", "<A/>\n"), gen("B", "<b/>\n")]);
+        assert_eq!(problems.len(), 3, "{problems:?}");
+        assert!(problems[0].contains("A.xml differs"), "{problems:?}");
+        assert!(problems[1].contains("B.xml: cannot read"), "{problems:?}");
+        assert!(
+            problems[2].contains("Old.xml: no FMU generates"),
+            "{problems:?}"
+        );
+        std::fs::remove_dir_all(&root).unwrap();
     }
 }

@@ -1,0 +1,97 @@
+//! The FMUs' modelDescription.xml and documentation, printed by their
+//! describe binaries (built for this machine).
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use fmi_export::describe::{DOCUMENTATION, MODEL_DESCRIPTION};
+
+use crate::fmus::{FmuCrate, FmuSet};
+use crate::workspace::{cargo, run, Workspace};
+
+/// What an FMU's describe binary prints.
+pub struct Description {
+    pub xml: String,
+    pub docs: String,
+}
+
+/// Builds every describe binary of `set` (release, one cargo run).
+pub fn build(ws: &Workspace, set: &FmuSet) -> Result<(), String> {
+    if set.fmus.is_empty() {
+        return Ok(());
+    }
+    let mut cmd = cargo();
+    cmd.current_dir(&ws.root)
+        .args(["build", "--release", "--manifest-path"])
+        .arg(&set.manifest)
+        .arg("--target-dir")
+        .arg(&ws.target);
+    for fmu in &set.fmus {
+        cmd.args(["-p", &fmu.package, "--bin", &fmu.describe_bin]);
+    }
+    run(cmd, "building the describe binaries (release)")
+}
+
+fn binary(ws: &Workspace, fmu: &FmuCrate) -> PathBuf {
+    ws.target.join("release").join(format!(
+        "{}{}",
+        fmu.describe_bin,
+        std::env::consts::EXE_SUFFIX
+    ))
+}
+
+fn print(ws: &Workspace, fmu: &FmuCrate, what: &str) -> Result<String, String> {
+    let bin = binary(ws, fmu);
+    let out = Command::new(&bin)
+        .arg(what)
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", bin.display()))?;
+    if !out.status.success() {
+        return Err(format!(
+            "{} {what} failed ({}): {}",
+            bin.display(),
+            out.status,
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    String::from_utf8(out.stdout).map_err(|e| format!("{} {what}: not UTF-8: {e}", bin.display()))
+}
+
+/// Runs the (built) describe binary of `fmu`; checks that its XML names
+/// the model identifier its metadata declares.
+pub fn describe(ws: &Workspace, fmu: &FmuCrate) -> Result<Description, String> {
+    let xml = print(ws, fmu, MODEL_DESCRIPTION)?;
+    let declared = model_identifier(&xml)
+        .map_err(|e| format!("{}: its modelDescription.xml: {e}", fmu.package))?;
+    if declared != fmu.model_identifier {
+        return Err(format!(
+            "{}: [package.metadata.fmu] says model-identifier = \"{}\", its modelDescription.xml says \"{declared}\"",
+            fmu.package, fmu.model_identifier
+        ));
+    }
+    let docs = print(ws, fmu, DOCUMENTATION)?;
+    Ok(Description { xml, docs })
+}
+
+/// `CoSimulation/@modelIdentifier` of a modelDescription.xml.
+pub fn model_identifier(xml: &str) -> Result<String, String> {
+    let doc = roxmltree::Document::parse(xml).map_err(|e| e.to_string())?;
+    doc.descendants()
+        .find(|n| n.has_tag_name("CoSimulation"))
+        .and_then(|n| n.attribute("modelIdentifier"))
+        .map(str::to_owned)
+        .ok_or_else(|| "no CoSimulation modelIdentifier".to_owned())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn identifier_from_the_xml() {
+        let xml = fmi_export::model_description_xml::<fmi_export::demo::Oscillator>();
+        assert_eq!(model_identifier(&xml).unwrap(), "DemoOscillator");
+        assert!(model_identifier("<fmiModelDescription/>").is_err());
+        assert!(model_identifier("not xml").is_err());
+    }
+}
