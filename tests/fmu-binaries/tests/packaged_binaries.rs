@@ -1,0 +1,239 @@
+//! The binaries in the packaged FMUs (`target/fmu/<id>.fmu`, one per
+//! committed `modelDescription/<id>.xml`), read from their ELF and PE
+//! headers:
+//!
+//! * each archive holds `binaries/linux64/<id>.so` and
+//!   `binaries/win64/<id>.dll`, and the committed modelDescription.xml;
+//! * both libraries export exactly the FMI 2.0 functions;
+//! * the linux64 library binds no symbol to a glibc version newer than 2.17
+//!   and needs only glibc's libraries (and libgcc_s), with no run path;
+//! * the win64 DLL imports only system DLLs of Windows 10 and later.
+//!
+//! Needs `cargo xtask fmu`. Writes what it found to
+//! `target/test-reports/binaries.txt`.
+
+use std::collections::BTreeSet;
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+use fmi_export::FMI2_FUNCTIONS;
+use fmu_binary_checks::elf::ElfLibrary;
+use fmu_binary_checks::glibc;
+use fmu_binary_checks::pe::PeLibrary;
+
+/// The oldest glibc the linux64 libraries must load on (CentOS/RHEL 7).
+const GLIBC_FLOOR: &str = "2.17";
+
+/// What a linux64 library may need: glibc's own libraries and libgcc_s.
+const LINUX_SYSTEM_LIBRARIES: [&str; 7] = [
+    "libc.so.6",
+    "libm.so.6",
+    "libpthread.so.0",
+    "libdl.so.2",
+    "librt.so.1",
+    "ld-linux-x86-64.so.2",
+    "libgcc_s.so.1",
+];
+
+/// What a win64 DLL may import: DLLs every Windows 10 has (the Universal
+/// CRT and the API sets by prefix).
+const WINDOWS_SYSTEM_DLLS: [&str; 7] = [
+    "kernel32.dll",
+    "ntdll.dll",
+    "advapi32.dll",
+    "bcryptprimitives.dll",
+    "userenv.dll",
+    "ws2_32.dll",
+    "ucrtbase.dll",
+];
+const WINDOWS_API_SET_PREFIXES: [&str; 2] = ["api-ms-win-crt-", "api-ms-win-core-"];
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// The identifiers of the committed modelDescription/*.xml.
+fn identifiers() -> Vec<String> {
+    let mut ids: Vec<String> = std::fs::read_dir(root().join("modelDescription"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "xml"))
+        .map(|p| p.file_stem().unwrap().to_string_lossy().into_owned())
+        .collect();
+    ids.sort();
+    assert!(!ids.is_empty(), "no modelDescription/*.xml");
+    ids
+}
+
+fn archive(id: &str) -> zip::ZipArchive<std::fs::File> {
+    let path = root().join("target/fmu").join(format!("{id}.fmu"));
+    let file = std::fs::File::open(&path)
+        .unwrap_or_else(|e| panic!("{}: {e} (build it with `cargo xtask fmu`)", path.display()));
+    zip::ZipArchive::new(file).unwrap()
+}
+
+fn entry(id: &str, name: &str) -> Vec<u8> {
+    let mut z = archive(id);
+    let mut f = z
+        .by_name(name)
+        .unwrap_or_else(|e| panic!("{id}.fmu has no {name}: {e}"));
+    let mut data = Vec::new();
+    f.read_to_end(&mut data).unwrap();
+    data
+}
+
+fn linux64(id: &str) -> ElfLibrary {
+    ElfLibrary::parse(&entry(id, &format!("binaries/linux64/{id}.so"))).unwrap()
+}
+
+fn win64(id: &str) -> PeLibrary {
+    PeLibrary::parse(&entry(id, &format!("binaries/win64/{id}.dll"))).unwrap()
+}
+
+fn fmi_functions() -> BTreeSet<String> {
+    FMI2_FUNCTIONS.iter().map(|s| (*s).to_owned()).collect()
+}
+
+/// The exported names, each once, as a set.
+fn exported_set(id: &str, platform: &str, exports: &[String]) -> BTreeSet<String> {
+    let set: BTreeSet<String> = exports.iter().cloned().collect();
+    assert_eq!(
+        set.len(),
+        exports.len(),
+        "{id} {platform}: an export appears twice"
+    );
+    set
+}
+
+#[test]
+fn archives_carry_linux64_and_win64_and_the_committed_xml() {
+    for id in identifiers() {
+        let names: BTreeSet<String> = archive(&id)
+            .file_names()
+            .map(|n| n.unwrap().into_owned())
+            .collect();
+        let expected: BTreeSet<String> = [
+            "modelDescription.xml".to_owned(),
+            "documentation/index.html".to_owned(),
+            format!("binaries/linux64/{id}.so"),
+            format!("binaries/win64/{id}.dll"),
+        ]
+        .into();
+        assert_eq!(names, expected, "{id}.fmu");
+        let committed = std::fs::read(root().join(format!("modelDescription/{id}.xml"))).unwrap();
+        assert!(
+            entry(&id, "modelDescription.xml") == committed,
+            "{id}.fmu: its modelDescription.xml is not the committed one"
+        );
+    }
+}
+
+#[test]
+fn linux64_libraries_export_exactly_the_fmi_functions() {
+    for id in identifiers() {
+        let lib = linux64(&id);
+        assert_eq!(lib.machine, object::elf::EM_X86_64, "{id}: not x86-64");
+        assert_eq!(
+            lib.file_type,
+            object::elf::ET_DYN,
+            "{id}: not a shared object"
+        );
+        assert_eq!(
+            exported_set(&id, "linux64", &lib.exports),
+            fmi_functions(),
+            "{id}"
+        );
+    }
+}
+
+#[test]
+fn win64_dlls_export_exactly_the_fmi_functions() {
+    for id in identifiers() {
+        let dll = win64(&id);
+        assert_eq!(
+            dll.machine,
+            object::pe::IMAGE_FILE_MACHINE_AMD64,
+            "{id}: not x64"
+        );
+        assert!(dll.is_dll, "{id}: not a DLL");
+        assert_eq!(
+            exported_set(&id, "win64", &dll.exports),
+            fmi_functions(),
+            "{id}"
+        );
+    }
+}
+
+#[test]
+fn linux64_libraries_need_glibc_2_17_and_system_libraries_only() {
+    let floor = glibc::parse(GLIBC_FLOOR);
+    let mut report = String::new();
+    for id in identifiers() {
+        let lib = linux64(&id);
+        for n in &lib.needed {
+            assert!(
+                LINUX_SYSTEM_LIBRARIES.contains(&n.as_str()),
+                "{id}: needs {n}, not a system library"
+            );
+        }
+        assert!(
+            lib.run_paths.is_empty(),
+            "{id}: run path {:?}",
+            lib.run_paths
+        );
+        let mut newest: Option<(Vec<u32>, String)> = None;
+        for (symbol, version) in &lib.versioned_imports {
+            if let Some(v) = glibc::version(version) {
+                assert!(
+                    v <= floor,
+                    "{id}: {symbol}@{version} is newer than glibc {GLIBC_FLOOR}"
+                );
+                if newest.as_ref().is_none_or(|(n, _)| v > *n) {
+                    newest = Some((v, format!("{symbol}@{version}")));
+                }
+            } else {
+                assert!(
+                    version.starts_with("GCC_"),
+                    "{id}: {symbol}@{version} is neither glibc nor libgcc"
+                );
+            }
+        }
+        let (_, newest) = newest.unwrap_or_else(|| panic!("{id}: no glibc-versioned symbol"));
+        report.push_str(&format!(
+            "{id}.so: needs {}; newest glibc symbol {newest}\n",
+            lib.needed.join(", ")
+        ));
+    }
+    write_report("binaries_linux64.txt", &report);
+}
+
+#[test]
+fn win64_dlls_import_system_dlls_only() {
+    let mut report = String::new();
+    for id in identifiers() {
+        let dll = win64(&id);
+        assert!(!dll.imported_dlls.is_empty(), "{id}: imports nothing?");
+        for name in &dll.imported_dlls {
+            let lower = name.to_ascii_lowercase();
+            assert!(
+                WINDOWS_SYSTEM_DLLS.contains(&lower.as_str())
+                    || WINDOWS_API_SET_PREFIXES
+                        .iter()
+                        .any(|p| lower.starts_with(p)),
+                "{id}: imports {name}, not a system DLL"
+            );
+        }
+        report.push_str(&format!(
+            "{id}.dll imports {}\n",
+            dll.imported_dlls.join(", ")
+        ));
+    }
+    write_report("binaries_win64.txt", &report);
+}
+
+fn write_report(name: &str, text: &str) {
+    let dir = root().join("target/test-reports");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join(name), text).unwrap();
+    println!("{text}");
+}
