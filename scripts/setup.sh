@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Installs what the build and the tests need, idempotently:
 #  - libclang (bindgen of the `fmi` crate used by the second-master test),
-#  - a Python venv in .venv with the pinned packages of tests/requirements.txt.
+#  - the Rust target x86_64-pc-windows-gnu (the FMUs' win64 binaries),
+#  - Wine (runs the Windows build of tests/test-master),
+#  - a Python venv in .venv with the pinned packages of tests/requirements.txt,
+#    among them zig (`ziglang`) and `cargo-zigbuild` for the cross builds.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -10,13 +13,38 @@ if ! command -v cargo >/dev/null 2>&1; then
     exit 1
 fi
 
-if ! ldconfig -p 2>/dev/null | grep -q 'libclang\(-[0-9.]*\)\?\.so'; then
+apt_updated=no
+# apt_install <package> <why>: installs a Debian package (needs root).
+apt_install() {
     if [ "$(id -u)" -eq 0 ] && command -v apt-get >/dev/null 2>&1; then
-        echo "setup: installing libclang-dev"
-        apt-get update -qq
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev >/dev/null
+        echo "setup: installing $1 ($2)"
+        if [ "$apt_updated" = no ]; then
+            apt-get update -qq
+            apt_updated=yes
+        fi
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$1" >/dev/null
     else
-        echo "setup: libclang is missing; install libclang-dev (needs root)" >&2
+        echo "setup: $2 is missing; install $1 (needs root)" >&2
+        exit 1
+    fi
+}
+
+if ! ldconfig -p 2>/dev/null | grep -q 'libclang\(-[0-9.]*\)\?\.so'; then
+    apt_install libclang-dev "libclang"
+fi
+
+if ! command -v wine64 >/dev/null 2>&1 && ! command -v wine >/dev/null 2>&1 \
+    && [ ! -x /usr/lib/wine/wine64 ]; then
+    apt_install wine64 "Wine"
+fi
+
+windows_target=x86_64-pc-windows-gnu
+if [ ! -d "$(rustc --print sysroot)/lib/rustlib/$windows_target/lib" ]; then
+    if command -v rustup >/dev/null 2>&1; then
+        echo "setup: adding the Rust target $windows_target"
+        rustup target add "$windows_target"
+    else
+        echo "setup: the Rust standard library for $windows_target is missing (rustup target add $windows_target)" >&2
         exit 1
     fi
 fi

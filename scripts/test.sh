@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Every test of the project: style, the Rust unit and integration tests, the
-# generated-XML check, and the fmpy suite against the packaged FMUs.
+# Every test of the project: style, the Rust unit and integration tests
+# (among them the packaged binaries' headers and the Windows builds under
+# Wine), the generated-XML check, and the fmpy suite against the packaged FMUs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -9,9 +10,12 @@ echo "== style"
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 
-echo "== package the FMUs"
+echo "== package the FMUs (linux64 for glibc 2.17, win64)"
 cargo xtask fmu
 cargo xtask check-xml
+
+echo "== the test master for Windows (run under Wine by the Rust tests)"
+cargo xtask cross win64 build --release --quiet -p fmu-test-master
 
 echo "== Rust tests"
 # Release profile: shares the compiled dependencies with the FMU build above.
