@@ -12,6 +12,7 @@ cargo clippy --workspace --all-targets --quiet -- -D warnings
 
 echo "== package the FMUs (linux64 for glibc 2.17, win64)"
 cargo xtask fmu
+cargo xtask fmu --demo   # the export layer's reference FMU, for the panic test under Wine
 cargo xtask check-xml
 
 echo "== the test master for Windows (run under Wine by the Rust tests)"

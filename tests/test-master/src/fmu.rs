@@ -246,8 +246,13 @@ impl Instance<'_> {
         self.check("fmi2SetReal", s)
     }
 
+    /// `fmi2DoStep`, returning its status unchecked.
+    pub fn do_step_status(&self, t: f64, h: f64) -> Status {
+        unsafe { (self.f.do_step)(self.c, t, h, 1) }
+    }
+
     pub fn do_step(&self, t: f64, h: f64) -> Result<(), String> {
-        let s = unsafe { (self.f.do_step)(self.c, t, h, 1) };
+        let s = self.do_step_status(t, h);
         self.check(&format!("fmi2DoStep at t = {t}"), s)
     }
 }

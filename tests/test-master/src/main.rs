@@ -3,6 +3,8 @@
 //! * `s1 <plant dir> <controller dir> <t_end>`: scenario S1, CSV on stdout;
 //! * `accuracy <plant dir> <inputs.csv>`: the plant accuracy run, CSV;
 //! * `refuse <fmu dir> <parameter> <value>`: statuses and log lines;
+//! * `step <fmu dir> <input> <value>`: one step with that input, statuses
+//!   and log lines, then a step of a new instance;
 //! * `version <fmu dir>`: `fmi2GetVersion`.
 
 use std::io::Write;
@@ -13,7 +15,7 @@ use fmu_test_master::fmu::Fmu;
 use fmu_test_master::scenarios;
 use fmu_test_master::table::Table;
 
-const USAGE: &str = "usage: fmu-test-master <s1 <plant dir> <controller dir> <t_end> | accuracy <plant dir> <inputs.csv> | refuse <fmu dir> <parameter> <value> | version <fmu dir>>";
+const USAGE: &str = "usage: fmu-test-master <s1 <plant dir> <controller dir> <t_end> | accuracy <plant dir> <inputs.csv> | refuse <fmu dir> <parameter> <value> | step <fmu dir> <input> <value> | version <fmu dir>>";
 
 fn number(s: &str) -> Result<f64, String> {
     s.parse().map_err(|e| format!("'{s}': {e}"))
@@ -42,6 +44,12 @@ fn run(args: &[String]) -> Result<String, String> {
         ["refuse", dir, name, value] => {
             let f = Fmu::load(Path::new(dir))?;
             for line in scenarios::refused_parameter(&f, name, number(value)?)? {
+                writeln!(out, "{line}").map_err(|e| e.to_string())?;
+            }
+        }
+        ["step", dir, name, value] => {
+            let f = Fmu::load(Path::new(dir))?;
+            for line in scenarios::step_with_input(&f, name, number(value)?)? {
                 writeln!(out, "{line}").map_err(|e| e.to_string())?;
             }
         }

@@ -11,6 +11,8 @@
 //!   step, outputs read after the inputs are set (tests/test_plant_accuracy.py).
 //! * [`refused_parameter`]: a parameter value the FMU must refuse, and the
 //!   messages its logger received.
+//! * [`step_with_input`]: one step with an input value the FMU fails on
+//!   (e.g. the demo FMU's panic hook), then a step of a new instance.
 
 use crate::fmu::{Fmu, Instance};
 use crate::table::Table;
@@ -158,5 +160,29 @@ pub fn refused_parameter(fmu: &Fmu, name: &str, value: f64) -> Result<Vec<String
             r.status, r.category, r.format_was_s, r.message
         ));
     }
+    Ok(lines)
+}
+
+/// One `fmi2DoStep(0, H)` after setting the input `name = value`; then a
+/// fresh instance steps once. Returns `step<TAB>status`, the log lines (as
+/// in [`refused_parameter`]) and `next instance<TAB>status`.
+pub fn step_with_input(fmu: &Fmu, name: &str, value: f64) -> Result<Vec<String>, String> {
+    let mut lines = Vec::new();
+    {
+        let inst = fmu.instantiate("failing")?;
+        inst.initialize(&[])?;
+        let set = inst.set_by_name(name, value)?;
+        lines.push(format!("set\t{set}"));
+        lines.push(format!("step\t{}", inst.do_step_status(0.0, H)));
+        for r in inst.log() {
+            lines.push(format!(
+                "log\t{}\t{}\t{}\t{}",
+                r.status, r.category, r.format_was_s, r.message
+            ));
+        }
+    }
+    let next = fmu.instantiate("next")?;
+    next.initialize(&[])?;
+    lines.push(format!("next instance\t{}", next.do_step_status(0.0, H)));
     Ok(lines)
 }

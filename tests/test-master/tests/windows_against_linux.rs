@@ -1,15 +1,18 @@
 //! The win64 DLLs of the packaged FMUs, run by the Windows build of the
 //! test master under Wine, against the linux64 libraries run by the same
 //! master built for Linux: scenario S1 (plant and controller), the plant
-//! accuracy run, and a refused parameter reported through the logger.
+//! accuracy run, a refused parameter reported through the logger, and a
+//! panic contained in the DLL.
 //!
-//! Needs `cargo xtask fmu` and the Windows master
+//! Needs `cargo xtask fmu`, `cargo xtask fmu --demo` and the Windows master
 //! (`cargo xtask cross win64 build --release -p fmu-test-master`); scripts/test.sh
 //! builds both.
 
 mod support;
 
-use support::{both, differences, extracted, reference_inputs, table, Arg, CONTROLLER, PLANT};
+use support::{
+    both, differences, extracted, reference_inputs, table, Arg, CONTROLLER, DEMO, PLANT,
+};
 
 /// Plant outputs, commands and references: |windows - linux| <= TOL *
 /// max(1, |linux|). The two C runtimes' libm (glibc; Wine's ucrtbase)
@@ -124,4 +127,33 @@ fn refused_parameters_are_logged_under_wine() {
             "{id}: no error message naming {quoted} (format \"%s\"):\n{windows}"
         );
     }
+}
+
+/// A panic in the model unwinds inside the DLL (through the MinGW-w64
+/// runtime zig links) to the export layer, which reports fmi2Error; the
+/// master survives and a new instance steps. The demo FMU panics on
+/// F = 4242 (its test hook).
+#[test]
+fn panics_are_contained_in_the_dll_under_wine() {
+    let dir = extracted(DEMO);
+    let args = [
+        Arg::Text("step"),
+        Arg::Path(&dir),
+        Arg::Text("F"),
+        Arg::Text("4242"),
+    ];
+    let (linux, windows) = both(&args);
+    assert_eq!(windows, linux, "the two platforms report differently");
+    let lines: Vec<&str> = windows.lines().collect();
+    assert!(
+        lines.contains(&"step\t3"),
+        "the step was not refused:\n{windows}"
+    );
+    assert!(
+        lines
+            .iter()
+            .any(|l| l.starts_with("log\t3\t") && l.contains("internal error (panic)")),
+        "no panic reported:\n{windows}"
+    );
+    assert_eq!(lines.last(), Some(&"next instance\t0"), "{windows}");
 }

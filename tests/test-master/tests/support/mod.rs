@@ -2,15 +2,18 @@
 //! the native master (this crate's binary), and the Windows master run
 //! under Wine next to the `bcryptprimitives.dll` stub.
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
-use std::sync::OnceLock;
+use std::sync::{Mutex, OnceLock};
 use std::time::SystemTime;
 
 use fmu_test_master::table::Table;
 
 pub const PLANT: &str = "CableRobotPlant";
 pub const CONTROLLER: &str = "CableRobotController";
+/// The export layer's reference FMU (`cargo xtask fmu --demo`).
+pub const DEMO: &str = "DemoOscillator";
 
 /// The Windows build of this master, relative to the target directory.
 const WINDOWS_EXE: &str = "x86_64-pc-windows-gnu/release/fmu-test-master.exe";
@@ -37,13 +40,11 @@ pub fn reference_inputs() -> PathBuf {
 
 /// `target/fmu/<id>.fmu` extracted (once per test process).
 pub fn extracted(id: &str) -> PathBuf {
-    static DIRS: OnceLock<(PathBuf, PathBuf)> = OnceLock::new();
-    let (plant, controller) = DIRS.get_or_init(|| (extract(PLANT), extract(CONTROLLER)));
-    match id {
-        PLANT => plant.clone(),
-        CONTROLLER => controller.clone(),
-        other => panic!("no FMU {other}"),
-    }
+    static DIRS: Mutex<BTreeMap<String, PathBuf>> = Mutex::new(BTreeMap::new());
+    let mut dirs = DIRS.lock().unwrap_or_else(|e| e.into_inner());
+    dirs.entry(id.to_owned())
+        .or_insert_with(|| extract(id))
+        .clone()
 }
 
 fn extract(id: &str) -> PathBuf {
