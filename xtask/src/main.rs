@@ -75,6 +75,10 @@ fn describe_all(ws: &Workspace, set: &FmuSet) -> Result<Vec<describe::Descriptio
 
 /// `cargo xtask fmu`: returns the archives written.
 fn package_all(ws: &Workspace, opts: &FmuOptions) -> Result<Vec<PathBuf>, String> {
+    // Refuse a platform this machine cannot build before building anything.
+    for p in &opts.platforms {
+        p.toolchain()?;
+    }
     let manifest = opts.demo.then(|| ws.path(DEMO_MANIFEST));
     let set = fmus::discover(manifest.as_deref())?;
     if set.fmus.is_empty() {
