@@ -23,7 +23,7 @@ pub fn build(ws: &Workspace, set: &FmuSet, platform: Platform) -> Result<Vec<Pat
     for fmu in &set.fmus {
         let mut cmd = match toolchain {
             Toolchain::Zig(target) => {
-                let mut c = zigbuild::command(&ws.root, "rustc")?;
+                let mut c = zigbuild::command(&ws.root, &ws.target, "rustc")?;
                 c.args(["--target", target]);
                 c
             }

@@ -25,7 +25,7 @@ mod workspace;
 mod xml_files;
 mod zigbuild;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 use fmus::FmuSet;
@@ -117,11 +117,11 @@ fn generated_xml(ws: &Workspace) -> Result<Vec<Generated>, String> {
 }
 
 /// `cargo xtask cross <platform> <cargo command> [args]`.
-fn cross(root: &Path, platform: &str, command: &str, args: &[&str]) -> Result<(), String> {
+fn cross(ws: &Workspace, platform: &str, command: &str, args: &[&str]) -> Result<(), String> {
     let platform = Platform::parse(platform)?;
     let mut cmd = match platform.toolchain()? {
         Toolchain::Zig(target) => {
-            let mut c = zigbuild::command(root, command)?;
+            let mut c = zigbuild::command(&ws.root, &ws.target, command)?;
             c.args(["--target", target]);
             c
         }
@@ -131,7 +131,7 @@ fn cross(root: &Path, platform: &str, command: &str, args: &[&str]) -> Result<()
             c
         }
     };
-    cmd.current_dir(root).args(args);
+    cmd.current_dir(&ws.root).args(args);
     run(cmd, &format!("cargo {command} for {}", platform.folder()))
 }
 
@@ -163,7 +163,7 @@ fn run_task(args: &[String]) -> Result<ExitCode, String> {
             Ok(ExitCode::FAILURE)
         }
         ["cross", platform, command, rest @ ..] => {
-            cross(&ws.root, platform, command, rest)?;
+            cross(&ws, platform, command, rest)?;
             Ok(ExitCode::SUCCESS)
         }
         _ => Err(USAGE.to_owned()),

@@ -11,6 +11,8 @@ const VENV_BIN: &str = ".venv/bin";
 
 const EXE: &str = "cargo-zigbuild";
 
+const ZIG_CACHE: &str = "ZIG_GLOBAL_CACHE_DIR";
+
 /// PATH with the project's venv in front, so that cargo-zigbuild also
 /// finds zig there (`python3 -m ziglang`).
 fn search_path(root: &Path) -> OsString {
@@ -31,12 +33,18 @@ fn find(path: &OsString) -> Option<PathBuf> {
 }
 
 /// `cargo-zigbuild <subcommand>` (e.g. `rustc`, `build`) ready to run.
-pub fn command(root: &Path, subcommand: &str) -> Result<Command, String> {
+/// zig keeps the C runtimes it compiles for each target (glibc stubs,
+/// MinGW-w64) in `<target>/zig-cache`, next to cargo's own artifacts,
+/// unless ZIG_GLOBAL_CACHE_DIR says otherwise.
+pub fn command(root: &Path, target: &Path, subcommand: &str) -> Result<Command, String> {
     let path = search_path(root);
     let exe = find(&path).ok_or_else(|| {
         format!("{EXE} not found on PATH or in {VENV_BIN}: run scripts/setup.sh (or pip install ziglang cargo-zigbuild)")
     })?;
     let mut cmd = Command::new(exe);
     cmd.env("PATH", path).arg(subcommand);
+    if std::env::var_os(ZIG_CACHE).is_none() {
+        cmd.env(ZIG_CACHE, target.join("zig-cache"));
+    }
     Ok(cmd)
 }

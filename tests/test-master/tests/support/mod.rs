@@ -152,7 +152,9 @@ fn find_wine() -> PathBuf {
 }
 
 /// Wine 8 lacks bcryptprimitives.dll (see wine/bcryptprimitives.c); the
-/// stub is compiled with zig: `zig` on PATH, or the project venv's.
+/// stub is compiled with zig (the project venv's, or `zig` on PATH), which
+/// shares the MinGW-w64 runtime it built for `cargo xtask` in
+/// `<target>/zig-cache`.
 fn build_stub(dir: &Path) {
     let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("wine/bcryptprimitives.c");
     let venv_python = root().join(".venv/bin/python");
@@ -163,6 +165,9 @@ fn build_stub(dir: &Path) {
     } else {
         Command::new("zig")
     };
+    if std::env::var_os("ZIG_GLOBAL_CACHE_DIR").is_none() {
+        cmd.env("ZIG_GLOBAL_CACHE_DIR", target_dir().join("zig-cache"));
+    }
     cmd.args(["cc", "-target", "x86_64-windows-gnu", "-shared", "-o"])
         .arg(dir.join("bcryptprimitives.dll"))
         .arg(&source)
