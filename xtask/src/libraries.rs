@@ -5,8 +5,7 @@ use std::path::PathBuf;
 use crate::exports;
 use crate::fmus::{FmuCrate, FmuSet};
 use crate::platform::{Platform, Toolchain};
-use crate::workspace::{cargo, run, Workspace};
-use crate::zigbuild;
+use crate::workspace::{run, Workspace};
 
 /// Builds the cdylib of every FMU of `set` for `platform` (release) and
 /// returns their paths, in the order of `set.fmus`.
@@ -21,20 +20,8 @@ pub fn build(ws: &Workspace, set: &FmuSet, platform: Platform) -> Result<Vec<Pat
     // `cargo rustc` passes the link arguments to the FMU crate alone, so
     // the dependencies compiled for a target are shared by all FMUs.
     for fmu in &set.fmus {
-        let mut cmd = match toolchain {
-            Toolchain::Zig(target) => {
-                let mut c = zigbuild::command(&ws.root, &ws.target, "rustc")?;
-                c.args(["--target", target]);
-                c
-            }
-            Toolchain::Native => {
-                let mut c = cargo();
-                c.arg("rustc");
-                c
-            }
-        };
-        cmd.current_dir(&ws.root)
-            .args(["--release", "--lib", "--manifest-path"])
+        let mut cmd = toolchain.cargo(ws, "rustc")?;
+        cmd.args(["--release", "--lib", "--manifest-path"])
             .arg(&set.manifest)
             .args(["-p", &fmu.package, "--target-dir"])
             .arg(&ws.target);

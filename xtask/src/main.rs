@@ -30,8 +30,8 @@ use std::process::ExitCode;
 
 use fmus::FmuSet;
 use package::Binary;
-use platform::{Platform, Toolchain};
-use workspace::{cargo, run, Workspace};
+use platform::Platform;
+use workspace::{run, Workspace};
 use xml_files::Generated;
 
 const USAGE: &str = "usage: cargo xtask <fmu [--demo] [--platform linux64,win64,darwin64] | xml | check-xml | cross <platform> <cargo command> [args]>";
@@ -119,19 +119,8 @@ fn generated_xml(ws: &Workspace) -> Result<Vec<Generated>, String> {
 /// `cargo xtask cross <platform> <cargo command> [args]`.
 fn cross(ws: &Workspace, platform: &str, command: &str, args: &[&str]) -> Result<(), String> {
     let platform = Platform::parse(platform)?;
-    let mut cmd = match platform.toolchain()? {
-        Toolchain::Zig(target) => {
-            let mut c = zigbuild::command(&ws.root, &ws.target, command)?;
-            c.args(["--target", target]);
-            c
-        }
-        Toolchain::Native => {
-            let mut c = cargo();
-            c.arg(command);
-            c
-        }
-    };
-    cmd.current_dir(&ws.root).args(args);
+    let mut cmd = platform.toolchain()?.cargo(ws, command)?;
+    cmd.args(args);
     run(cmd, &format!("cargo {command} for {}", platform.folder()))
 }
 

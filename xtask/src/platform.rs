@@ -2,6 +2,10 @@
 //! that builds each one.
 
 use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::workspace::{cargo, Workspace};
+use crate::zigbuild;
 
 /// An FMI 2.0 `binaries/<platform>/` folder.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -26,6 +30,26 @@ pub enum Toolchain {
 pub const LINUX_ZIG_TARGET: &str = "x86_64-unknown-linux-gnu.2.17";
 /// The win64 target when cross-building (MinGW-w64 ABI, UCRT).
 pub const WINDOWS_ZIG_TARGET: &str = "x86_64-pc-windows-gnu";
+
+impl Toolchain {
+    /// `cargo <subcommand>` run by this toolchain (with `--target` for zig).
+    pub fn cargo(self, ws: &Workspace, subcommand: &str) -> Result<Command, String> {
+        let mut cmd = match self {
+            Toolchain::Zig(target) => {
+                let mut c = zigbuild::command(&ws.root, &ws.target, subcommand)?;
+                c.args(["--target", target]);
+                c
+            }
+            Toolchain::Native => {
+                let mut c = cargo();
+                c.arg(subcommand);
+                c
+            }
+        };
+        cmd.current_dir(&ws.root);
+        Ok(cmd)
+    }
+}
 
 impl Platform {
     pub const ALL: [Platform; 3] = [Platform::Linux64, Platform::Win64, Platform::Darwin64];
