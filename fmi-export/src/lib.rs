@@ -5,15 +5,19 @@
 //! once; this crate does everything FMI: the C ABI ([`abi`]), the state
 //! machine ([`state_machine`]), the value [`Store`], logging ([`Logger`],
 //! with [`conditions`] for repeated conditions), FMU states
-//! ([`fmu_state`]), `modelDescription.xml` ([`xml`]) and the HTML
-//! documentation ([`docs`]). It knows no physics.
+//! ([`fmu_state`]), `modelDescription.xml` ([`xml`]), the HTML
+//! documentation ([`docs`]), the describe binaries' `main` ([`describe`]),
+//! the list of exported functions ([`FMI2_FUNCTIONS`]) and an in-process
+//! host for an FMU crate's own tests ([`host`]). It knows no physics.
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod abi;
 pub mod conditions;
 pub mod demo;
+pub mod describe;
 pub mod docs;
 mod export;
+mod fmi2_functions;
 pub mod fmu_state;
 mod hash;
 pub mod host;
@@ -29,6 +33,7 @@ pub mod variables;
 pub mod xml;
 
 pub use conditions::{Condition, Report};
+pub use fmi2_functions::FMI2_FUNCTIONS;
 pub use fmu_state::{StateReader, StateWriter};
 pub use hash::guid_of;
 pub use logger::Logger;
