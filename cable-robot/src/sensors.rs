@@ -164,6 +164,27 @@ pub fn exact_readings(
     }
 }
 
+impl SensorReadings {
+    /// These readings with `noise` (in the same order) added.
+    pub fn with_noise(&self, noise: &[f64; 8]) -> [f64; 8] {
+        let exact = self.to_array();
+        std::array::from_fn(|i| exact[i] + noise[i])
+    }
+}
+
+/// The readings a simulated robot's sensors give: exact at the state plus
+/// one sample of `noise`.
+pub fn noisy_readings(
+    p: &CableRobotParams,
+    y: &SVector<f64, 6>,
+    yd: &SVector<f64, 6>,
+    ydd: &SVector<f64, 6>,
+    lambda: &SVector<f64, 2>,
+    noise: &mut SensorNoise,
+) -> [f64; 8] {
+    exact_readings(p, y, yd, ydd, lambda).with_noise(&noise.sample())
+}
+
 /// Seeded noise source: the same seed gives the same sequence; the
 /// generator's whole state (seed, stream, position) is serialisable, so a
 /// saved FMU state continues the sequence exactly.

@@ -83,13 +83,7 @@ fn ten_thousand_samples_of_the_cable_robot_stay_spd_and_consistent() {
         );
         sim.advance(&u, 0.01).unwrap();
         let r = sim.evaluate(&u);
-        let exact =
-            sensors::exact_readings(&model.p, &sim.y, &sim.yd, &r.ydd, &r.lambda).to_array();
-        let n = noise.sample();
-        let mut z = [0.0; 8];
-        for i in 0..8 {
-            z[i] = exact[i] + n[i];
-        }
+        let z = sensors::noisy_readings(&model.p, &sim.y, &sim.yd, &r.ydd, &r.lambda, &mut noise);
         obs.step(&u, &SensorReadings::from_array(z)).unwrap();
         let (ye, yde) = obs.estimate();
         worst_c = worst_c.max(model.constraints(&ye).amax());

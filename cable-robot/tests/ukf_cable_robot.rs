@@ -74,19 +74,9 @@ impl Truth {
                 .unwrap();
         }
         let r = self.sim.evaluate(u);
-        let exact = sensors::exact_readings(
-            &self.sim.model.p,
-            &self.sim.y,
-            &self.sim.yd,
-            &r.ydd,
-            &r.lambda,
-        )
-        .to_array();
-        let n = self.noise.sample();
-        let mut z = [0.0; 8];
-        for i in 0..8 {
-            z[i] = exact[i] + n[i];
-        }
+        let s = &self.sim;
+        let z =
+            sensors::noisy_readings(&s.model.p, &s.y, &s.yd, &r.ydd, &r.lambda, &mut self.noise);
         SensorReadings::from_array(z)
     }
 

@@ -7,75 +7,28 @@
 
 use std::time::{Duration, Instant};
 
-use cable_robot::{consistent_state, sensors, CableRobot, SensorNoise, StartPose};
 use criterion::{criterion_group, criterion_main, Criterion};
-use fmi_export::host::Host;
 use fmi_export::types::fmi2Status;
 use fmi_export::{Causality, Kind};
-use mbs_numerics::simulate::{SimSettings, Simulator};
-use nalgebra::SVector;
 
-type Controller = Host<fmu_controller::controller::Controller>;
+#[path = "../tests/support/mod.rs"]
+mod support;
+use support::{command_vrs, reading_vrs, s3_controller, Controller, Plant};
 
-const READINGS: [&str; 8] = [
-    "s_meas",
-    "l1_meas",
-    "l2_meas",
-    "F1_meas",
-    "F2_meas",
-    "acc_x_meas",
-    "acc_z_meas",
-    "omega_meas",
-];
 const SAMPLES: usize = 1000;
-
-fn s3_controller(mode: i32, variant: i32) -> Controller {
-    let c = Controller::new("bench");
-    for (name, v) in [
-        ("x_p_d_start", 4.0),
-        ("z_p_d_start", 4.0),
-        ("x_p_d_end", 6.0),
-        ("z_p_d_end", 6.0),
-        ("t_ref_duration", 10.0),
-        ("s_start", 4.0),
-        ("x_p_start", 4.0),
-        ("z_p_start", 4.0),
-    ] {
-        assert_eq!(c.set_real(name, v), fmi2Status::fmi2OK);
-    }
-    assert_eq!(c.set_integer("controller", mode), fmi2Status::fmi2OK);
-    assert_eq!(c.set_integer("model_variant", variant), fmi2Status::fmi2OK);
-    assert_eq!(c.initialise(0.0), fmi2Status::fmi2OK);
-    c
-}
 
 /// The readings of the closed loop of S3 with this controller.
 fn recorded_readings(c: &Controller) -> Vec<[f64; 8]> {
-    let model = CableRobot::default();
-    let start = StartPose {
-        s: 4.0,
-        x_p: 4.0,
-        z_p: 4.0,
-        ..StartPose::default()
-    };
-    let (y, yd) = consistent_state(&model, &start).unwrap();
-    let mut sim = Simulator::new(model, SimSettings::default(), 0.0, y, yd);
-    let mut noise = SensorNoise::new(Default::default(), 7);
-    let inputs: Vec<u32> = READINGS.iter().map(|n| c.vr(n)).collect();
-    let commands = [c.vr("u_s"), c.vr("u_l1"), c.vr("u_l2")];
+    let mut plant = Plant::new(7);
+    let (inputs, commands) = (reading_vrs(c), command_vrs(c));
     let mut u = [0.0; 3];
     let mut out = Vec::with_capacity(SAMPLES);
     for k in 0..SAMPLES {
-        let uv = SVector::from(u);
-        let r = sim.evaluate(&uv);
-        let exact =
-            sensors::exact_readings(&model.p, &sim.y, &sim.yd, &r.ydd, &r.lambda).to_array();
-        let n = noise.sample();
-        let z: [f64; 8] = std::array::from_fn(|i| exact[i] + n[i]);
+        let z = plant.readings(&u);
         c.set_reals(&inputs, &z);
         assert_eq!(c.do_step(k as f64 * 0.01, 0.01), fmi2Status::fmi2OK);
         c.get_reals(&commands, &mut u);
-        sim.advance(&SVector::from(u), 0.01).unwrap();
+        plant.step(&u);
         out.push(z);
     }
     out
@@ -94,12 +47,12 @@ fn do_step(c: &mut Criterion) {
         (5, 1, "maggi_online, fixed_trolley"),
         (5, 2, "maggi_online, synchronous"),
     ] {
-        let recorder = s3_controller(mode, variant);
+        let recorder = s3_controller(mode, variant, false);
         let readings = recorded_readings(&recorder);
         drop(recorder);
-        let fmu = s3_controller(mode, variant);
+        let fmu = s3_controller(mode, variant, false);
         let start = fmu.get_state();
-        let inputs: Vec<u32> = READINGS.iter().map(|n| fmu.vr(n)).collect();
+        let inputs = reading_vrs(&fmu);
         let outputs = fmu.vrs(Kind::Real, Causality::Output);
         let mut values = vec![0.0; outputs.len()];
         let mut k = 0usize;

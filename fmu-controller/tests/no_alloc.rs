@@ -9,116 +9,32 @@
 //! readings (the default) computes the hanging equilibrium and logs once;
 //! that sample is left out of the count in the second test.
 
+mod support;
+
 use alloc_count::{allocation_sites, installed, CountingAllocator};
-use cable_robot::{consistent_state, sensors, CableRobot, SensorNoise, StartPose};
-use fmi_export::host::Host;
 use fmi_export::types::fmi2Status;
 use fmi_export::{Causality, Kind};
-use mbs_numerics::simulate::{SimSettings, Simulator};
-use nalgebra::SVector;
+use support::{command_vrs, reading_vrs, s3_controller, Controller, Plant};
 
 #[global_allocator]
 static GLOBAL: CountingAllocator = CountingAllocator;
 
-type Controller = Host<fmu_controller::controller::Controller>;
-
-const INPUTS: [&str; 8] = [
-    "s_meas",
-    "l1_meas",
-    "l2_meas",
-    "F1_meas",
-    "F2_meas",
-    "acc_x_meas",
-    "acc_z_meas",
-    "omega_meas",
-];
-
-/// The S3 start pose.
-fn s3_start() -> StartPose {
-    StartPose {
-        s: 4.0,
-        x_p: 4.0,
-        z_p: 4.0,
-        ..StartPose::default()
-    }
-}
-
-/// A controller configured for S3 with `controller` and `model_variant`.
-fn controller(mode: i32, variant: i32, from_readings: bool) -> Controller {
-    let c = Controller::new("controller");
-    for (name, v) in [
-        ("x_p_d_start", 4.0),
-        ("z_p_d_start", 4.0),
-        ("x_p_d_end", 6.0),
-        ("z_p_d_end", 6.0),
-        ("t_ref_duration", 10.0),
-        ("s_start", 4.0),
-        ("x_p_start", 4.0),
-        ("z_p_start", 4.0),
-    ] {
-        assert_eq!(c.set_real(name, v), fmi2Status::fmi2OK, "{name}");
-    }
-    assert_eq!(c.set_integer("controller", mode), fmi2Status::fmi2OK);
-    assert_eq!(c.set_integer("model_variant", variant), fmi2Status::fmi2OK);
-    assert_eq!(
-        c.set_boolean("init_from_readings", from_readings),
-        fmi2Status::fmi2OK
-    );
-    assert_eq!(
-        c.initialise(0.0),
-        fmi2Status::fmi2OK,
-        "mode {mode}, variant {variant}"
-    );
-    c
-}
-
-/// The plant of the loop.
-struct Plant {
-    sim: Simulator<CableRobot, 6, 2, 3>,
-    noise: SensorNoise,
-}
-
-impl Plant {
-    fn new() -> Self {
-        let model = CableRobot::default();
-        let (y, yd) = consistent_state(&model, &s3_start()).unwrap();
-        Self {
-            sim: Simulator::new(model, SimSettings::default(), 0.0, y, yd),
-            noise: SensorNoise::new(Default::default(), 3),
-        }
-    }
-
-    fn readings(&mut self, u: &SVector<f64, 3>) -> [f64; 8] {
-        let r = self.sim.evaluate(u);
-        let exact = sensors::exact_readings(
-            &self.sim.model.p,
-            &self.sim.y,
-            &self.sim.yd,
-            &r.ydd,
-            &r.lambda,
-        )
-        .to_array();
-        let n = self.noise.sample();
-        std::array::from_fn(|i| exact[i] + n[i])
-    }
-}
-
-/// Runs `steps` closed-loop samples and counts the controller's
-/// allocations in those from `skip` on; returns them with the largest
-/// platform error from the desired one.
+/// Runs `steps` closed-loop samples and returns where the controller
+/// allocated in those from `skip` on, with the largest distance of the
+/// plant's platform from the desired one.
 fn closed_loop(c: &Controller, steps: usize, skip: usize) -> (Vec<String>, f64) {
-    let mut plant = Plant::new();
-    let inputs: Vec<u32> = INPUTS.iter().map(|n| c.vr(n)).collect();
-    let commands = [c.vr("u_s"), c.vr("u_l1"), c.vr("u_l2")];
+    let mut plant = Plant::new(3);
+    let inputs = reading_vrs(c);
+    let commands = command_vrs(c);
     let outputs = c.vrs(Kind::Real, Causality::Output);
     let mut values = vec![0.0; outputs.len()];
     let mut u = [0.0; 3];
-    let x_p_d = c.vr("x_p_d");
+    let x_p_d = outputs.iter().position(|&o| o == c.vr("x_p_d")).unwrap();
     let mut counted = Vec::new();
     let mut worst: f64 = 0.0;
     for k in 0..steps {
         let t = k as f64 * 0.01;
-        let z = plant.readings(&SVector::from(u));
+        let z = plant.readings(&u);
         let ((), sites) = allocation_sites(|| {
             assert_eq!(c.set_reals(&inputs, &z), fmi2Status::fmi2OK);
             assert_eq!(c.do_step(t, 0.01), fmi2Status::fmi2OK, "step at t = {t}");
@@ -128,10 +44,9 @@ fn closed_loop(c: &Controller, steps: usize, skip: usize) -> (Vec<String>, f64) 
         if k >= skip {
             counted.extend(sites);
         }
-        let at = |vr: u32| values[outputs.iter().position(|&o| o == vr).unwrap()];
         // The plant's platform against the desired one.
-        worst = worst.max((plant.sim.y[3] - at(x_p_d)).abs());
-        plant.sim.advance(&SVector::from(u), 0.01).unwrap();
+        worst = worst.max((plant.sim.y[3] - values[x_p_d]).abs());
+        plant.step(&u);
     }
     assert!(values.iter().all(|v| v.is_finite()));
     (counted, worst)
@@ -154,7 +69,7 @@ fn a_thousand_samples_allocate_nothing_in_any_mode() {
         (5, 2),
     ];
     for (mode, variant) in cases {
-        let c = controller(mode, variant, false);
+        let c = s3_controller(mode, variant, false);
         let (sites, worst) = closed_loop(&c, 1000, 0);
         println!(
             "controller {mode}, variant {variant}: {} allocations, |x_p - x_p_d| <= {worst:.4} m",
@@ -176,7 +91,7 @@ fn a_thousand_samples_allocate_nothing_in_any_mode() {
 
 #[test]
 fn after_the_start_from_the_readings_nothing_is_allocated() {
-    let c = controller(1, 0, true);
+    let c = s3_controller(1, 0, true);
     let (sites, worst) = closed_loop(&c, 1001, 1);
     println!(
         "from the readings: {} allocations after the first sample, |x_p - x_p_d| <= {worst:.4} m",

@@ -125,12 +125,11 @@ impl Plant<6, 2, 3> for CableRobotPlant {
 
     fn write_outputs(store: &mut Store, vars: &Vars, v: &PlantView<Self, 6, 2, 3>) {
         let p = &v.model.p;
-        let exact = sensors::exact_readings(p, v.y, v.yd, &v.rhs.ydd, &v.rhs.lambda).to_array();
-        let noisy: [f64; 8] = std::array::from_fn(|i| exact[i] + v.extra.now[i]);
-        store.set_reals(vars.sensors, &noisy);
+        let exact = sensors::exact_readings(p, v.y, v.yd, &v.rhs.ydd, &v.rhs.lambda);
+        store.set_reals(vars.sensors, &exact.with_noise(&v.extra.now));
         store.set_real(vars.phi, sensors::sway_angle(p, v.y));
-        store.set_real(vars.acc_x, exact[5]);
-        store.set_real(vars.acc_z, exact[6]);
+        store.set_real(vars.acc_x, exact.acc_x);
+        store.set_real(vars.acc_z, exact.acc_z);
     }
 
     fn next_point(extra: &mut Noise) {
