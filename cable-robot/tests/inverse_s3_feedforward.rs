@@ -10,18 +10,18 @@ use mbs_numerics::inverse::{solve_inverse_with_stats, InverseSettings, InverseTa
 use mbs_numerics::model::MultibodyModel;
 use mbs_numerics::reference::{OutputTrajectory, RestToRest};
 use mbs_numerics::simulate::{SimSettings, Simulator};
-use nalgebra::DVector;
+use nalgebra::{SVector, Vector3};
 
-fn s3_reference() -> RestToRest {
+fn s3_reference() -> RestToRest<3> {
     RestToRest::new(
-        DVector::from_vec(vec![4.0, 4.0, 0.0]),
-        DVector::from_vec(vec![6.0, 6.0, 0.0]),
+        Vector3::new(4.0, 4.0, 0.0),
+        Vector3::new(6.0, 6.0, 0.0),
         0.0,
         10.0,
     )
 }
 
-fn start_guess(model: &CableRobot) -> DVector<f64> {
+fn start_guess(model: &CableRobot) -> SVector<f64, 6> {
     let pose = StartPose {
         s: 4.0,
         x_p: 4.0,
@@ -31,7 +31,7 @@ fn start_guess(model: &CableRobot) -> DVector<f64> {
     consistent_state(model, &pose).unwrap().0
 }
 
-fn s3_table(settings: &InverseSettings) -> InverseTable {
+fn s3_table(settings: &InverseSettings) -> InverseTable<6, 2, 3> {
     let model = CableRobot::new(CableRobotParams::default());
     let t = std::time::Instant::now();
     let (table, stats) = solve_inverse_with_stats(
@@ -47,12 +47,12 @@ fn s3_table(settings: &InverseSettings) -> InverseTable {
     table
 }
 
-fn second_difference(v: &[DVector<f64>], k: usize) -> f64 {
-    (&v[k + 1] - &v[k] * 2.0 + &v[k - 1]).amax()
+fn second_difference(v: &[SVector<f64, 3>], k: usize) -> f64 {
+    (v[k + 1] - v[k] * 2.0 + v[k - 1]).amax()
 }
 
-fn fourth_difference(v: &[DVector<f64>], k: usize) -> f64 {
-    (&v[k + 2] - &v[k + 1] * 4.0 + &v[k] * 6.0 - &v[k - 1] * 4.0 + &v[k - 2]).amax()
+fn fourth_difference(v: &[SVector<f64, 3>], k: usize) -> f64 {
+    (v[k + 2] - v[k + 1] * 4.0 + v[k] * 6.0 - v[k - 1] * 4.0 + v[k - 2]).amax()
 }
 
 #[test]
@@ -71,14 +71,14 @@ fn table_covers_the_grid_and_starts_and_ends_in_equilibrium() {
             .take(if k0 == 0 { 1 } else { 11 })
         {
             assert!(
-                (&table.y[k] - &eq.y).amax() < 1e-9,
+                (table.y[k] - eq.y).amax() < 1e-9,
                 "y at {}",
                 table.time(k)
             );
             assert!(table.yd[k].amax() < 1e-9, "y' at {}", table.time(k));
-            assert!((&table.lambda[k] - &eq.lambda).amax() < 1e-7);
+            assert!((table.lambda[k] - eq.lambda).amax() < 1e-7);
             assert!(
-                (&table.u[k] - &eq.u).amax() < 1e-9,
+                (table.u[k] - eq.u).amax() < 1e-9,
                 "u at {}",
                 table.time(k)
             );
@@ -89,7 +89,7 @@ fn table_covers_the_grid_and_starts_and_ends_in_equilibrium() {
     assert_eq!(s.y, table.y[500]);
     assert_eq!(table.sample(5.01).u, table.u[501]);
     assert_eq!(table.sample(99.0).u, table.u[2000]);
-    assert_eq!(table.state(500).rows(6, 6).into_owned(), table.yd[500]);
+    assert_eq!(table.state::<12>(500).fixed_rows::<6>(6).into_owned(), table.yd[500]);
 }
 
 #[test]
@@ -104,16 +104,16 @@ fn desired_trajectory_is_consistent() {
         let jet = r.jet(table.time(k));
         let cj = model.constraint_jacobian(y);
         c_max = c_max.max(model.constraints(y).amax());
-        cv_max = cv_max.max((&cj * yd).amax());
+        cv_max = cv_max.max((cj * yd).amax());
         // Outputs x_p, z_p, delta_p are y[3..6].
-        h_max = h_max.max((y.rows(3, 3) - &jet.d[0]).amax());
-        hv_max = hv_max.max((yd.rows(3, 3) - &jet.d[1]).amax());
-        ca_max = ca_max.max((&cj * ydd + model.convective(y, yd)).amax());
+        h_max = h_max.max((y.fixed_rows::<3>(3) - jet.d[0]).amax());
+        hv_max = hv_max.max((yd.fixed_rows::<3>(3) - jet.d[1]).amax());
+        ca_max = ca_max.max((cj * ydd + model.convective(y, yd)).amax());
         // Eq. 1 with the tabulated multipliers and input.
         let res = model.mass_matrix(y) * ydd
             - model.forces(y, yd)
-            - cj.transpose() * &table.lambda[k]
-            - model.input_matrix(y) * &table.u[k];
+            - cj.transpose() * table.lambda[k]
+            - model.input_matrix(y) * table.u[k];
         dyn_max = dyn_max.max(res.amax());
     }
     println!("|c| {c_max:e} |C y'| {cv_max:e} |h - z_d| {h_max:e} |H y' - z_d'| {hv_max:e}");
@@ -162,10 +162,10 @@ fn feedforward_is_smooth_and_converged() {
         ..InverseSettings::default()
     });
     let du = (0..n)
-        .map(|k| (&table.u[k] - &fine.u[k]).amax())
+        .map(|k| (table.u[k] - fine.u[k]).amax())
         .fold(0.0, f64::max);
     let dv = (0..n)
-        .map(|k| (&table.yd[k] - &fine.yd[k]).amax())
+        .map(|k| (table.yd[k] - fine.yd[k]).amax())
         .fold(0.0, f64::max);
     println!("change with half the step: u_d {du:e} m/s, y'_d {dv:e}");
     assert!(du < 1e-5 && dv < 1e-6);
@@ -241,8 +241,8 @@ fn exact_model_driven_open_loop_follows_the_line() {
         model,
         SimSettings::default(),
         0.0,
-        table.y[0].clone(),
-        table.yd[0].clone(),
+        table.y[0],
+        table.yd[0],
     );
     let reference = s3_reference();
     let (mut worst, mut worst_t, mut tilt): (f64, f64, f64) = (0.0, 0.0, 0.0);
@@ -250,7 +250,7 @@ fn exact_model_driven_open_loop_follows_the_line() {
         // Zero-order hold over each 10 ms step.
         sim.advance(&table.u[k], table.dt).unwrap();
         let t = table.time(k + 1);
-        let z = reference.jet(t).d[0].clone();
+        let z = reference.jet(t).d[0];
         let e = ((sim.y[3] - z[0]).powi(2) + (sim.y[4] - z[1]).powi(2)).sqrt();
         if e > worst {
             worst = e;

@@ -8,7 +8,7 @@
 //! for the online design (mode 5), one linearisation and one warm-started
 //! CARE at the sample's desired state.
 
-use nalgebra::{DVector, SMatrix, SVector};
+use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 use mbs_numerics::equilibrium::{static_equilibrium, Equilibrium};
@@ -172,10 +172,9 @@ where
         let end = reach(&model, z_end, "end")?;
         let ff = if moving {
             reach(&model, &spec.z_start, "start")?;
-            let dynamic = |z: &[f64; 3]| DVector::from_column_slice(model.prescribed(z).as_slice());
             let law = RestToRest::new(
-                dynamic(&spec.z_start),
-                dynamic(&spec.z_end),
+                model.prescribed(&spec.z_start),
+                model.prescribed(&spec.z_end),
                 spec.t_start,
                 spec.duration,
             );

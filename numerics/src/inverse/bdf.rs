@@ -9,30 +9,37 @@ pub const MAX_ORDER: usize = 6;
 ///
 /// # Panics
 /// For an order outside `1..=6`.
-pub fn coefficients(k: usize) -> Vec<f64> {
+pub fn coefficients(k: usize) -> &'static [f64] {
     match k {
-        1 => vec![1.0, -1.0],
-        2 => vec![1.5, -2.0, 0.5],
-        3 => vec![11.0 / 6.0, -3.0, 1.5, -1.0 / 3.0],
-        4 => vec![25.0 / 12.0, -4.0, 3.0, -4.0 / 3.0, 0.25],
-        5 => vec![137.0 / 60.0, -5.0, 5.0, -10.0 / 3.0, 1.25, -0.2],
-        6 => vec![147.0 / 60.0, -6.0, 7.5, -20.0 / 3.0, 3.75, -1.2, 1.0 / 6.0],
+        1 => &[1.0, -1.0],
+        2 => &[1.5, -2.0, 0.5],
+        3 => &[11.0 / 6.0, -3.0, 1.5, -1.0 / 3.0],
+        4 => &[25.0 / 12.0, -4.0, 3.0, -4.0 / 3.0, 0.25],
+        5 => &[137.0 / 60.0, -5.0, 5.0, -10.0 / 3.0, 1.25, -0.2],
+        6 => &[147.0 / 60.0, -6.0, 7.5, -20.0 / 3.0, 3.75, -1.2, 1.0 / 6.0],
         _ => panic!("BDF order must be 1 to {MAX_ORDER}, got {k}"),
     }
 }
 
+/// Highest degree of the predictor's extrapolation.
+pub const MAX_EXTRAPOLATION: usize = MAX_ORDER - 1;
+
 /// Weights `gamma_j` of the polynomial extrapolation of degree `p` through
 /// the last `p + 1` equally spaced values: `x_n ~ sum_{j=1}^{p+1} gamma_j x_{n-j}`
-/// (Newton's predictor).
-pub fn extrapolation(p: usize) -> Vec<f64> {
-    // gamma_j = (-1)^(j+1) binom(p + 1, j)
-    let mut out = Vec::with_capacity(p + 1);
-    let mut binom = 1.0;
-    for j in 1..=p + 1 {
-        binom = binom * (p + 2 - j) as f64 / j as f64;
-        out.push(if j % 2 == 1 { binom } else { -binom });
+/// (Newton's predictor), `gamma_j = (-1)^(j+1) binom(p + 1, j)`.
+///
+/// # Panics
+/// For a degree above [`MAX_EXTRAPOLATION`].
+pub fn extrapolation(p: usize) -> &'static [f64] {
+    match p {
+        0 => &[1.0],
+        1 => &[2.0, -1.0],
+        2 => &[3.0, -3.0, 1.0],
+        3 => &[4.0, -6.0, 4.0, -1.0],
+        4 => &[5.0, -10.0, 10.0, -5.0, 1.0],
+        5 => &[6.0, -15.0, 20.0, -15.0, 6.0, -1.0],
+        _ => panic!("extrapolation degree must be 0 to {MAX_EXTRAPOLATION}, got {p}"),
     }
-    out
 }
 
 #[cfg(test)]
@@ -58,7 +65,7 @@ mod tests {
 
     #[test]
     fn extrapolation_is_exact_for_its_degree() {
-        for p in 0..5 {
+        for p in 0..=MAX_EXTRAPOLATION {
             let g = extrapolation(p);
             for d in 0..=p {
                 let pred: f64 = g

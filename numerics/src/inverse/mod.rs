@@ -83,11 +83,14 @@
 //! Newton tolerance.
 
 pub mod bdf;
+pub mod marcher;
+mod newton;
 pub mod output_jets;
 pub mod residual;
 pub mod solver;
 pub mod table;
 
+pub use marcher::InverseMarcher;
 pub use solver::{
     solve_inverse, solve_inverse_with_stats, InverseError, InverseSettings, InverseStats,
 };

@@ -5,137 +5,125 @@
 //! [`crate::model::OutputModel`] only provides `h` itself, written once over
 //! the scalar. Its derivatives are taken exactly by evaluating `h` in
 //! hyper-dual numbers. The residual is evaluated in `f64` and, for Newton's
-//! Jacobian, in [`Dual64`]; on a `Dual64` argument each derivative of `h`
-//! needs one more infinitesimal, so the `Dual64` implementation uses
-//! hyper-dual (two) and hyper-hyper-dual (three) numbers and returns the
-//! result as a `Dual64` that carries its own exact derivative.
+//! Jacobian, in the vector dual number [`DualSVec64<N>`] (one derivative
+//! direction per coordinate); on such an argument each derivative of `h`
+//! needs one more infinitesimal, so that implementation uses vector
+//! hyper-dual and hyper-hyper-dual numbers and returns results that carry
+//! their own exact derivatives. Everything is on the stack.
 
-use nalgebra::{DMatrix, DVector, SVector};
-use num_dual::{Dual64, HyperDual64, HyperHyperDual64};
+use nalgebra::{SMatrix, SVector};
+use num_dual::{Derivative, DualSVec64, HyperDual64, HyperDualSVec64, HyperHyperDual64};
 
 use crate::model::{OutputModel, Scalar};
 
-/// `h(x)` of a run-time vector, through the model's fixed sizes.
-fn outputs_of<M, T, const NY: usize, const NC: usize, const NU: usize>(
-    model: &M,
-    x: &DVector<T>,
-) -> SVector<T, NU>
-where
-    M: OutputModel<NY, NC, NU>,
-    T: Scalar,
-{
-    model.outputs(&SVector::<T, NY>::from_column_slice(x.as_slice()))
-}
-
 /// A scalar in which the inverse model's residual can be evaluated.
 pub trait JetScalar: Scalar {
-    /// `H(y) = dh/dy`, `n_outputs x n_coords`.
-    fn output_jacobian<
-        M: OutputModel<NY, NC, NU>,
-        const NY: usize,
-        const NC: usize,
-        const NU: usize,
-    >(
+    /// `H(y) = dh/dy`, `NU x NY`.
+    fn output_jacobian<M, const NY: usize, const NC: usize, const NU: usize>(
         model: &M,
-        y: &DVector<Self>,
-    ) -> DMatrix<Self>;
+        y: &SVector<Self, NY>,
+    ) -> SMatrix<Self, NU, NY>
+    where
+        M: OutputModel<NY, NC, NU>;
     /// `v^T (d^2 h / dy^2)(y) v`, one entry per output.
-    fn output_curvature<
-        M: OutputModel<NY, NC, NU>,
-        const NY: usize,
-        const NC: usize,
-        const NU: usize,
-    >(
+    fn output_curvature<M, const NY: usize, const NC: usize, const NU: usize>(
         model: &M,
-        y: &DVector<Self>,
-        v: &DVector<Self>,
-    ) -> DVector<Self>;
+        y: &SVector<Self, NY>,
+        v: &SVector<Self, NY>,
+    ) -> SVector<Self, NU>
+    where
+        M: OutputModel<NY, NC, NU>;
 }
 
 impl JetScalar for f64 {
-    fn output_jacobian<
-        M: OutputModel<NY, NC, NU>,
-        const NY: usize,
-        const NC: usize,
-        const NU: usize,
-    >(
+    fn output_jacobian<M, const NY: usize, const NC: usize, const NU: usize>(
         model: &M,
-        y: &DVector<f64>,
-    ) -> DMatrix<f64> {
-        let n = y.len();
-        let mut jac = DMatrix::zeros(NU, n);
-        for j in 0..n {
-            let x = DVector::from_fn(n, |i, _| Dual64::new(y[i], if i == j { 1.0 } else { 0.0 }));
-            let z = outputs_of(model, &x);
-            for (k, zk) in z.iter().enumerate() {
-                jac[(k, j)] = zk.eps;
-            }
-        }
-        jac
+        y: &SVector<f64, NY>,
+    ) -> SMatrix<f64, NU, NY>
+    where
+        M: OutputModel<NY, NC, NU>,
+    {
+        let z = model.outputs(&seed(y));
+        SMatrix::from_fn(|k, j| z[k].eps.0.as_ref().map_or(0.0, |e| e[j]))
     }
 
-    fn output_curvature<
-        M: OutputModel<NY, NC, NU>,
-        const NY: usize,
-        const NC: usize,
-        const NU: usize,
-    >(
+    fn output_curvature<M, const NY: usize, const NC: usize, const NU: usize>(
         model: &M,
-        y: &DVector<f64>,
-        v: &DVector<f64>,
-    ) -> DVector<f64> {
-        let x = DVector::from_fn(y.len(), |i, _| HyperDual64::new(y[i], v[i], v[i], 0.0));
-        let z = outputs_of(model, &x);
-        DVector::from_iterator(NU, z.iter().map(|z| z.eps1eps2))
+        y: &SVector<f64, NY>,
+        v: &SVector<f64, NY>,
+    ) -> SVector<f64, NU>
+    where
+        M: OutputModel<NY, NC, NU>,
+    {
+        let x = SVector::<HyperDual64, NY>::from_fn(|i, _| HyperDual64::new(y[i], v[i], v[i], 0.0));
+        model.outputs(&x).map(|z| z.eps1eps2)
     }
 }
 
-impl JetScalar for Dual64 {
-    fn output_jacobian<
-        M: OutputModel<NY, NC, NU>,
-        const NY: usize,
-        const NC: usize,
-        const NU: usize,
-    >(
+/// The derivative part of a vector dual number (zero when it has none).
+pub(crate) fn eps<const N: usize>(x: &DualSVec64<N>) -> SVector<f64, N> {
+    x.eps.0.unwrap_or_else(SVector::zeros)
+}
+
+impl<const N: usize> JetScalar for DualSVec64<N> {
+    fn output_jacobian<M, const NY: usize, const NC: usize, const NU: usize>(
         model: &M,
-        y: &DVector<Dual64>,
-    ) -> DMatrix<Dual64> {
-        // eps1 carries the Newton direction, eps2 the coordinate direction j.
-        let n = y.len();
-        let mut jac = DMatrix::zeros(NU, n);
-        for j in 0..n {
-            let x = DVector::from_fn(n, |i, _| {
-                HyperDual64::new(y[i].re, y[i].eps, if i == j { 1.0 } else { 0.0 }, 0.0)
-            });
-            let z = outputs_of(model, &x);
-            for (k, zk) in z.iter().enumerate() {
-                jac[(k, j)] = Dual64::new(zk.eps2, zk.eps1eps2);
-            }
-        }
-        jac
+        y: &SVector<Self, NY>,
+    ) -> SMatrix<Self, NU, NY>
+    where
+        M: OutputModel<NY, NC, NU>,
+    {
+        // eps1 carries the Newton directions, eps2 the coordinate direction j.
+        let x = SVector::<HyperDualSVec64<N, NY>, NY>::from_fn(|i, _| {
+            HyperDualSVec64::new(
+                y[i].re,
+                y[i].eps,
+                Derivative::none(),
+                Derivative::none(),
+            )
+            .derivative2(i)
+        });
+        let z = model.outputs(&x);
+        SMatrix::from_fn(|k, j| {
+            let d2 = z[k].eps2.0.map_or(0.0, |e| e[j]);
+            let d12 = z[k]
+                .eps1eps2
+                .0
+                .map_or_else(SVector::zeros, |e| e.column(j).into_owned());
+            DualSVec64::new(d2, Derivative::some(d12))
+        })
     }
 
-    fn output_curvature<
-        M: OutputModel<NY, NC, NU>,
-        const NY: usize,
-        const NC: usize,
-        const NU: usize,
-    >(
+    fn output_curvature<M, const NY: usize, const NC: usize, const NU: usize>(
         model: &M,
-        y: &DVector<Dual64>,
-        v: &DVector<Dual64>,
-    ) -> DVector<Dual64> {
-        // x(e1, e2, e3) = y(e1) + (e2 + e3) v(e1): the e2 e3 part of h(x) is
-        // v^T h_yy v, the e1 e2 e3 part its derivative along the Newton direction.
-        let x = DVector::from_fn(y.len(), |i, _| {
-            HyperHyperDual64::new(
-                y[i].re, y[i].eps, v[i].re, v[i].re, v[i].eps, v[i].eps, 0.0, 0.0,
-            )
-        });
-        let z = outputs_of(model, &x);
-        DVector::from_iterator(
-            NU,
-            z.iter().map(|z| Dual64::new(z.eps2eps3, z.eps1eps2eps3)),
-        )
+        y: &SVector<Self, NY>,
+        v: &SVector<Self, NY>,
+    ) -> SVector<Self, NU>
+    where
+        M: OutputModel<NY, NC, NU>,
+    {
+        // One pass per Newton direction l: x(e1, e2, e3) = y(e1) + (e2 + e3) v(e1),
+        // whose e2 e3 part of h(x) is v^T h_yy v and e1 e2 e3 part its derivative.
+        let (ye, ve) = (y.map(|x| eps(&x)), v.map(|x| eps(&x)));
+        let mut re = SVector::<f64, NU>::zeros();
+        let mut d = SMatrix::<f64, N, NU>::zeros();
+        for l in 0..N {
+            let x = SVector::<HyperHyperDual64, NY>::from_fn(|i, _| {
+                HyperHyperDual64::new(
+                    y[i].re, ye[i][l], v[i].re, v[i].re, ve[i][l], ve[i][l], 0.0, 0.0,
+                )
+            });
+            let z = model.outputs(&x);
+            for k in 0..NU {
+                re[k] = z[k].eps2eps3;
+                d[(l, k)] = z[k].eps1eps2eps3;
+            }
+        }
+        SVector::from_fn(|k, _| DualSVec64::new(re[k], Derivative::some(d.column(k).into_owned())))
     }
+}
+
+/// `x` with unit derivative parts: the seed of a one-pass Jacobian in `x`.
+pub(crate) fn seed<const N: usize>(x: &SVector<f64, N>) -> SVector<DualSVec64<N>, N> {
+    SVector::from_fn(|i, _| DualSVec64::from_re(x[i]).derivative(i))
 }

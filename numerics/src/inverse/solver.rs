@@ -1,17 +1,12 @@
-//! Time stepping of the inverse model: BDF on the projected servo-constraint
-//! DAE ([`super::residual`]), Newton's method with exact Jacobians and an
-//! equilibrated Newton matrix, started from the static equilibrium.
+//! Settings, errors and the tabulation of the inverse model on the
+//! controller's grid, a loop over [`InverseMarcher`].
 
-use std::collections::VecDeque;
-
-use nalgebra::{DMatrix, DVector, Dyn, SVector, LU};
-use num_dual::Dual64;
+use nalgebra::SVector;
 
 use super::bdf;
-use super::residual::{kinematics, residual, split, StepData};
-use super::table::{InverseSample, InverseTable};
-use crate::dual::jacobian_dyn;
-use crate::equilibrium::{static_equilibrium, EquilibriumError};
+use super::marcher::InverseMarcher;
+use super::table::InverseTable;
+use crate::equilibrium::EquilibriumError;
 use crate::model::OutputModel;
 use crate::reference::OutputTrajectory;
 
@@ -47,12 +42,9 @@ impl Default for InverseSettings {
 pub enum InverseError {
     /// Settings that cannot work, with the reason.
     Settings(String),
-    /// The model's outputs, its inputs and the reference do not match in size.
-    NotSquare {
-        outputs: usize,
-        inputs: usize,
-        reference: usize,
-    },
+    /// The reference moves at the start of the table and never rests
+    /// before it, so there is no consistent start at rest.
+    MovingAtStart { t0: f64 },
     /// No static equilibrium for the reference at the start.
     Equilibrium(EquilibriumError),
     /// The Newton matrix is singular at `t` (the output is not reachable
@@ -66,14 +58,10 @@ impl std::fmt::Display for InverseError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             InverseError::Settings(s) => write!(f, "inverse model settings: {s}"),
-            InverseError::NotSquare {
-                outputs,
-                inputs,
-                reference,
-            } => write!(
+            InverseError::MovingAtStart { t0 } => write!(
                 f,
-                "the model has {outputs} outputs and {inputs} inputs, the reference {reference} outputs; \
-                 the servo constraints need as many outputs as inputs"
+                "the reference moves at t = {t0} s and never rests before: \
+                 the inverse model needs a start at rest"
             ),
             InverseError::Equilibrium(e) => write!(f, "inverse model start: {e}"),
             InverseError::Singular { t } => {
@@ -98,59 +86,27 @@ pub struct InverseStats {
     pub jacobians: usize,
 }
 
-/// LU of the row- and column-equilibrated Newton matrix `D_r J D_c`.
-///
-/// The rows of the residual have different units (m for the constraints,
-/// N for Eq. 1) and the difference formula puts `1/h^2` into the dynamic
-/// rows; equilibration brings every row and column to unit size before
-/// the factorisation, so the corrections are accurate to machine precision.
-struct NewtonMatrix {
-    lu: LU<f64, Dyn, Dyn>,
-    row: DVector<f64>,
-    col: DVector<f64>,
-}
-
-impl NewtonMatrix {
-    fn new(mut j: DMatrix<f64>) -> Option<Self> {
-        let (nr, nc) = j.shape();
-        let mut row = DVector::from_element(nr, 1.0);
-        let mut col = DVector::from_element(nc, 1.0);
-        for i in 0..nr {
-            let s = j.row(i).amax();
-            if s > 0.0 {
-                row[i] = 1.0 / s;
-                j.row_mut(i).scale_mut(row[i]);
-            }
+impl InverseSettings {
+    /// Refuse settings that cannot work.
+    pub fn check(&self) -> Result<(), InverseError> {
+        if !(self.dt.is_finite() && self.dt > 0.0) {
+            return Err(InverseError::Settings(format!(
+                "dt must be > 0, got {}",
+                self.dt
+            )));
         }
-        for k in 0..nc {
-            let s = j.column(k).amax();
-            if s > 0.0 {
-                col[k] = 1.0 / s;
-                j.column_mut(k).scale_mut(col[k]);
-            }
+        if self.substeps == 0 {
+            return Err(InverseError::Settings("substeps must be >= 1".into()));
         }
-        let lu = j.lu();
-        if !lu.is_invertible() {
-            return None;
+        if !(1..=bdf::MAX_ORDER).contains(&self.order) {
+            return Err(InverseError::Settings(format!(
+                "the BDF order must be 1 to {}, got {}",
+                bdf::MAX_ORDER,
+                self.order
+            )));
         }
-        Some(Self { lu, row, col })
+        Ok(())
     }
-
-    fn solve(&self, r: &DVector<f64>) -> Option<DVector<f64>> {
-        let x = self.lu.solve(&r.component_mul(&self.row))?;
-        Some(x.component_mul(&self.col))
-    }
-}
-
-/// Corrections below this size that no longer shrink are round-off.
-const ROUND_OFF_FLOOR: f64 = 1e-11;
-
-/// Largest `|dw_i| / (1 + |w_i|)`.
-fn relative_size(dw: &DVector<f64>, w: &DVector<f64>) -> f64 {
-    dw.iter()
-        .zip(w.iter())
-        .map(|(d, x)| d.abs() / (1.0 + x.abs()))
-        .fold(0.0, f64::max)
 }
 
 /// Solve the servo-constraint DAE (paper Eqs. 1, 2, 10) for the desired
@@ -161,7 +117,8 @@ fn relative_size(dw: &DVector<f64>, w: &DVector<f64>) -> f64 {
 /// system rests before the reference starts moving (see
 /// [`OutputTrajectory::rest_until`]); if the reference is already moving at
 /// `t0`, the integration starts earlier, at rest, and the samples before
-/// `t0` are dropped.
+/// `t0` are dropped. The table is that of an [`InverseMarcher`] started at
+/// rest there and stepped along the grid, to the last bit.
 pub fn solve_inverse<M, R, const NY: usize, const NC: usize, const NU: usize>(
     model: &M,
     reference: &R,
@@ -172,7 +129,7 @@ pub fn solve_inverse<M, R, const NY: usize, const NC: usize, const NU: usize>(
 ) -> Result<InverseTable<NY, NC, NU>, InverseError>
 where
     M: OutputModel<NY, NC, NU>,
-    R: OutputTrajectory,
+    R: OutputTrajectory<NU>,
 {
     solve_inverse_with_stats(model, reference, y_guess, t0, t_end, settings).map(|(t, _)| t)
 }
@@ -188,42 +145,21 @@ pub fn solve_inverse_with_stats<M, R, const NY: usize, const NC: usize, const NU
 ) -> Result<(InverseTable<NY, NC, NU>, InverseStats), InverseError>
 where
     M: OutputModel<NY, NC, NU>,
-    R: OutputTrajectory,
+    R: OutputTrajectory<NU>,
 {
     let s = settings;
-    if !(s.dt.is_finite() && s.dt > 0.0) {
-        return Err(InverseError::Settings(format!(
-            "dt must be > 0, got {}",
-            s.dt
-        )));
-    }
-    if s.substeps == 0 {
-        return Err(InverseError::Settings("substeps must be >= 1".into()));
-    }
-    if !(1..=bdf::MAX_ORDER).contains(&s.order) {
-        return Err(InverseError::Settings(format!(
-            "the BDF order must be 1 to {}, got {}",
-            bdf::MAX_ORDER,
-            s.order
-        )));
-    }
+    s.check()?;
     if !(t0.is_finite() && t_end.is_finite() && t_end >= t0) {
         return Err(InverseError::Settings(format!(
             "need finite t0 <= t_end, got {t0} and {t_end}"
         )));
     }
-    let (ny, nc, nu) = (NY, NC, NU);
-    if reference.n_outputs() != nu {
-        return Err(InverseError::NotSquare {
-            outputs: NU,
-            inputs: nu,
-            reference: reference.n_outputs(),
-        });
-    }
-
     // Start at rest: before the reference moves, the exact solution is the
     // static equilibrium, which is also a consistent BDF history.
     let rest = reference.rest_until();
+    if rest == f64::NEG_INFINITY {
+        return Err(InverseError::MovingAtStart { t0 });
+    }
     let lead_in = if rest < t0 {
         ((t0 - rest) / s.dt - 1e-9).ceil().max(0.0) as usize
     } else {
@@ -231,149 +167,18 @@ where
     };
     let t_begin = t0 - lead_in as f64 * s.dt;
     let n_grid = ((t_end - t0) / s.dt + 1e-9).floor() as usize;
-    let z_begin = SVector::<f64, NU>::from_column_slice(reference.jet(t_begin).value().as_slice());
-    let eq = static_equilibrium(model, &z_begin, y_guess).map_err(InverseError::Equilibrium)?;
-    let eq_y = DVector::from_column_slice(eq.y.as_slice());
-    let eq_lambda = DVector::from_column_slice(eq.lambda.as_slice());
-    let eq_u = DVector::from_column_slice(eq.u.as_slice());
+    let z_begin = *reference.jet(t_begin).value();
+    let mut marcher = InverseMarcher::at_rest(model, &z_begin, y_guess, t_begin, s)?;
 
     let mut table = InverseTable::with_capacity(t0, s.dt, n_grid + 1);
-    let zero = DVector::<f64>::zeros(ny);
     if lead_in == 0 {
-        table.push(&InverseSample {
-            t: t0,
-            y: eq.y,
-            yd: SVector::zeros(),
-            ydd: SVector::zeros(),
-            lambda: eq.lambda,
-            u: eq.u,
-        });
+        table.push(marcher.sample());
     }
-
-    let h = s.dt / s.substeps as f64;
-    let alpha = bdf::coefficients(s.order);
-    let predictor = bdf::extrapolation(s.order.min(3));
-    let mut w = DVector::zeros(ny + nc + nu);
-    w.rows_mut(0, ny).copy_from(&eq_y);
-    w.rows_mut(ny, nc).copy_from(&eq_lambda);
-    w.rows_mut(ny + nc, nu).copy_from(&eq_u);
-    // Most recent first.
-    let mut y_hist: VecDeque<DVector<f64>> = std::iter::repeat_n(eq_y.clone(), s.order).collect();
-    let mut v_hist: VecDeque<DVector<f64>> = std::iter::repeat_n(zero.clone(), s.order).collect();
-    let mut w_hist: VecDeque<DVector<f64>> =
-        std::iter::repeat_n(w.clone(), predictor.len()).collect();
-
-    let mut stats = InverseStats::default();
-    let mut newton: Option<NewtonMatrix> = None;
-    let n_steps = (lead_in + n_grid) * s.substeps;
-    for n in 1..=n_steps {
-        let t = t_begin + n as f64 * h;
-        let mut y_sum = DVector::zeros(ny);
-        let mut v_sum = DVector::zeros(ny);
-        for (j, a) in alpha.iter().enumerate().skip(1) {
-            y_sum += &y_hist[j - 1] * *a;
-            v_sum += &v_hist[j - 1] * *a;
-        }
-        let data = StepData {
-            h,
-            alpha0: alpha[0],
-            y_hist: y_sum,
-            v_hist: v_sum,
-            jet: reference.jet(t),
-        };
-        // Predictor: polynomial extrapolation of the last solutions.
-        w.fill(0.0);
-        for (g, wj) in predictor.iter().zip(w_hist.iter()) {
-            w += wj * *g;
-        }
-        newton_step(model, &data, &mut w, &mut newton, s, t, &mut stats)?;
-        stats.steps += 1;
-
-        let (y, lambda, u) = split::<f64, NY, NC, NU>(&w);
-        let k = kinematics::<M, f64, NY, NC, NU>(model, &data, &y);
-        y_hist.pop_back();
-        y_hist.push_front(y.clone());
-        v_hist.pop_back();
-        v_hist.push_front(k.v.clone());
-        w_hist.pop_back();
-        w_hist.push_front(w.clone());
-        if n % s.substeps == 0 && n / s.substeps >= lead_in {
-            table.push(&InverseSample {
-                t,
-                y: SVector::from_column_slice(y.as_slice()),
-                yd: SVector::from_column_slice(k.v.as_slice()),
-                ydd: SVector::from_column_slice(k.a.as_slice()),
-                lambda: SVector::from_column_slice(lambda.as_slice()),
-                u: SVector::from_column_slice(u.as_slice()),
-            });
+    for k in 1..=lead_in + n_grid {
+        let sample = marcher.step(model, reference)?;
+        if k >= lead_in {
+            table.push(&sample);
         }
     }
-    Ok((table, stats))
-}
-
-/// Simplified Newton iteration: the factorised matrix is kept from step to
-/// step (the step size is constant and the trajectory smooth) and
-/// recomputed, exactly by dual numbers, when the iteration contracts slowly.
-#[allow(clippy::too_many_arguments)]
-fn newton_step<M, const NY: usize, const NC: usize, const NU: usize>(
-    model: &M,
-    data: &StepData,
-    w: &mut DVector<f64>,
-    newton: &mut Option<NewtonMatrix>,
-    s: &InverseSettings,
-    t: f64,
-    stats: &mut InverseStats,
-) -> Result<(), InverseError>
-where
-    M: OutputModel<NY, NC, NU>,
-{
-    let refresh = |w: &DVector<f64>, stats: &mut InverseStats| {
-        stats.jacobians += 1;
-        let (_, j) = jacobian_dyn(|x: &DVector<Dual64>| residual(model, data, x), w);
-        NewtonMatrix::new(j).ok_or(InverseError::Singular { t })
-    };
-    let ny = NY;
-    let mut fresh = false;
-    if newton.is_none() {
-        *newton = Some(refresh(w, stats)?);
-        fresh = true;
-    }
-    let mut prev = f64::INFINITY;
-    let mut size = f64::INFINITY;
-    for _ in 0..s.max_iter {
-        stats.newton_iterations += 1;
-        let r = residual::<M, f64, NY, NC, NU>(model, data, w);
-        if !r.iter().all(|x| x.is_finite()) {
-            return Err(InverseError::NotConverged {
-                t,
-                correction: f64::NAN,
-            });
-        }
-        let nm = newton.as_ref().expect("factorised above");
-        let dw = nm.solve(&r).ok_or(InverseError::Singular { t })?;
-        // The positions decide convergence: `lambda` and `u` enter Eq. 1
-        // linearly and follow them within the same step.
-        size = relative_size(&dw.rows(0, ny).into_owned(), &w.rows(0, ny).into_owned());
-        *w -= &dw;
-        if size <= s.tol {
-            return Ok(());
-        }
-        if size > 0.5 * prev {
-            if size < ROUND_OFF_FLOOR && fresh {
-                // No more progress with an exact matrix: round-off reached.
-                return Ok(());
-            }
-            if !fresh {
-                *newton = Some(refresh(w, stats)?);
-                fresh = true;
-                prev = f64::INFINITY;
-                continue;
-            }
-        }
-        prev = size;
-    }
-    Err(InverseError::NotConverged {
-        t,
-        correction: size,
-    })
+    Ok((table, *marcher.stats()))
 }
