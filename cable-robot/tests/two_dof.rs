@@ -2,7 +2,7 @@
 //! feedback) closed around the simulated robot with noisy sensors.
 
 use cable_robot::controller::{
-    CommandLimits, ControllerConfig, Mode, ReferenceSpec, TwoDofController,
+    CommandLimits, ControllerConfig, Mode, ReferenceSource, ReferenceSpec, TwoDofController,
 };
 use cable_robot::observer::ObserverSettings;
 use cable_robot::sensors::{exact_readings, SensorNoise, SensorReadings, SensorSigmas};
@@ -24,6 +24,7 @@ fn s3_config(mode: Mode) -> ControllerConfig {
             t_start: 0.0,
             duration: 10.0,
         },
+        reference_source: ReferenceSource::Parameters,
         hold_at_on: false,
         q: [
             1.0, 1.0, 1.0, 10.0, 10.0, 10.0, 0.1, 0.1, 0.1, 1.0, 1.0, 1.0,
@@ -62,7 +63,7 @@ fn s3_error(mode: Mode) -> f64 {
         let exact = exact_readings(&model.p, &sim.y, &sim.yd, &r.ydd, &r.lambda).to_array();
         let n = noise.sample();
         let z = SensorReadings::from_array(std::array::from_fn(|i| exact[i] + n[i]));
-        ctrl.sample(t, Some(&z), true, [0.0; 3]).unwrap();
+        ctrl.sample(t, Some(&z), true, [0.0; 3], &[0.0; 3]).unwrap();
         let out = ctrl.outputs();
         u = SVector::from(out.u);
         if t >= 15.0 {
@@ -126,7 +127,7 @@ fn unconnected_sensors_reading_zero_are_never_taken() {
     let mut ctrl = TwoDofController::new(cfg).unwrap();
     let zeros = SensorReadings::default();
     for k in 0..1000 {
-        ctrl.sample(k as f64 * 0.01, Some(&zeros), true, [0.0; 3])
+        ctrl.sample(k as f64 * 0.01, Some(&zeros), true, [0.0; 3], &[0.0; 3])
             .unwrap();
         let why = ctrl.report().assessment.implausible.as_deref();
         assert!(why.is_some_and(|w| w.contains("l1_meas = 0")), "{why:?}");

@@ -6,8 +6,8 @@
 use serde::{Deserialize, Serialize};
 
 use cable_robot::controller::{
-    CommandLimits, ControllerConfig, Mode, ReferenceSpec, RuntimeState, SampleReport,
-    TwoDofController,
+    CommandLimits, ControllerConfig, Mode, ReferenceSource, ReferenceSpec, RuntimeState,
+    SampleReport, TargetOutcome, TwoDofController,
 };
 use cable_robot::observer::{ObserverSettings, Restart};
 use cable_robot::sensors::SensorReadings;
@@ -83,6 +83,13 @@ fn config(store: &Store, v: &Vars) -> Result<ControllerConfig, String> {
         )
     })?;
     let ts = store.real(v.ts);
+    let reference_source = ReferenceSource::from_index(store.integer(v.reference_source))
+        .ok_or_else(|| {
+            format!(
+                "parameter 'reference_source' = {} must be 0 (parameters) or 1 (inputs)",
+                store.integer(v.reference_source)
+            )
+        })?;
     let substeps = store.integer(v.ukf_substeps);
     if substeps < 1 {
         return Err(format!(
@@ -102,6 +109,7 @@ fn config(store: &Store, v: &Vars) -> Result<ControllerConfig, String> {
             t_start: store.real(v.t_ref_start),
             duration: store.real(v.t_ref_duration),
         },
+        reference_source,
         hold_at_on: store.boolean(v.hold_at_on),
         q: store.reals_array(v.q_lqr),
         r: store.reals_array(v.r_lqr),
@@ -140,6 +148,7 @@ fn write_outputs(ctrl: &TwoDofController, store: &mut Store, v: &Vars) {
     store.set_boolean(v.active, o.active);
     store.set_boolean(v.estimate_valid, o.estimate_valid);
     store.set_boolean(v.saturated, o.saturated);
+    store.set_boolean(v.moving, o.moving);
 }
 
 /// How a condition is logged.
@@ -331,6 +340,40 @@ impl Conditions {
     }
 }
 
+/// Logs what the reference from the inputs met at the sample at `t`: each
+/// is a single event (a target, a move), logged when it happens.
+fn reference_events(t: f64, r: &SampleReport, log: &Logger) {
+    if r.reference_started {
+        log.info(
+            LOG_DESIGN,
+            format!("fmi2DoStep: the reference starts at rest at the estimated pose at t = {t:.3} s"),
+        );
+    }
+    match &r.target {
+        Some(TargetOutcome::Refused(why)) => log.warning(
+            LOG_DESIGN,
+            format!(
+                "fmi2DoStep: target (x_p_target, z_p_target, delta_p_target) refused at t = {t:.3} s: {why}; the current target is kept"
+            ),
+        ),
+        Some(TargetOutcome::Started { design_seconds }) => {
+            if log.shown(Status::Ok, LOG_DESIGN) {
+                log.info(
+                    LOG_DESIGN,
+                    format!(
+                        "fmi2DoStep: a move to the new target starts at t = {t:.3} s (designed in {:.3} ms)",
+                        design_seconds * 1e3
+                    ),
+                );
+            }
+        }
+        _ => {}
+    }
+    if let Some(note) = &r.reference_note {
+        log.warning(LOG_DESIGN, format!("fmi2DoStep: {note}"));
+    }
+}
+
 /// What the FMU state holds.
 #[derive(Serialize, Deserialize)]
 struct Saved {
@@ -340,9 +383,11 @@ struct Saved {
 
 impl CoSimModel for Controller {
     type Vars = Vars;
+    /// 2: the run-time design (online gain, reference from the inputs).
+    const STATE_LAYOUT: u32 = 2;
 
     fn info() -> ModelInfo {
-        let [controller, variant] = enumeration_types();
+        let [controller, variant, source] = enumeration_types();
         mbs_fmu::model_info(
             "CableRobotController",
             "Two-degree-of-freedom controller of the planar cable robot: servo-constraint \
@@ -354,11 +399,12 @@ impl CoSimModel for Controller {
         )
         .enumeration_type(controller)
         .enumeration_type(variant)
+        .enumeration_type(source)
         .log_category(LOG_READINGS, "Readings refused as implausible or surprising, or left out as outliers: when it starts and when it ends")
         .log_category(LOG_OBSERVER, "Observer start, restarts and losses, and while the estimate is not valid")
         .log_category(LOG_LIMITS, "Commands clipped to u_s_max or u_l_max: when it starts and when it ends")
         .log_category(LOG_TIMING, "Communication steps that are neither multiples nor divisors of Ts")
-        .log_category(LOG_DESIGN, "The online design (controller = 5) failing at a sample: when it starts and when it ends")
+        .log_category(LOG_DESIGN, "The design at run time: the online design (controller = 5) failing at a sample (when it starts and when it ends); with reference_source = 1 the reference's start, each move to a new target, refused targets and what the inverse model meets on a move")
     }
 
     fn declare(t: &mut Table) -> Vars {
@@ -411,6 +457,7 @@ impl CoSimModel for Controller {
         let z = SensorReadings::from_array(store.reals_array(v.meas));
         let enable = store.boolean(v.enable);
         let manual = store.reals_array(v.manual);
+        let target = store.reals_array(v.target);
         let limits = ctrl.config().limits;
         // Every sample instant t_k in [t, t + h). The plant receives one
         // command per communication step, so only the first sample of a
@@ -426,11 +473,12 @@ impl CoSimModel for Controller {
                 )));
             }
             let readings = fresh.then_some(&z);
-            ctrl.sample(tk, readings, enable, manual)
+            ctrl.sample(tk, readings, enable, manual, &target)
                 .map_err(ModelError::new)?;
             if fresh {
                 self.conditions.observe(tk, ctrl.report(), &limits, log);
             }
+            reference_events(tk, ctrl.report(), log);
             fresh = false;
         }
         write_outputs(ctrl, store, v);

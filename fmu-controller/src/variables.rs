@@ -2,7 +2,7 @@
 //! source of truth for `modelDescription.xml`, the value store and the
 //! handles the controller reads and writes.
 
-use cable_robot::controller::{CommandLimits, Mode};
+use cable_robot::controller::{CommandLimits, Mode, ReferenceSource};
 use cable_robot::model::{COORDINATES, INPUTS};
 use cable_robot::observer::ObserverSettings;
 use cable_robot::sensors::{SensorSigmas, SENSORS};
@@ -20,7 +20,7 @@ pub const Q_DEFAULT: [f64; 12] = [
 pub const R_DEFAULT: [f64; 3] = [1.0, 1.0, 1.0];
 
 /// The enumeration types of the controller's choices.
-pub fn enumeration_types() -> [EnumType; 2] {
+pub fn enumeration_types() -> [EnumType; 3] {
     let mut controller = EnumType::new(
         "Controller",
         "The feedback of the two-degree-of-freedom controller",
@@ -32,7 +32,11 @@ pub fn enumeration_types() -> [EnumType; 2] {
     for (_, i, name, text) in Variant::SELECTABLE {
         variant = variant.item(name, i, text);
     }
-    [controller, variant]
+    let mut source = EnumType::new("ReferenceSource", "Where the controller's reference comes from");
+    for (_, i, name, text) in ReferenceSource::ALL {
+        source = source.item(name, i, text);
+    }
+    [controller, variant, source]
 }
 
 /// Handles of every variable of the controller.
@@ -78,6 +82,9 @@ pub struct Vars {
     pub hold_at_on: Boolean,
     pub use_force_sensors: Boolean,
     pub init_from_readings: Boolean,
+    pub reference_source: Integer,
+    pub target: Reals,
+    pub moving: Boolean,
 }
 
 /// An output that changes only at samples: discrete, no direct feedthrough.
@@ -393,7 +400,7 @@ pub fn declare(t: &mut Table) -> Vars {
             enumeration("controller", "Controller")
                 .parameter()
                 .start(Mode::MaggiLti.index())
-                .describe("The feedback: 0 feedforward only; 1 Maggi/QR LQR, LTI; 2 Maggi/QR LQR, LTV; 3 descriptor LQR (Bender and Laub), LTI; 4 ODE LQR in minimal coordinates (synchronous cables only)"),
+                .describe("The feedback: 0 feedforward only; 1 Maggi/QR LQR, LTI; 2 Maggi/QR LQR, LTV; 3 descriptor LQR (Bender and Laub), LTI; 4 ODE LQR in minimal coordinates (synchronous cables only); 5 Maggi/QR LQR designed online at every sample"),
         ),
         model_variant: t.integer(
             enumeration("model_variant", "ModelVariant")
@@ -426,6 +433,30 @@ pub fn declare(t: &mut Table) -> Vars {
             "init_from_readings",
             true,
             "The observer starts from the state the first plausible readings imply (platform at rest below the measured cables); false: from the *_start parameters",
+        ),
+        reference_source: t.integer(
+            enumeration("reference_source", "ReferenceSource")
+                .parameter()
+                .start(0)
+                .describe("0 parameters: one move from *_d_start to *_d_end; 1 inputs: the reference starts where the first estimate puts the platform, and each new target (x_p_target, z_p_target, delta_p_target) starts a move of t_ref_duration from the current desired output"),
+        ),
+        target: t.reals([
+            ("x_p_target", "m", home.x_p, "platform x"),
+            ("z_p_target", "m", home.z_p, "platform z"),
+            ("delta_p_target", "rad", home.delta_p, "platform rotation"),
+        ]
+        .map(|(name, unit, start, what)| {
+            quantity(
+                real(name).input().start(start).describe(format!(
+                    "Target {what} (reference_source = 1): a new value starts a move to it; a target the robot cannot hold is refused with a warning"
+                )),
+                unit,
+            )
+        })),
+        moving: t.boolean(
+            boolean("moving")
+                .output()
+                .describe("A move of the reference is under way"),
         ),
     }
 }

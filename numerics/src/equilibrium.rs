@@ -11,7 +11,7 @@ use crate::dual::jacobian_dyn;
 use crate::model::{OutputModel, Scalar};
 
 /// A static equilibrium of the model.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Equilibrium<const NY: usize, const NC: usize, const NU: usize> {
     pub y: SVector<f64, NY>,
     pub lambda: SVector<f64, NC>,

@@ -301,7 +301,7 @@ impl<const NY: usize, const N: usize, const NT: usize, const NU: usize, const NX
 }
 
 /// A gain table on a uniform grid.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct GainTable<const NU: usize, const NX: usize> {
     pub t0: f64,
     pub dt: f64,

@@ -128,7 +128,7 @@ fn hermite_basis(tau: f64) -> [[f64; MAX_ORDER + 1]; MAX_ORDER] {
 
 /// An output and its time derivatives at one instant:
 /// `d[k] = d^k z_d / dt^k`, `k = 0..=4`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct OutputJet<const NU: usize> {
     pub d: [SVector<f64, NU>; MAX_ORDER + 1],
 }
@@ -237,7 +237,7 @@ impl<const NU: usize> OutputTrajectory<NU> for RestToRest<NU> {
 /// `Copy`, and built without allocation, so a controller can hold the
 /// current move and replace it by [`Move::retarget`] when a new target
 /// arrives.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Move<const NU: usize> {
     start: OutputJet<NU>,
     target: SVector<f64, NU>,

@@ -79,6 +79,30 @@ impl Variant {
     }
 }
 
+/// Where the reference comes from (`reference_source` of the FMU).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ReferenceSource {
+    /// One move fixed by the parameters before initialisation.
+    #[default]
+    Parameters,
+    /// Targets from the inputs at run time: each new one starts a move
+    /// from the current desired output.
+    Inputs,
+}
+
+impl ReferenceSource {
+    /// Every source with its index, name and description (the choices of
+    /// the FMU's `reference_source` enumeration).
+    pub const ALL: [(ReferenceSource, i32, &'static str, &'static str); 2] = [
+        (ReferenceSource::Parameters, 0, "parameters", "One move from *_d_start to *_d_end, fixed by the parameters"),
+        (ReferenceSource::Inputs, 1, "inputs", "Targets from the inputs x_p_target, z_p_target, delta_p_target at run time; each new target starts a move of t_ref_duration from the current desired output"),
+    ];
+
+    pub fn from_index(i: i32) -> Option<ReferenceSource> {
+        Self::ALL.iter().find(|m| m.1 == i).map(|m| m.0)
+    }
+}
+
 /// The reference of the platform output `[x_p, z_p, delta_p]`: the
 /// degree-9 rest-to-rest law, or constant at the end values.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -138,6 +162,9 @@ pub struct ControllerConfig {
     /// Activation time (s).
     pub t_on: f64,
     pub reference: ReferenceSpec,
+    /// Parameters (`reference`) or targets from the inputs (then
+    /// `reference.duration` is the duration of each move).
+    pub reference_source: ReferenceSource,
     /// Latch the estimated position at `t_on` as a constant reference.
     pub hold_at_on: bool,
     /// Diagonal of `Q_LQR` (the first `2 len(y)` entries are used).
@@ -226,6 +253,23 @@ impl ControllerConfig {
                 if !z[i].is_finite() {
                     return Err(err(format!("{}_{which}", names[i]), "must be finite"));
                 }
+            }
+        }
+        if self.reference_source == ReferenceSource::Inputs {
+            if !(self.reference.duration > 0.0) {
+                return Err(err(
+                    "t_ref_duration",
+                    format!(
+                        "with reference_source = 1 (inputs) each new target starts a move of this duration; it must be > 0, got {}",
+                        self.reference.duration
+                    ),
+                ));
+            }
+            if self.hold_at_on {
+                return Err(err(
+                    "hold_at_on",
+                    "latches a constant reference at t_on; with reference_source = 1 (inputs) the reference comes from the targets: set hold_at_on = false",
+                ));
             }
         }
         if self.mode == Mode::OdeMinimal && self.variant != Variant::Synchronous {

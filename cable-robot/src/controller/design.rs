@@ -12,14 +12,14 @@ use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 use mbs_numerics::equilibrium::{static_equilibrium, Equilibrium};
-use mbs_numerics::inverse::{solve_inverse, InverseSettings};
+use mbs_numerics::inverse::{solve_inverse, InverseMarcher, InverseSettings};
 use mbs_numerics::lqr::{
     descriptor_lti, maggi_lti, maggi_ltv, GainTable, LqrError, OnlineDesign, Sizes, TangentRiccati,
 };
 use mbs_numerics::maggi;
-use mbs_numerics::reference::RestToRest;
+use mbs_numerics::reference::{Move, RestToRest};
 
-use super::config::{err, ConfigError, ControllerConfig, Mode};
+use super::config::{err, ConfigError, ControllerConfig, Mode, ReferenceSource};
 use crate::model::{
     CableRobot, DesignModel, FixedTrolley, MinimalSway, SynchronousCables, Variant,
 };
@@ -29,16 +29,19 @@ fn diag<const N: usize>(w: &[f64]) -> SMatrix<f64, N, N> {
     SMatrix::from_diagonal(&SVector::from_column_slice(&w[..N]))
 }
 
+/// `(y_d, y'_d, u_d)` of a variant with `NY` coordinates and `NU` inputs.
+type Desired<const NY: usize, const NU: usize> = (SVector<f64, NY>, SVector<f64, NY>, SVector<f64, NU>);
+
 /// Feedforward on the sample grid, in the design variant's coordinates.
 #[derive(Clone, Debug, PartialEq)]
-pub(crate) struct Feedforward<const NY: usize, const NU: usize> {
+pub(crate) struct FeedforwardTable<const NY: usize, const NU: usize> {
     t0: f64,
     dt: f64,
     /// `(y_d, y'_d, u_d)` per sample; held after the last one.
     samples: Vec<(SVector<f64, NY>, SVector<f64, NY>, SVector<f64, NU>)>,
 }
 
-impl<const NY: usize, const NU: usize> Feedforward<NY, NU> {
+impl<const NY: usize, const NU: usize> FeedforwardTable<NY, NU> {
     fn constant(y: SVector<f64, NY>, u: SVector<f64, NU>) -> Self {
         Self {
             t0: 0.0,
@@ -47,7 +50,7 @@ impl<const NY: usize, const NU: usize> Feedforward<NY, NU> {
         }
     }
 
-    pub(crate) fn at(&self, t: f64) -> &(SVector<f64, NY>, SVector<f64, NY>, SVector<f64, NU>) {
+    pub(crate) fn at(&self, t: f64) -> &Desired<NY, NU> {
         let i = ((t - self.t0) / self.dt + 1e-9).floor();
         let i = if i.is_finite() && i > 0.0 {
             i as usize
@@ -58,8 +61,85 @@ impl<const NY: usize, const NU: usize> Feedforward<NY, NU> {
     }
 }
 
-/// The feedback gain on the variant's `[y, y']`.
+/// A move under way from the targets of the inputs: the move
+/// (`reference::Move`, retargeted from its own jet when a new target
+/// arrives) and the inverse model marching along it with the samples.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct March<const NY: usize, const NC: usize, const NU: usize> {
+    mv: Move<NU>,
+    marcher: InverseMarcher<NY, NC, NU>,
+    /// A slack cable on this move was reported.
+    slack_reported: bool,
+}
+
+/// The reference from the inputs (`reference_source = 1`): it starts at
+/// rest where the first estimate puts the platform; every new target
+/// starts a move from the current desired output and its first four
+/// derivatives (`reference::Move`), along which the servo-constraint
+/// inverse model marches one grid step per sample. Marching costs the same
+/// few microseconds at every sample; tabulating a whole move when its
+/// target arrives would cost a thousand of those steps in one sample.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Live<const NY: usize, const NC: usize, const NU: usize> {
+    settings: InverseSettings,
+    /// Duration of every move (s).
+    duration: f64,
+    /// End of the LTV design horizon (s), as for the parameters.
+    ltv_horizon: f64,
+    /// What the desired state is before the first estimate: the
+    /// equilibrium at the configured start pose.
+    rest: Equilibrium<NY, NC, NU>,
+    march: Option<March<NY, NC, NU>>,
+    /// The last target refused (reported once, until another one comes).
+    refused: Option<SVector<f64, NU>>,
+}
+
+impl<const NY: usize, const NC: usize, const NU: usize> Live<NY, NC, NU> {
+    fn desired(&self) -> Desired<NY, NU> {
+        match &self.march {
+            Some(m) => {
+                let s = m.marcher.sample();
+                (s.y, s.yd, s.u)
+            }
+            None => (self.rest.y, SVector::zeros(), self.rest.u),
+        }
+    }
+}
+
+/// Where the feedforward comes from.
 #[derive(Clone, Debug, PartialEq)]
+pub(crate) enum Feedforward<const NY: usize, const NC: usize, const NU: usize> {
+    /// Tabulated at initialisation for the move of the parameters.
+    Table(FeedforwardTable<NY, NU>),
+    /// Marched with the samples along the targets of the inputs.
+    Live(Box<Live<NY, NC, NU>>),
+}
+
+impl<const NY: usize, const NC: usize, const NU: usize> Feedforward<NY, NC, NU> {
+    /// The desired state and input at `t` (for the live reference: at the
+    /// last sample, which is `t` once the sample has advanced it).
+    fn at(&self, t: f64) -> Desired<NY, NU> {
+        match self {
+            Feedforward::Table(tab) => *tab.at(t),
+            Feedforward::Live(live) => live.desired(),
+        }
+    }
+}
+
+/// What became of a target from the inputs.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TargetOutcome {
+    /// The same as the current one (or as the last refused one), or no
+    /// reference yet to start from.
+    Unchanged,
+    /// A move to it started, with the time its design took (s).
+    Started { design_seconds: f64 },
+    /// Refused, with the reason; the current target is kept.
+    Refused(String),
+}
+
+/// The feedback gain on the variant's `[y, y']`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub(crate) enum Gain<
     const NY: usize,
     const N: usize,
@@ -101,13 +181,31 @@ impl<const NY: usize, const N: usize, const NT: usize, const NU: usize, const NX
     }
 }
 
-/// The online design's state, for the FMU state.
+/// What of a plan changes at run time, for the FMU state: the live
+/// reference, and the gain when it does not follow from the configuration
+/// alone (designed online, or at the targets of the inputs).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[allow(clippy::large_enum_variant)] // saved once per FMU state; on the stack by design
-pub enum OnlineState {
-    Full(Online<6, 4, 8, 3, 12>),
-    FixedTrolley(Online<5, 3, 6, 2, 10>),
-    Synchronous(Online<4, 3, 6, 2, 8>),
+pub struct PlanState<
+    const NY: usize,
+    const NC: usize,
+    const NU: usize,
+    const N: usize,
+    const NT: usize,
+    const NX: usize,
+> {
+    live: Option<Live<NY, NC, NU>>,
+    gain: Option<Gain<NY, N, NT, NU, NX>>,
+    end: Equilibrium<NY, NC, NU>,
+}
+
+/// The run-time part of the design, for the FMU state.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[allow(clippy::large_enum_variant)] // saved once per FMU state
+pub enum DesignState {
+    Full(PlanState<6, 2, 3, 4, 8, 12>),
+    FixedTrolley(PlanState<5, 2, 2, 3, 6, 10>),
+    Synchronous(PlanState<4, 1, 2, 3, 6, 8>),
+    Minimal(PlanState<4, 1, 2, 3, 6, 8>, SMatrix<f64, 2, 6>),
 }
 
 /// Feedforward and gain of one variant model with `NY` coordinates, `NC`
@@ -125,11 +223,12 @@ pub(crate) struct Plan<
     const NW: usize,
 > {
     model: M,
-    ff: Feedforward<NY, NU>,
+    mode: Mode,
+    ff: Feedforward<NY, NC, NU>,
     gain: Gain<NY, N, NT, NU, NX>,
     q: SMatrix<f64, NX, NX>,
     r: SMatrix<f64, NU, NU>,
-    /// The equilibrium at the end of the reference.
+    /// The equilibrium at the end of the reference (the current target).
     end: Equilibrium<NY, NC, NU>,
 }
 
@@ -165,13 +264,43 @@ where
         let q = diag::<NX>(&cfg.q);
         let r = diag::<NU>(&cfg.r);
         let spec = &cfg.reference;
+        let settings = InverseSettings {
+            dt: cfg.ts,
+            ..InverseSettings::default()
+        };
+        if cfg.reference_source == ReferenceSource::Inputs && reference.is_none() {
+            // Until the first estimate the plan rests at the configured start
+            // pose; the design there shows at initialisation whether the
+            // weights can work.
+            let s = &cfg.start;
+            let rest = reach(&model, &[s.x_p, s.z_p, s.delta_p], "x_p_start, z_p_start, delta_p_start")?;
+            let live = Live {
+                settings,
+                duration: spec.duration,
+                ltv_horizon: cfg.ltv_horizon,
+                rest,
+                march: None,
+                refused: None,
+            };
+            let mut plan = Self {
+                model,
+                mode: cfg.mode,
+                ff: Feedforward::Live(Box::new(live)),
+                gain: Gain::None,
+                q,
+                r,
+                end: rest,
+            };
+            plan.gain = plan.gain_at_rest(&rest).map_err(riccati_error)?;
+            return Ok(plan);
+        }
         let (z_end, moving) = match reference {
             Some(z) => (z, false),
             None => (&spec.z_end, spec.duration > 0.0),
         };
-        let end = reach(&model, z_end, "end")?;
+        let end = reach(&model, z_end, "x_p_d_end, z_p_d_end, delta_p_d_end")?;
         let ff = if moving {
-            reach(&model, &spec.z_start, "start")?;
+            reach(&model, &spec.z_start, "x_p_d_start, z_p_d_start, delta_p_d_start")?;
             let law = RestToRest::new(
                 model.prescribed(&spec.z_start),
                 model.prescribed(&spec.z_end),
@@ -179,10 +308,6 @@ where
                 spec.duration,
             );
             let t_end = (spec.t_start + spec.duration).max(cfg.t0) + cfg.ts;
-            let settings = InverseSettings {
-                dt: cfg.ts,
-                ..InverseSettings::default()
-            };
             let table = solve_inverse(
                 &model,
                 &law,
@@ -192,7 +317,7 @@ where
                 &settings,
             )
             .map_err(|e| err("t_ref_duration", format!("the inverse model failed: {e}")))?;
-            Feedforward {
+            FeedforwardTable {
                 t0: table.t0,
                 dt: table.dt,
                 samples: (0..table.len())
@@ -200,58 +325,302 @@ where
                     .collect(),
             }
         } else {
-            Feedforward::constant(end.y, end.u)
+            FeedforwardTable::constant(end.y, end.u)
         };
-        let rest = SVector::<f64, NY>::zeros();
-        let lti = || {
-            maggi_lti::<M, NY, NC, NU, N, NX, NT, NW>(&model, &end.y, &rest, &end.u, &q, &r)
-                .map_err(riccati_error)
+        let mut plan = Self {
+            model,
+            mode: cfg.mode,
+            ff: Feedforward::Table(ff),
+            gain: Gain::None,
+            q,
+            r,
+            end,
         };
-        let gain = match cfg.mode {
-            Mode::FeedforwardOnly | Mode::OdeMinimal => Gain::None,
-            Mode::MaggiLti => Gain::Constant(lti()?),
-            Mode::Descriptor => Gain::Constant(
-                descriptor_lti(&model, &end.y, &rest, &rest, &end.lambda, &end.u, &q, &r)
-                    .map_err(riccati_error)?,
-            ),
-            Mode::MaggiLtv if moving => {
+        plan.gain = match (cfg.mode, &plan.ff) {
+            (Mode::MaggiLtv, Feedforward::Table(ff)) if moving => {
                 let horizon = cfg.ltv_horizon.max(spec.t_start + spec.duration + cfg.ts);
                 let n = ((horizon - ff.t0) / cfg.ts).round().max(1.0) as usize + 1;
                 let traj: Vec<_> = (0..n).map(|k| *ff.at(ff.t0 + k as f64 * cfg.ts)).collect();
                 Gain::Table(
-                    maggi_ltv::<M, NY, NC, NU, N, NX, NT, NW>(&model, &traj, ff.t0, cfg.ts, &q, &r)
+                    maggi_ltv::<M, NY, NC, NU, N, NX, NT, NW>(&plan.model, &traj, ff.t0, cfg.ts, &q, &r)
                         .map_err(riccati_error)?,
                 )
             }
-            // Along a constant reference the LTV design is the LTI one.
-            Mode::MaggiLtv => Gain::Constant(lti()?),
-            Mode::MaggiOnline => {
+            (Mode::MaggiOnline, _) => {
                 // The first design, at the first sample's desired state,
                 // shows at initialisation whether the weights can work.
-                let at = *ff.at(cfg.t0);
+                let at = plan.ff.at(cfg.t0);
                 let mut design = OnlineDesign::default();
                 design
-                    .update::<M, NC, NW>(&model, &at.0, &at.1, &at.2, &q, &r)
+                    .update::<M, NC, NW>(&plan.model, &at.0, &at.1, &at.2, &q, &r)
                     .map_err(riccati_error)?;
                 Gain::Online(Box::new(Online { design, at }))
             }
+            // Along a constant reference the LTV design is the LTI one.
+            _ => plan.gain_at_rest(&end).map_err(riccati_error)?,
         };
-        Ok(Self {
-            model,
-            ff,
-            gain,
-            q,
-            r,
-            end,
+        Ok(plan)
+    }
+
+    /// The gain of the mode for a reference resting in `eq` (for the
+    /// online design, the design there from scratch).
+    fn gain_at_rest(&self, eq: &Equilibrium<NY, NC, NU>) -> Result<Gain<NY, N, NT, NU, NX>, LqrError> {
+        let rest = SVector::<f64, NY>::zeros();
+        let (model, q, r) = (&self.model, &self.q, &self.r);
+        Ok(match self.mode {
+            Mode::FeedforwardOnly | Mode::OdeMinimal => Gain::None,
+            Mode::MaggiLti | Mode::MaggiLtv => Gain::Constant(
+                maggi_lti::<M, NY, NC, NU, N, NX, NT, NW>(model, &eq.y, &rest, &eq.u, q, r)?,
+            ),
+            Mode::Descriptor => Gain::Constant(descriptor_lti(
+                model, &eq.y, &rest, &rest, &eq.lambda, &eq.u, q, r,
+            )?),
+            Mode::MaggiOnline => {
+                let at = (eq.y, rest, eq.u);
+                let mut design = OnlineDesign::default();
+                design.update::<M, NC, NW>(model, &at.0, &at.1, &at.2, q, r)?;
+                Gain::Online(Box::new(Online { design, at }))
+            }
         })
+    }
+
+    /// Live reference: the estimate (full state in the design's frame)
+    /// gives the first reference at `t`, at rest in the equilibrium of the
+    /// platform's estimated pose. `Ok(false)`: there already is one.
+    fn anchor(&mut self, t: f64, y: &SVector<f64, 6>) -> Result<bool, String> {
+        let Feedforward::Live(live) = &self.ff else {
+            return Ok(false);
+        };
+        if live.march.is_some() {
+            return Ok(false);
+        }
+        let pose = [y[3], y[4], y[5]];
+        let eq = reach(&self.model, &pose, "the estimated pose").map_err(|e| e.reason)?;
+        let marcher = InverseMarcher::from_equilibrium(&eq, t, &live.settings)
+            .map_err(|e| e.to_string())?;
+        let gain = self
+            .gain_at_rest(&eq)
+            .map_err(|e| format!("the LQR design at the estimated pose failed: {e}"))?;
+        let march = March {
+            mv: Move::constant(self.model.prescribed(&pose)),
+            marcher,
+            slack_reported: false,
+        };
+        let Feedforward::Live(live) = &mut self.ff else {
+            unreachable!("checked above");
+        };
+        live.march = Some(march);
+        self.gain = gain;
+        self.end = eq;
+        Ok(true)
+    }
+
+    /// Live reference: the inverse model marched to the sample at `t`.
+    /// A failure stops the reference at rest where it is (reported); a
+    /// slack cable on the way is reported once per move.
+    fn advance(&mut self, t: f64) -> Option<String> {
+        let Feedforward::Live(live) = &mut self.ff else {
+            return None;
+        };
+        let settings = live.settings;
+        let march = live.march.as_mut()?;
+        let mut note = None;
+        while march.marcher.time() < t - 1e-6 * settings.dt {
+            let before = march.marcher;
+            match march.marcher.step(&self.model, &march.mv) {
+                Ok(s) => {
+                    if !march.slack_reported {
+                        if let Some(f) = s.lambda.iter().find(|f| !(**f > 0.0)) {
+                            march.slack_reported = true;
+                            note = Some(format!(
+                                "the move to the target needs a cable tension of {f:.1} N at t = {:.3} s: cables can only pull, the cable will slacken (a longer t_ref_duration avoids it)",
+                                s.t
+                            ));
+                        }
+                    }
+                }
+                Err(e) => {
+                    // Stop at rest at the desired output reached.
+                    let s = before.sample();
+                    let z = self.model.outputs(&s.y);
+                    let stop = static_equilibrium(&self.model, &z, &s.y)
+                        .ok()
+                        .and_then(|eq| InverseMarcher::from_equilibrium(&eq, s.t, &settings).ok().map(|m| (eq, m)));
+                    let Some((eq, m)) = stop else {
+                        march.marcher = before;
+                        return Some(format!("the inverse model failed at t = {t} s ({e}); the desired state is held"));
+                    };
+                    march.marcher = m;
+                    march.mv = Move::constant(z);
+                    self.end = eq;
+                    return Some(format!(
+                        "the inverse model failed at t = {t} s ({e}); the reference stops at rest at the desired output reached"
+                    ));
+                }
+            }
+        }
+        note
+    }
+
+    /// Live reference: a target from the inputs at `t`. A new one (more
+    /// than 1e-9 from the current one) starts a move of the configured
+    /// duration from the current desired output with its derivatives; the
+    /// gain of the mode is designed for it (mode 2: the LTV table along
+    /// the new move, from a copy of the inverse model run ahead). Targets
+    /// that cannot work are refused with the reason.
+    fn request(&mut self, t: f64, target: &[f64; 3]) -> TargetOutcome
+    where
+        M: Clone,
+    {
+        let Feedforward::Live(live) = &self.ff else {
+            return TargetOutcome::Unchanged;
+        };
+        let Some(march) = &live.march else {
+            return TargetOutcome::Unchanged;
+        };
+        let z = self.model.prescribed(target);
+        let same = |a: &SVector<f64, NU>| (a - z).amax() <= 1e-9;
+        if same(march.mv.target()) || live.refused.as_ref().is_some_and(same) {
+            return TargetOutcome::Unchanged;
+        }
+        let clock = std::time::Instant::now();
+        let outcome = self.plan_move(t, target, &z);
+        let Feedforward::Live(live) = &mut self.ff else {
+            unreachable!("checked above");
+        };
+        match outcome {
+            Ok((mv, eq, gain)) => {
+                let march = live.march.as_mut().expect("checked above");
+                march.mv = mv;
+                march.slack_reported = false;
+                live.refused = None;
+                self.end = eq;
+                if let Some(g) = gain {
+                    self.gain = g;
+                }
+                TargetOutcome::Started {
+                    design_seconds: clock.elapsed().as_secs_f64(),
+                }
+            }
+            Err(why) => {
+                live.refused = Some(z);
+                TargetOutcome::Refused(why)
+            }
+        }
+    }
+
+    /// The move to `target`, its end equilibrium and the gain of the mode
+    /// (`None`: the online design follows the move by itself).
+    #[allow(clippy::type_complexity)]
+    fn plan_move(
+        &self,
+        t: f64,
+        target: &[f64; 3],
+        z: &SVector<f64, NU>,
+    ) -> Result<(Move<NU>, Equilibrium<NY, NC, NU>, Option<Gain<NY, N, NT, NU, NX>>), String> {
+        let Feedforward::Live(live) = &self.ff else {
+            unreachable!("only a live reference takes targets");
+        };
+        let march = live.march.as_ref().expect("a live reference has started");
+        let eq = reach(&self.model, target, "x_p_target, z_p_target, delta_p_target")
+            .map_err(|e| e.reason)?;
+        let mv = march.mv.retarget(t, *z, live.duration);
+        let gain = match self.mode {
+            Mode::MaggiOnline | Mode::FeedforwardOnly | Mode::OdeMinimal => None,
+            Mode::MaggiLtv => {
+                // The inverse model run ahead along the new move, then the
+                // differential Riccati equation backwards along it.
+                let horizon = live.ltv_horizon.max(mv.t_end() + live.settings.dt);
+                let n = ((horizon - t) / live.settings.dt).round().max(1.0) as usize + 1;
+                let mut ahead = march.marcher;
+                let mut traj = Vec::with_capacity(n);
+                let s = ahead.sample();
+                traj.push((s.y, s.yd, s.u));
+                for _ in 1..n {
+                    let s = ahead
+                        .step(&self.model, &mv)
+                        .map_err(|e| format!("the inverse model fails on the move: {e}"))?;
+                    if let Some(f) = s.lambda.iter().find(|f| !(**f > 0.0)) {
+                        return Err(format!(
+                            "on the move a cable would have to push ({f:.1} N at t = {:.3} s); cables can only pull (a longer t_ref_duration may help)",
+                            s.t
+                        ));
+                    }
+                    traj.push((s.y, s.yd, s.u));
+                }
+                Some(Gain::Table(
+                    maggi_ltv::<M, NY, NC, NU, N, NX, NT, NW>(&self.model, &traj, t, live.settings.dt, &self.q, &self.r)
+                        .map_err(|e| format!("the LTV design along the move failed: {e}"))?,
+                ))
+            }
+            Mode::MaggiLti | Mode::Descriptor => Some(
+                self.gain_at_rest(&eq)
+                    .map_err(|e| format!("the LQR design at the target failed: {e}"))?,
+            ),
+        };
+        Ok((mv, eq, gain))
+    }
+
+    /// Whether a move is under way at `t`.
+    fn moving(&self, t: f64, cfg_spec: &super::config::ReferenceSpec) -> bool {
+        let eps = 1e-9;
+        match &self.ff {
+            Feedforward::Live(live) => live
+                .march
+                .as_ref()
+                .is_some_and(|m| m.mv.duration() > 0.0 && t >= m.mv.t_start() - eps && t < m.mv.t_end() - eps),
+            Feedforward::Table(tab) => {
+                tab.samples.len() > 1
+                    && t >= cfg_spec.t_start - eps
+                    && t < cfg_spec.t_start + cfg_spec.duration - eps
+            }
+        }
+    }
+
+    /// Whether the plan can command only once an estimate has given the
+    /// live reference its start.
+    fn waits_for_estimate(&self) -> bool {
+        matches!(&self.ff, Feedforward::Live(live) if live.march.is_none())
+    }
+
+    /// The run-time part, for the FMU state (`None`: it follows from the
+    /// configuration).
+    fn save(&self) -> Option<PlanState<NY, NC, NU, N, NT, NX>> {
+        let live = match &self.ff {
+            Feedforward::Live(l) => Some((**l).clone()),
+            Feedforward::Table(_) => None,
+        };
+        let online = matches!(self.gain, Gain::Online(_));
+        if live.is_none() && !online {
+            return None;
+        }
+        Some(PlanState {
+            live,
+            gain: Some(self.gain.clone()),
+            end: self.end,
+        })
+    }
+
+    /// Puts back what [`Plan::save`] returned.
+    fn restore(&mut self, s: &PlanState<NY, NC, NU, N, NT, NX>) -> Result<(), String> {
+        match (&mut self.ff, &s.live) {
+            (Feedforward::Live(l), Some(saved)) => **l = saved.clone(),
+            (Feedforward::Table(_), None) => {}
+            _ => return Err("the saved reference does not belong to this configuration".into()),
+        }
+        if let Some(g) = &s.gain {
+            self.gain = g.clone();
+        }
+        self.end = s.end;
+        Ok(())
     }
 
     /// The desired full state and the three drive commands of the
     /// feedforward at `t`.
     fn desired(&self, t: f64) -> (SVector<f64, 6>, SVector<f64, 6>, SVector<f64, 3>) {
         let (y, yd, u) = self.ff.at(t);
-        let (yf, ydf) = self.model.full_state(y, yd);
-        (yf, ydf, self.model.expand_input(u))
+        let (yf, ydf) = self.model.full_state(&y, &yd);
+        (yf, ydf, self.model.expand_input(&u))
     }
 
     /// `u = u_d - K (x_hat - x_d)` at `t` for the full estimate
@@ -263,7 +632,7 @@ where
         t: f64,
         estimate: Option<(&SVector<f64, 6>, &SVector<f64, 6>)>,
     ) -> (SVector<f64, 3>, Option<String>) {
-        let (y_d, yd_d, u_d) = *self.ff.at(t);
+        let (y_d, yd_d, u_d) = self.ff.at(t);
         let mut failed = None;
         let k = match &mut self.gain {
             Gain::None => return (self.model.expand_input(&u_d), None),
@@ -298,7 +667,7 @@ where
     }
 
     /// The feedforward on the variant's coordinates at `t`.
-    fn feedforward(&self, t: f64) -> &(SVector<f64, NY>, SVector<f64, NY>, SVector<f64, NU>) {
+    fn feedforward(&self, t: f64) -> Desired<NY, NU> {
         self.ff.at(t)
     }
 }
@@ -308,20 +677,37 @@ where
 fn reach<M: DesignModel<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize>(
     model: &M,
     z: &[f64; 3],
-    which: &str,
+    name: &str,
 ) -> Result<Equilibrium<NY, NC, NU>, ConfigError> {
-    let name = format!("x_p_d_{which}, z_p_d_{which}, delta_p_d_{which}");
+    // Beyond a quarter turn the cables' anchor points are below the centre
+    // of gravity: an equilibrium there is upside down and unstable.
+    if !(z[2].abs() < std::f64::consts::FRAC_PI_2) {
+        return Err(err(
+            name,
+            format!(
+                "a platform rotation of {:.1} deg is outside the reachable range (|delta_p| < 90 deg; beyond it the platform would hang upside down)",
+                z[2].to_degrees()
+            ),
+        ));
+    }
     let eq = static_equilibrium(model, &model.prescribed(z), &model.guess(z)).map_err(|e| {
         err(
-            name.clone(),
-            format!("the model variant cannot hold this reference: {e}"),
+            name,
+            format!("the model variant cannot hold the platform at {z:?}: {e}"),
         )
     })?;
+    let (y, _) = model.full_state(&eq.y, &SVector::zeros());
+    if let Some(l) = [y[1], y[2]].iter().find(|l| !(**l > 0.0)) {
+        return Err(err(
+            name,
+            format!("the platform at {z:?} would need a cable length of {l:.3} m"),
+        ));
+    }
     // Cables only pull: an equilibrium with a pushing cable is no pose.
     if let Some(t) = eq.lambda.iter().find(|t| !(**t > 0.0)) {
         return Err(err(
             name,
-            format!("the reference would need a cable tension of {t:.3} N; cables can only pull"),
+            format!("holding the platform at {z:?} needs a cable tension of {t:.3} N; cables can only pull"),
         ));
     }
     Ok(eq)
@@ -336,13 +722,19 @@ pub(crate) struct MinimalFeedback {
 }
 
 impl MinimalFeedback {
-    fn new(cfg: &ControllerConfig, sync: &SyncPlan, z_end: &[f64; 3]) -> Result<Self, ConfigError> {
+    /// The LTI design at the platform pose `z`, the synchronous model's
+    /// equilibrium there being `sync_eq`.
+    fn new(
+        cfg: &ControllerConfig,
+        sync_eq: &Equilibrium<4, 1, 2>,
+        z: &[f64; 3],
+    ) -> Result<Self, ConfigError> {
         let model = MinimalSway::new(cfg.params);
-        let (qm, _) = model.from_synchronous(&sync.end.y, &SVector::zeros());
-        let eq = static_equilibrium(&model, &model.prescribed(z_end), &qm).map_err(|e| {
+        let (qm, _) = model.from_synchronous(&sync_eq.y, &SVector::zeros());
+        let eq = static_equilibrium(&model, &model.prescribed(z), &qm).map_err(|e| {
             err(
                 "x_p_d_end, z_p_d_end",
-                format!("the minimal model cannot hold this reference: {e}"),
+                format!("the minimal model cannot hold the platform at {z:?}: {e}"),
             )
         })?;
         let k = maggi_lti::<MinimalSway, 3, 0, 2, 3, 6, 6, 8>(
@@ -367,7 +759,7 @@ impl MinimalFeedback {
     ) -> SVector<f64, 3> {
         let (y_d, yd_d, u_d) = sync.feedforward(t);
         let (q, qd) = self.model.reduce_state(y, yd);
-        let (q_d, qd_d) = self.model.from_synchronous(y_d, yd_d);
+        let (q_d, qd_d) = self.model.from_synchronous(&y_d, &yd_d);
         let x: SVector<f64, 6> = maggi::join(&q, &qd);
         let x_d: SVector<f64, 6> = maggi::join(&q_d, &qd_d);
         self.model.expand_input(&(u_d - self.k * (x - x_d)))
@@ -388,6 +780,22 @@ pub(crate) enum Design {
     Minimal(SyncPlan, MinimalFeedback),
 }
 
+/// `$body` with `$p` bound to the plan of whichever variant `$design` is.
+macro_rules! each_plan {
+    ($design:expr, $p:ident => $body:expr) => {
+        match $design {
+            Design::Full($p) => $body,
+            Design::FixedTrolley($p) => $body,
+            Design::Synchronous($p) | Design::Minimal($p, _) => $body,
+        }
+    };
+}
+
+/// The platform pose `[x_p, z_p, delta_p]` of a full state.
+fn pose_of(y: &SVector<f64, 6>) -> [f64; 3] {
+    [y[3], y[4], y[5]]
+}
+
 impl Design {
     /// Check what the configuration asks for and compute its tables; with
     /// `reference`, a constant reference there.
@@ -399,8 +807,13 @@ impl Design {
         Ok(match (cfg.variant, cfg.mode) {
             (_, Mode::OdeMinimal) => {
                 let sync = Plan::new(cfg, SynchronousCables::new(p), reference)?;
-                let z_end = reference.unwrap_or(&cfg.reference.z_end);
-                let fb = MinimalFeedback::new(cfg, &sync, z_end)?;
+                let s = &cfg.start;
+                let z = match (reference, cfg.reference_source) {
+                    (Some(z), _) => *z,
+                    (None, ReferenceSource::Inputs) => [s.x_p, s.z_p, s.delta_p],
+                    (None, ReferenceSource::Parameters) => cfg.reference.z_end,
+                };
+                let fb = MinimalFeedback::new(cfg, &sync.end, &z)?;
                 Design::Minimal(sync, fb)
             }
             (Variant::Full, _) => Design::Full(Plan::new(cfg, CableRobot::new(p), reference)?),
@@ -415,11 +828,7 @@ impl Design {
 
     /// The desired full state and the feedforward drive commands at `t`.
     pub(crate) fn desired(&self, t: f64) -> (SVector<f64, 6>, SVector<f64, 6>, SVector<f64, 3>) {
-        match self {
-            Design::Full(p) => p.desired(t),
-            Design::FixedTrolley(p) => p.desired(t),
-            Design::Synchronous(p) | Design::Minimal(p, _) => p.desired(t),
-        }
+        each_plan!(self, p => p.desired(t))
     }
 
     /// The command at `t` for the estimate (in the design's frame), or the
@@ -441,64 +850,79 @@ impl Design {
         }
     }
 
-    /// Whether the command needs an estimate (every mode but feedforward
-    /// alone).
+    /// Whether the command needs an estimate: every mode but feedforward
+    /// alone, and that too until the estimate has started the reference
+    /// from the inputs.
     pub(crate) fn needs_estimate(&self) -> bool {
         match self {
-            Design::Full(p) => p.gain != Gain::None,
-            Design::FixedTrolley(p) => p.gain != Gain::None,
-            Design::Synchronous(p) => p.gain != Gain::None,
             Design::Minimal(..) => true,
+            _ => each_plan!(self, p => p.gain != Gain::None || p.waits_for_estimate()),
         }
     }
 
-    /// The online design, when the mode is 5.
-    pub(crate) fn online(&self) -> Option<OnlineState> {
-        match self {
-            Design::Full(Plan {
-                gain: Gain::Online(on),
-                ..
-            }) => Some(OnlineState::Full((**on).clone())),
-            Design::FixedTrolley(Plan {
-                gain: Gain::Online(on),
-                ..
-            }) => Some(OnlineState::FixedTrolley((**on).clone())),
-            Design::Synchronous(Plan {
-                gain: Gain::Online(on),
-                ..
-            }) => Some(OnlineState::Synchronous((**on).clone())),
-            _ => None,
-        }
-    }
-
-    /// Puts back what [`Design::online`] returned.
-    pub(crate) fn restore_online(&mut self, s: &OnlineState) -> Result<(), String> {
-        match (self, s) {
-            (
-                Design::Full(Plan {
-                    gain: Gain::Online(on),
-                    ..
-                }),
-                OnlineState::Full(saved),
-            ) => **on = saved.clone(),
-            (
-                Design::FixedTrolley(Plan {
-                    gain: Gain::Online(on),
-                    ..
-                }),
-                OnlineState::FixedTrolley(saved),
-            ) => **on = saved.clone(),
-            (
-                Design::Synchronous(Plan {
-                    gain: Gain::Online(on),
-                    ..
-                }),
-                OnlineState::Synchronous(saved),
-            ) => **on = saved.clone(),
-            _ => {
-                return Err("the saved online design does not belong to this configuration".into())
+    /// Reference from the inputs: started at `t` from the estimate (full
+    /// state in the design's frame) if it has not started yet. `Ok(true)`
+    /// when it started now.
+    pub(crate) fn anchor(&mut self, cfg: &ControllerConfig, t: f64, y: &SVector<f64, 6>) -> Result<bool, String> {
+        let started = each_plan!(self, p => p.anchor(t, y))?;
+        if started {
+            if let Design::Minimal(sync, fb) = self {
+                *fb = MinimalFeedback::new(cfg, &sync.end, &pose_of(y)).map_err(|e| e.reason)?;
             }
         }
-        Ok(())
+        Ok(started)
+    }
+
+    /// Reference from the inputs: the inverse model marched to `t`; what it
+    /// met, if anything worth a warning.
+    pub(crate) fn advance(&mut self, t: f64) -> Option<String> {
+        each_plan!(self, p => p.advance(t))
+    }
+
+    /// Reference from the inputs: the target at `t`.
+    pub(crate) fn request(&mut self, cfg: &ControllerConfig, t: f64, target: &[f64; 3]) -> TargetOutcome {
+        let outcome = each_plan!(self, p => p.request(t, target));
+        if let (Design::Minimal(sync, fb), TargetOutcome::Started { .. }) = (&mut *self, &outcome) {
+            match MinimalFeedback::new(cfg, &sync.end, target) {
+                Ok(f) => *fb = f,
+                Err(e) => {
+                    return TargetOutcome::Refused(format!(
+                        "the minimal-coordinate design at the target failed: {}",
+                        e.reason
+                    ))
+                }
+            }
+        }
+        outcome
+    }
+
+    /// A move is under way at `t`.
+    pub(crate) fn moving(&self, cfg: &ControllerConfig, t: f64) -> bool {
+        each_plan!(self, p => p.moving(t, &cfg.reference))
+    }
+
+    /// The run-time part of the design, for the FMU state (`None`: it
+    /// follows from the configuration).
+    pub(crate) fn save(&self) -> Option<DesignState> {
+        match self {
+            Design::Full(p) => p.save().map(DesignState::Full),
+            Design::FixedTrolley(p) => p.save().map(DesignState::FixedTrolley),
+            Design::Synchronous(p) => p.save().map(DesignState::Synchronous),
+            Design::Minimal(p, fb) => p.save().map(|s| DesignState::Minimal(s, fb.k)),
+        }
+    }
+
+    /// Puts back what [`Design::save`] returned.
+    pub(crate) fn restore(&mut self, s: &DesignState) -> Result<(), String> {
+        match (self, s) {
+            (Design::Full(p), DesignState::Full(saved)) => p.restore(saved),
+            (Design::FixedTrolley(p), DesignState::FixedTrolley(saved)) => p.restore(saved),
+            (Design::Synchronous(p), DesignState::Synchronous(saved)) => p.restore(saved),
+            (Design::Minimal(p, fb), DesignState::Minimal(saved, k)) => {
+                fb.k = *k;
+                p.restore(saved)
+            }
+            _ => Err("the saved design does not belong to this configuration".into()),
+        }
     }
 }

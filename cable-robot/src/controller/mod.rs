@@ -15,5 +15,8 @@ pub mod config;
 pub mod design;
 pub mod runtime;
 
-pub use config::{CommandLimits, ConfigError, ControllerConfig, Mode, ReferenceSpec};
+pub use config::{
+    CommandLimits, ConfigError, ControllerConfig, Mode, ReferenceSource, ReferenceSpec,
+};
+pub use design::{DesignState, TargetOutcome};
 pub use runtime::{ControllerOutputs, RuntimeState, SampleReport, TwoDofController};

@@ -10,8 +10,10 @@ use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 use super::config::{err, ConfigError, ControllerConfig};
-use super::design::{Design, OnlineState};
+use super::config::ReferenceSource;
+use super::design::{Design, DesignState, TargetOutcome};
 use crate::model::{consistent_state, idx, CableRobot, Variant};
+use crate::observer::readings::hanging_state;
 use crate::observer::{Assessment, Estimator, EstimatorState, Restart};
 use crate::sensors::{self, SensorReadings};
 
@@ -41,6 +43,8 @@ pub struct ControllerOutputs {
     pub estimate_valid: bool,
     /// A component of the command was clipped to its limit.
     pub saturated: bool,
+    /// A move of the reference is under way.
+    pub moving: bool,
 }
 
 /// What the last sample met, for the log.
@@ -59,6 +63,14 @@ pub struct SampleReport {
     /// The online design failed at this sample (the previous gain was
     /// kept), and why.
     pub design_failed: Option<String>,
+    /// Reference from the inputs: it started from the estimate at this
+    /// sample.
+    pub reference_started: bool,
+    /// Reference from the inputs: what became of a new target.
+    pub target: Option<TargetOutcome>,
+    /// Reference from the inputs: what the inverse model met (a slack
+    /// cable on the move, a failure), or why the reference could not start.
+    pub reference_note: Option<String>,
 }
 
 /// What evolves between samples (the tables follow from the
@@ -70,8 +82,9 @@ pub struct RuntimeState {
     pub latched: Option<[f64; 3]>,
     pub rail_offset: f64,
     pub out: ControllerOutputs,
-    /// The online design (mode 5).
-    pub online: Option<OnlineState>,
+    /// What of the design changes at run time (online design, reference
+    /// from the inputs).
+    pub design: Option<DesignState>,
 }
 
 /// The sampled two-degree-of-freedom controller.
@@ -213,12 +226,16 @@ impl TwoDofController {
     /// no new command (the master exchanges values less often than `Ts`);
     /// the filter only predicts with the command held, so a held reading is
     /// not counted twice.
+    ///
+    /// `target` is the platform pose `[x_p, z_p, delta_p]` the reference
+    /// goes to when it comes from the inputs (ignored otherwise).
     pub fn sample(
         &mut self,
         t: f64,
         z: Option<&SensorReadings>,
         enable: bool,
         manual: [f64; 3],
+        target: &[f64; 3],
     ) -> Result<(), String> {
         let applied = SVector::from(self.out.u);
         self.report = SampleReport::default();
@@ -226,6 +243,10 @@ impl TwoDofController {
             self.report.prediction_failed = self.estimator.predict(&applied);
         }
         self.samples += 1;
+        let live = self.config.reference_source == ReferenceSource::Inputs;
+        if live {
+            self.report.reference_note = self.design.advance(t);
+        }
         let Some(z) = z else {
             // The outputs stay those of the sample that set the command.
             return Ok(());
@@ -241,6 +262,9 @@ impl TwoDofController {
                     self.rail_offset = shift;
                 }
             }
+        }
+        if live {
+            self.follow_targets(t, z, target);
         }
         let active = enable && t >= self.config.t_on - 1e-9 * self.config.ts;
         let valid = self.estimator.valid(t);
@@ -265,9 +289,39 @@ impl TwoDofController {
         (self.out.u, self.out.saturated) = self.config.limits.clip(wanted);
         self.out.active = active;
         self.out.estimate_valid = valid;
+        self.out.moving = self.design.moving(&self.config, t);
         self.report.held = active && !can_act;
         self.report.saturated = self.out.saturated;
         Ok(())
+    }
+
+    /// Reference from the inputs: started from the first estimate, then
+    /// moved to each new target. When the observer starts from these
+    /// readings, the reference starts at the pose they imply (the encoders
+    /// as read, the platform hanging at rest below them): the same readings'
+    /// IMU and forces also see the robot's motion, which a start at rest
+    /// must not take for an offset.
+    fn follow_targets(&mut self, t: f64, z: &SensorReadings, target: &[f64; 3]) {
+        let started = matches!(self.report.assessment.restart, Some(Restart::FirstReadings));
+        let hanging = started
+            .then(|| hanging_state(&CableRobot::new(self.config.params), z).ok())
+            .flatten()
+            .map(|(y, _)| y);
+        if let Some(y) = hanging.or_else(|| self.estimator.estimate().map(|(y, _)| y)) {
+            let y = along_rail(&y, -self.rail_offset);
+            match self.design.anchor(&self.config, t, &y) {
+                Ok(started) => self.report.reference_started = started,
+                Err(why) => {
+                    self.report.reference_note =
+                        Some(format!("the reference cannot start at the estimate: {why}"));
+                    return;
+                }
+            }
+        }
+        let outcome = self.design.request(&self.config, t, target);
+        if outcome != TargetOutcome::Unchanged {
+            self.report.target = Some(outcome);
+        }
     }
 
     /// `u = u_d - K (x_hat - x_d)` on the design's coordinates, with the
@@ -298,7 +352,7 @@ impl TwoDofController {
             latched: self.latched,
             rail_offset: self.rail_offset,
             out: self.out.clone(),
-            online: self.design.online(),
+            design: self.design.save(),
         }
     }
 
@@ -309,8 +363,8 @@ impl TwoDofController {
             self.design =
                 Design::new(&self.config, s.latched.as_ref()).map_err(|e| e.to_string())?;
         }
-        if let Some(on) = &s.online {
-            self.design.restore_online(on)?;
+        if let Some(d) = &s.design {
+            self.design.restore(d)?;
         }
         self.estimator
             .restore_state(&s.estimator)

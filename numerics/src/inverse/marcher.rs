@@ -5,6 +5,7 @@
 
 use nalgebra::SVector;
 use num_dual::DualSVec64;
+use serde::{Deserialize, Serialize};
 
 use super::bdf;
 use super::newton::{flat, flat_mut, flat_square_mut, NewtonMatrix, Square, Vector};
@@ -20,7 +21,7 @@ use crate::reference::OutputTrajectory;
 const ROUND_OFF_FLOOR: f64 = 1e-11;
 
 /// The unknowns `w = [y, lambda, u]` of one step.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct Unknowns<const NY: usize, const NC: usize, const NU: usize> {
     y: SVector<f64, NY>,
     lambda: SVector<f64, NC>,
@@ -54,7 +55,7 @@ impl<const NY: usize, const NC: usize, const NU: usize> Unknowns<NY, NC, NU> {
 
 /// The last `MAX_ORDER` solutions `(w, v)` in a ring buffer (the BDF needs
 /// `order` of them, the predictor up to four).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct History<const NY: usize, const NC: usize, const NU: usize> {
     ring: [(Unknowns<NY, NC, NU>, SVector<f64, NY>); bdf::MAX_ORDER],
     /// Index of the most recent entry.
@@ -100,13 +101,13 @@ fn stack<const NY: usize, const NC: usize, const NU: usize>(r: &Residual<f64, NY
 /// passed to every step, and must be the same model each time) and is
 /// `Copy`: a caller can run a copy ahead to tabulate a whole move. A step
 /// allocates nothing.
-#[derive(Clone, Copy, Debug)]
+/// Serialisable (serde) with everything it carries, so that a restored
+/// copy continues bit for bit.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct InverseMarcher<const NY: usize, const NC: usize, const NU: usize> {
     settings: InverseSettings,
     /// Internal step `dt / substeps`.
     h: f64,
-    alpha: &'static [f64],
-    predictor: &'static [f64],
     /// Time of the start; internal step `n` is at `t_begin + n h`.
     t_begin: f64,
     /// Internal steps done.
@@ -163,8 +164,6 @@ impl<const NY: usize, const NC: usize, const NU: usize> InverseMarcher<NY, NC, N
         Ok(Self {
             settings: s,
             h: s.dt / s.substeps as f64,
-            alpha: bdf::coefficients(s.order),
-            predictor: bdf::extrapolation(s.order.min(3)),
             t_begin: t,
             n: 0,
             w,
@@ -231,21 +230,22 @@ impl<const NY: usize, const NC: usize, const NU: usize> InverseMarcher<NY, NC, N
         let t = self.t_begin + n as f64 * self.h;
         let mut y_sum = SVector::<f64, NY>::zeros();
         let mut v_sum = SVector::<f64, NY>::zeros();
-        for (j, a) in self.alpha.iter().enumerate().skip(1) {
+        let alpha = bdf::coefficients(self.settings.order);
+        for (j, a) in alpha.iter().enumerate().skip(1) {
             let (wj, vj) = self.history.back(j - 1);
             y_sum += wj.y * *a;
             v_sum += vj * *a;
         }
         let data = StepData {
             h: self.h,
-            alpha0: self.alpha[0],
+            alpha0: alpha[0],
             y_hist: y_sum,
             v_hist: v_sum,
             jet: reference.jet(t),
         };
         // Predictor: polynomial extrapolation of the last solutions.
         let mut w = Unknowns::zeros();
-        for (j, g) in self.predictor.iter().enumerate() {
+        for (j, g) in bdf::extrapolation(self.settings.order.min(3)).iter().enumerate() {
             w.add_scaled(&self.history.back(j).0, *g);
         }
         self.newton_solve(model, &data, &mut w, t)?;

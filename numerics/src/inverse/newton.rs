@@ -40,10 +40,33 @@ fn flat_square<const NY: usize>(m: &Square<NY>) -> &[f64] {
 /// The matrix is kept over many steps (simplified Newton), so its inverse
 /// is formed once: a correction is then one matrix-vector product, without
 /// the sequential dependencies of the triangular solves.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub(crate) struct NewtonMatrix<const NY: usize, const NC: usize, const NU: usize> {
     /// `J^{-1} = D_c (D_r J D_c)^{-1} D_r`, row-major.
+    #[serde(with = "square_serde")]
     inv: Square<NY>,
+}
+
+/// Serde for [`Square`] as a flat sequence (serde has no impls for arrays
+/// of a generic length).
+mod square_serde {
+    use super::Square;
+    use serde::{de::Error, Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer, const NY: usize>(m: &Square<NY>, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(m.as_flattened().as_flattened())
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>, const NY: usize>(d: D) -> Result<Square<NY>, D::Error> {
+        let v = Vec::<f64>::deserialize(d)?;
+        let mut m: Square<NY> = [[[0.0; NY]; NY]; 4];
+        let flat = m.as_flattened_mut().as_flattened_mut();
+        if v.len() != flat.len() {
+            return Err(D::Error::invalid_length(v.len(), &"4 NY^2 numbers"));
+        }
+        flat.copy_from_slice(&v);
+        Ok(m)
+    }
 }
 
 impl<const NY: usize, const NC: usize, const NU: usize> NewtonMatrix<NY, NC, NU> {

@@ -11,7 +11,7 @@ use crate::model::OutputModel;
 use crate::reference::OutputTrajectory;
 
 /// Settings of the inverse model.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct InverseSettings {
     /// Grid of the table (s): the controller's sample time.
     pub dt: f64,
@@ -79,7 +79,7 @@ impl std::fmt::Display for InverseError {
 impl std::error::Error for InverseError {}
 
 /// Work counters of one solve.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct InverseStats {
     pub steps: usize,
     pub newton_iterations: usize,

@@ -5,7 +5,7 @@ use nalgebra::SVector;
 use crate::maggi;
 
 /// Desired state, multipliers and input at one instant, on the stack.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct InverseSample<const NY: usize, const NC: usize, const NU: usize> {
     pub t: f64,
     /// `y_d`.
