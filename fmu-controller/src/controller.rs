@@ -346,7 +346,9 @@ fn reference_events(t: f64, r: &SampleReport, log: &Logger) {
     if r.reference_started {
         log.info(
             LOG_DESIGN,
-            format!("fmi2DoStep: the reference starts at rest at the estimated pose at t = {t:.3} s"),
+            format!(
+                "fmi2DoStep: the reference starts at rest at the estimated pose at t = {t:.3} s"
+            ),
         );
     }
     match &r.target {

@@ -32,7 +32,10 @@ pub fn enumeration_types() -> [EnumType; 3] {
     for (_, i, name, text) in Variant::SELECTABLE {
         variant = variant.item(name, i, text);
     }
-    let mut source = EnumType::new("ReferenceSource", "Where the controller's reference comes from");
+    let mut source = EnumType::new(
+        "ReferenceSource",
+        "Where the controller's reference comes from",
+    );
     for (_, i, name, text) in ReferenceSource::ALL {
         source = source.item(name, i, text);
     }

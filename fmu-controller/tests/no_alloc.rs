@@ -14,7 +14,9 @@ mod support;
 use alloc_count::{allocation_sites, installed, CountingAllocator};
 use fmi_export::types::fmi2Status;
 use fmi_export::{Causality, Kind};
-use support::{command_vrs, reading_vrs, s3_controller, Controller, Plant};
+use support::{
+    command_vrs, reading_vrs, s3_controller, s3_controller_from_inputs, Controller, Plant,
+};
 
 #[global_allocator]
 static GLOBAL: CountingAllocator = CountingAllocator;
@@ -23,6 +25,19 @@ static GLOBAL: CountingAllocator = CountingAllocator;
 /// allocated in those from `skip` on, with the largest distance of the
 /// plant's platform from the desired one.
 fn closed_loop(c: &Controller, steps: usize, skip: usize) -> (Vec<String>, f64) {
+    let (sites, worst, _) = closed_loop_with_target(c, steps, skip, None);
+    (sites, worst)
+}
+
+/// As [`closed_loop`], with a new target `(x_p, z_p, delta_p)` set before
+/// the sample `k`; also returns the allocations of that sample (left out of
+/// the others).
+fn closed_loop_with_target(
+    c: &Controller,
+    steps: usize,
+    skip: usize,
+    target: Option<(usize, [f64; 3])>,
+) -> (Vec<String>, f64, usize) {
     let mut plant = Plant::new(3);
     let inputs = reading_vrs(c);
     let commands = command_vrs(c);
@@ -30,18 +45,30 @@ fn closed_loop(c: &Controller, steps: usize, skip: usize) -> (Vec<String>, f64) 
     let mut values = vec![0.0; outputs.len()];
     let mut u = [0.0; 3];
     let x_p_d = outputs.iter().position(|&o| o == c.vr("x_p_d")).unwrap();
+    let targets = [
+        c.vr("x_p_target"),
+        c.vr("z_p_target"),
+        c.vr("delta_p_target"),
+    ];
     let mut counted = Vec::new();
+    let mut at_target = 0;
     let mut worst: f64 = 0.0;
     for k in 0..steps {
         let t = k as f64 * 0.01;
         let z = plant.readings(&u);
+        let new_target = target.filter(|(kt, _)| *kt == k);
+        if let Some((_, zt)) = new_target {
+            assert_eq!(c.set_reals(&targets, &zt), fmi2Status::fmi2OK);
+        }
         let ((), sites) = allocation_sites(|| {
             assert_eq!(c.set_reals(&inputs, &z), fmi2Status::fmi2OK);
             assert_eq!(c.do_step(t, 0.01), fmi2Status::fmi2OK, "step at t = {t}");
             assert_eq!(c.get_reals(&outputs, &mut values), fmi2Status::fmi2OK);
             assert_eq!(c.get_reals(&commands, &mut u), fmi2Status::fmi2OK);
         });
-        if k >= skip {
+        if new_target.is_some() {
+            at_target = sites.len();
+        } else if k >= skip {
             counted.extend(sites);
         }
         // The plant's platform against the desired one.
@@ -49,7 +76,7 @@ fn closed_loop(c: &Controller, steps: usize, skip: usize) -> (Vec<String>, f64) 
         plant.step(&u);
     }
     assert!(values.iter().all(|v| v.is_finite()));
-    (counted, worst)
+    (counted, worst, at_target)
 }
 
 #[test]
@@ -104,4 +131,38 @@ fn after_the_start_from_the_readings_nothing_is_allocated() {
         sites.len(),
         sites[0]
     );
+}
+
+#[test]
+fn with_targets_from_the_inputs_only_ltv_and_descriptor_targets_allocate() {
+    // The first sample starts the reference (the hanging equilibrium) and
+    // the move to (6, 6, 0); a new target mid-move at 6 s. At the new target
+    // the equilibrium there and the LTI and online designs are made on the
+    // stack; the LTV design tabulates the new move and the descriptor
+    // design works on its run-time sized pencil. The inverse model's march
+    // and every other sample allocate nothing.
+    for (mode, variant) in [(0, 0), (1, 0), (2, 0), (3, 0), (5, 0), (1, 1), (4, 2)] {
+        let c = s3_controller_from_inputs(mode, variant);
+        let (sites, worst, at_target) =
+            closed_loop_with_target(&c, 1001, 1, Some((600, [5.0, 4.5, 0.0])));
+        println!(
+            "inputs, controller {mode}, variant {variant}: {} allocations outside the first sample and the new target, {at_target} at the new target, |x_p - x_p_d| <= {worst:.4} m",
+            sites.len()
+        );
+        assert!(worst < 0.05, "controller {mode}: x_p off by {worst} m");
+        assert!(
+            sites.is_empty(),
+            "controller {mode}, variant {variant}: {} allocations, the first at\n{}",
+            sites.len(),
+            sites[0]
+        );
+        if mode == 2 || mode == 3 {
+            assert!(
+                at_target > 0,
+                "controller {mode}: the design at the target was not made"
+            );
+        } else {
+            assert_eq!(at_target, 0, "controller {mode}: the new target allocates");
+        }
+    }
 }

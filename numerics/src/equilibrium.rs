@@ -4,10 +4,12 @@
 //! `q(y, 0) + C^T lambda + B u = 0` (Eq. 1 at rest), `h(y) = z_d` (Eq. 10).
 //! The input found cancels the drives' droop under the static load.
 
-use nalgebra::{DMatrix, DVector, SVector};
-use num_dual::Dual64;
+use nalgebra::{SMatrix, SVector};
+use num_dual::DualSVec64;
 
-use crate::dual::jacobian_dyn;
+use crate::inverse::newton::{flat, flat_mut, flat_square_mut, NewtonMatrix, Square, Vector};
+use crate::inverse::output_jets::{eps, seed};
+use crate::linalg::cholesky::CholeskyFactor;
 use crate::model::{OutputModel, Scalar};
 
 /// A static equilibrium of the model.
@@ -38,35 +40,87 @@ impl std::fmt::Display for EquilibriumError {
 
 impl std::error::Error for EquilibriumError {}
 
-/// `[c(y); q(y, 0) + C^T lambda + B u; h(y) - z_d]` at `w = [y, lambda, u]`
-/// (whose size `NY + NC + NU` is a run-time one here).
+/// `[c(y); q(y, 0) + C^T lambda + B u; h(y) - z_d]` at `w = [y, lambda, u]`,
+/// in three parts.
 fn residual<M, T, const NY: usize, const NC: usize, const NU: usize>(
     model: &M,
-    w: &DVector<T>,
+    y: &SVector<T, NY>,
+    lambda: &SVector<T, NC>,
+    u: &SVector<T, NU>,
     z_d: &SVector<f64, NU>,
-) -> DVector<T>
+) -> (SVector<T, NC>, SVector<T, NY>, SVector<T, NU>)
 where
     M: OutputModel<NY, NC, NU>,
     T: Scalar,
 {
-    let y = SVector::<T, NY>::from_column_slice(w.rows(0, NY).as_slice());
-    let lambda = SVector::<T, NC>::from_column_slice(w.rows(NY, NC).as_slice());
-    let u = SVector::<T, NU>::from_column_slice(w.rows(NY + NC, NU).as_slice());
     let rest = SVector::<T, NY>::zeros();
-    let c = model.constraints(&y);
-    let force = model.forces(&y, &rest)
-        + model.constraint_jacobian(&y).transpose() * lambda
-        + model.input_matrix(&y) * u;
-    let z = model.outputs(&y) - z_d.map(nalgebra::convert::<f64, T>);
-    let mut r = DVector::zeros(NC + NY + NU);
-    r.rows_mut(0, NC).copy_from(&c);
-    r.rows_mut(NC, NY).copy_from(&force);
-    r.rows_mut(NC + NY, NU).copy_from(&z);
-    r
+    let c = model.constraints(y);
+    let force = model.forces(y, &rest)
+        + model.constraint_jacobian(y).transpose() * lambda
+        + model.input_matrix(y) * u;
+    let z = model.outputs(y) - z_d.map(nalgebra::convert::<f64, T>);
+    (c, force, z)
+}
+
+/// The residual stacked as `[c; force; h - z_d]` into the Newton solver's
+/// storage, and its largest entry.
+fn stacked<const NY: usize, const NC: usize, const NU: usize>(
+    r: &(SVector<f64, NC>, SVector<f64, NY>, SVector<f64, NU>),
+) -> (Vector<NY>, f64) {
+    let mut out: Vector<NY> = [[0.0; NY]; 2];
+    let o = flat_mut(&mut out);
+    o[..NC].copy_from_slice(r.0.as_slice());
+    o[NC..NC + NY].copy_from_slice(r.1.as_slice());
+    o[NC + NY..NC + NY + NU].copy_from_slice(r.2.as_slice());
+    let amax = o[..NC + NY + NU].iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    (out, amax)
+}
+
+/// Newton's matrix at `w = [y, lambda, u]`: the columns of `y` by one pass
+/// of vector dual numbers; `lambda` and `u` enter the force balance
+/// linearly, with the columns `C^T` and `B`.
+fn newton_matrix<M, const NY: usize, const NC: usize, const NU: usize>(
+    model: &M,
+    y: &SVector<f64, NY>,
+    lambda: &SVector<f64, NC>,
+    u: &SVector<f64, NU>,
+    z_d: &SVector<f64, NU>,
+) -> Option<NewtonMatrix<NY, NC, NU>>
+where
+    M: OutputModel<NY, NC, NU>,
+{
+    let n = NY + NC + NU;
+    let (c, force, z) = residual::<M, DualSVec64<NY>, NY, NC, NU>(
+        model,
+        &seed(y),
+        &lambda.map(DualSVec64::from_re),
+        &u.map(DualSVec64::from_re),
+        z_d,
+    );
+    let cj = model.constraint_jacobian(y);
+    let b = model.input_matrix(y);
+    let mut j: Square<NY> = [[[0.0; NY]; NY]; 4];
+    let a = flat_square_mut(&mut j);
+    let rows = c.iter().chain(force.iter()).chain(z.iter());
+    for (i, d) in rows.enumerate() {
+        a[i * n..i * n + NY].copy_from_slice(eps(d).as_slice());
+    }
+    for i in 0..NY {
+        let row = (NC + i) * n;
+        for k in 0..NC {
+            a[row + NY + k] = cj[(k, i)];
+        }
+        for k in 0..NU {
+            a[row + NY + NC + k] = b[(i, k)];
+        }
+    }
+    NewtonMatrix::new(j)
 }
 
 /// Newton's method from `y_guess` (multipliers and inputs start from the
-/// least-squares force balance at the guess).
+/// least-squares force balance at the guess). Every vector and matrix is
+/// on the stack: a controller can find the equilibrium at a new target
+/// inside a sample without allocating.
 pub fn static_equilibrium<M, const NY: usize, const NC: usize, const NU: usize>(
     model: &M,
     z_d: &SVector<f64, NU>,
@@ -75,41 +129,69 @@ pub fn static_equilibrium<M, const NY: usize, const NC: usize, const NU: usize>(
 where
     M: OutputModel<NY, NC, NU>,
 {
-    let (ny, nc, nu) = (NY, NC, NU);
-    let mut w = DVector::zeros(ny + nc + nu);
-    w.rows_mut(0, ny).copy_from(y_guess);
+    const {
+        assert!(
+            NC + NU <= NY,
+            "more constraints and outputs than coordinates"
+        )
+    };
+    let mut y = *y_guess;
+    let mut lambda = SVector::<f64, NC>::zeros();
+    let mut u = SVector::<f64, NU>::zeros();
     // Start the multipliers and inputs from the least-squares force balance
     // at the guess: at lambda = 0 the Jacobian is singular (the pose only
-    // enters the force balance through the tensions).
-    let mut g = DMatrix::zeros(ny, nc + nu);
-    g.view_mut((0, 0), (ny, nc))
-        .copy_from(&model.constraint_jacobian(y_guess).transpose());
-    g.view_mut((0, nc), (ny, nu))
-        .copy_from(&model.input_matrix(y_guess));
-    let q0 = -DVector::from_column_slice(model.forces(y_guess, &SVector::zeros()).as_slice());
-    if let Ok(lu) = g.svd(true, true).solve(&q0, 1e-12) {
-        w.rows_mut(ny, nc + nu).copy_from(&lu);
+    // enters the force balance through the tensions). The normal equations
+    // of G = [C^T B], padded with an identity block to order NY; the
+    // padding's unknowns come out zero. Only a start for Newton.
+    let cj = model.constraint_jacobian(y_guess);
+    let bm = model.input_matrix(y_guess);
+    let g = SMatrix::<f64, NY, NY>::from_fn(|i, k| {
+        if k < NC {
+            cj[(k, i)]
+        } else if k < NC + NU {
+            bm[(i, k - NC)]
+        } else {
+            0.0
+        }
+    });
+    let mut normal = g.tr_mul(&g);
+    for k in NC + NU..NY {
+        normal[(k, k)] = 1.0;
+    }
+    let q0 = -model.forces(y_guess, &SVector::zeros());
+    if let Some(ch) = CholeskyFactor::new(&normal) {
+        let x = ch.solve(&g.tr_mul(&q0));
+        if x.iter().all(|v| v.is_finite()) {
+            lambda = SVector::from_fn(|k, _| x[k]);
+            u = SVector::from_fn(|k, _| x[NC + k]);
+        }
     }
     let mut res = f64::INFINITY;
+    let n = NY + NC + NU;
     for _ in 0..50 {
-        let (r, jac): (DVector<f64>, DMatrix<f64>) =
-            jacobian_dyn(|w: &DVector<Dual64>| residual(model, w, z_d), &w);
-        res = r.amax();
+        let (r, amax) = stacked(&residual::<M, f64, NY, NC, NU>(model, &y, &lambda, &u, z_d));
+        res = amax;
         if !res.is_finite() {
             break;
         }
-        let Some(dw) = jac.lu().solve(&r) else {
+        let Some(jac) = newton_matrix(model, &y, &lambda, &u, z_d) else {
             break;
         };
-        w -= &dw;
-        if dw.amax() < 1e-13 * (1.0 + w.amax()) {
-            res = residual::<M, f64, NY, NC, NU>(model, &w, z_d).amax();
+        let mut dw: Vector<NY> = [[0.0; NY]; 2];
+        jac.solve(&r, &mut dw);
+        let d = &flat(&dw)[..n];
+        y -= SVector::<f64, NY>::from_column_slice(&d[..NY]);
+        lambda -= SVector::<f64, NC>::from_column_slice(&d[NY..NY + NC]);
+        u -= SVector::<f64, NU>::from_column_slice(&d[NY + NC..n]);
+        let dmax = d.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let wmax = y.amax().max(lambda.amax()).max(u.amax());
+        if !dmax.is_finite() {
+            break;
+        }
+        if dmax < 1e-13 * (1.0 + wmax) {
+            res = stacked(&residual::<M, f64, NY, NC, NU>(model, &y, &lambda, &u, z_d)).1;
             if res < 1e-8 {
-                return Ok(Equilibrium {
-                    y: SVector::from_column_slice(w.rows(0, ny).as_slice()),
-                    lambda: SVector::from_column_slice(w.rows(ny, nc).as_slice()),
-                    u: SVector::from_column_slice(w.rows(ny + nc, nu).as_slice()),
-                });
+                return Ok(Equilibrium { y, lambda, u });
             }
         }
     }

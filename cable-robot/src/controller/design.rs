@@ -30,7 +30,8 @@ fn diag<const N: usize>(w: &[f64]) -> SMatrix<f64, N, N> {
 }
 
 /// `(y_d, y'_d, u_d)` of a variant with `NY` coordinates and `NU` inputs.
-type Desired<const NY: usize, const NU: usize> = (SVector<f64, NY>, SVector<f64, NY>, SVector<f64, NU>);
+type Desired<const NY: usize, const NU: usize> =
+    (SVector<f64, NY>, SVector<f64, NY>, SVector<f64, NU>);
 
 /// Feedforward on the sample grid, in the design variant's coordinates.
 #[derive(Clone, Debug, PartialEq)]
@@ -273,7 +274,11 @@ where
             // pose; the design there shows at initialisation whether the
             // weights can work.
             let s = &cfg.start;
-            let rest = reach(&model, &[s.x_p, s.z_p, s.delta_p], "x_p_start, z_p_start, delta_p_start")?;
+            let rest = reach(
+                &model,
+                &[s.x_p, s.z_p, s.delta_p],
+                "x_p_start, z_p_start, delta_p_start",
+            )?;
             let live = Live {
                 settings,
                 duration: spec.duration,
@@ -300,7 +305,11 @@ where
         };
         let end = reach(&model, z_end, "x_p_d_end, z_p_d_end, delta_p_d_end")?;
         let ff = if moving {
-            reach(&model, &spec.z_start, "x_p_d_start, z_p_d_start, delta_p_d_start")?;
+            reach(
+                &model,
+                &spec.z_start,
+                "x_p_d_start, z_p_d_start, delta_p_d_start",
+            )?;
             let law = RestToRest::new(
                 model.prescribed(&spec.z_start),
                 model.prescribed(&spec.z_end),
@@ -342,8 +351,15 @@ where
                 let n = ((horizon - ff.t0) / cfg.ts).round().max(1.0) as usize + 1;
                 let traj: Vec<_> = (0..n).map(|k| *ff.at(ff.t0 + k as f64 * cfg.ts)).collect();
                 Gain::Table(
-                    maggi_ltv::<M, NY, NC, NU, N, NX, NT, NW>(&plan.model, &traj, ff.t0, cfg.ts, &q, &r)
-                        .map_err(riccati_error)?,
+                    maggi_ltv::<M, NY, NC, NU, N, NX, NT, NW>(
+                        &plan.model,
+                        &traj,
+                        ff.t0,
+                        cfg.ts,
+                        &q,
+                        &r,
+                    )
+                    .map_err(riccati_error)?,
                 )
             }
             (Mode::MaggiOnline, _) => {
@@ -364,14 +380,19 @@ where
 
     /// The gain of the mode for a reference resting in `eq` (for the
     /// online design, the design there from scratch).
-    fn gain_at_rest(&self, eq: &Equilibrium<NY, NC, NU>) -> Result<Gain<NY, N, NT, NU, NX>, LqrError> {
+    fn gain_at_rest(
+        &self,
+        eq: &Equilibrium<NY, NC, NU>,
+    ) -> Result<Gain<NY, N, NT, NU, NX>, LqrError> {
         let rest = SVector::<f64, NY>::zeros();
         let (model, q, r) = (&self.model, &self.q, &self.r);
         Ok(match self.mode {
             Mode::FeedforwardOnly | Mode::OdeMinimal => Gain::None,
-            Mode::MaggiLti | Mode::MaggiLtv => Gain::Constant(
-                maggi_lti::<M, NY, NC, NU, N, NX, NT, NW>(model, &eq.y, &rest, &eq.u, q, r)?,
-            ),
+            Mode::MaggiLti | Mode::MaggiLtv => {
+                Gain::Constant(maggi_lti::<M, NY, NC, NU, N, NX, NT, NW>(
+                    model, &eq.y, &rest, &eq.u, q, r,
+                )?)
+            }
             Mode::Descriptor => Gain::Constant(descriptor_lti(
                 model, &eq.y, &rest, &rest, &eq.lambda, &eq.u, q, r,
             )?),
@@ -396,8 +417,8 @@ where
         }
         let pose = [y[3], y[4], y[5]];
         let eq = reach(&self.model, &pose, "the estimated pose").map_err(|e| e.reason)?;
-        let marcher = InverseMarcher::from_equilibrium(&eq, t, &live.settings)
-            .map_err(|e| e.to_string())?;
+        let marcher =
+            InverseMarcher::from_equilibrium(&eq, t, &live.settings).map_err(|e| e.to_string())?;
         let gain = self
             .gain_at_rest(&eq)
             .map_err(|e| format!("the LQR design at the estimated pose failed: {e}"))?;
@@ -445,7 +466,11 @@ where
                     let z = self.model.outputs(&s.y);
                     let stop = static_equilibrium(&self.model, &z, &s.y)
                         .ok()
-                        .and_then(|eq| InverseMarcher::from_equilibrium(&eq, s.t, &settings).ok().map(|m| (eq, m)));
+                        .and_then(|eq| {
+                            InverseMarcher::from_equilibrium(&eq, s.t, &settings)
+                                .ok()
+                                .map(|m| (eq, m))
+                        });
                     let Some((eq, m)) = stop else {
                         march.marcher = before;
                         return Some(format!("the inverse model failed at t = {t} s ({e}); the desired state is held"));
@@ -517,13 +542,24 @@ where
         t: f64,
         target: &[f64; 3],
         z: &SVector<f64, NU>,
-    ) -> Result<(Move<NU>, Equilibrium<NY, NC, NU>, Option<Gain<NY, N, NT, NU, NX>>), String> {
+    ) -> Result<
+        (
+            Move<NU>,
+            Equilibrium<NY, NC, NU>,
+            Option<Gain<NY, N, NT, NU, NX>>,
+        ),
+        String,
+    > {
         let Feedforward::Live(live) = &self.ff else {
             unreachable!("only a live reference takes targets");
         };
         let march = live.march.as_ref().expect("a live reference has started");
-        let eq = reach(&self.model, target, "x_p_target, z_p_target, delta_p_target")
-            .map_err(|e| e.reason)?;
+        let eq = reach(
+            &self.model,
+            target,
+            "x_p_target, z_p_target, delta_p_target",
+        )
+        .map_err(|e| e.reason)?;
         let mv = march.mv.retarget(t, *z, live.duration);
         let gain = match self.mode {
             Mode::MaggiOnline | Mode::FeedforwardOnly | Mode::OdeMinimal => None,
@@ -549,8 +585,15 @@ where
                     traj.push((s.y, s.yd, s.u));
                 }
                 Some(Gain::Table(
-                    maggi_ltv::<M, NY, NC, NU, N, NX, NT, NW>(&self.model, &traj, t, live.settings.dt, &self.q, &self.r)
-                        .map_err(|e| format!("the LTV design along the move failed: {e}"))?,
+                    maggi_ltv::<M, NY, NC, NU, N, NX, NT, NW>(
+                        &self.model,
+                        &traj,
+                        t,
+                        live.settings.dt,
+                        &self.q,
+                        &self.r,
+                    )
+                    .map_err(|e| format!("the LTV design along the move failed: {e}"))?,
                 ))
             }
             Mode::MaggiLti | Mode::Descriptor => Some(
@@ -565,10 +608,9 @@ where
     fn moving(&self, t: f64, cfg_spec: &super::config::ReferenceSpec) -> bool {
         let eps = 1e-9;
         match &self.ff {
-            Feedforward::Live(live) => live
-                .march
-                .as_ref()
-                .is_some_and(|m| m.mv.duration() > 0.0 && t >= m.mv.t_start() - eps && t < m.mv.t_end() - eps),
+            Feedforward::Live(live) => live.march.as_ref().is_some_and(|m| {
+                m.mv.duration() > 0.0 && t >= m.mv.t_start() - eps && t < m.mv.t_end() - eps
+            }),
             Feedforward::Table(tab) => {
                 tab.samples.len() > 1
                     && t >= cfg_spec.t_start - eps
@@ -863,7 +905,12 @@ impl Design {
     /// Reference from the inputs: started at `t` from the estimate (full
     /// state in the design's frame) if it has not started yet. `Ok(true)`
     /// when it started now.
-    pub(crate) fn anchor(&mut self, cfg: &ControllerConfig, t: f64, y: &SVector<f64, 6>) -> Result<bool, String> {
+    pub(crate) fn anchor(
+        &mut self,
+        cfg: &ControllerConfig,
+        t: f64,
+        y: &SVector<f64, 6>,
+    ) -> Result<bool, String> {
         let started = each_plan!(self, p => p.anchor(t, y))?;
         if started {
             if let Design::Minimal(sync, fb) = self {
@@ -880,7 +927,12 @@ impl Design {
     }
 
     /// Reference from the inputs: the target at `t`.
-    pub(crate) fn request(&mut self, cfg: &ControllerConfig, t: f64, target: &[f64; 3]) -> TargetOutcome {
+    pub(crate) fn request(
+        &mut self,
+        cfg: &ControllerConfig,
+        t: f64,
+        target: &[f64; 3],
+    ) -> TargetOutcome {
         let outcome = each_plan!(self, p => p.request(t, target));
         if let (Design::Minimal(sync, fb), TargetOutcome::Started { .. }) = (&mut *self, &outcome) {
             match MinimalFeedback::new(cfg, &sync.end, target) {

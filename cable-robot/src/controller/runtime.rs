@@ -9,8 +9,8 @@
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
-use super::config::{err, ConfigError, ControllerConfig};
 use super::config::ReferenceSource;
+use super::config::{err, ConfigError, ControllerConfig};
 use super::design::{Design, DesignState, TargetOutcome};
 use crate::model::{consistent_state, idx, CableRobot, Variant};
 use crate::observer::readings::hanging_state;

@@ -62,6 +62,31 @@ pub fn s3_controller(mode: i32, variant: i32, from_readings: bool) -> Controller
     c
 }
 
+/// A controller for the S3 start with its reference from the inputs:
+/// moves of 10 s, the target `(6, 6, 0)` set before the first sample; the
+/// observer starts from the readings.
+pub fn s3_controller_from_inputs(mode: i32, variant: i32) -> Controller {
+    let c = Controller::new("controller");
+    for (name, v) in [
+        ("t_ref_duration", 10.0),
+        ("s_start", 4.0),
+        ("x_p_target", 6.0),
+        ("z_p_target", 6.0),
+        ("delta_p_target", 0.0),
+    ] {
+        assert_eq!(c.set_real(name, v), fmi2Status::fmi2OK, "{name}");
+    }
+    assert_eq!(c.set_integer("reference_source", 1), fmi2Status::fmi2OK);
+    assert_eq!(c.set_integer("controller", mode), fmi2Status::fmi2OK);
+    assert_eq!(c.set_integer("model_variant", variant), fmi2Status::fmi2OK);
+    assert_eq!(
+        c.initialise(0.0),
+        fmi2Status::fmi2OK,
+        "controller {mode}, variant {variant}"
+    );
+    c
+}
+
 /// The plant of the loop, at the S3 start, with seeded sensor noise.
 pub struct Plant {
     pub sim: Simulator<CableRobot, 6, 2, 3>,

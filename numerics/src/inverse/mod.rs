@@ -84,7 +84,7 @@
 
 pub mod bdf;
 pub mod marcher;
-mod newton;
+pub(crate) mod newton;
 pub mod output_jets;
 pub mod residual;
 pub mod solver;
