@@ -1,8 +1,9 @@
 """Runs the scenarios, prints their metrics as tables, writes the figures.
 
 The plant alone (sway excitation of S2), then the co-simulations of the
-paper's three experiments S1, S2, S3 (plant and controller FMU coupled with
-a 10 ms communication step, see `fmus.cosimulate`).
+paper's three experiments S1, S2, S3 and of S4, targets sent at run time
+(plant and controller FMU coupled with a 10 ms communication step, see
+`fmus.cosimulate`).
 """
 
 from __future__ import annotations
@@ -18,11 +19,13 @@ import plant_sway  # noqa: E402
 import s1_orientation  # noqa: E402
 import s2_sway  # noqa: E402
 import s3_tracking  # noqa: E402
+import s4_waypoints  # noqa: E402
 
 SCENARIOS = {
     "S1": ("S1 platform orientation (paper Fig. 3)", s1_orientation),
     "S2": ("S2 sway damping, DAE- against ODE-based LQR (paper Fig. 6)", s2_sway),
     "S3": ("S3 trajectory tracking, feedforward / LTI / LTV / online (paper Fig. 7)", s3_tracking),
+    "S4": ("S4 waypoints from the inputs at run time, LTI / LTV / online", s4_waypoints),
 }
 
 
