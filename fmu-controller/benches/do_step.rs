@@ -57,6 +57,43 @@ fn recorded_readings_with_target(
     out
 }
 
+/// Measures one sample after another from `first` on (readings set, step,
+/// outputs read), rolling `fmu` back to `start` (its state before sample
+/// `first`) when the recorded readings are used up.
+fn bench_samples(
+    group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    label: &str,
+    fmu: &Controller,
+    readings: &[[f64; 8]],
+    first: usize,
+) {
+    let start = fmu.get_state();
+    let inputs = reading_vrs(fmu);
+    let outputs = fmu.vrs(Kind::Real, Causality::Output);
+    let mut values = vec![0.0; outputs.len()];
+    let mut k = first;
+    group.bench_function(label, |b| {
+        b.iter_custom(|iters| {
+            let mut total = Duration::ZERO;
+            for _ in 0..iters {
+                if k == readings.len() {
+                    assert_eq!(fmu.set_state(&start), fmi2Status::fmi2OK);
+                    k = first;
+                }
+                let t0 = Instant::now();
+                fmu.set_reals(&inputs, &readings[k]);
+                let st = fmu.do_step(k as f64 * 0.01, 0.01);
+                fmu.get_reals(&outputs, &mut values);
+                total += t0.elapsed();
+                assert_eq!(st, fmi2Status::fmi2OK);
+                k += 1;
+            }
+            total
+        })
+    });
+    fmu.free_state(start);
+}
+
 fn do_step(c: &mut Criterion) {
     let mut group =
         c.benchmark_group("controller fmi2DoStep (S3 move, set 8 readings, step, get outputs)");
@@ -74,31 +111,7 @@ fn do_step(c: &mut Criterion) {
         let readings = recorded_readings(&recorder);
         drop(recorder);
         let fmu = s3_controller(mode, variant, false);
-        let start = fmu.get_state();
-        let inputs = reading_vrs(&fmu);
-        let outputs = fmu.vrs(Kind::Real, Causality::Output);
-        let mut values = vec![0.0; outputs.len()];
-        let mut k = 0usize;
-        group.bench_function(label, |b| {
-            b.iter_custom(|iters| {
-                let mut total = Duration::ZERO;
-                for _ in 0..iters {
-                    if k == SAMPLES {
-                        assert_eq!(fmu.set_state(&start), fmi2Status::fmi2OK);
-                        k = 0;
-                    }
-                    let t0 = Instant::now();
-                    fmu.set_reals(&inputs, &readings[k]);
-                    let st = fmu.do_step(k as f64 * 0.01, 0.01);
-                    fmu.get_reals(&outputs, &mut values);
-                    total += t0.elapsed();
-                    assert_eq!(st, fmi2Status::fmi2OK);
-                    k += 1;
-                }
-                total
-            })
-        });
-        fmu.free_state(start);
+        bench_samples(&mut group, label, &fmu, &readings, 0);
     }
     group.finish();
 }
@@ -116,34 +129,10 @@ fn marching(c: &mut Criterion) {
     ] {
         let readings = recorded_readings(&s3_controller_from_inputs(mode, 0));
         let fmu = s3_controller_from_inputs(mode, 0);
-        let inputs = reading_vrs(&fmu);
-        let outputs = fmu.vrs(Kind::Real, Causality::Output);
-        let mut values = vec![0.0; outputs.len()];
         // The first sample starts the reference and the move: not measured here.
-        fmu.set_reals(&inputs, &readings[0]);
+        fmu.set_reals(&reading_vrs(&fmu), &readings[0]);
         assert_eq!(fmu.do_step(0.0, 0.01), fmi2Status::fmi2OK);
-        let start = fmu.get_state();
-        let mut k = 1usize;
-        group.bench_function(label, |b| {
-            b.iter_custom(|iters| {
-                let mut total = Duration::ZERO;
-                for _ in 0..iters {
-                    if k == SAMPLES {
-                        assert_eq!(fmu.set_state(&start), fmi2Status::fmi2OK);
-                        k = 1;
-                    }
-                    let t0 = Instant::now();
-                    fmu.set_reals(&inputs, &readings[k]);
-                    let st = fmu.do_step(k as f64 * 0.01, 0.01);
-                    fmu.get_reals(&outputs, &mut values);
-                    total += t0.elapsed();
-                    assert_eq!(st, fmi2Status::fmi2OK);
-                    k += 1;
-                }
-                total
-            })
-        });
-        fmu.free_state(start);
+        bench_samples(&mut group, label, &fmu, &readings, 1);
     }
     group.finish();
 }
