@@ -358,16 +358,15 @@ fn reference_events(t: f64, r: &SampleReport, log: &Logger) {
                 "fmi2DoStep: target (x_p_target, z_p_target, delta_p_target) refused at t = {t:.3} s: {why}; the current target is kept"
             ),
         ),
-        Some(TargetOutcome::Started { design_seconds }) => {
-            if log.shown(Status::Ok, LOG_DESIGN) {
-                log.info(
-                    LOG_DESIGN,
-                    format!(
-                        "fmi2DoStep: a move to the new target starts at t = {t:.3} s (designed in {:.3} ms)",
-                        design_seconds * 1e3
-                    ),
-                );
-            }
+        // Nobody listening: build no message (no allocation in the sample).
+        Some(TargetOutcome::Started { design_seconds }) if log.shown(Status::Ok, LOG_DESIGN) => {
+            log.info(
+                LOG_DESIGN,
+                format!(
+                    "fmi2DoStep: a move to the new target starts at t = {t:.3} s (designed in {:.3} ms)",
+                    design_seconds * 1e3
+                ),
+            );
         }
         _ => {}
     }
