@@ -11,26 +11,32 @@ use mbs_numerics::inverse::{solve_inverse, InverseError, InverseSettings, Invers
 use mbs_numerics::model::OutputModel;
 use mbs_numerics::reference::{OutputTrajectory, RestToRest};
 use mbs_numerics::simulate::{SimSettings, Simulator};
-use nalgebra::DVector;
-use num_dual::Dual64;
+use nalgebra::{SVector, Vector2, Vector3, Vector4, Vector5};
+use num_dual::DualSVec64;
 
 /// Constraints on position and velocity level, outputs on both levels,
 /// and Eq. 1 with the tabulated multipliers and inputs, at every grid point.
-fn check_consistency<M: OutputModel>(model: &M, table: &InverseTable, r: &RestToRest) {
+fn check_consistency<M, const NY: usize, const NC: usize, const NU: usize>(
+    model: &M,
+    table: &InverseTable<NY, NC, NU>,
+    r: &RestToRest<NU>,
+) where
+    M: OutputModel<NY, NC, NU>,
+{
     for k in 0..table.len() {
         let (y, yd, ydd) = (&table.y[k], &table.yd[k], &table.ydd[k]);
         let t = table.time(k);
         let jet = r.jet(t);
         let cj = model.constraint_jacobian(y);
         assert!(model.constraints(y).amax() < 1e-9, "c at {t}");
-        assert!((&cj * yd).amax() < 1e-9, "C y' at {t}");
-        assert!((model.outputs(y) - &jet.d[0]).amax() < 1e-9, "h at {t}");
-        let (_, hj) = jacobian(|x: &DVector<Dual64>| model.outputs(x), y);
-        assert!((hj * yd - &jet.d[1]).amax() < 1e-9, "H y' at {t}");
+        assert!((cj * yd).amax() < 1e-9, "C y' at {t}");
+        assert!((model.outputs(y) - jet.d[0]).amax() < 1e-9, "h at {t}");
+        let (_, hj) = jacobian(|x: &SVector<DualSVec64<NY>, NY>| model.outputs(x), y);
+        assert!((hj * yd - jet.d[1]).amax() < 1e-9, "H y' at {t}");
         let res = model.mass_matrix(y) * ydd
             - model.forces(y, yd)
-            - cj.transpose() * &table.lambda[k]
-            - model.input_matrix(y) * &table.u[k];
+            - cj.transpose() * table.lambda[k]
+            - model.input_matrix(y) * table.u[k];
         assert!(res.amax() < 1e-5, "Eq. 1 at {t}: {}", res.amax());
         assert!(table.lambda[k].min() > 0.0, "cables stay taut at {t}");
     }
@@ -38,18 +44,25 @@ fn check_consistency<M: OutputModel>(model: &M, table: &InverseTable, r: &RestTo
 
 /// Largest output error of the model driven open loop by the table's input
 /// held over each grid step.
-fn open_loop_error<M: OutputModel + Clone>(model: &M, table: &InverseTable, r: &RestToRest) -> f64 {
+fn open_loop_error<M, const NY: usize, const NC: usize, const NU: usize>(
+    model: &M,
+    table: &InverseTable<NY, NC, NU>,
+    r: &RestToRest<NU>,
+) -> f64
+where
+    M: OutputModel<NY, NC, NU> + Clone,
+{
     let mut sim = Simulator::new(
         model.clone(),
         SimSettings::default(),
         table.t0,
-        table.y[0].clone(),
-        table.yd[0].clone(),
+        table.y[0],
+        table.yd[0],
     );
     let mut worst: f64 = 0.0;
     for k in 0..table.len() - 1 {
         sim.advance(&table.u[k], table.dt).unwrap();
-        let z = r.jet(table.time(k + 1)).d[0].clone();
+        let z = r.jet(table.time(k + 1)).d[0];
         worst = worst.max((model.outputs(&sim.y) - z).amax());
     }
     worst
@@ -57,7 +70,10 @@ fn open_loop_error<M: OutputModel + Clone>(model: &M, table: &InverseTable, r: &
 
 /// Holding `u_d(t_k)` over `[t_k, t_k + dt)` delays the input by `dt / 2` on
 /// average, so the outputs lag by about `dt / 2` times their speed.
-fn hold_lag(table: &InverseTable, r: &RestToRest) -> f64 {
+fn hold_lag<const NY: usize, const NC: usize, const NU: usize>(
+    table: &InverseTable<NY, NC, NU>,
+    r: &RestToRest<NU>,
+) -> f64 {
     let v = (0..table.len())
         .map(|k| r.jet(table.time(k)).d[1].amax())
         .fold(0.0, f64::max);
@@ -70,26 +86,22 @@ fn constant_reference_gives_the_static_equilibrium_and_its_holding_input() {
     let model = CableRobot::new(p);
     let (guess, _) = consistent_state(&model, &StartPose::default()).unwrap();
     // A tilted platform, so that both tensions and both winch inputs differ.
-    let z = DVector::from_vec(vec![16.0, 5.53, 3f64.to_radians()]);
-    let r = RestToRest::constant(z.clone());
+    let z = Vector3::new(16.0, 5.53, 3f64.to_radians());
+    let r = RestToRest::constant(z);
     let table = solve_inverse(&model, &r, &guess, 0.0, 2.0, &InverseSettings::default()).unwrap();
     let eq = static_equilibrium(&model, &z, &guess).unwrap();
     assert_eq!(table.len(), 201);
     for k in 0..table.len() {
-        assert!(
-            (&table.y[k] - &eq.y).amax() < 1e-10,
-            "y at {}",
-            table.time(k)
-        );
+        assert!((table.y[k] - eq.y).amax() < 1e-10, "y at {}", table.time(k));
         assert!(table.yd[k].amax() < 1e-10);
         assert!(table.ydd[k].amax() < 1e-8);
-        assert!((&table.lambda[k] - &eq.lambda).amax() < 1e-8);
+        assert!((table.lambda[k] - eq.lambda).amax() < 1e-8);
         // 1e-16 m of position round-off is 1e-11 m/s of input through the
         // difference formula.
         assert!(
-            (&table.u[k] - &eq.u).amax() < 1e-9,
+            (table.u[k] - eq.u).amax() < 1e-9,
             "{}",
-            (&table.u[k] - &eq.u).amax()
+            (table.u[k] - eq.u).amax()
         );
         // The holding input cancels the droop of each loaded winch.
         for i in 0..2 {
@@ -103,8 +115,8 @@ fn constant_reference_gives_the_static_equilibrium_and_its_holding_input() {
 fn fixed_trolley_orientation_reference_of_s1() {
     // scenarios.md, S1: x_p,d = 15.98424, l1,d = 5.30711, l2,d = 5.39426.
     let model = FixedTrolley::new(CableRobotParams::default(), 16.0);
-    let guess = DVector::from_vec(vec![5.35, 5.35, 16.0, 5.53, 0.0]);
-    let r = RestToRest::constant(DVector::from_vec(vec![5.53, 5f64.to_radians()]));
+    let guess = Vector5::new(5.35, 5.35, 16.0, 5.53, 0.0);
+    let r = RestToRest::constant(Vector2::new(5.53, 5f64.to_radians()));
     let table = solve_inverse(&model, &r, &guess, 0.0, 1.0, &InverseSettings::default()).unwrap();
     let y = &table.y[100];
     assert!((y[2] - 15.98424).abs() < 5e-6, "x_p = {}", y[2]);
@@ -115,11 +127,11 @@ fn fixed_trolley_orientation_reference_of_s1() {
 #[test]
 fn fixed_trolley_rest_to_rest_move() {
     let model = FixedTrolley::new(CableRobotParams::default(), 16.0);
-    let guess = DVector::from_vec(vec![5.35, 5.35, 16.0, 5.53, 0.0]);
+    let guess = Vector5::new(5.35, 5.35, 16.0, 5.53, 0.0);
     // Lift the platform by 0.4 m and tilt it by 3 degrees in 4 s.
     let r = RestToRest::new(
-        DVector::from_vec(vec![5.53, 0.0]),
-        DVector::from_vec(vec![5.13, 3f64.to_radians()]),
+        Vector2::new(5.53, 0.0),
+        Vector2::new(5.13, 3f64.to_radians()),
         0.5,
         4.0,
     );
@@ -164,20 +176,15 @@ fn fixed_trolley_rest_to_rest_move() {
 fn synchronous_cables_rest_to_rest_move() {
     let p = CableRobotParams::default();
     let model = SynchronousCables::new(p);
-    let guess = DVector::from_vec(vec![16.0, 5.35, 16.0, 5.53]);
+    let guess = Vector4::new(16.0, 5.35, 16.0, 5.53);
     // One metre sideways and 0.3 m up in 5 s.
-    let r = RestToRest::new(
-        DVector::from_vec(vec![16.0, 5.53]),
-        DVector::from_vec(vec![17.0, 5.23]),
-        0.0,
-        5.0,
-    );
+    let r = RestToRest::new(Vector2::new(16.0, 5.53), Vector2::new(17.0, 5.23), 0.0, 5.0);
     let table = solve_inverse(&model, &r, &guess, 0.0, 7.0, &InverseSettings::default()).unwrap();
     check_consistency(&model, &table, &r);
     let eq_end = static_equilibrium(&model, &r.zf, &guess).unwrap();
     let last = table.len() - 1;
-    assert!((&table.y[last] - &eq_end.y).amax() < 1e-9);
-    assert!((&table.u[last] - &eq_end.u).amax() < 1e-9);
+    assert!((table.y[last] - eq_end.y).amax() < 1e-9);
+    assert!((table.u[last] - eq_end.u).amax() < 1e-9);
     // The trolley leads the platform while it accelerates.
     let k = 100; // t = 1 s, accelerating towards +x
     assert!(r.jet(1.0).d[2][0] > 0.0 && table.y[k][0] > table.y[k][2]);
@@ -188,20 +195,18 @@ fn synchronous_cables_rest_to_rest_move() {
 }
 
 #[test]
-fn mismatched_reference_and_unreachable_start_are_refused() {
+fn settings_that_cannot_work_are_refused() {
+    // A reference with another number of outputs than the model's inputs
+    // is a type error now (`RestToRest<2>` is no `OutputTrajectory<3>`),
+    // no longer a run-time refusal.
     let model = CableRobot::new(CableRobotParams::default());
     let (guess, _) = consistent_state(&model, &StartPose::default()).unwrap();
-    let two = RestToRest::constant(DVector::from_vec(vec![16.0, 5.53]));
     let s = InverseSettings::default();
-    assert!(matches!(
-        solve_inverse(&model, &two, &guess, 0.0, 1.0, &s),
-        Err(InverseError::NotSquare { .. })
-    ));
     let bad = InverseSettings { order: 7, ..s };
     assert!(matches!(
         solve_inverse(
             &model,
-            &RestToRest::constant(DVector::from_vec(vec![16.0, 5.53, 0.0])),
+            &RestToRest::constant(Vector3::new(16.0, 5.53, 0.0)),
             &guess,
             0.0,
             1.0,
@@ -216,8 +221,8 @@ fn a_reference_already_moving_at_t0_starts_from_its_rest_before() {
     let model = CableRobot::new(CableRobotParams::default());
     let (guess, _) = consistent_state(&model, &StartPose::default()).unwrap();
     let r = RestToRest::new(
-        DVector::from_vec(vec![16.0, 5.53, 0.0]),
-        DVector::from_vec(vec![16.5, 5.53, 0.0]),
+        Vector3::new(16.0, 5.53, 0.0),
+        Vector3::new(16.5, 5.53, 0.0),
         0.0,
         3.0,
     );
@@ -227,7 +232,7 @@ fn a_reference_already_moving_at_t0_starts_from_its_rest_before() {
     assert_eq!(late.len(), 301);
     assert!((late.t0 - 1.0).abs() < 1e-15);
     for k in 0..late.len() {
-        assert!((&late.y[k] - &whole.y[k + 100]).amax() < 1e-12);
-        assert!((&late.u[k] - &whole.u[k + 100]).amax() < 1e-9);
+        assert!((late.y[k] - whole.y[k + 100]).amax() < 1e-12);
+        assert!((late.u[k] - whole.u[k + 100]).amax() < 1e-9);
     }
 }

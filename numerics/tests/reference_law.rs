@@ -1,7 +1,7 @@
 //! The degree-9 rest-to-rest law of scenario S3 and its time derivatives.
 
 use mbs_numerics::reference::{sigma, OutputTrajectory, RestToRest};
-use nalgebra::DVector;
+use nalgebra::{Vector2, Vector3};
 
 /// `d^k/dtau^k` of `sum c_p tau^p`, written out independently of the library.
 fn poly_derivative(coeffs: &[f64], k: usize, tau: f64) -> f64 {
@@ -69,10 +69,10 @@ fn law_is_monotone() {
     }
 }
 
-fn s3() -> RestToRest {
+fn s3() -> RestToRest<3> {
     RestToRest::new(
-        DVector::from_vec(vec![4.0, 4.0, 0.0]),
-        DVector::from_vec(vec![6.0, 6.0, 0.0]),
+        Vector3::new(4.0, 4.0, 0.0),
+        Vector3::new(6.0, 6.0, 0.0),
         1.0,
         10.0,
     )
@@ -87,8 +87,8 @@ fn time_derivatives_agree_with_finite_differences() {
         let jp = r.jet(t + eps);
         let jm = r.jet(t - eps);
         for k in 0..4 {
-            let fd = (&jp.d[k] - &jm.d[k]) / (2.0 * eps);
-            let err = (&fd - &j.d[k + 1]).amax();
+            let fd = (jp.d[k] - jm.d[k]) / (2.0 * eps);
+            let err = (fd - j.d[k + 1]).amax();
             // Central differences: error ~ eps^2 |z^(k+3)| / 6.
             assert!(
                 err < 1e-6 * (1.0 + j.d[k + 1].amax()),
@@ -113,20 +113,20 @@ fn held_before_and_after_the_move() {
     assert_eq!(r.rest_until(), 1.0);
     // Midway the platform is halfway along the straight line.
     let mid = r.jet(6.0);
-    assert!((&mid.d[0] - DVector::from_vec(vec![5.0, 5.0, 0.0])).amax() < 1e-12);
+    assert!((mid.d[0] - Vector3::new(5.0, 5.0, 0.0)).amax() < 1e-12);
 }
 
 #[test]
 fn zero_duration_is_a_constant_at_the_end_value() {
-    let z0 = DVector::from_vec(vec![1.0, 2.0]);
-    let zf = DVector::from_vec(vec![3.0, -1.0]);
-    let r = RestToRest::new(z0, zf.clone(), 2.0, 0.0);
+    let z0 = Vector2::new(1.0, 2.0);
+    let zf = Vector2::new(3.0, -1.0);
+    let r = RestToRest::new(z0, zf, 2.0, 0.0);
     for &t in &[-1.0, 0.0, 2.0, 50.0] {
         let j = r.jet(t);
         assert_eq!(j.d[0], zf);
         assert!((1..=4).all(|k| j.d[k].amax() == 0.0));
     }
-    let c = RestToRest::constant(zf.clone());
+    let c = RestToRest::constant(zf);
     assert_eq!(c.jet(3.0).d[0], zf);
     assert!(c.rest_until().is_infinite());
 }
