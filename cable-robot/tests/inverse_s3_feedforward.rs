@@ -70,18 +70,10 @@ fn table_covers_the_grid_and_starts_and_ends_in_equilibrium() {
             .step_by(100)
             .take(if k0 == 0 { 1 } else { 11 })
         {
-            assert!(
-                (table.y[k] - eq.y).amax() < 1e-9,
-                "y at {}",
-                table.time(k)
-            );
+            assert!((table.y[k] - eq.y).amax() < 1e-9, "y at {}", table.time(k));
             assert!(table.yd[k].amax() < 1e-9, "y' at {}", table.time(k));
             assert!((table.lambda[k] - eq.lambda).amax() < 1e-7);
-            assert!(
-                (table.u[k] - eq.u).amax() < 1e-9,
-                "u at {}",
-                table.time(k)
-            );
+            assert!((table.u[k] - eq.u).amax() < 1e-9, "u at {}", table.time(k));
         }
     }
     // Lookup by time: zero-order hold on the grid.
@@ -89,7 +81,10 @@ fn table_covers_the_grid_and_starts_and_ends_in_equilibrium() {
     assert_eq!(s.y, table.y[500]);
     assert_eq!(table.sample(5.01).u, table.u[501]);
     assert_eq!(table.sample(99.0).u, table.u[2000]);
-    assert_eq!(table.state::<12>(500).fixed_rows::<6>(6).into_owned(), table.yd[500]);
+    assert_eq!(
+        table.state::<12>(500).fixed_rows::<6>(6).into_owned(),
+        table.yd[500]
+    );
 }
 
 #[test]
@@ -237,13 +232,7 @@ fn exact_model_driven_open_loop_follows_the_line() {
     let table = s3_table(&InverseSettings::default());
     let model = CableRobot::new(CableRobotParams::default());
     // The consistent start state is the table's first point, at rest.
-    let mut sim = Simulator::new(
-        model,
-        SimSettings::default(),
-        0.0,
-        table.y[0],
-        table.yd[0],
-    );
+    let mut sim = Simulator::new(model, SimSettings::default(), 0.0, table.y[0], table.yd[0]);
     let reference = s3_reference();
     let (mut worst, mut worst_t, mut tilt): (f64, f64, f64) = (0.0, 0.0, 0.0);
     for k in 0..table.len() - 1 {

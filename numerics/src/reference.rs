@@ -251,7 +251,12 @@ impl<const NU: usize> Move<NU> {
     ///
     /// # Panics
     /// If the duration is negative or not finite.
-    pub fn new(start: &OutputJet<NU>, t_start: f64, target: SVector<f64, NU>, duration: f64) -> Self {
+    pub fn new(
+        start: &OutputJet<NU>,
+        t_start: f64,
+        target: SVector<f64, NU>,
+        duration: f64,
+    ) -> Self {
         assert!(
             duration.is_finite() && duration >= 0.0,
             "the duration must be finite and >= 0, got {duration}"
@@ -266,7 +271,12 @@ impl<const NU: usize> Move<NU> {
 
     /// The move from rest at `z0` to rest at `zf`: the law of [`RestToRest`]
     /// (equal to it to the last bit).
-    pub fn rest_to_rest(z0: SVector<f64, NU>, zf: SVector<f64, NU>, t_start: f64, duration: f64) -> Self {
+    pub fn rest_to_rest(
+        z0: SVector<f64, NU>,
+        zf: SVector<f64, NU>,
+        t_start: f64,
+        duration: f64,
+    ) -> Self {
         Self::new(&OutputJet::at_rest(z0), t_start, zf, duration)
     }
 

@@ -74,7 +74,9 @@ impl<const NY: usize, const NC: usize, const NU: usize> History<NY, NC, NU> {
 }
 
 /// The residual as one vector, rows `[c; h - z_d; Eq. 1]`.
-fn stack<const NY: usize, const NC: usize, const NU: usize>(r: &Residual<f64, NY, NC, NU>) -> Vector<NY> {
+fn stack<const NY: usize, const NC: usize, const NU: usize>(
+    r: &Residual<f64, NY, NC, NU>,
+) -> Vector<NY> {
     let mut out = [[0.0; NY]; 2];
     let o = flat_mut(&mut out);
     o[..NC].copy_from_slice(r.constraints.as_slice());
@@ -149,10 +151,17 @@ impl<const NY: usize, const NC: usize, const NU: usize> InverseMarcher<NY, NC, N
         t: f64,
         settings: &InverseSettings,
     ) -> Result<Self, InverseError> {
-        const { assert!(NC + NU <= NY, "more constraints and outputs than coordinates") };
+        const {
+            assert!(
+                NC + NU <= NY,
+                "more constraints and outputs than coordinates"
+            )
+        };
         settings.check()?;
         if !t.is_finite() {
-            return Err(InverseError::Settings(format!("the start time must be finite, got {t}")));
+            return Err(InverseError::Settings(format!(
+                "the start time must be finite, got {t}"
+            )));
         }
         let s = *settings;
         let w = Unknowns {
@@ -210,7 +219,11 @@ impl<const NY: usize, const NC: usize, const NU: usize> InverseMarcher<NY, NC, N
     ///
     /// After an error the marcher is left within the step and must not be
     /// stepped further; keep a copy to retry from.
-    pub fn step<M, R>(&mut self, model: &M, reference: &R) -> Result<InverseSample<NY, NC, NU>, InverseError>
+    pub fn step<M, R>(
+        &mut self,
+        model: &M,
+        reference: &R,
+    ) -> Result<InverseSample<NY, NC, NU>, InverseError>
     where
         M: OutputModel<NY, NC, NU>,
         R: OutputTrajectory<NU> + ?Sized,
@@ -255,7 +268,7 @@ impl<const NY: usize, const NC: usize, const NU: usize> InverseMarcher<NY, NC, N
         self.history.push(w, k.v);
         self.w = w;
         self.n = n;
-        if n % self.settings.substeps == 0 {
+        if n.is_multiple_of(self.settings.substeps) {
             self.sample = InverseSample {
                 t,
                 y: w.y,
@@ -271,7 +284,13 @@ impl<const NY: usize, const NC: usize, const NU: usize> InverseMarcher<NY, NC, N
     /// Newton's matrix at `w`: the columns of `y` by one pass of vector
     /// dual numbers; `lambda` and `u` enter Eq. 1 linearly, with the
     /// columns `-C^T` and `-B`.
-    fn newton_matrix<M>(&mut self, model: &M, data: &StepData<NY, NU>, w: &Unknowns<NY, NC, NU>, t: f64) -> Result<NewtonMatrix<NY, NC, NU>, InverseError>
+    fn newton_matrix<M>(
+        &mut self,
+        model: &M,
+        data: &StepData<NY, NU>,
+        w: &Unknowns<NY, NC, NU>,
+        t: f64,
+    ) -> Result<NewtonMatrix<NY, NC, NU>, InverseError>
     where
         M: OutputModel<NY, NC, NU>,
     {
@@ -315,7 +334,13 @@ impl<const NY: usize, const NC: usize, const NU: usize> InverseMarcher<NY, NC, N
     /// to step (the step size is constant and the trajectory smooth) and
     /// recomputed, exactly by dual numbers, when the iteration contracts
     /// slowly.
-    fn newton_solve<M>(&mut self, model: &M, data: &StepData<NY, NU>, w: &mut Unknowns<NY, NC, NU>, t: f64) -> Result<(), InverseError>
+    fn newton_solve<M>(
+        &mut self,
+        model: &M,
+        data: &StepData<NY, NU>,
+        w: &mut Unknowns<NY, NC, NU>,
+        t: f64,
+    ) -> Result<(), InverseError>
     where
         M: OutputModel<NY, NC, NU>,
     {

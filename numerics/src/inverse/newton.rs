@@ -53,14 +53,21 @@ impl<const NY: usize, const NC: usize, const NU: usize> NewtonMatrix<NY, NC, NU>
     /// Equilibrate, factorise and invert the `N x N` matrix `j` (row-major,
     /// leading dimension `N`); `None` if it is singular or not finite.
     pub(crate) fn new(mut j: Square<NY>) -> Option<Self> {
-        const { assert!(NC + NU <= NY, "more constraints and outputs than coordinates") };
+        const {
+            assert!(
+                NC + NU <= NY,
+                "more constraints and outputs than coordinates"
+            )
+        };
         let n = Self::N;
         let mut row: Vector<NY> = [[1.0; NY]; 2];
         let mut col: Vector<NY> = [[1.0; NY]; 2];
         let a = &mut flat_square_mut(&mut j)[..n * n];
         let (rs, cs) = (flat_mut(&mut row), flat_mut(&mut col));
         for i in 0..n {
-            let s = a[i * n..(i + 1) * n].iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            let s = a[i * n..(i + 1) * n]
+                .iter()
+                .fold(0.0f64, |m, x| m.max(x.abs()));
             if s > 0.0 {
                 rs[i] = 1.0 / s;
                 a[i * n..(i + 1) * n].iter_mut().for_each(|x| *x *= rs[i]);

@@ -75,13 +75,8 @@ impl<const N: usize> JetScalar for DualSVec64<N> {
     {
         // eps1 carries the Newton directions, eps2 the coordinate direction j.
         let x = SVector::<HyperDualSVec64<N, NY>, NY>::from_fn(|i, _| {
-            HyperDualSVec64::new(
-                y[i].re,
-                y[i].eps,
-                Derivative::none(),
-                Derivative::none(),
-            )
-            .derivative2(i)
+            HyperDualSVec64::new(y[i].re, y[i].eps, Derivative::none(), Derivative::none())
+                .derivative2(i)
         });
         let z = model.outputs(&x);
         SMatrix::from_fn(|k, j| {

@@ -68,7 +68,11 @@ pub struct Residual<T, const NY: usize, const NC: usize, const NU: usize> {
 /// `S = (G G^T)^{-1}` in the leading `ng x ng` block of `s` (the rest is
 /// left alone) for `G` in the leading `ng` rows of `g`; `false` if `G` is
 /// rank deficient.
-fn gram_inverse<T: JetScalar, const NY: usize>(g: &SMatrix<T, NY, NY>, ng: usize, s: &mut SMatrix<T, NY, NY>) -> bool {
+fn gram_inverse<T: JetScalar, const NY: usize>(
+    g: &SMatrix<T, NY, NY>,
+    ng: usize,
+    s: &mut SMatrix<T, NY, NY>,
+) -> bool {
     // G G^T = L D L^T (L unit lower triangular; no square roots on the
     // sequential path of the pivots), the Gram matrix formed entry by
     // entry. The strict lower triangle of `s` takes L, its diagonal 1/D.
@@ -111,7 +115,11 @@ fn gram_inverse<T: JetScalar, const NY: usize>(g: &SMatrix<T, NY, NY>, ng: usize
     for i in 0..ng {
         for j in 0..=i {
             // (L^{-1})_{ii} = 1.
-            let mut e = if i == j { s[(i, i)] } else { s[(i, i)] * s[(i, j)] };
+            let mut e = if i == j {
+                s[(i, i)]
+            } else {
+                s[(i, i)] * s[(i, j)]
+            };
             for k in i + 1..ng {
                 e += s[(k, i)] * s[(k, k)] * s[(k, j)];
             }
@@ -174,7 +182,12 @@ where
     M: OutputModel<NY, NC, NU>,
     T: JetScalar,
 {
-    const { assert!(NC + NU <= NY, "more constraints and outputs than coordinates") };
+    const {
+        assert!(
+            NC + NU <= NY,
+            "more constraints and outputs than coordinates"
+        )
+    };
     let ng = NC + NU;
     let inv_h: T = cst(1.0 / d.h);
     let alpha0: T = cst(d.alpha0);

@@ -65,7 +65,10 @@ impl std::fmt::Display for InverseError {
             ),
             InverseError::Equilibrium(e) => write!(f, "inverse model start: {e}"),
             InverseError::Singular { t } => {
-                write!(f, "the inverse model's Newton matrix is singular at t = {t} s")
+                write!(
+                    f,
+                    "the inverse model's Newton matrix is singular at t = {t} s"
+                )
             }
             InverseError::NotConverged { t, correction } => write!(
                 f,
