@@ -271,7 +271,7 @@ impl<const NY: usize, const NC: usize, const NU: usize> InverseMarcher<NY, NC, N
         self.history.push(w, k.v);
         self.w = w;
         self.n = n;
-        if n % self.settings.substeps == 0 {
+        if n.is_multiple_of(self.settings.substeps) {
             self.sample = InverseSample {
                 t,
                 y: w.y,
