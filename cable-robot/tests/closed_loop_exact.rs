@@ -184,6 +184,34 @@ fn s2_run(ode: bool) -> (f64, f64, f64) {
     (sway, e_u, e_phi)
 }
 
+/// The descriptor LQR and the LQR on the Maggi/QR projection solve the same
+/// problem on the constraint manifold: their gains agree to round-off, at
+/// S1's reference and around it, from guesses that land on the same
+/// equilibrium in different last bits (where an inaccurate basis of the
+/// finite deflating subspace once showed as 4e-6).
+#[test]
+fn descriptor_and_maggi_gains_agree_around_s1() {
+    let m = FixedTrolley::new(CableRobotParams::default(), 16.0);
+    let q = diag([1.87, 7.95, 6.03, 2.58, 2.03, 0.20, 1.59, 6.15, 2.68, 1.23]);
+    let r = diag([8000.0, 8000.0]);
+    let rest = SVector::<f64, 5>::zeros();
+    let mut worst: f64 = 0.0;
+    for i in 0..21 {
+        for (z_p, tilt) in [(5.0, 5.0), (5.53, 5.0), (5.53, 0.0), (5.8, -3.0)] {
+            let d = (-10.0 + i as f64).to_radians();
+            let guess = SVector::<f64, 5>::new(5.35, 5.35, 16.0, 5.53, d);
+            let z = SVector::<f64, 2>::new(z_p, f64::to_radians(tilt));
+            let eq = static_equilibrium(&m, &z, &guess).unwrap();
+            let kd = descriptor_lti(&m, &eq.y, &rest, &rest, &eq.lambda, &eq.u, &q, &r).unwrap();
+            let km =
+                maggi_lti::<_, 5, 2, 2, 3, 10, 6, 12>(&m, &eq.y, &rest, &eq.u, &q, &r).unwrap();
+            worst = worst.max((kd - km).amax() / km.amax());
+        }
+    }
+    println!("descriptor against Maggi/QR gain, largest relative difference {worst:e}");
+    assert!(worst < 1e-9, "{worst:e}");
+}
+
 #[test]
 fn s2_sway_damping_dae_against_ode_matches_the_reference() {
     let (sway_dae, eu_dae, ephi_dae) = s2_run(false);

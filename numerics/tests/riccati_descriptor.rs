@@ -297,6 +297,10 @@ fn refuses_unstabilisable_descriptor() {
             res,
             Err(RiccatiError::HamiltonianImaginaryAxis { .. })
                 | Err(RiccatiError::NoStabilisingSolution { .. })
+                // Round-off decides whether the uncontrollable swing shows as
+                // eigenvalues on the imaginary axis or as a solution that
+                // fails its residual check: refused either way.
+                | Err(RiccatiError::ResidualTooLarge { .. })
         ),
         "{res:?}"
     );

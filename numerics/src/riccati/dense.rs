@@ -154,22 +154,28 @@ pub(crate) fn norm1<R: Dim, C: Dim, S: Storage<f64, R, C>>(m: &Matrix<f64, R, C,
 /// Orthonormal basis of the column space of `m` and of its orthogonal
 /// complement, split at numerical rank with relative tolerance `tol`
 /// (singular values `> tol * sigma_max`). Returns `(range, complement, singular values)`.
+///
+/// The rank comes from the singular values; the bases from a
+/// column-pivoted Householder QR. nalgebra's SVD can return left singular
+/// vectors whose range is off by far more than round-off when tiny nonzero
+/// singular values are present (nalgebra issue 1172): for the descriptor
+/// LQR of scenario S1 that moved the finite deflating subspace by 4e-5 rad
+/// and the gain by 4e-6. The pivoted QR's range is accurate to round-off.
 pub(crate) fn range_and_complement(
     m: &DMatrix<f64>,
     tol: f64,
 ) -> (DMatrix<f64>, DMatrix<f64>, Vec<f64>) {
     let rows = m.nrows();
-    // Work with a square (rows x rows) matrix so that U is complete.
+    // Work with at least as many columns as rows so that Q is complete.
     let mut sq = DMatrix::<f64>::zeros(rows, rows.max(m.ncols()));
     sq.view_mut((0, 0), (rows, m.ncols())).copy_from(m);
-    let mut svd = sq.svd(true, false);
-    svd.sort_by_singular_values();
-    let u = svd.u.expect("U requested");
-    let sv: Vec<f64> = svd.singular_values.iter().cloned().collect();
+    let mut sv: Vec<f64> = sq.clone().singular_values().iter().cloned().collect();
+    sv.sort_by(|a, b| b.total_cmp(a));
     let smax = sv.first().cloned().unwrap_or(0.0);
     let rank = sv.iter().filter(|&&s| s > tol * smax && s > 0.0).count();
-    let range = u.columns(0, rank).into_owned();
-    let comp = u.columns(rank, rows - rank).into_owned();
+    let q = sq.col_piv_qr().q();
+    let range = q.columns(0, rank).into_owned();
+    let comp = q.columns(rank, rows - rank).into_owned();
     (range, comp, sv)
 }
 
