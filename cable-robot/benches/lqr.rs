@@ -9,7 +9,7 @@ use mbs_numerics::equilibrium::static_equilibrium;
 use mbs_numerics::inverse::{solve_inverse, InverseSettings};
 use mbs_numerics::lqr::{maggi_lti, maggi_ltv};
 use mbs_numerics::reference::RestToRest;
-use nalgebra::{DVector, SMatrix, SVector};
+use nalgebra::{SMatrix, SVector};
 
 fn weights() -> (SMatrix<f64, 12, 12>, SMatrix<f64, 3, 3>) {
     let q = [
@@ -55,12 +55,7 @@ fn ltv_table_s3(c: &mut Criterion) {
     let eq = static_equilibrium(&m, &z0, &guess).unwrap();
     let table = solve_inverse(
         &m,
-        &RestToRest::new(
-            DVector::from_column_slice(z0.as_slice()),
-            DVector::from_column_slice(zf.as_slice()),
-            0.0,
-            10.0,
-        ),
+        &RestToRest::new(z0, zf, 0.0, 10.0),
         &eq.y,
         0.0,
         20.0,

@@ -6,46 +6,66 @@
 //! constraint manifold, so `J^T C^T lambda = 0` and the multipliers drop out.
 //!
 //! The projected mass matrix `J^T M J` of Eq. 9 is the trailing block of
-//! `Q^T M Q`. It is factorised in place inside the full `NY x NY` matrix,
-//! whose leading `NC` rows and columns are set to the identity, so that no
-//! size derived from the model's (`N = NY - NC`) appears in a type here.
+//! `Q^T M Q`. It is formed and factorised in place inside an `NY x NY`
+//! matrix, so that no size derived from the model's (`N = NY - NC`)
+//! appears in a type here.
 
 use nalgebra::{Const, SMatrix, SVector};
 
-use crate::linalg::{CholeskyFactor, HouseholderQr};
+use crate::linalg::{cholesky, HouseholderQr};
 use crate::model::{cst, MultibodyModel, Scalar};
 
-/// The QR split of `C^T` (Eq. 6).
+/// The QR split of `C^T` (Eq. 6), kept in compact form: the `NC`
+/// Householder reflections whose product is `Q`, so that `Q^T v` and `Q v`
+/// cost `O(NY NC)` and `Q` itself is formed only on request.
 #[derive(Clone, Debug)]
 pub struct QrProjection<T: Scalar, const NY: usize, const NC: usize> {
     qr: HouseholderQr<Const<NY>, Const<NC>, T>,
-    /// `Q = [Q_1 Q_2]`: `Q_1` (first `NC` columns) spans the constraint
-    /// directions, `J = Q_2` the tangent space.
-    pub q: SMatrix<T, NY, NY>,
 }
 
 impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
-    /// Householder QR of `C^T` with the full orthogonal factor.
+    /// Householder QR of `C^T`.
     pub fn new(c: &SMatrix<T, NC, NY>) -> Self {
-        let qr = HouseholderQr::new(c.transpose());
-        let q = qr.q();
-        Self { qr, q }
+        Self {
+            qr: HouseholderQr::new(c.transpose()),
+        }
+    }
+
+    /// The full orthogonal factor `Q = [Q_1 Q_2]`: `Q_1` (first `NC`
+    /// columns) spans the constraint directions, `J = Q_2` the tangent space.
+    pub fn q(&self) -> SMatrix<T, NY, NY> {
+        self.qr.q()
     }
 
     /// `Q_1`, an orthonormal basis of the constraint directions.
     pub fn q1(&self) -> SMatrix<T, NY, NC> {
-        self.q.fixed_columns::<NC>(0).into_owned()
+        self.qr.q1()
     }
 
     /// `J = Q_2`, an orthonormal basis of the tangent space (`N = NY - NC`).
     pub fn j<const N: usize>(&self) -> SMatrix<T, NY, N> {
         const { assert!(N + NC == NY, "J has NY - NC columns") };
-        self.q.fixed_columns::<N>(NC).into_owned()
+        let mut j = SMatrix::<T, NY, N>::zeros();
+        for i in 0..N {
+            j[(NC + i, i)] = T::one();
+        }
+        for col in j.as_mut_slice().chunks_exact_mut(NY) {
+            self.qr.q_mul_slice(col);
+        }
+        j
     }
 
     /// `R_1` (upper triangular).
     pub fn r1(&self) -> SMatrix<T, NC, NC> {
         self.qr.r1()
+    }
+
+    /// `Q [w; 0] = Q_1 w`.
+    fn q1_mul(&self, w: &SVector<T, NC>) -> SVector<T, NY> {
+        let mut x = SVector::<T, NY>::zeros();
+        x.fixed_rows_mut::<NC>(0).copy_from(w);
+        self.qr.q_mul_slice(x.as_mut_slice());
+        x
     }
 
     /// `-Q_1 R_1^{-T} v`, the minimum-norm `x` with `C x = -v` (the `beta`,
@@ -55,12 +75,14 @@ impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
         if !self.qr.solve_r1_transpose_mut(&mut w) {
             return SVector::from_element(cst(f64::NAN));
         }
-        -(self.q.fixed_columns::<NC>(0) * w)
+        -self.q1_mul(&w)
     }
 
     /// `R_1^{-1} Q_1^T v` (the left inverse of `C^T` used in Eq. 19).
     pub fn reaction(&self, v: &SVector<T, NY>) -> SVector<T, NC> {
-        let mut w = self.q.fixed_columns::<NC>(0).tr_mul(v);
+        let mut qtv = *v;
+        self.qr.qt_mul_slice(qtv.as_mut_slice());
+        let mut w = qtv.fixed_rows::<NC>(0).into_owned();
         if !self.qr.solve_r1_mut(&mut w) {
             return SVector::from_element(cst(f64::NAN));
         }
@@ -69,29 +91,32 @@ impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
 
     /// `J J^T v = v - Q_1 Q_1^T v`, the tangent part of `v`.
     pub fn tangent_part(&self, v: &SVector<T, NY>) -> SVector<T, NY> {
-        let q1 = self.q.fixed_columns::<NC>(0);
-        v - q1 * q1.tr_mul(v)
+        let mut qtv = *v;
+        self.qr.qt_mul_slice(qtv.as_mut_slice());
+        v - self.q1_mul(&qtv.fixed_rows::<NC>(0).into_owned())
     }
 
     /// The solution `a` of `J^T K J a = J^T r` as `J a`, for a symmetric
     /// positive definite `K` (Eq. 9 with `K = M`); NaN if `J^T K J` is not
     /// positive definite.
+    ///
+    /// Only the trailing `N x N` block `J^T K J` of `Q^T K Q` is formed
+    /// (by the reflections from both sides) and factorised, in place in a
+    /// copy of `K`.
     pub fn solve_tangent(&self, k: &SMatrix<T, NY, NY>, r: &SVector<T, NY>) -> SVector<T, NY> {
-        let mut z = self.q.tr_mul(&(k * self.q));
-        let mut w = self.q.tr_mul(r);
-        for i in 0..NC {
-            z.row_mut(i).fill(T::zero());
-            z.column_mut(i).fill(T::zero());
-            z[(i, i)] = T::one();
-            w[i] = T::zero();
+        let mut z = *k;
+        self.qr.congruence_trailing_mut(&mut z);
+        if !cholesky::factor_in_place(z.as_mut_slice(), NY, NC) {
+            return SVector::from_element(cst(f64::NAN));
         }
-        match CholeskyFactor::new(&z) {
-            Some(ch) => {
-                ch.solve_mut(&mut w);
-                self.q * w
-            }
-            None => SVector::from_element(cst(f64::NAN)),
+        let mut w = *r;
+        self.qr.qt_mul_slice(w.as_mut_slice());
+        cholesky::solve_in_place(z.as_slice(), NY, NC, w.as_mut_slice());
+        for wi in w.iter_mut().take(NC) {
+            *wi = T::zero();
         }
+        self.qr.q_mul_slice(w.as_mut_slice());
+        w
     }
 }
 

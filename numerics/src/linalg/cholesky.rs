@@ -38,24 +38,8 @@ where
                 l[(i, j)] = m[(i, j)];
             }
         }
-        for j in 0..n {
-            let d = l[(j, j)];
-            // `!(d > 0)` also refuses NaN.
-            if !(d > T::zero() && d.is_finite()) {
-                return None;
-            }
-            let ljj = d.sqrt();
-            l[(j, j)] = ljj;
-            for i in j + 1..n {
-                l[(i, j)] /= ljj;
-            }
-            for k in j + 1..n {
-                let lkj = l[(k, j)];
-                for i in k..n {
-                    let lij = l[(i, j)];
-                    l[(i, k)] -= lij * lkj;
-                }
-            }
+        if !factor_in_place(l.as_mut_slice(), n, 0) {
+            return None;
         }
         if l.iter().all(|v| v.is_finite()) {
             Some(Self { l })
@@ -81,12 +65,13 @@ where
     ) {
         let n = self.l.nrows();
         assert_eq!(b.nrows(), n, "Cholesky solve: wrong number of rows");
+        let l = self.l.as_slice();
         for c in 0..b.ncols() {
             for j in 0..n {
-                let x = b[(j, c)] / self.l[(j, j)];
+                let x = b[(j, c)] / l[j * n + j];
                 b[(j, c)] = x;
-                for i in j + 1..n {
-                    b[(i, c)] -= self.l[(i, j)] * x;
+                for (i, &lij) in l[j * n + j + 1..(j + 1) * n].iter().enumerate() {
+                    b[(j + 1 + i, c)] -= lij * x;
                 }
             }
         }
@@ -99,13 +84,14 @@ where
     ) {
         let n = self.l.nrows();
         assert_eq!(b.nrows(), n, "Cholesky solve: wrong number of rows");
+        let l = self.l.as_slice();
         for c in 0..b.ncols() {
             for j in (0..n).rev() {
                 let mut x = b[(j, c)];
-                for i in j + 1..n {
-                    x -= self.l[(i, j)] * b[(i, c)];
+                for (i, &lij) in l[j * n + j + 1..(j + 1) * n].iter().enumerate() {
+                    x -= lij * b[(j + 1 + i, c)];
                 }
-                b[(j, c)] = x / self.l[(j, j)];
+                b[(j, c)] = x / l[j * n + j];
             }
         }
     }
@@ -130,5 +116,63 @@ where
         let mut x = b.clone_owned();
         self.solve_mut(&mut x);
         x
+    }
+}
+
+/// Factorise in place the trailing block (rows and columns `from..`) of the
+/// `n x n` column-major matrix `a`, reading and writing its lower triangle
+/// only (the algorithm of [`CholeskyFactor::new`]); `false` if a pivot is
+/// not positive or not finite. Lets a caller factorise a block of a larger
+/// matrix without copying it out.
+#[inline]
+pub fn factor_in_place<T: RealField + Copy>(a: &mut [T], n: usize, from: usize) -> bool {
+    assert_eq!(a.len(), n * n, "Cholesky: wrong storage size");
+    for j in from..n {
+        let (head, tail) = a.split_at_mut((j + 1) * n);
+        let col = &mut head[j * n + j..];
+        let d = col[0];
+        // `!(d > 0)` also refuses NaN.
+        if !(d > T::zero() && d.is_finite()) {
+            return false;
+        }
+        let ljj = d.sqrt();
+        col[0] = ljj;
+        for v in col[1..].iter_mut() {
+            *v /= ljj;
+        }
+        let col = &col[1..];
+        for (kk, &lkj) in col.iter().enumerate() {
+            // Column k = j + 1 + kk, rows k..n.
+            let target = &mut tail[kk * n + j + 1 + kk..(kk + 1) * n];
+            for (t, &lij) in target.iter_mut().zip(&col[kk..]) {
+                *t -= lij * lkj;
+            }
+        }
+    }
+    true
+}
+
+/// Overwrite the rows `from..` of the column `b` with `M^{-1} b` for the
+/// trailing block of `M` factorised by [`factor_in_place`] in `l`
+/// (`n x n`, column-major).
+#[inline]
+pub fn solve_in_place<T: RealField + Copy>(l: &[T], n: usize, from: usize, b: &mut [T]) {
+    assert!(
+        l.len() == n * n && b.len() == n,
+        "Cholesky solve: wrong sizes"
+    );
+    for j in from..n {
+        let x = b[j] / l[j * n + j];
+        b[j] = x;
+        for (bi, &lij) in b[j + 1..].iter_mut().zip(&l[j * n + j + 1..(j + 1) * n]) {
+            *bi -= lij * x;
+        }
+    }
+    for j in (from..n).rev() {
+        let mut x = b[j];
+        for (&bi, &lij) in b[j + 1..].iter().zip(&l[j * n + j + 1..(j + 1) * n]) {
+            x -= lij * bi;
+        }
+        b[j] = x / l[j * n + j];
     }
 }

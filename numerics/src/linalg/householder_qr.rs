@@ -35,6 +35,33 @@ where
     signs: OVector<T, C>,
 }
 
+/// `sum_i a_i b_i`, summed in order.
+#[inline(always)]
+fn dot<T: RealField + Copy>(a: &[T], b: &[T]) -> T {
+    let mut s = T::zero();
+    for (&x, &y) in a.iter().zip(b) {
+        s += x * y;
+    }
+    s
+}
+
+/// `y <- s (y - 2 (v . y) v)`, the reflection `s H` with the unit axis `v`
+/// applied to the rows of `y` it acts on.
+#[inline(always)]
+fn reflect_slice<T: RealField + Copy>(v: &[T], y: &mut [T], negate: bool) {
+    let two = T::one() + T::one();
+    let f = two * dot(v, y);
+    if negate {
+        for (yi, &vi) in y.iter_mut().zip(v) {
+            *yi = -(*yi + -f * vi);
+        }
+    } else {
+        for (yi, &vi) in y.iter_mut().zip(v) {
+            *yi += -f * vi;
+        }
+    }
+}
+
 impl<R: Dim, C: Dim, T: RealField + Copy> HouseholderQr<R, C, T>
 where
     DefaultAllocator: Allocator<R, C> + Allocator<C>,
@@ -49,37 +76,123 @@ where
         );
         let mut r1_diagonal = OVector::<T, C>::zeros_generic(cols, U1);
         let mut signs = OVector::<T, C>::from_element_generic(cols, U1, T::one());
-        let two = T::one() + T::one();
+        // Column-major slices with plain index arithmetic: the sizes are
+        // tiny (6 x 2 for the cable robot), where views with run-time
+        // ranges cost more than the arithmetic.
+        let a = m.as_mut_slice();
         for j in 0..nc {
-            let norm = m.view_range(j.., j).norm();
+            let (head, tail) = a.split_at_mut((j + 1) * nr);
+            let axis = &mut head[j * nr + j..];
+            let norm = dot(axis, axis).sqrt();
             if norm == T::zero() {
                 // Nothing to eliminate: identity (zero axis), zero pivot.
                 continue;
             }
-            let sigma = if m[(j, j)] >= T::zero() {
-                T::one()
-            } else {
-                -T::one()
-            };
+            let negative = axis[0] < T::zero();
+            let sigma = if negative { -T::one() } else { T::one() };
             // H x = -sigma ||x|| e_1; with s = -sigma the pivot is ||x|| >= 0.
-            m[(j, j)] += sigma * norm;
-            let axis_norm = m.view_range(j.., j).norm();
-            m.view_range_mut(j.., j).unscale_mut(axis_norm);
+            axis[0] += sigma * norm;
+            let axis_norm = dot(axis, axis).sqrt();
+            for v in axis.iter_mut() {
+                *v /= axis_norm;
+            }
             r1_diagonal[j] = norm;
             signs[j] = -sigma;
-            let (axis, mut rest) = m.columns_range_pair_mut(j, j + 1..);
-            let axis = axis.rows_range(j..);
-            for k in 0..rest.ncols() {
-                let mut y = rest.view_range_mut(j.., k);
-                let f = two * axis.dot(&y);
-                y.axpy(-f, &axis, T::one());
-                y.scale_mut(-sigma);
+            for k in 0..nc - j - 1 {
+                let y = &mut tail[k * nr + j..(k + 1) * nr];
+                reflect_slice(axis, y, !negative);
             }
         }
         Self {
             factors: m,
             r1_diagonal,
             signs,
+        }
+    }
+
+    /// The unit axis of reflection `j` (rows `j..`).
+    #[inline(always)]
+    fn axis(&self, j: usize) -> &[T] {
+        let nr = self.factors.nrows();
+        &self.factors.as_slice()[j * nr + j..(j + 1) * nr]
+    }
+
+    /// Overwrite the column `v` (all `R` rows, contiguous) with `Q^T v`.
+    #[inline]
+    pub fn qt_mul_slice(&self, v: &mut [T]) {
+        assert_eq!(v.len(), self.nrows(), "Q^T v: wrong number of rows");
+        for j in 0..self.ncols() {
+            reflect_slice(self.axis(j), &mut v[j..], self.signs[j] < T::zero());
+        }
+    }
+
+    /// Overwrite the column `v` (all `R` rows, contiguous) with `Q v`.
+    #[inline]
+    pub fn q_mul_slice(&self, v: &mut [T]) {
+        assert_eq!(v.len(), self.nrows(), "Q v: wrong number of rows");
+        for j in (0..self.ncols()).rev() {
+            reflect_slice(self.axis(j), &mut v[j..], self.signs[j] < T::zero());
+        }
+    }
+
+    /// `Q` applied to every column of an owned matrix with `R` rows.
+    fn q_mul_columns<C2: Dim>(&self, b: &mut OMatrix<T, R, C2>)
+    where
+        DefaultAllocator: Allocator<R, C2>,
+    {
+        let nr = self.nrows();
+        if nr == 0 {
+            return;
+        }
+        for col in b.as_mut_slice().chunks_exact_mut(nr) {
+            self.q_mul_slice(col);
+        }
+    }
+
+    /// Overwrite the lower triangle of rows and columns `C..` of the
+    /// symmetric `k` (`R x R`, only its lower triangle is read) with that
+    /// of `Q^T K Q`, the trailing block `Q2^T K Q2`; the other entries are
+    /// left in an unspecified state.
+    ///
+    /// Each reflection is applied from both sides at once as the symmetric
+    /// rank-2 update `H K H = K - v w^T - w v^T`, `w = 2 (p - (v^T p) v)`,
+    /// `p = K v` (the signs `s_j` cancel), on the rows and columns it acts
+    /// on; what later reflections no longer touch is not updated.
+    pub fn congruence_trailing_mut(&self, k: &mut OMatrix<T, R, R>)
+    where
+        DefaultAllocator: Allocator<R, R> + Allocator<R>,
+    {
+        let n = self.nrows();
+        let rows = self.factors.shape_generic().0;
+        let two = T::one() + T::one();
+        let mut w = OVector::<T, R>::zeros_generic(rows, U1);
+        let ks = k.as_mut_slice();
+        for j in 0..self.ncols() {
+            let v = self.axis(j);
+            let m = n - j;
+            let w = &mut w.as_mut_slice()[..m];
+            // p = K v over the block j.., from the lower triangle.
+            for (i, wi) in w.iter_mut().enumerate() {
+                let mut s = T::zero();
+                for (l, &vl) in v.iter().enumerate() {
+                    let (r, c) = if i >= l { (i, l) } else { (l, i) };
+                    s += ks[(j + c) * n + j + r] * vl;
+                }
+                *wi = s;
+            }
+            let kappa = dot(v, w);
+            for (wi, &vi) in w.iter_mut().zip(v) {
+                *wi = two * (*wi - kappa * vi);
+            }
+            // Rows and columns j + 1.. (lower triangle) are all later
+            // reflections and the trailing block depend on.
+            for c in 1..m {
+                let (vc, wc) = (v[c], w[c]);
+                let col = &mut ks[(j + c) * n + j..(j + c + 1) * n];
+                for r in c..m {
+                    col[r] -= v[r] * wc + w[r] * vc;
+                }
+            }
         }
     }
 
@@ -119,15 +232,18 @@ where
         j: usize,
         b: &mut Matrix<T, R2, C2, S2>,
     ) {
-        let axis = self.factors.view_range(j.., j);
-        let s = self.signs[j];
+        let axis = self.axis(j);
+        let negate = self.signs[j] < T::zero();
         let two = T::one() + T::one();
         for k in 0..b.ncols() {
-            let mut y = b.view_range_mut(j.., k);
-            let f = two * axis.dot(&y);
-            y.axpy(-f, &axis, T::one());
-            if s < T::zero() {
-                y.neg_mut();
+            let mut f = T::zero();
+            for (i, &v) in axis.iter().enumerate() {
+                f += v * b[(j + i, k)];
+            }
+            let f = two * f;
+            for (i, &v) in axis.iter().enumerate() {
+                let y = b[(j + i, k)] + -f * v;
+                b[(j + i, k)] = if negate { -y } else { y };
             }
         }
     }
@@ -174,7 +290,7 @@ where
     {
         let rows = self.factors.shape_generic().0;
         let mut q = OMatrix::<T, R, R>::identity_generic(rows, rows);
-        self.q_mul_mut(&mut q);
+        self.q_mul_columns(&mut q);
         q
     }
 
@@ -182,7 +298,7 @@ where
     pub fn q1(&self) -> OMatrix<T, R, C> {
         let (rows, cols) = self.factors.shape_generic();
         let mut q1 = OMatrix::<T, R, C>::identity_generic(rows, cols);
-        self.q_mul_mut(&mut q1);
+        self.q_mul_columns(&mut q1);
         q1
     }
 
@@ -200,7 +316,7 @@ where
         for i in 0..rest.value() {
             q2[(nc + i, i)] = T::one();
         }
-        self.q_mul_mut(&mut q2);
+        self.q_mul_columns(&mut q2);
         q2
     }
 
