@@ -14,7 +14,10 @@ fn do_step(c: &mut Criterion) {
     let mut values = vec![0.0; outputs.len()];
     let mut t = 0.0f64;
     c.bench_function(
-        &format!("plant fmi2DoStep 10 ms (set inputs, step, get {} outputs)", outputs.len()),
+        &format!(
+            "plant fmi2DoStep 10 ms (set inputs, step, get {} outputs)",
+            outputs.len()
+        ),
         |b| {
             b.iter(|| {
                 let u = [

@@ -14,7 +14,7 @@
 //! `f(x, u)`), checked at compile time.
 
 use nalgebra::{DMatrix, DVector, SMatrix, SVector};
-use num_dual::Dual64;
+use num_dual::{Derivative, Dual64, DualSVec64};
 
 use crate::dual::{jacobian, jacobian_dyn};
 use crate::maggi::{self, QrProjection};
@@ -134,6 +134,77 @@ pub fn restrict<
         sys: LinearSystem {
             a: t.tr_mul(&(lin.a * t)),
             b: t.tr_mul(&lin.b),
+        },
+        t,
+    }
+}
+
+/// [`restrict`]`(`[`linearise`]`(x, u), J)` computed directly: `A T` by one
+/// pass of dual numbers with the `NT` columns of `T = blockdiag(J, J)` as
+/// directions (instead of all `NX + NU` unit vectors), `T^T B` in closed
+/// form, since Eq. 9 is affine in `u`: `d y''/du = J (J^T M J)^{-1} J^T B(y)`
+/// and `y'` does not depend on `u`. The same derivatives, with fewer
+/// operations (so equal up to rounding).
+pub fn linearise_tangent<
+    M,
+    const NY: usize,
+    const NC: usize,
+    const NU: usize,
+    const N: usize,
+    const NX: usize,
+    const NT: usize,
+>(
+    model: &M,
+    y: &SVector<f64, NY>,
+    yd: &SVector<f64, NY>,
+    u: &SVector<f64, NU>,
+    j: &SMatrix<f64, NY, N>,
+) -> TangentSystem<NX, NT, NU>
+where
+    M: MultibodyModel<NY, NC, NU>,
+{
+    const { assert!(NX == 2 * NY && NT == 2 * N, "T is 2 NY x 2 N") };
+    // y + J xi, y' + J eta with the directions [xi, eta].
+    let yv = SVector::<DualSVec64<NT>, NY>::from_fn(|i, _| {
+        let mut eps = SVector::<f64, NT>::zeros();
+        for k in 0..N {
+            eps[k] = j[(i, k)];
+        }
+        DualSVec64::new(y[i], Derivative::some(eps))
+    });
+    let ydv = SVector::<DualSVec64<NT>, NY>::from_fn(|i, _| {
+        let mut eps = SVector::<f64, NT>::zeros();
+        for k in 0..N {
+            eps[N + k] = j[(i, k)];
+        }
+        DualSVec64::new(yd[i], Derivative::some(eps))
+    });
+    let uv = u.map(DualSVec64::<NT>::from_re);
+    let r = maggi::rhs(model, &yv, &ydv, &uv, 0.0);
+    // A T, rows [y'; y''].
+    let mut at = SMatrix::<f64, NX, NT>::zeros();
+    for i in 0..NY {
+        if let Some(e) = r.yd[i].eps.0.as_ref() {
+            at.row_mut(i).copy_from(&e.transpose());
+        }
+        if let Some(e) = r.ydd[i].eps.0.as_ref() {
+            at.row_mut(NY + i).copy_from(&e.transpose());
+        }
+    }
+    let t = tangent_map::<NY, N, NX, NT>(j);
+    // d y''/du, column by column, with the factors at y.
+    let qr = QrProjection::new(&model.constraint_jacobian(y));
+    let mm = model.mass_matrix(y);
+    let bin = model.input_matrix(y);
+    let mut b = SMatrix::<f64, NT, NU>::zeros();
+    for k in 0..NU {
+        let dydd = qr.solve_tangent(&mm, &bin.column(k).into_owned());
+        b.fixed_view_mut::<N, 1>(N, k).copy_from(&j.tr_mul(&dydd));
+    }
+    TangentSystem {
+        sys: LinearSystem {
+            a: t.tr_mul(&at),
+            b,
         },
         t,
     }

@@ -23,10 +23,7 @@
 use nalgebra::{Const, DMatrix, SMatrix, SVector};
 
 use crate::linalg::CholeskyFactor;
-use crate::linearise::{
-    align_basis, linearise, linearise_dae, restrict, tangent_basis, tangent_map,
-};
-use crate::maggi;
+use crate::linearise::{align_basis, linearise_dae, linearise_tangent, tangent_basis, tangent_map};
 use crate::model::{check_sizes, MultibodyModel};
 use crate::riccati::{self, CareOptions, RiccatiError};
 
@@ -188,13 +185,12 @@ where
     M: MultibodyModel<NY, NC, NU>,
 {
     const { check_sizes(NY, NC, N, NX, NT) };
-    let lin = linearise::<M, NY, NC, NU, NX, NW>(model, &maggi::join(y, yd), u, 0.0);
     let j = tangent_basis::<M, NY, NC, NU, N>(model, y);
     let j = match j_ref {
         Some(r) => align_basis(&j, r),
         None => j,
     };
-    let ts = restrict::<NY, N, NX, NT, NU>(&lin, &j);
+    let ts = linearise_tangent::<M, NY, NC, NU, N, NX, NT>(model, y, yd, u, &j);
     TangentPoint {
         a: ts.sys.a,
         b: ts.sys.b,

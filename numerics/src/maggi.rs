@@ -10,36 +10,122 @@
 //! matrix, so that no size derived from the model's (`N = NY - NC`)
 //! appears in a type here.
 
-use nalgebra::{Const, SMatrix, SVector};
+use nalgebra::{SMatrix, SVector};
 
-use crate::linalg::{cholesky, HouseholderQr};
 use crate::model::{cst, MultibodyModel, Scalar};
 
 /// The QR split of `C^T` (Eq. 6), kept in compact form: the `NC`
 /// Householder reflections whose product is `Q`, so that `Q^T v` and `Q v`
 /// cost `O(NY NC)` and `Q` itself is formed only on request.
+///
+/// The algorithm is that of [`crate::linalg::HouseholderQr`] (same
+/// operations in the same order), written out for the fixed sizes so that
+/// the loops over the tiny `NY x NC` factors unroll.
 #[derive(Clone, Debug)]
 pub struct QrProjection<T: Scalar, const NY: usize, const NC: usize> {
-    qr: HouseholderQr<Const<NY>, Const<NC>, T>,
+    /// The unit axes of the reflections on and below the diagonal, the
+    /// strict upper triangle of `R_1` above it.
+    f: SMatrix<T, NY, NC>,
+    /// The diagonal of `R_1` (non-negative).
+    d: SVector<T, NC>,
+    /// Reflection `j` is `-H_j` (sign `s_j = -1`).
+    neg: [bool; NC],
 }
 
 impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
     /// Householder QR of `C^T`.
+    #[inline]
     pub fn new(c: &SMatrix<T, NC, NY>) -> Self {
-        Self {
-            qr: HouseholderQr::new(c.transpose()),
+        let mut f = c.transpose();
+        let mut d = SVector::<T, NC>::zeros();
+        let mut neg = [false; NC];
+        let two = T::one() + T::one();
+        for j in 0..NC {
+            let mut norm2 = T::zero();
+            for i in j..NY {
+                norm2 += f[(i, j)] * f[(i, j)];
+            }
+            let norm = norm2.sqrt();
+            if norm == T::zero() {
+                // Nothing to eliminate: identity (zero axis), zero pivot.
+                continue;
+            }
+            let negative = f[(j, j)] < T::zero();
+            let sigma = if negative { -T::one() } else { T::one() };
+            // H x = -sigma ||x|| e_1; with s = -sigma the pivot is ||x|| >= 0.
+            f[(j, j)] += sigma * norm;
+            let mut an2 = T::zero();
+            for i in j..NY {
+                an2 += f[(i, j)] * f[(i, j)];
+            }
+            let axis_norm = an2.sqrt();
+            for i in j..NY {
+                f[(i, j)] /= axis_norm;
+            }
+            d[j] = norm;
+            neg[j] = !negative;
+            for k in j + 1..NC {
+                let mut dot = T::zero();
+                for i in j..NY {
+                    dot += f[(i, j)] * f[(i, k)];
+                }
+                let fk = two * dot;
+                for i in j..NY {
+                    let y = f[(i, k)] + -fk * f[(i, j)];
+                    f[(i, k)] = if neg[j] { -y } else { y };
+                }
+            }
+        }
+        Self { f, d, neg }
+    }
+
+    /// `v <- s_j H_j v`.
+    #[inline(always)]
+    fn reflect(&self, j: usize, v: &mut SVector<T, NY>) {
+        let two = T::one() + T::one();
+        let mut dot = T::zero();
+        for i in j..NY {
+            dot += self.f[(i, j)] * v[i];
+        }
+        let fk = two * dot;
+        for i in j..NY {
+            let y = v[i] + -fk * self.f[(i, j)];
+            v[i] = if self.neg[j] { -y } else { y };
+        }
+    }
+
+    /// `v <- Q^T v`.
+    #[inline]
+    pub fn qt_mul(&self, v: &mut SVector<T, NY>) {
+        for j in 0..NC {
+            self.reflect(j, v);
+        }
+    }
+
+    /// `v <- Q v`.
+    #[inline]
+    pub fn q_mul(&self, v: &mut SVector<T, NY>) {
+        for j in (0..NC).rev() {
+            self.reflect(j, v);
         }
     }
 
     /// The full orthogonal factor `Q = [Q_1 Q_2]`: `Q_1` (first `NC`
     /// columns) spans the constraint directions, `J = Q_2` the tangent space.
     pub fn q(&self) -> SMatrix<T, NY, NY> {
-        self.qr.q()
+        let mut q = SMatrix::<T, NY, NY>::zeros();
+        for i in 0..NY {
+            let mut e = SVector::<T, NY>::zeros();
+            e[i] = T::one();
+            self.q_mul(&mut e);
+            q.set_column(i, &e);
+        }
+        q
     }
 
     /// `Q_1`, an orthonormal basis of the constraint directions.
     pub fn q1(&self) -> SMatrix<T, NY, NC> {
-        self.qr.q1()
+        self.q().fixed_columns::<NC>(0).into_owned()
     }
 
     /// `J = Q_2`, an orthonormal basis of the tangent space (`N = NY - NC`).
@@ -47,53 +133,122 @@ impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
         const { assert!(N + NC == NY, "J has NY - NC columns") };
         let mut j = SMatrix::<T, NY, N>::zeros();
         for i in 0..N {
-            j[(NC + i, i)] = T::one();
-        }
-        for col in j.as_mut_slice().chunks_exact_mut(NY) {
-            self.qr.q_mul_slice(col);
+            let mut e = SVector::<T, NY>::zeros();
+            e[NC + i] = T::one();
+            self.q_mul(&mut e);
+            j.set_column(i, &e);
         }
         j
     }
 
     /// `R_1` (upper triangular).
     pub fn r1(&self) -> SMatrix<T, NC, NC> {
-        self.qr.r1()
+        SMatrix::<T, NC, NC>::from_fn(|i, j| match i.cmp(&j) {
+            std::cmp::Ordering::Less => self.f[(i, j)],
+            std::cmp::Ordering::Equal => self.d[i],
+            std::cmp::Ordering::Greater => T::zero(),
+        })
+    }
+
+    /// Whether `R_1` has a zero on its diagonal (`C` has lost rank).
+    #[inline]
+    fn singular(&self) -> bool {
+        self.d.iter().any(|&d| d == T::zero())
     }
 
     /// `Q [w; 0] = Q_1 w`.
+    #[inline]
     fn q1_mul(&self, w: &SVector<T, NC>) -> SVector<T, NY> {
         let mut x = SVector::<T, NY>::zeros();
         x.fixed_rows_mut::<NC>(0).copy_from(w);
-        self.qr.q_mul_slice(x.as_mut_slice());
+        self.q_mul(&mut x);
         x
     }
 
     /// `-Q_1 R_1^{-T} v`, the minimum-norm `x` with `C x = -v` (the `beta`,
     /// `gamma` of Eq. 9); NaN when `C` has lost rank.
+    #[inline]
     pub fn min_norm(&self, v: &SVector<T, NC>) -> SVector<T, NY> {
-        let mut w = *v;
-        if !self.qr.solve_r1_transpose_mut(&mut w) {
+        if self.singular() {
             return SVector::from_element(cst(f64::NAN));
+        }
+        let mut w = *v;
+        for j in 0..NC {
+            let mut x = w[j];
+            for k in 0..j {
+                x -= self.f[(k, j)] * w[k];
+            }
+            w[j] = x / self.d[j];
         }
         -self.q1_mul(&w)
     }
 
     /// `R_1^{-1} Q_1^T v` (the left inverse of `C^T` used in Eq. 19).
+    #[inline]
     pub fn reaction(&self, v: &SVector<T, NY>) -> SVector<T, NC> {
-        let mut qtv = *v;
-        self.qr.qt_mul_slice(qtv.as_mut_slice());
-        let mut w = qtv.fixed_rows::<NC>(0).into_owned();
-        if !self.qr.solve_r1_mut(&mut w) {
+        if self.singular() {
             return SVector::from_element(cst(f64::NAN));
+        }
+        let mut qtv = *v;
+        self.qt_mul(&mut qtv);
+        let mut w = qtv.fixed_rows::<NC>(0).into_owned();
+        for j in (0..NC).rev() {
+            let mut x = w[j];
+            for k in j + 1..NC {
+                x -= self.f[(j, k)] * w[k];
+            }
+            w[j] = x / self.d[j];
         }
         w
     }
 
     /// `J J^T v = v - Q_1 Q_1^T v`, the tangent part of `v`.
+    #[inline]
     pub fn tangent_part(&self, v: &SVector<T, NY>) -> SVector<T, NY> {
         let mut qtv = *v;
-        self.qr.qt_mul_slice(qtv.as_mut_slice());
+        self.qt_mul(&mut qtv);
         v - self.q1_mul(&qtv.fixed_rows::<NC>(0).into_owned())
+    }
+
+    /// The lower triangle of the trailing block `J^T K J` of `Q^T K Q`
+    /// (rows and columns `NC..`) in `k`, for the symmetric `k` of which
+    /// only the lower triangle is read; the other entries are left in an
+    /// unspecified state.
+    ///
+    /// Each reflection is applied from both sides at once as the symmetric
+    /// rank-2 update `H K H = K - v w^T - w v^T`, `w = 2 (p - (v^T p) v)`,
+    /// `p = K v` (the signs `s_j` cancel), on the rows and columns it acts
+    /// on; what later reflections no longer touch is not updated.
+    #[inline]
+    fn congruence_trailing(&self, k: &mut SMatrix<T, NY, NY>) {
+        let two = T::one() + T::one();
+        for j in 0..NC {
+            let mut w = SVector::<T, NY>::zeros();
+            // p = K v over the block j.., from the lower triangle.
+            for i in j..NY {
+                let mut s = T::zero();
+                for l in j..NY {
+                    let (r, c) = if i >= l { (i, l) } else { (l, i) };
+                    s += k[(r, c)] * self.f[(l, j)];
+                }
+                w[i] = s;
+            }
+            let mut kappa = T::zero();
+            for i in j..NY {
+                kappa += self.f[(i, j)] * w[i];
+            }
+            for i in j..NY {
+                w[i] = two * (w[i] - kappa * self.f[(i, j)]);
+            }
+            // Rows and columns j + 1.. (lower triangle) are all later
+            // reflections and the trailing block depend on.
+            for c in j + 1..NY {
+                let (vc, wc) = (self.f[(c, j)], w[c]);
+                for r in c..NY {
+                    k[(r, c)] -= self.f[(r, j)] * wc + w[r] * vc;
+                }
+            }
+        }
     }
 
     /// The solution `a` of `J^T K J a = J^T r` as `J a`, for a symmetric
@@ -101,21 +256,51 @@ impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
     /// positive definite.
     ///
     /// Only the trailing `N x N` block `J^T K J` of `Q^T K Q` is formed
-    /// (by the reflections from both sides) and factorised, in place in a
-    /// copy of `K`.
+    /// (by the reflections from both sides) and factorised by Cholesky, in
+    /// place in a copy of `K`.
+    #[inline]
     pub fn solve_tangent(&self, k: &SMatrix<T, NY, NY>, r: &SVector<T, NY>) -> SVector<T, NY> {
         let mut z = *k;
-        self.qr.congruence_trailing_mut(&mut z);
-        if !cholesky::factor_in_place(z.as_mut_slice(), NY, NC) {
-            return SVector::from_element(cst(f64::NAN));
+        self.congruence_trailing(&mut z);
+        for j in NC..NY {
+            let d = z[(j, j)];
+            // `!(d > 0)` also refuses NaN.
+            if !(d > T::zero() && d.is_finite()) {
+                return SVector::from_element(cst(f64::NAN));
+            }
+            let ljj = d.sqrt();
+            z[(j, j)] = ljj;
+            for i in j + 1..NY {
+                z[(i, j)] /= ljj;
+            }
+            for c in j + 1..NY {
+                let lcj = z[(c, j)];
+                for i in c..NY {
+                    let lij = z[(i, j)];
+                    z[(i, c)] -= lij * lcj;
+                }
+            }
         }
         let mut w = *r;
-        self.qr.qt_mul_slice(w.as_mut_slice());
-        cholesky::solve_in_place(z.as_slice(), NY, NC, w.as_mut_slice());
+        self.qt_mul(&mut w);
+        for j in NC..NY {
+            let x = w[j] / z[(j, j)];
+            w[j] = x;
+            for i in j + 1..NY {
+                w[i] -= z[(i, j)] * x;
+            }
+        }
+        for j in (NC..NY).rev() {
+            let mut x = w[j];
+            for i in j + 1..NY {
+                x -= z[(i, j)] * w[i];
+            }
+            w[j] = x / z[(j, j)];
+        }
         for wi in w.iter_mut().take(NC) {
             *wi = T::zero();
         }
-        self.qr.q_mul_slice(w.as_mut_slice());
+        self.q_mul(&mut w);
         w
     }
 }
@@ -156,14 +341,18 @@ where
         ctt += (c * yd) * alpha;
         ct += model.constraints(y) * alpha;
     }
-    let beta = qr.min_norm(&ct);
     let gamma = qr.min_norm(&ctt);
     let m = model.mass_matrix(y);
     let f = model.forces(y, yd) + model.input_matrix(y) * u;
     let ydd = qr.solve_tangent(&m, &(f - m * gamma)) + gamma;
     let lambda = qr.reaction(&(m * ydd - f));
+    // Without the Baumgarte term `beta = -Q_1 R_1^{-T} 0` is zero.
+    let mut ydp = qr.tangent_part(yd);
+    if baumgarte > 0.0 {
+        ydp += qr.min_norm(&ct);
+    }
     MaggiRhs {
-        yd: qr.tangent_part(yd) + beta,
+        yd: ydp,
         ydd,
         lambda,
     }

@@ -46,8 +46,12 @@ const CHORD_ITERATIONS: usize = 12;
 
 /// Recently used positions with their QR factors, newest last.
 #[derive(Clone, Debug)]
-struct QrCache<const NY: usize, const NC: usize> {
-    entries: [Option<(SVector<f64, NY>, QrProjection<f64, NY, NC>)>; CACHE],
+struct QrCache<const NY: usize, const NC: usize, const N: usize> {
+    entries: [Option<(
+        SVector<f64, NY>,
+        QrProjection<f64, NY, NC>,
+        SMatrix<f64, NY, N>,
+    )>; CACHE],
     /// Slot written next.
     next: usize,
 }
@@ -68,7 +72,7 @@ pub struct ConstraintManifold<
     /// Target of the position projection, `max |c_i(y)|` (m).
     pub projection_tol: f64,
     /// QR factors at recently used positions.
-    cache: RefCell<QrCache<NY, NC>>,
+    cache: RefCell<QrCache<NY, NC, N>>,
     sizes: PhantomData<[(); NU]>,
 }
 
@@ -96,23 +100,31 @@ impl<
         }
     }
 
+    /// The QR split of `C(y)^T` (Eq. 6) with its `J = Q_2`, from the cache
+    /// when `y` was seen recently (bit-identical positions give
+    /// bit-identical factors).
+    fn factors_at(&self, y: &SVector<f64, NY>) -> (QrProjection<f64, NY, NC>, SMatrix<f64, NY, N>) {
+        let mut cache = self.cache.borrow_mut();
+        if let Some((_, qr, j)) = cache.entries.iter().flatten().find(|(k, ..)| k == y) {
+            return (qr.clone(), *j);
+        }
+        let qr = QrProjection::new(&self.model.constraint_jacobian(y));
+        let j = qr.j::<N>();
+        let slot = cache.next;
+        cache.entries[slot] = Some((*y, qr.clone(), j));
+        cache.next = (slot + 1) % CACHE;
+        (qr, j)
+    }
+
     /// The QR split of `C(y)^T` (Eq. 6), from the cache when `y` was seen
     /// recently (bit-identical positions give bit-identical factors).
     pub fn qr_at(&self, y: &SVector<f64, NY>) -> QrProjection<f64, NY, NC> {
-        let mut cache = self.cache.borrow_mut();
-        if let Some((_, qr)) = cache.entries.iter().flatten().find(|(k, _)| k == y) {
-            return qr.clone();
-        }
-        let qr = QrProjection::new(&self.model.constraint_jacobian(y));
-        let slot = cache.next;
-        cache.entries[slot] = Some((*y, qr.clone()));
-        cache.next = (slot + 1) % CACHE;
-        qr
+        self.factors_at(y).0
     }
 
     /// `J = Q_2` at the positions `y` (Eq. 6).
     pub fn tangent_basis(&self, y: &SVector<f64, NY>) -> SMatrix<f64, NY, N> {
-        self.qr_at(y).j::<N>()
+        self.factors_at(y).1
     }
 
     /// Tangent vector at `x_ref` (basis `j`) towards `x`.
@@ -151,21 +163,33 @@ impl<
     ) -> Result<SVector<f64, NX>, UkfError> {
         let mut y = Self::positions(x);
         let mut yd = x.fixed_rows::<NY>(NY).into_owned();
-        let qr = self.qr_at(&y);
-        let j = qr.j::<N>();
+        let (qr, j) = self.factors_at(&y);
         y += j * delta.fixed_rows::<N>(0);
         yd += j * delta.fixed_rows::<N>(N);
         // Chord iterations: Newton's minimum-norm step with the factors of
         // the base point.
+        let mut converged = false;
         for _ in 0..CHORD_ITERATIONS {
             let c = self.model.constraints(&y);
             let res = c.amax();
-            if res <= self.projection_tol || !res.is_finite() {
+            if res <= self.projection_tol {
+                converged = true;
+                break;
+            }
+            if !res.is_finite() {
                 break;
             }
             y += qr.min_norm(&c);
         }
-        project_onto_manifold(&self.model, &mut y, &mut yd, self.projection_tol)?;
+        if converged {
+            // What `project_onto_manifold` would do from here: the
+            // positions already satisfy its (looser) test, so only the
+            // velocities are projected.
+            let qr = QrProjection::new(&self.model.constraint_jacobian(&y));
+            yd = qr.tangent_part(&yd);
+        } else {
+            project_onto_manifold(&self.model, &mut y, &mut yd, self.projection_tol)?;
+        }
         Ok(crate::maggi::join(&y, &yd))
     }
 
