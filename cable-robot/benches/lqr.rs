@@ -7,7 +7,7 @@ use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
 use criterion::{criterion_group, criterion_main, Criterion};
 use mbs_numerics::equilibrium::static_equilibrium;
 use mbs_numerics::inverse::{solve_inverse, InverseSettings};
-use mbs_numerics::lqr::{maggi_lti, maggi_ltv};
+use mbs_numerics::lqr::{maggi_lti, maggi_ltv, OnlineDesign};
 use mbs_numerics::reference::RestToRest;
 use nalgebra::{SMatrix, SVector};
 
@@ -46,6 +46,58 @@ fn lti_at_new_point(c: &mut Criterion) {
     );
 }
 
+/// The online design (`controller = 5`) at the next sample of a moving
+/// reference (the platform 2 mm further from the trolley, the S3 speed of
+/// 0.2 m/s), warm-started from the design at the previous one.
+fn online_at_next_point(c: &mut Criterion) {
+    let m = CableRobot::new(CableRobotParams::default());
+    let (q, r) = weights();
+    let u = SVector::<f64, 3>::new(0.0, -0.0046, -0.0046);
+    let point = |x: f64| {
+        let pose = StartPose {
+            s: 16.0,
+            x_p: x,
+            ..StartPose::default()
+        };
+        consistent_state(&m, &pose).unwrap().0
+    };
+    let points: Vec<_> = (0..1001).map(|k| point(15.5 + 1e-3 * k as f64)).collect();
+    let designs: Vec<OnlineDesign<6, 4, 8, 3, 12>> = points
+        .iter()
+        .scan(OnlineDesign::default(), |d, y| {
+            let before = d.clone();
+            d.update::<_, 2, 15>(&m, y, &SVector::zeros(), &u, &q, &r)
+                .unwrap();
+            Some(before)
+        })
+        .collect();
+    let mut probe = designs[500].clone();
+    probe
+        .update::<_, 2, 15>(&m, &points[500], &SVector::zeros(), &u, &q, &r)
+        .unwrap();
+    println!(
+        "online design warm from the previous point: {} Newton steps, {} cold starts",
+        probe.newton_steps, probe.cold_starts
+    );
+    let mut k = 0usize;
+    c.bench_function(
+        "Online design at the next point (linearise, QR, CARE warm from the previous point), full model",
+        |b| {
+            b.iter_batched_ref(
+                || {
+                    k = k % 1000 + 1;
+                    (designs[k].clone(), k)
+                },
+                |(d, k)| {
+                    d.update::<_, 2, 15>(&m, &points[*k], &SVector::zeros(), &u, &q, &r)
+                        .unwrap();
+                },
+                criterion::BatchSize::SmallInput,
+            )
+        },
+    );
+}
+
 fn ltv_table_s3(c: &mut Criterion) {
     let m = CableRobot::new(CableRobotParams::default());
     let (q, r) = weights();
@@ -74,5 +126,10 @@ fn ltv_table_s3(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, lti_at_new_point, ltv_table_s3);
+criterion_group!(
+    benches,
+    lti_at_new_point,
+    online_at_next_point,
+    ltv_table_s3
+);
 criterion_main!(benches);

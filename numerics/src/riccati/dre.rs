@@ -22,8 +22,12 @@
 //! [X; Y] = expm(-H h) [I; P(tau + h)],    P(tau) = sym(Y X^{-1}).
 //! ```
 //!
-//! The matrix exponential is `nalgebra`'s scaling-and-squaring Padé
-//! (`DMatrix::exp`, Al-Mohy and Higham 2009).
+//! The matrix exponential is the diagonal Padé approximant of the lowest
+//! degree (3 to 9) whose backward error is below the unit roundoff, chosen
+//! from the norms of the powers of `H h` (Al-Mohy and Higham 2009); should
+//! no degree up to 9 do (with
+//! `h ||H||_1 <= 2` it always does), `nalgebra`'s scaling-and-squaring
+//! `exp` (Al-Mohy and Higham 2009) is used.
 //!
 //! Properties: each step is the exact flow of a Riccati equation with
 //! `Q >= 0`, `G >= 0`, so `P` stays symmetric positive semidefinite (up to
@@ -51,7 +55,7 @@ use super::dense::{
 };
 use super::dims::{RiccatiAllocator, StateDim};
 use super::error::RiccatiError;
-use crate::linalg::{CholeskyFactor, SquareDim};
+use crate::linalg::{CholeskyFactor, SquareAllocator, SquareDim};
 
 /// Options for the DRE integrators.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -173,30 +177,201 @@ where
     h.generic_view_mut((n, 0), (nd, nd)).copy_from(&(-q));
     h.generic_view_mut((n, n), (nd, nd))
         .copy_from(&(-a.transpose()));
-    let auto = (dt.abs() * norm1(&h) / 2.0).ceil() as usize;
+    let hnorm = norm1(&h);
+    let auto = (dt.abs() * hnorm / 2.0).ceil() as usize;
     let ns = substeps.max(auto).max(1);
     let hs = dt / ns as f64;
-    let phi = (h * (-hs)).exp();
+    let m = h * (-hs);
     let mut p = p_next.clone_owned();
+    let phi = match pade_factors(&m) {
+        Some((mut phi, mut den)) => {
+            if !gauss_solve(den.as_mut_slice(), 2 * n, phi.as_mut_slice()) {
+                return Err(RiccatiError::Singular {
+                    what: "denominator of the Pade approximant of the Hamiltonian flow",
+                });
+            }
+            phi
+        }
+        None => m.exp(),
+    };
     for _ in 0..ns {
         let x = phi.generic_view((0, 0), (nd, nd)) + phi.generic_view((0, n), (nd, nd)) * &p;
         let y = phi.generic_view((n, 0), (nd, nd)) + phi.generic_view((n, n), (nd, nd)) * &p;
-        // P = Y X^{-1}  <=>  X^T P^T = Y^T
-        let pt = x
-            .transpose()
-            .lu()
-            .solve(&y.transpose())
-            .ok_or(RiccatiError::Singular {
-                what: "X block of the Hamiltonian flow (finite escape time?)",
-            })?;
-        p = sym(&pt.transpose());
-        if !is_finite(&p) {
-            return Err(RiccatiError::NonFinite {
-                what: "P(t) (finite escape time?)",
-            });
-        }
+        p = graph_solution(&x, &y)?;
     }
     Ok(p)
+}
+
+/// Overwrite the columns of `b` (column-major, `n` rows) with `A^{-1} b`
+/// by Gaussian elimination with partial pivoting on the column-major
+/// `n x n` `a` (overwritten); `false` if a pivot is zero or not finite.
+/// Plain loops over contiguous columns: at the sizes of the DRE (`2n = 16`
+/// with 8 right-hand sides) nalgebra's generic triangular solves cost more
+/// than the arithmetic.
+fn gauss_solve(a: &mut [f64], n: usize, b: &mut [f64]) -> bool {
+    assert!(
+        a.len() == n * n && b.len() % n.max(1) == 0,
+        "Gaussian elimination: wrong sizes"
+    );
+    let nrhs = if n == 0 { 0 } else { b.len() / n };
+    for k in 0..n {
+        let mut p = k;
+        let mut best = a[k * n + k].abs();
+        for i in k + 1..n {
+            let v = a[k * n + i].abs();
+            if v > best {
+                best = v;
+                p = i;
+            }
+        }
+        if !(best > 0.0 && best.is_finite()) {
+            return false;
+        }
+        if p != k {
+            for j in 0..n {
+                a.swap(j * n + k, j * n + p);
+            }
+            for c in 0..nrhs {
+                b.swap(c * n + k, c * n + p);
+            }
+        }
+        let pivot = a[k * n + k];
+        for i in k + 1..n {
+            a[k * n + i] /= pivot;
+        }
+        let (head, tail) = a.split_at_mut((k + 1) * n);
+        let lk = &head[k * n + k + 1..(k + 1) * n];
+        for col in tail.chunks_exact_mut(n) {
+            let akj = col[k];
+            for (t, &l) in col[k + 1..].iter_mut().zip(lk) {
+                *t -= l * akj;
+            }
+        }
+        for col in b.chunks_exact_mut(n) {
+            let bk = col[k];
+            for (t, &l) in col[k + 1..].iter_mut().zip(lk) {
+                *t -= l * bk;
+            }
+        }
+    }
+    for col in b.chunks_exact_mut(n.max(1)) {
+        for k in (0..n).rev() {
+            let x = col[k] / a[k * n + k];
+            col[k] = x;
+            for (t, &u) in col[..k].iter_mut().zip(&a[k * n..k * n + k]) {
+                *t -= u * x;
+            }
+        }
+    }
+    true
+}
+
+/// `P = sym(Y X^{-1})` of the propagated graph basis `[X; Y]`.
+fn graph_solution<N: StateDim>(
+    x: &OMatrix<f64, N, N>,
+    y: &OMatrix<f64, N, N>,
+) -> Result<OMatrix<f64, N, N>, RiccatiError>
+where
+    DefaultAllocator: SquareAllocator<N>,
+{
+    // P = Y X^{-1}  <=>  X^T P^T = Y^T
+    let pt = x
+        .transpose()
+        .lu()
+        .solve(&y.transpose())
+        .ok_or(RiccatiError::Singular {
+            what: "X block of the Hamiltonian flow (finite escape time?)",
+        })?;
+    let p = sym(&pt.transpose());
+    if !is_finite(&p) {
+        return Err(RiccatiError::NonFinite {
+            what: "P(t) (finite escape time?)",
+        });
+    }
+    Ok(p)
+}
+
+/// Numerator and denominator `(V + U, V - U)` of the diagonal Padé
+/// approximant `r_m(A) = (V - U)^{-1} (V + U)` of `expm(A)`, of the lowest
+/// degree `m` in 3, 5, 7, 9 whose backward error is below the unit
+/// roundoff, chosen as in Al-Mohy and Higham 2009 ("A new scaling and
+/// squaring algorithm for the matrix exponential", SIAM J. Matrix Anal.
+/// Appl. 31, Alg. 5.1) from `d_k = ||A^k||_1^{1/k}` of the even powers the
+/// approximant needs anyway (computed exactly, not estimated; their `ell`
+/// refinement, which can only lower the degree, is left out). `None` if
+/// no degree up to 9 suffices: scaling and squaring is needed.
+#[allow(clippy::type_complexity)]
+fn pade_factors<D: SquareDim>(
+    a: &OMatrix<f64, D, D>,
+) -> Option<(OMatrix<f64, D, D>, OMatrix<f64, D, D>)>
+where
+    DefaultAllocator: SquareAllocator<D>,
+{
+    // Higham 2005, Table 2.3.
+    const THETA3: f64 = 1.495585217958292e-2;
+    const THETA5: f64 = 2.539398330063230e-1;
+    const THETA7: f64 = 9.504178996162932e-1;
+    const THETA9: f64 = 2.097847961257068e0;
+    const B3: [f64; 4] = [120.0, 60.0, 12.0, 1.0];
+    const B5: [f64; 6] = [30240.0, 15120.0, 3360.0, 420.0, 30.0, 1.0];
+    const B7: [f64; 8] = [
+        17297280.0, 8648640.0, 1995840.0, 277200.0, 25200.0, 1512.0, 56.0, 1.0,
+    ];
+    const B9: [f64; 10] = [
+        17643225600.0,
+        8821612800.0,
+        2075673600.0,
+        302702400.0,
+        30270240.0,
+        2162160.0,
+        110880.0,
+        3960.0,
+        90.0,
+        1.0,
+    ];
+    let (rows, cols) = a.shape_generic();
+    let eye = OMatrix::<f64, D, D>::identity_generic(rows, cols);
+    let a2 = a * a;
+    let a4 = &a2 * &a2;
+    let a6 = &a4 * &a2;
+    let d = |m: &OMatrix<f64, D, D>, k: i32| norm1(m).powf(1.0 / k as f64);
+    let (d4, d6) = (d(&a4, 4), d(&a6, 6));
+    let eta1 = d4.max(d6);
+    if !eta1.is_finite() {
+        return None;
+    }
+    // Even powers A^0, A^2, ..., A^(m-1) with the coefficients.
+    let mut a8 = None;
+    let b: &[f64] = if eta1 <= THETA3 {
+        &B3
+    } else if eta1 <= THETA5 {
+        &B5
+    } else {
+        let p8 = &a4 * &a4;
+        let eta3 = d6.max(d(&p8, 8));
+        a8 = Some(p8);
+        if eta3 <= THETA7 {
+            &B7
+        } else if eta3 <= THETA9 {
+            &B9
+        } else {
+            return None;
+        }
+    };
+    let mut u_sum = &eye * b[1];
+    let mut v = &eye * b[0];
+    for k in 1..b.len() / 2 {
+        let power = match k {
+            1 => &a2,
+            2 => &a4,
+            3 => &a6,
+            _ => a8.as_ref()?,
+        };
+        u_sum += power * b[2 * k + 1];
+        v += power * b[2 * k];
+    }
+    let u = a * u_sum;
+    Some((&v + &u, v - u))
 }
 
 /// `K = R^{-1} B^T P`.
