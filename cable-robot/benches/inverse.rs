@@ -5,7 +5,7 @@ use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
 use criterion::{criterion_group, criterion_main, Criterion};
 use mbs_numerics::inverse::{solve_inverse, InverseSettings};
 use mbs_numerics::reference::RestToRest;
-use nalgebra::DVector;
+use nalgebra::SVector;
 use std::hint::black_box;
 
 fn bench_s3_table(c: &mut Criterion) {
@@ -18,8 +18,8 @@ fn bench_s3_table(c: &mut Criterion) {
     };
     let (guess, _) = consistent_state(&model, &pose).expect("S3 start pose");
     let reference = RestToRest::new(
-        DVector::from_vec(vec![4.0, 4.0, 0.0]),
-        DVector::from_vec(vec![6.0, 6.0, 0.0]),
+        SVector::<f64, 3>::new(4.0, 4.0, 0.0),
+        SVector::<f64, 3>::new(6.0, 6.0, 0.0),
         0.0,
         10.0,
     );

@@ -210,10 +210,10 @@ where
 /// than the arithmetic.
 fn gauss_solve(a: &mut [f64], n: usize, b: &mut [f64]) -> bool {
     assert!(
-        a.len() == n * n && b.len() % n.max(1) == 0,
+        a.len() == n * n && b.len().is_multiple_of(n.max(1)),
         "Gaussian elimination: wrong sizes"
     );
-    let nrhs = if n == 0 { 0 } else { b.len() / n };
+    let nrhs = b.len().checked_div(n).unwrap_or(0);
     for k in 0..n {
         let mut p = k;
         let mut best = a[k * n + k].abs();
@@ -309,7 +309,7 @@ where
 {
     // Higham 2005, Table 2.3.
     const THETA3: f64 = 1.495585217958292e-2;
-    const THETA5: f64 = 2.539398330063230e-1;
+    const THETA5: f64 = 2.539_398_330_063_23e-1;
     const THETA7: f64 = 9.504178996162932e-1;
     const THETA9: f64 = 2.097847961257068e0;
     const B3: [f64; 4] = [120.0, 60.0, 12.0, 1.0];

@@ -44,14 +44,17 @@ const CACHE: usize = 4;
 /// Chord iterations before the full projection.
 const CHORD_ITERATIONS: usize = 12;
 
+/// A position with its QR factors and tangent basis.
+type CacheEntry<const NY: usize, const NC: usize, const N: usize> = (
+    SVector<f64, NY>,
+    QrProjection<f64, NY, NC>,
+    SMatrix<f64, NY, N>,
+);
+
 /// Recently used positions with their QR factors, newest last.
 #[derive(Clone, Debug)]
 struct QrCache<const NY: usize, const NC: usize, const N: usize> {
-    entries: [Option<(
-        SVector<f64, NY>,
-        QrProjection<f64, NY, NC>,
-        SMatrix<f64, NY, N>,
-    )>; CACHE],
+    entries: [Option<CacheEntry<NY, NC, N>>; CACHE],
     /// Slot written next.
     next: usize,
 }
