@@ -3,7 +3,7 @@
 //! one grid step of the marcher in mid-move, as a controller that retargets
 //! online advances it at each sample.
 
-use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
+use cable_robot::{s3, CableRobot, CableRobotParams};
 use criterion::{criterion_group, criterion_main, Criterion};
 use mbs_numerics::inverse::{solve_inverse, InverseMarcher, InverseSettings};
 use mbs_numerics::reference::{Move, RestToRest};
@@ -12,13 +12,7 @@ use std::hint::black_box;
 
 fn bench_inverse(c: &mut Criterion) {
     let model = CableRobot::new(CableRobotParams::default());
-    let pose = StartPose {
-        s: 4.0,
-        x_p: 4.0,
-        z_p: 4.0,
-        ..StartPose::default()
-    };
-    let (guess, _) = consistent_state(&model, &pose).expect("S3 start pose");
+    let guess = s3::start_coordinates(&model);
     let (z0, zf) = (Vector3::new(4.0, 4.0, 0.0), Vector3::new(6.0, 6.0, 0.0));
     let reference = RestToRest::new(z0, zf, 0.0, 10.0);
     let settings = InverseSettings::default();

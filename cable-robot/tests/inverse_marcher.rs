@@ -3,7 +3,7 @@
 //! bit, and carries on consistently when the move is retargeted in
 //! mid-course.
 
-use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
+use cable_robot::{s3, CableRobot, CableRobotParams};
 use mbs_numerics::dual::jacobian;
 use mbs_numerics::equilibrium::static_equilibrium;
 use mbs_numerics::inverse::{solve_inverse, InverseMarcher, InverseSample, InverseSettings};
@@ -13,22 +13,11 @@ use nalgebra::{SVector, Vector3};
 use num_dual::DualSVec64;
 
 fn s3_reference() -> RestToRest<3> {
-    RestToRest::new(
-        Vector3::new(4.0, 4.0, 0.0),
-        Vector3::new(6.0, 6.0, 0.0),
-        0.0,
-        10.0,
-    )
+    s3::reference()
 }
 
 fn start_guess(model: &CableRobot) -> SVector<f64, 6> {
-    let pose = StartPose {
-        s: 4.0,
-        x_p: 4.0,
-        z_p: 4.0,
-        ..StartPose::default()
-    };
-    consistent_state(model, &pose).unwrap().0
+    s3::start_coordinates(model)
 }
 
 fn same_bits<const N: usize>(a: &SVector<f64, N>, b: &SVector<f64, N>) -> bool {

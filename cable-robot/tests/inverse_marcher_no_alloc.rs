@@ -4,7 +4,7 @@
 //! S3 move, with a retarget of the move in between.
 
 use alloc_count::{allocations, installed, CountingAllocator};
-use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
+use cable_robot::{s3, CableRobot, CableRobotParams};
 use mbs_numerics::inverse::{InverseMarcher, InverseSettings};
 use mbs_numerics::reference::Move;
 use nalgebra::Vector3;
@@ -19,13 +19,7 @@ fn marcher_steps_do_not_allocate() {
     assert_eq!(n, 1, "the counter sees allocations at all");
 
     let model = CableRobot::new(CableRobotParams::default());
-    let pose = StartPose {
-        s: 4.0,
-        x_p: 4.0,
-        z_p: 4.0,
-        ..StartPose::default()
-    };
-    let (guess, _) = consistent_state(&model, &pose).unwrap();
+    let guess = s3::start_coordinates(&model);
     let s3 = Move::rest_to_rest(
         Vector3::new(4.0, 4.0, 0.0),
         Vector3::new(6.0, 6.0, 0.0),

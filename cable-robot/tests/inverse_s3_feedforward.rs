@@ -4,31 +4,20 @@
 //! model open loop with the feedforward.
 
 use cable_robot::sensors::sway_angle;
-use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
+use cable_robot::{s3, CableRobot, CableRobotParams};
 use mbs_numerics::equilibrium::static_equilibrium;
 use mbs_numerics::inverse::{solve_inverse_with_stats, InverseSettings, InverseTable};
 use mbs_numerics::model::MultibodyModel;
 use mbs_numerics::reference::{OutputTrajectory, RestToRest};
 use mbs_numerics::simulate::{SimSettings, Simulator};
-use nalgebra::{SVector, Vector3};
+use nalgebra::SVector;
 
 fn s3_reference() -> RestToRest<3> {
-    RestToRest::new(
-        Vector3::new(4.0, 4.0, 0.0),
-        Vector3::new(6.0, 6.0, 0.0),
-        0.0,
-        10.0,
-    )
+    s3::reference()
 }
 
 fn start_guess(model: &CableRobot) -> SVector<f64, 6> {
-    let pose = StartPose {
-        s: 4.0,
-        x_p: 4.0,
-        z_p: 4.0,
-        ..StartPose::default()
-    };
-    consistent_state(model, &pose).unwrap().0
+    s3::start_coordinates(model)
 }
 
 fn s3_table(settings: &InverseSettings) -> InverseTable<6, 2, 3> {

@@ -23,12 +23,7 @@ pub fn command_vrs(c: &Controller) -> [u32; 3] {
 
 /// The S3 start pose.
 pub fn s3_start() -> StartPose {
-    StartPose {
-        s: 4.0,
-        x_p: 4.0,
-        z_p: 4.0,
-        ..StartPose::default()
-    }
+    cable_robot::s3::start()
 }
 
 /// A controller initialised for the S3 move with `controller` and
