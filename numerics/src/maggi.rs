@@ -332,9 +332,29 @@ where
     M: MultibodyModel<NY, NC, NU>,
     T: Scalar,
 {
-    let c = model.constraint_jacobian(y);
+    let (c, ctt) = model.kinematics(y, yd);
     let qr = QrProjection::new(&c);
-    let mut ctt = model.convective(y, yd);
+    rhs_with(model, y, yd, u, baumgarte, &c, &qr, ctt)
+}
+
+/// [`rhs`] with `C(y)` and its QR split already at hand (`ctt` the
+/// convective term at `(y, y')`).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub fn rhs_with<M, T, const NY: usize, const NC: usize, const NU: usize>(
+    model: &M,
+    y: &SVector<T, NY>,
+    yd: &SVector<T, NY>,
+    u: &SVector<T, NU>,
+    baumgarte: f64,
+    c: &SMatrix<T, NC, NY>,
+    qr: &QrProjection<T, NY, NC>,
+    mut ctt: SVector<T, NC>,
+) -> MaggiRhs<T, NY, NC>
+where
+    M: MultibodyModel<NY, NC, NU>,
+    T: Scalar,
+{
     let mut ct = SVector::<T, NC>::zeros();
     if baumgarte > 0.0 {
         let alpha: T = cst(baumgarte);
@@ -429,12 +449,12 @@ where
 {
     let mut res = f64::INFINITY;
     for _ in 0..20 {
-        let c = model.constraints(y);
+        let (c, jac) = model.constraints_and_jacobian(y);
         res = c.amax();
         if !res.is_finite() {
             break;
         }
-        let qr = QrProjection::new(&model.constraint_jacobian(y));
+        let qr = QrProjection::new(&jac);
         // Relative to the coordinates' size: round-off limits |c| to that.
         if res <= tol * (1.0 + y.amax()) {
             *yd = qr.tangent_part(yd);

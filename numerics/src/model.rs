@@ -44,6 +44,25 @@ pub trait MultibodyModel<const NY: usize, const NC: usize, const NU: usize> {
     /// Convective term `Cdot(y, y') y'` (the `c_tt` of Eq. 8).
     fn convective<T: Scalar>(&self, y: &SVector<T, NY>, yd: &SVector<T, NY>) -> SVector<T, NC>;
 
+    /// `(C(y), Cdot(y, y') y')` together, for models whose Jacobian and
+    /// convective term share work (trigonometric functions of the
+    /// coordinates); must equal the two separate calls.
+    fn kinematics<T: Scalar>(
+        &self,
+        y: &SVector<T, NY>,
+        yd: &SVector<T, NY>,
+    ) -> (SMatrix<T, NC, NY>, SVector<T, NC>) {
+        (self.constraint_jacobian(y), self.convective(y, yd))
+    }
+    /// `(c(y), C(y))` together, as [`MultibodyModel::kinematics`] for the
+    /// positions; must equal the two separate calls.
+    fn constraints_and_jacobian<T: Scalar>(
+        &self,
+        y: &SVector<T, NY>,
+    ) -> (SVector<T, NC>, SMatrix<T, NC, NY>) {
+        (self.constraints(y), self.constraint_jacobian(y))
+    }
+
     /// Kinetic plus potential energy; used for energy-balance checks.
     fn energy(&self, y: &SVector<f64, NY>, yd: &SVector<f64, NY>) -> f64 {
         0.5 * yd.dot(&(self.mass_matrix(y) * yd))

@@ -106,6 +106,45 @@ impl CableRobot {
     }
 }
 
+/// `C(y)` from the cables at `y`.
+#[inline]
+fn jacobian_of<T: Scalar>(cab: &[Cable<T>; 2]) -> SMatrix<T, 2, 6> {
+    let mut c = SMatrix::<T, 2, 6>::zeros();
+    for (i, k) in cab.iter().enumerate() {
+        let e = [k.d[0] / k.len, k.d[1] / k.len];
+        // dP/d delta = R'(delta)(xi, zeta) = (-arm_z, arm_x)
+        let dp_dd = [-k.arm[1], k.arm[0]];
+        c[(i, idx::S)] = e[0];
+        c[(i, idx::L1 + i)] = T::one();
+        c[(i, idx::XP)] = -e[0];
+        c[(i, idx::ZP)] = -e[1];
+        c[(i, idx::DELTA)] = -(e[0] * dp_dd[0] + e[1] * dp_dd[1]);
+    }
+    c
+}
+
+/// `Cdot(y, y') y'` from the cables at `y`.
+///
+/// `c_i = l_i - |d_i|`: the second derivative of `|d|` along `y'` gives
+/// `Cdot y' = -e . (Ddot y') - (|d'|^2 - (e . d')^2) / |d|`,
+/// with `Ddot y' = -delta'^2 R(delta)(xi, zeta)`.
+#[inline]
+fn convective_of<T: Scalar>(cab: &[Cable<T>; 2], yd: &SVector<T, 6>) -> SVector<T, 2> {
+    let om = yd[idx::DELTA];
+    let mut out = SVector::<T, 2>::zeros();
+    for (i, k) in cab.iter().enumerate() {
+        let e = [k.d[0] / k.len, k.d[1] / k.len];
+        let dd = [
+            yd[idx::XP] - om * k.arm[1] - yd[idx::S],
+            yd[idx::ZP] + om * k.arm[0],
+        ];
+        let ed = e[0] * dd[0] + e[1] * dd[1];
+        let dd2 = dd[0] * dd[0] + dd[1] * dd[1];
+        out[i] = om * om * (e[0] * k.arm[0] + e[1] * k.arm[1]) - (dd2 - ed * ed) / k.len;
+    }
+    out
+}
+
 /// `y = [s, l1, l2, x_p, z_p, delta_p]`, two cable constraints, inputs
 /// `[u_s, u_l1, u_l2]`.
 impl MultibodyModel<6, 2, 3> for CableRobot {
@@ -147,39 +186,31 @@ impl MultibodyModel<6, 2, 3> for CableRobot {
     }
 
     fn constraint_jacobian<T: Scalar>(&self, y: &SVector<T, 6>) -> SMatrix<T, 2, 6> {
-        let cab = self.cables_of(y);
-        let mut c = SMatrix::<T, 2, 6>::zeros();
-        for (i, k) in cab.iter().enumerate() {
-            let e = [k.d[0] / k.len, k.d[1] / k.len];
-            // dP/d delta = R'(delta)(xi, zeta) = (-arm_z, arm_x)
-            let dp_dd = [-k.arm[1], k.arm[0]];
-            c[(i, idx::S)] = e[0];
-            c[(i, idx::L1 + i)] = T::one();
-            c[(i, idx::XP)] = -e[0];
-            c[(i, idx::ZP)] = -e[1];
-            c[(i, idx::DELTA)] = -(e[0] * dp_dd[0] + e[1] * dp_dd[1]);
-        }
-        c
+        jacobian_of(&self.cables_of(y))
     }
 
     fn convective<T: Scalar>(&self, y: &SVector<T, 6>, yd: &SVector<T, 6>) -> SVector<T, 2> {
-        // c_i = l_i - |d_i|: the second derivative of |d| along y' gives
-        // Cdot y' = -e . (Ddot y') - (|d'|^2 - (e . d')^2) / |d|,
-        // with Ddot y' = -delta'^2 R(delta)(xi, zeta).
+        convective_of(&self.cables_of(y), yd)
+    }
+
+    fn kinematics<T: Scalar>(
+        &self,
+        y: &SVector<T, 6>,
+        yd: &SVector<T, 6>,
+    ) -> (SMatrix<T, 2, 6>, SVector<T, 2>) {
         let cab = self.cables_of(y);
-        let om = yd[idx::DELTA];
-        let mut out = SVector::<T, 2>::zeros();
-        for (i, k) in cab.iter().enumerate() {
-            let e = [k.d[0] / k.len, k.d[1] / k.len];
-            let dd = [
-                yd[idx::XP] - om * k.arm[1] - yd[idx::S],
-                yd[idx::ZP] + om * k.arm[0],
-            ];
-            let ed = e[0] * dd[0] + e[1] * dd[1];
-            let dd2 = dd[0] * dd[0] + dd[1] * dd[1];
-            out[i] = om * om * (e[0] * k.arm[0] + e[1] * k.arm[1]) - (dd2 - ed * ed) / k.len;
-        }
-        out
+        (jacobian_of(&cab), convective_of(&cab, yd))
+    }
+
+    fn constraints_and_jacobian<T: Scalar>(
+        &self,
+        y: &SVector<T, 6>,
+    ) -> (SVector<T, 2>, SMatrix<T, 2, 6>) {
+        let cab = self.cables_of(y);
+        (
+            SVector::<T, 2>::new(y[idx::L1] - cab[0].len, y[idx::L2] - cab[1].len),
+            jacobian_of(&cab),
+        )
     }
 
     fn energy(&self, y: &SVector<f64, 6>, yd: &SVector<f64, 6>) -> f64 {

@@ -23,7 +23,7 @@ use super::filter::{Innovation, MeasurementPrediction, Ukf};
 use super::fixed_step::rk4;
 use super::manifold::ConstraintManifold;
 use super::unscented::SigmaParams;
-use crate::maggi::{self, project_onto_manifold};
+use crate::maggi::{self, project_onto_manifold, QrProjection};
 use crate::model::{check_sizes, MultibodyModel};
 
 /// The process-noise model, in the tangent coordinates `[xi, eta]`.
@@ -229,15 +229,20 @@ impl<
         x: &SVector<f64, NX>,
         u: &SVector<f64, NU>,
     ) -> Result<SVector<f64, NX>, UkfError> {
-        propagate(&self.model, &self.settings, x, u)
+        propagate(&self.model, &self.settings, x, u, None)
     }
 
     /// Prediction over one sample with the command `u` that is actually
     /// applied during it.
     pub fn predict(&mut self, u: &SVector<f64, NU>) -> Result<(), UkfError> {
         let (model, settings) = (&self.model, &self.settings);
-        self.ukf
-            .predict(|x| propagate(model, settings, x, u), &self.q)
+        self.ukf.predict_on(
+            |space, x| {
+                let y = x.fixed_rows::<NY>(0).into_owned();
+                propagate(model, settings, x, u, space.retracted_factors(&y))
+            },
+            &self.q,
+        )
     }
 
     /// Correction with the measurement `z`, its noise covariance `r` and
@@ -271,10 +276,16 @@ impl<
         H: FnMut(&MeasurementPoint<NY, NC, NU>) -> SVector<f64, NZ>,
     {
         let model = &self.model;
-        self.ukf.predict_measurement(
-            |x| {
+        self.ukf.predict_measurement_on(
+            |space, x| {
                 let (y, yd) = maggi::split::<f64, NY, NX>(x);
-                let r = maggi::rhs(model, &y, &yd, u, 0.0);
+                let r = match space.retracted_factors(&y) {
+                    Some((c, qr)) => {
+                        let ctt = model.convective(&y, &yd);
+                        maggi::rhs_with(model, &y, &yd, u, 0.0, &c, &qr, ctt)
+                    }
+                    None => maggi::rhs(model, &y, &yd, u, 0.0),
+                };
                 Ok(h(&MeasurementPoint {
                     y: &y,
                     yd: &yd,
@@ -311,12 +322,23 @@ fn propagate<
     settings: &DaeObserverSettings<NT>,
     x: &SVector<f64, NX>,
     u: &SVector<f64, NU>,
+    factors: Option<(SMatrix<f64, NC, NY>, QrProjection<f64, NY, NC>)>,
 ) -> Result<SVector<f64, NX>, UkfError>
 where
     M: MultibodyModel<NY, NC, NU>,
 {
+    // The first stage is at `x` itself, where the factors (if given) are.
+    let mut first = factors;
     let x1 = rk4(
-        |x| maggi::state_derivative(model, x, u, 0.0),
+        |xs| match first.take() {
+            Some((c, qr)) => {
+                let (y, yd) = maggi::split::<f64, NY, NX>(xs);
+                let ctt = model.convective(&y, &yd);
+                let r = maggi::rhs_with(model, &y, &yd, u, 0.0, &c, &qr, ctt);
+                maggi::join(&r.yd, &r.ydd)
+            }
+            None => maggi::state_derivative(model, xs, u, 0.0),
+        },
         x,
         settings.ts,
         settings.substeps,

@@ -158,10 +158,20 @@ impl<S: StateSpace<NP, NT>, const NP: usize, const NT: usize, const NS: usize> U
     where
         F: FnMut(&SVector<f64, NP>) -> Result<SVector<f64, NP>, UkfError>,
     {
+        self.predict_on(|_, x| f(x), q)
+    }
+
+    /// [`Ukf::predict`] with `f` also given the space, right after the
+    /// sigma points were made on it (a space may keep by-products of the
+    /// retraction the model can use).
+    pub fn predict_on<F>(&mut self, mut f: F, q: &SMatrix<f64, NT, NT>) -> Result<(), UkfError>
+    where
+        F: FnMut(&S, &SVector<f64, NP>) -> Result<SVector<f64, NP>, UkfError>,
+    {
         let (_, pts) = self.sigma_points()?;
         let mut ys = [SVector::<f64, NP>::zeros(); NS];
         for (y, x) in ys.iter_mut().zip(&pts) {
-            *y = f(x)?;
+            *y = f(&self.space, x)?;
             if !y.iter().all(|v| v.is_finite()) {
                 return Err(UkfError::NonFinite {
                     what: "propagated sigma point",
@@ -244,10 +254,24 @@ impl<S: StateSpace<NP, NT>, const NP: usize, const NT: usize, const NS: usize> U
     where
         H: FnMut(&SVector<f64, NP>) -> Result<SVector<f64, NZ>, UkfError>,
     {
+        self.predict_measurement_on(|_, x| h(x), z, r)
+    }
+
+    /// [`Ukf::predict_measurement`] with `h` also given the space (see
+    /// [`Ukf::predict_on`]).
+    pub fn predict_measurement_on<H, const NZ: usize>(
+        &self,
+        mut h: H,
+        z: &SVector<f64, NZ>,
+        r: &SMatrix<f64, NZ, NZ>,
+    ) -> Result<MeasurementPrediction<NT, NZ>, UkfError>
+    where
+        H: FnMut(&S, &SVector<f64, NP>) -> Result<SVector<f64, NZ>, UkfError>,
+    {
         let (off, pts) = self.sigma_points()?;
         let mut zs = [SVector::<f64, NZ>::zeros(); NS];
         for (zi, x) in zs.iter_mut().zip(&pts) {
-            *zi = h(x)?;
+            *zi = h(&self.space, x)?;
             if !zi.iter().all(|v| v.is_finite()) {
                 return Err(UkfError::NonFinite {
                     what: "predicted measurement",

@@ -51,6 +51,28 @@ type CacheEntry<const NY: usize, const NC: usize, const N: usize> = (
     SMatrix<f64, NY, N>,
 );
 
+/// Retracted points whose constraint Jacobian and QR factors are kept
+/// (one batch of sigma points).
+const RETRACTED: usize = 20;
+
+/// A retracted position with `C(y)` and its QR factors.
+type RetractedEntry<const NY: usize, const NC: usize> = (
+    SVector<f64, NY>,
+    SMatrix<f64, NC, NY>,
+    QrProjection<f64, NY, NC>,
+);
+
+/// The factors of the last retracted points, in the order they were made.
+#[derive(Clone, Debug)]
+struct RetractedCache<const NY: usize, const NC: usize> {
+    entries: [Option<RetractedEntry<NY, NC>>; RETRACTED],
+    /// Slot written next.
+    next: usize,
+    /// Slot looked at first (after the last hit: points are usually asked
+    /// for in the order they were made).
+    cursor: usize,
+}
+
 /// Recently used positions with their QR factors, newest last.
 #[derive(Clone, Debug)]
 struct QrCache<const NY: usize, const NC: usize, const N: usize> {
@@ -76,6 +98,8 @@ pub struct ConstraintManifold<
     pub projection_tol: f64,
     /// QR factors at recently used positions.
     cache: RefCell<QrCache<NY, NC, N>>,
+    /// `C(y)` and QR factors at the last retracted points.
+    retracted: RefCell<RetractedCache<NY, NC>>,
     sizes: PhantomData<[(); NU]>,
 }
 
@@ -99,8 +123,48 @@ impl<
                 entries: std::array::from_fn(|_| None),
                 next: 0,
             }),
+            retracted: RefCell::new(RetractedCache {
+                entries: std::array::from_fn(|_| None),
+                next: 0,
+                cursor: 0,
+            }),
             sizes: PhantomData,
         }
+    }
+
+    /// `C(y)` and its QR split (Eq. 6) if `y` is one of the last points
+    /// [`StateSpace::retract`] returned (bit-identical positions give
+    /// bit-identical factors), so that the first evaluation of Eq. 9 at a
+    /// fresh sigma point need not factorise again.
+    pub fn retracted_factors(
+        &self,
+        y: &SVector<f64, NY>,
+    ) -> Option<(SMatrix<f64, NC, NY>, QrProjection<f64, NY, NC>)> {
+        let mut cache = self.retracted.borrow_mut();
+        let start = cache.cursor;
+        for k in 0..RETRACTED {
+            let slot = (start + k) % RETRACTED;
+            if let Some((p, c, qr)) = &cache.entries[slot] {
+                if p == y {
+                    let hit = (*c, qr.clone());
+                    cache.cursor = (slot + 1) % RETRACTED;
+                    return Some(hit);
+                }
+            }
+        }
+        None
+    }
+
+    fn remember_retracted(
+        &self,
+        y: &SVector<f64, NY>,
+        c: &SMatrix<f64, NC, NY>,
+        qr: &QrProjection<f64, NY, NC>,
+    ) {
+        let mut cache = self.retracted.borrow_mut();
+        let slot = cache.next;
+        cache.entries[slot] = Some((*y, *c, qr.clone()));
+        cache.next = (slot + 1) % RETRACTED;
     }
 
     /// The QR split of `C(y)^T` (Eq. 6) with its `J = Q_2`, from the cache
@@ -171,12 +235,12 @@ impl<
         yd += j * delta.fixed_rows::<N>(N);
         // Chord iterations: Newton's minimum-norm step with the factors of
         // the base point.
-        let mut converged = false;
+        let mut converged = None;
         for _ in 0..CHORD_ITERATIONS {
-            let c = self.model.constraints(&y);
+            let (c, jac) = self.model.constraints_and_jacobian(&y);
             let res = c.amax();
             if res <= self.projection_tol {
-                converged = true;
+                converged = Some(jac);
                 break;
             }
             if !res.is_finite() {
@@ -184,12 +248,13 @@ impl<
             }
             y += qr.min_norm(&c);
         }
-        if converged {
+        if let Some(jac) = converged {
             // What `project_onto_manifold` would do from here: the
             // positions already satisfy its (looser) test, so only the
             // velocities are projected.
-            let qr = QrProjection::new(&self.model.constraint_jacobian(&y));
+            let qr = QrProjection::new(&jac);
             yd = qr.tangent_part(&yd);
+            self.remember_retracted(&y, &jac, &qr);
         } else {
             project_onto_manifold(&self.model, &mut y, &mut yd, self.projection_tol)?;
         }
