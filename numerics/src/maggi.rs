@@ -18,9 +18,10 @@ use crate::model::{cst, MultibodyModel, Scalar};
 /// Householder reflections whose product is `Q`, so that `Q^T v` and `Q v`
 /// cost `O(NY NC)` and `Q` itself is formed only on request.
 ///
-/// The algorithm is that of [`crate::linalg::HouseholderQr`] (same
-/// operations in the same order), written out for the fixed sizes so that
-/// the loops over the tiny `NY x NC` factors unroll.
+/// The algorithm is that of [`crate::linalg::HouseholderQr`], written out
+/// for the fixed sizes so that the loops over the tiny `NY x NC` factors
+/// unroll, with the norm of each reflection's axis in closed form (equal up
+/// to rounding).
 #[derive(Clone, Debug)]
 pub struct QrProjection<T: Scalar, const NY: usize, const NC: usize> {
     /// The unit axes of the reflections on and below the diagonal, the
@@ -53,14 +54,13 @@ impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
             let negative = f[(j, j)] < T::zero();
             let sigma = if negative { -T::one() } else { T::one() };
             // H x = -sigma ||x|| e_1; with s = -sigma the pivot is ||x|| >= 0.
+            // The axis x + sigma ||x|| e_1 has the squared norm
+            // 2 ||x|| (||x|| + |x_1|).
+            let an2 = two * norm * (norm + f[(j, j)].abs());
             f[(j, j)] += sigma * norm;
-            let mut an2 = T::zero();
+            let inv = T::one() / an2.sqrt();
             for i in j..NY {
-                an2 += f[(i, j)] * f[(i, j)];
-            }
-            let axis_norm = an2.sqrt();
-            for i in j..NY {
-                f[(i, j)] /= axis_norm;
+                f[(i, j)] *= inv;
             }
             d[j] = norm;
             neg[j] = !negative;
@@ -220,18 +220,29 @@ impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
     /// `p = K v` (the signs `s_j` cancel), on the rows and columns it acts
     /// on; what later reflections no longer touch is not updated.
     #[inline]
-    fn congruence_trailing(&self, k: &mut SMatrix<T, NY, NY>) {
+    fn congruence_trailing(&self, k: &mut SMatrix<T, NY, NY>, diagonal: Option<&SVector<T, NY>>) {
         let two = T::one() + T::one();
         for j in 0..NC {
             let mut w = SVector::<T, NY>::zeros();
-            // p = K v over the block j.., from the lower triangle.
-            for i in j..NY {
-                let mut s = T::zero();
-                for l in j..NY {
-                    let (r, c) = if i >= l { (i, l) } else { (l, i) };
-                    s += k[(r, c)] * self.f[(l, j)];
+            match diagonal {
+                // A diagonal K (before the first reflection): p = K v
+                // without the products with its zeros.
+                Some(d) if j == 0 => {
+                    for i in 0..NY {
+                        w[i] = d[i] * self.f[(i, 0)];
+                    }
                 }
-                w[i] = s;
+                // p = K v over the block j.., from the lower triangle.
+                _ => {
+                    for i in j..NY {
+                        let mut s = T::zero();
+                        for l in j..NY {
+                            let (r, c) = if i >= l { (i, l) } else { (l, i) };
+                            s += k[(r, c)] * self.f[(l, j)];
+                        }
+                        w[i] = s;
+                    }
+                }
             }
             let mut kappa = T::zero();
             for i in j..NY {
@@ -260,8 +271,20 @@ impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
     /// place in a copy of `K`.
     #[inline]
     pub fn solve_tangent(&self, k: &SMatrix<T, NY, NY>, r: &SVector<T, NY>) -> SVector<T, NY> {
+        self.solve_tangent_with(k, None, r)
+    }
+
+    /// [`QrProjection::solve_tangent`] with the diagonal of `k` when `k` is
+    /// diagonal (the same result; the products with its zeros are skipped).
+    #[inline]
+    pub fn solve_tangent_with(
+        &self,
+        k: &SMatrix<T, NY, NY>,
+        diagonal: Option<&SVector<T, NY>>,
+        r: &SVector<T, NY>,
+    ) -> SVector<T, NY> {
         let mut z = *k;
-        self.congruence_trailing(&mut z);
+        self.congruence_trailing(&mut z, diagonal);
         for j in NC..NY {
             let d = z[(j, j)];
             // `!(d > 0)` also refuses NaN.
@@ -363,9 +386,14 @@ where
     }
     let gamma = qr.min_norm(&ctt);
     let m = model.mass_matrix(y);
+    let diagonal = model.diagonal_mass(y);
+    let mass_times = |v: &SVector<T, NY>| match &diagonal {
+        Some(d) => d.component_mul(v),
+        None => m * v,
+    };
     let f = model.forces(y, yd) + model.input_matrix(y) * u;
-    let ydd = qr.solve_tangent(&m, &(f - m * gamma)) + gamma;
-    let lambda = qr.reaction(&(m * ydd - f));
+    let ydd = qr.solve_tangent_with(&m, diagonal.as_ref(), &(f - mass_times(&gamma))) + gamma;
+    let lambda = qr.reaction(&(mass_times(&ydd) - f));
     // Without the Baumgarte term `beta = -Q_1 R_1^{-T} 0` is zero.
     let mut ydp = qr.tangent_part(yd);
     if baumgarte > 0.0 {

@@ -44,6 +44,12 @@ pub trait MultibodyModel<const NY: usize, const NC: usize, const NU: usize> {
     /// Convective term `Cdot(y, y') y'` (the `c_tt` of Eq. 8).
     fn convective<T: Scalar>(&self, y: &SVector<T, NY>, yd: &SVector<T, NY>) -> SVector<T, NC>;
 
+    /// The diagonal of `M(y)` when the mass matrix is diagonal (`None`
+    /// otherwise), so that Eq. 9 can skip the products with its zeros;
+    /// must agree with [`MultibodyModel::mass_matrix`].
+    fn diagonal_mass<T: Scalar>(&self, _y: &SVector<T, NY>) -> Option<SVector<T, NY>> {
+        None
+    }
     /// `(C(y), Cdot(y, y') y')` together, for models whose Jacobian and
     /// convective term share work (trigonometric functions of the
     /// coordinates); must equal the two separate calls.

@@ -101,6 +101,19 @@ impl CableRobot {
         [make(cst(-1.0)), make(cst(1.0))]
     }
 
+    /// The diagonal of the (constant, diagonal) mass matrix.
+    fn masses<T: Scalar>(&self, _y: &SVector<T, 6>) -> SVector<T, 6> {
+        let p = &self.p;
+        SVector::<T, 6>::from_column_slice(&[
+            cst(p.m_s),
+            cst(p.m_w),
+            cst(p.m_w),
+            cst(p.m_p),
+            cst(p.m_p),
+            cst(p.i_p),
+        ])
+    }
+
     fn cables_of<T: Scalar>(&self, y: &SVector<T, 6>) -> [Cable<T>; 2] {
         self.cables(y[idx::S], y[idx::XP], y[idx::ZP], y[idx::DELTA])
     }
@@ -148,16 +161,12 @@ fn convective_of<T: Scalar>(cab: &[Cable<T>; 2], yd: &SVector<T, 6>) -> SVector<
 /// `y = [s, l1, l2, x_p, z_p, delta_p]`, two cable constraints, inputs
 /// `[u_s, u_l1, u_l2]`.
 impl MultibodyModel<6, 2, 3> for CableRobot {
-    fn mass_matrix<T: Scalar>(&self, _y: &SVector<T, 6>) -> SMatrix<T, 6, 6> {
-        let p = &self.p;
-        SMatrix::from_diagonal(&SVector::<T, 6>::from_column_slice(&[
-            cst(p.m_s),
-            cst(p.m_w),
-            cst(p.m_w),
-            cst(p.m_p),
-            cst(p.m_p),
-            cst(p.i_p),
-        ]))
+    fn mass_matrix<T: Scalar>(&self, y: &SVector<T, 6>) -> SMatrix<T, 6, 6> {
+        SMatrix::from_diagonal(&self.masses(y))
+    }
+
+    fn diagonal_mass<T: Scalar>(&self, y: &SVector<T, 6>) -> Option<SVector<T, 6>> {
+        Some(self.masses(y))
     }
 
     fn forces<T: Scalar>(&self, _y: &SVector<T, 6>, yd: &SVector<T, 6>) -> SVector<T, 6> {
