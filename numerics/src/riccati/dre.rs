@@ -209,6 +209,34 @@ where
 /// with 8 right-hand sides) nalgebra's generic triangular solves cost more
 /// than the arithmetic.
 fn gauss_solve(a: &mut [f64], n: usize, b: &mut [f64]) -> bool {
+    // The same elimination with the size known at compile time for the
+    // sizes of the tangent Riccati equations (2, 4, ..., 12 and doubled).
+    macro_rules! fixed {
+        ($($k:literal),*) => {
+            match n {
+                $($k => return gauss_solve_sized::<$k>(a, b),)*
+                _ => {}
+            }
+        };
+    }
+    fixed!(2, 4, 6, 8, 10, 12, 16, 20, 24);
+    gauss_solve_sized_dyn(a, n, b)
+}
+
+/// [`gauss_solve`] for `n = K`.
+#[inline(never)]
+fn gauss_solve_sized<const K: usize>(a: &mut [f64], b: &mut [f64]) -> bool {
+    gauss_solve_body(a, K, b)
+}
+
+/// [`gauss_solve`] for any `n`.
+#[inline(never)]
+fn gauss_solve_sized_dyn(a: &mut [f64], n: usize, b: &mut [f64]) -> bool {
+    gauss_solve_body(a, n, b)
+}
+
+#[inline(always)]
+fn gauss_solve_body(a: &mut [f64], n: usize, b: &mut [f64]) -> bool {
     assert!(
         a.len() == n * n && b.len().is_multiple_of(n.max(1)),
         "Gaussian elimination: wrong sizes"
@@ -274,14 +302,16 @@ fn graph_solution<N: StateDim>(
 where
     DefaultAllocator: SquareAllocator<N>,
 {
-    // P = Y X^{-1}  <=>  X^T P^T = Y^T
-    let pt = x
-        .transpose()
-        .lu()
-        .solve(&y.transpose())
-        .ok_or(RiccatiError::Singular {
+    // P = Y X^{-1}  <=>  X^T P^T = Y^T, by the same plain Gaussian
+    // elimination as the Pade denominator (nalgebra's LU costs more than
+    // the arithmetic at these sizes).
+    let mut xt = x.transpose();
+    let mut pt = y.transpose();
+    if !gauss_solve(xt.as_mut_slice(), x.nrows(), pt.as_mut_slice()) {
+        return Err(RiccatiError::Singular {
             what: "X block of the Hamiltonian flow (finite escape time?)",
-        })?;
+        });
+    }
     let p = sym(&pt.transpose());
     if !is_finite(&p) {
         return Err(RiccatiError::NonFinite {
