@@ -902,6 +902,12 @@ impl Design {
         }
     }
 
+    /// Reference from the inputs: it has not started yet (no estimate so
+    /// far).
+    pub(crate) fn waits_for_estimate(&self) -> bool {
+        each_plan!(self, p => p.waits_for_estimate())
+    }
+
     /// Reference from the inputs: started at `t` from the estimate (full
     /// state in the design's frame) if it has not started yet. `Ok(true)`
     /// when it started now.

@@ -302,6 +302,17 @@ impl TwoDofController {
     /// IMU and forces also see the robot's motion, which a start at rest
     /// must not take for an offset.
     fn follow_targets(&mut self, t: f64, z: &SensorReadings, target: &[f64; 3]) {
+        if self.design.waits_for_estimate() {
+            self.start_reference(t, z);
+        }
+        let outcome = self.design.request(&self.config, t, target);
+        if outcome != TargetOutcome::Unchanged {
+            self.report.target = Some(outcome);
+        }
+    }
+
+    /// Reference from the inputs: started at the estimate, if there is one.
+    fn start_reference(&mut self, t: f64, z: &SensorReadings) {
         let started = matches!(self.report.assessment.restart, Some(Restart::FirstReadings));
         let hanging = started
             .then(|| hanging_state(&CableRobot::new(self.config.params), z).ok())
@@ -314,13 +325,8 @@ impl TwoDofController {
                 Err(why) => {
                     self.report.reference_note =
                         Some(format!("the reference cannot start at the estimate: {why}"));
-                    return;
                 }
             }
-        }
-        let outcome = self.design.request(&self.config, t, target);
-        if outcome != TargetOutcome::Unchanged {
-            self.report.target = Some(outcome);
         }
     }
 

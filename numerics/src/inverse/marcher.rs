@@ -114,7 +114,6 @@ pub struct InverseMarcher<const NY: usize, const NC: usize, const NU: usize> {
     t_begin: f64,
     /// Internal steps done.
     n: usize,
-    w: Unknowns<NY, NC, NU>,
     /// The last grid point.
     sample: InverseSample<NY, NC, NU>,
     /// Unknowns and velocities of the last steps.
@@ -175,7 +174,6 @@ impl<const NY: usize, const NC: usize, const NU: usize> InverseMarcher<NY, NC, N
             h: s.dt / s.substeps as f64,
             t_begin: t,
             n: 0,
-            w,
             sample: InverseSample {
                 t,
                 y: eq.y,
@@ -269,7 +267,6 @@ impl<const NY: usize, const NC: usize, const NU: usize> InverseMarcher<NY, NC, N
 
         let k = kinematics::<M, f64, NY, NC, NU>(model, &data, &w.y);
         self.history.push(w, k.v);
-        self.w = w;
         self.n = n;
         if n.is_multiple_of(self.settings.substeps) {
             self.sample = InverseSample {
