@@ -62,18 +62,17 @@ fn online_at_next_point(c: &mut Criterion) {
         consistent_state(&m, &pose).unwrap().0
     };
     let points: Vec<_> = (0..1001).map(|k| point(15.5 + 1e-3 * k as f64)).collect();
-    let designs: Vec<OnlineDesign<6, 4, 8, 3, 12>> = points
+    let designs: Vec<OnlineDesign<6, 2, 3, 4, 12, 8, 15>> = points
         .iter()
         .scan(OnlineDesign::default(), |d, y| {
             let before = d.clone();
-            d.update::<_, 2, 15>(&m, y, &SVector::zeros(), &u, &q, &r)
-                .unwrap();
+            d.update(&m, y, &SVector::zeros(), &u, &q, &r).unwrap();
             Some(before)
         })
         .collect();
     let mut probe = designs[500].clone();
     probe
-        .update::<_, 2, 15>(&m, &points[500], &SVector::zeros(), &u, &q, &r)
+        .update(&m, &points[500], &SVector::zeros(), &u, &q, &r)
         .unwrap();
     println!(
         "online design warm from the previous point: {} Newton steps, {} cold starts",
@@ -89,7 +88,7 @@ fn online_at_next_point(c: &mut Criterion) {
                     (designs[k].clone(), k)
                 },
                 |(d, k)| {
-                    d.update::<_, 2, 15>(&m, &points[*k], &SVector::zeros(), &u, &q, &r)
+                    d.update(&m, &points[*k], &SVector::zeros(), &u, &q, &r)
                         .unwrap();
                 },
                 criterion::BatchSize::SmallInput,

@@ -21,7 +21,7 @@ pub mod s3;
 pub mod sensors;
 
 pub use model::{
-    consistent_state, CableRobot, CableRobotParams, FixedTrolley, MinimalSway, ParamError,
-    StartPose, SynchronousCables, Variant,
+    consistent_state, CableRobot, CableRobotParams, FixedTrolley, MinimalSway, StartPose,
+    SynchronousCables, Variant,
 };
 pub use sensors::{SensorNoise, SensorReadings, SensorSigmas};

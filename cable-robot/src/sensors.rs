@@ -34,6 +34,7 @@ pub fn imu(p: &CableRobotParams, y: &SVector<f64, 6>, ydd: &SVector<f64, 6>) -> 
 
 parameters! {
     /// Standard deviations of the sensors' zero-mean Gaussian noise.
+    #[derive(Copy)]
     pub struct SensorSigmas {
         /// Trolley and winch encoders (m).
         encoder: "sigma_encoder", "m", NonNegative, 1e-4, "Standard deviation of the trolley and winch encoders";

@@ -2,11 +2,10 @@
 //! feedback) closed around the simulated robot with noisy sensors.
 
 use cable_robot::controller::{
-    CommandLimits, ControllerConfig, Mode, ReferenceSource, ReferenceSpec, TwoDofController,
+    ControllerConfig, Mode, ReferenceSource, ReferenceSpec, TwoDofController,
 };
-use cable_robot::observer::ObserverSettings;
 use cable_robot::sensors::{exact_readings, SensorNoise, SensorReadings, SensorSigmas};
-use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose, Variant};
+use cable_robot::{consistent_state, CableRobot, StartPose, Variant};
 use mbs_numerics::simulate::{SimSettings, Simulator};
 use nalgebra::SVector;
 
@@ -14,32 +13,16 @@ fn s3_config(mode: Mode) -> ControllerConfig {
     ControllerConfig {
         mode,
         variant: Variant::Full,
-        params: CableRobotParams::default(),
         ts: 0.01,
-        t0: 0.0,
-        t_on: 0.0,
-        reference: ReferenceSpec {
-            z_start: [4.0, 4.0, 0.0],
-            z_end: [6.0, 6.0, 0.0],
-            t_start: 0.0,
-            duration: 10.0,
-        },
+        reference: ReferenceSpec::new([4.0, 4.0, 0.0], [6.0, 6.0, 0.0], 0.0, 10.0),
         reference_source: ReferenceSource::Parameters,
-        hold_at_on: false,
-        q: [
-            1.0, 1.0, 1.0, 10.0, 10.0, 10.0, 0.1, 0.1, 0.1, 1.0, 1.0, 1.0,
-        ],
-        r: [1.0, 1.0, 1.0],
-        ltv_horizon: 20.0,
-        observer: ObserverSettings::default(),
-        init_from_readings: true,
         start: StartPose {
             s: 4.0,
             x_p: 4.0,
             z_p: 4.0,
             ..StartPose::default()
         },
-        limits: CommandLimits::default(),
+        ..ControllerConfig::default()
     }
 }
 
@@ -114,7 +97,7 @@ fn impossible_configurations_name_the_parameter() {
         "R_LQR[1]"
     );
     cfg.r[0] = 1.0;
-    cfg.reference.z_end = [6.0, -3.0, 0.0];
+    cfg.reference.z_p_end = -3.0;
     let e = TwoDofController::new(cfg).unwrap_err();
     assert!(e.name.contains("z_p_d_end"), "{e}");
 }

@@ -2,11 +2,13 @@
 //! Rückwald and Seifried (servo-constraint feedforward, LQR feedback, DAE
 //! unscented Kalman filter) as an FMI 2.0 co-simulation FMU. The controller
 //! lives in `cable-robot` (`controller::TwoDofController`); this crate
-//! declares the variables ([`variables`]) and maps them ([`controller`]).
+//! declares the variables ([`variables`]), maps them ([`controller`]) and
+//! logs what the samples meet ([`conditions`]).
 
 // `!(x >= y)` refuses NaN along with a value out of range.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod conditions;
 pub mod controller;
 pub mod variables;
 

@@ -5,7 +5,13 @@
 //! - [`units`]: the SI units of mechanics with their display units, and the
 //!   one rule that gives angles a degree display unit;
 //! - [`fields`]: a block of FMU parameters declared from a model's
-//!   [`mbs_numerics::params::Fields`] table and read back into the struct;
+//!   [`mbs_numerics::params::Fields`] table (reals, arrays, integers,
+//!   Booleans, enumerations), read back into the struct, and the names
+//!   errors about its fields are told with;
+//! - [`findings`]: lasting findings logged as quiet conditions, each kind
+//!   in its category;
+//! - [`outputs`]: outputs declared with where their values live in a
+//!   model's report, written in one loop;
 //! - [`plant`]: [`plant::MultibodyPlant`], a complete co-simulation model
 //!   for any [`mbs_numerics::model::MultibodyModel`]: inputs, coordinates,
 //!   velocities and reaction forces as variables, integrator settings,
@@ -17,9 +23,13 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod fields;
+pub mod findings;
+pub mod outputs;
 pub mod plant;
 pub mod units;
 
-pub use fields::FieldBlock;
+pub use fields::{enumeration_types, FieldBlock};
+pub use findings::{Cause, Findings};
+pub use outputs::Outputs;
 pub use plant::{Coordinate, MultibodyPlant, Plant, PlantView, Quantity, Start};
 pub use units::{model_info, quantity, si_units};

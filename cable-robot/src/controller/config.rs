@@ -1,134 +1,113 @@
-//! What the controller is built from, and the checks that refuse a
-//! configuration that cannot work, naming the parameter.
+//! What the controller is built from, declared once as a parameter table
+//! ([`mbs_numerics::params`]): every setting with its name, unit, default,
+//! rule and description, in the order tools show them; and the rules
+//! across settings that refuse a configuration that cannot work.
 
-use serde::{Deserialize, Serialize};
+use mbs_numerics::params::{FieldId, FieldProblem, Fields, Rule};
+use mbs_numerics::quantity::Quantity;
+use mbs_numerics::ukf::SigmaParams;
+use mbs_numerics::{choice, parameters};
 
-use mbs_numerics::params::Fields;
-
-use crate::model::{CableRobotParams, StartPose, Variant};
+use super::error::{ConfigError, Problem};
+use crate::model::{CableRobotParams, StartPose, Variant, HOME};
 use crate::observer::ObserverSettings;
+use crate::sensors::SensorSigmas;
 
-/// Which feedback the controller applies (`controller` of the FMU).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Mode {
-    /// Feedforward `u_d` alone.
-    FeedforwardOnly,
-    /// LQR on the Maggi/QR projection at the final reference point.
-    MaggiLti,
-    /// LQR on the Maggi/QR projection along the reference (differential Riccati).
-    MaggiLtv,
-    /// Descriptor LQR after Bender and Laub (1987) at the final reference point.
-    Descriptor,
-    /// LQR on the minimal-coordinate ODE model (synchronous cables only).
-    OdeMinimal,
-    /// LQR on the Maggi/QR projection designed at every sample's desired
-    /// state, the CARE warm-started from the previous sample's solution.
-    MaggiOnline,
-}
-
-impl Mode {
-    /// Every mode with its index, name and description (the choices of the
-    /// FMU's `controller` enumeration).
-    pub const ALL: [(Mode, i32, &'static str, &'static str); 6] = [
-        (Mode::FeedforwardOnly, 0, "feedforward_only", "Servo-constraint feedforward u_d alone"),
-        (Mode::MaggiLti, 1, "maggi_lti", "Feedforward plus LQR on the Maggi/QR projection, LTI at the final reference point"),
-        (Mode::MaggiLtv, 2, "maggi_ltv", "Feedforward plus LQR on the Maggi/QR projection, LTV along the reference (differential Riccati)"),
-        (Mode::Descriptor, 3, "descriptor_lti", "Feedforward plus descriptor LQR (Bender and Laub 1987), LTI"),
-        (Mode::OdeMinimal, 4, "ode_minimal_lti", "Feedforward plus LQR on the minimal-coordinate ODE model (synchronous cables only), LTI"),
-        (Mode::MaggiOnline, 5, "maggi_online", "Feedforward plus LQR on the Maggi/QR projection, designed online at every sample's desired state (CARE warm-started from the previous sample)"),
-    ];
-
-    pub fn from_index(i: i32) -> Option<Mode> {
-        Self::ALL.iter().find(|m| m.1 == i).map(|m| m.0)
-    }
-    pub fn index(self) -> i32 {
-        Self::ALL
-            .iter()
-            .find(|m| m.0 == self)
-            .map(|m| m.1)
-            .expect("every mode is listed")
+choice! {
+    /// Which feedback the controller applies.
+    pub enum Mode as "Controller", "The feedback of the two-degree-of-freedom controller" {
+        /// Feedforward `u_d` alone.
+        FeedforwardOnly = "feedforward_only", "Servo-constraint feedforward u_d alone";
+        /// LQR on the Maggi/QR projection at the final reference point.
+        MaggiLti = "maggi_lti", "Feedforward plus LQR on the Maggi/QR projection, LTI at the final reference point";
+        /// LQR on the Maggi/QR projection along the reference (differential Riccati).
+        MaggiLtv = "maggi_ltv", "Feedforward plus LQR on the Maggi/QR projection, LTV along the reference (differential Riccati)";
+        /// Descriptor LQR after Bender and Laub (1987) at the final reference point.
+        Descriptor = "descriptor_lti", "Feedforward plus descriptor LQR (Bender and Laub 1987), LTI";
+        /// LQR on the minimal-coordinate ODE model (synchronous cables only).
+        OdeMinimal = "ode_minimal_lti", "Feedforward plus LQR on the minimal-coordinate ODE model (synchronous cables only), LTI";
+        /// LQR on the Maggi/QR projection designed at every sample's desired
+        /// state, the CARE warm-started from the previous sample's solution.
+        MaggiOnline = "maggi_online", "Feedforward plus LQR on the Maggi/QR projection, designed online at every sample's desired state (CARE warm-started from the previous sample)";
     }
 }
 
-impl Variant {
-    /// The variants a controller is designed on, with index, name and
-    /// description (the choices of the FMU's `model_variant` enumeration).
-    pub const SELECTABLE: [(Variant, i32, &'static str, &'static str); 3] = [
-        (
-            Variant::Full,
-            0,
-            "full",
-            "Full model y = [s, l1, l2, x_p, z_p, delta_p], inputs [u_s, u_l1, u_l2]",
-        ),
-        (
-            Variant::FixedTrolley,
-            1,
-            "fixed_trolley",
-            "Trolley held (u_s = 0): y = [l1, l2, x_p, z_p, delta_p], inputs [u_l1, u_l2]",
-        ),
-        (
-            Variant::Synchronous,
-            2,
-            "synchronous_cables",
-            "Both cables driven together: y = [s, l, x_p, z_p], inputs [u_s, u_l]",
-        ),
-    ];
-
-    pub fn from_index(i: i32) -> Option<Variant> {
-        Self::SELECTABLE.iter().find(|v| v.1 == i).map(|v| v.0)
+choice! {
+    /// Where the reference comes from.
+    pub enum ReferenceSource as "ReferenceSource", "Where the controller's reference comes from" {
+        /// One move fixed by the parameters before initialisation.
+        Parameters = "parameters", "One move from *_d_start to *_d_end, fixed by the parameters";
+        /// Targets from the inputs at run time: each new one starts a move
+        /// from the current desired output.
+        Inputs = "inputs", "Targets from the inputs x_p_target, z_p_target, delta_p_target at run time; each new target starts a move of t_ref_duration from the current desired output";
     }
 }
 
-/// Where the reference comes from (`reference_source` of the FMU).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum ReferenceSource {
-    /// One move fixed by the parameters before initialisation.
-    #[default]
-    Parameters,
-    /// Targets from the inputs at run time: each new one starts a move
-    /// from the current desired output.
-    Inputs,
-}
-
-impl ReferenceSource {
-    /// Every source with its index, name and description (the choices of
-    /// the FMU's `reference_source` enumeration).
-    pub const ALL: [(ReferenceSource, i32, &'static str, &'static str); 2] = [
-        (ReferenceSource::Parameters, 0, "parameters", "One move from *_d_start to *_d_end, fixed by the parameters"),
-        (ReferenceSource::Inputs, 1, "inputs", "Targets from the inputs x_p_target, z_p_target, delta_p_target at run time; each new target starts a move of t_ref_duration from the current desired output"),
-    ];
-
-    pub fn from_index(i: i32) -> Option<ReferenceSource> {
-        Self::ALL.iter().find(|m| m.1 == i).map(|m| m.0)
+parameters! {
+    /// The reference of the platform output `[x_p, z_p, delta_p]`: the
+    /// degree-9 rest-to-rest law from the start pose to the end pose, or
+    /// constant at the end pose.
+    #[derive(Copy)]
+    pub struct ReferenceSpec {
+        x_p_start: "x_p_d_start", "m", Finite, HOME[0], "Reference start: platform x";
+        z_p_start: "z_p_d_start", "m", Finite, HOME[1], "Reference start: platform z";
+        delta_p_start: "delta_p_d_start", "rad", Finite, HOME[2], "Reference start: platform rotation";
+        x_p_end: "x_p_d_end", "m", Finite, HOME[0], "Reference end: platform x";
+        z_p_end: "z_p_d_end", "m", Finite, HOME[1], "Reference end: platform z";
+        delta_p_end: "delta_p_d_end", "rad", Finite, HOME[2], "Reference end: platform rotation";
+        t_start: "t_ref_start", "s", Finite, 0.0, "Start of the rest-to-rest motion";
+        duration: "t_ref_duration", "s", NonNegative, 0.0, "Duration of the degree-9 rest-to-rest law; 0: constant reference at the end values";
     }
 }
 
-/// The reference of the platform output `[x_p, z_p, delta_p]`: the
-/// degree-9 rest-to-rest law, or constant at the end values.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct ReferenceSpec {
-    pub z_start: [f64; 3],
-    pub z_end: [f64; 3],
-    pub t_start: f64,
-    pub duration: f64,
-}
+impl ReferenceSpec {
+    /// The fields of the start pose and of the end pose.
+    pub const START: [FieldId; 3] = [Self::x_p_start, Self::z_p_start, Self::delta_p_start];
+    pub const END: [FieldId; 3] = [Self::x_p_end, Self::z_p_end, Self::delta_p_end];
 
-/// The largest commands the drives are sent (m/s).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct CommandLimits {
-    /// Trolley.
-    pub u_s_max: f64,
-    /// Each winch.
-    pub u_l_max: f64,
-}
-
-impl Default for CommandLimits {
-    /// 2 m/s and 1 m/s: far above what the paper's experiments command.
-    fn default() -> Self {
+    /// A move from `start` to `end` over `duration` from `t_start`.
+    pub fn new(start: [f64; 3], end: [f64; 3], t_start: f64, duration: f64) -> Self {
+        let ([x_p_start, z_p_start, delta_p_start], [x_p_end, z_p_end, delta_p_end]) = (start, end);
         Self {
-            u_s_max: 2.0,
-            u_l_max: 1.0,
+            x_p_start,
+            z_p_start,
+            delta_p_start,
+            x_p_end,
+            z_p_end,
+            delta_p_end,
+            t_start,
+            duration,
         }
+    }
+
+    /// The start pose `[x_p, z_p, delta_p]`.
+    pub fn start(&self) -> [f64; 3] {
+        [self.x_p_start, self.z_p_start, self.delta_p_start]
+    }
+
+    /// The end pose `[x_p, z_p, delta_p]`.
+    pub fn end(&self) -> [f64; 3] {
+        [self.x_p_end, self.z_p_end, self.delta_p_end]
+    }
+}
+
+/// The targets of the platform `[x_p, z_p, delta_p]` when the reference
+/// comes from the inputs.
+pub const TARGETS: [Quantity; 3] = [
+    Quantity::new("x_p_target", "m", "platform x"),
+    Quantity::new("z_p_target", "m", "platform z"),
+    Quantity::new("delta_p_target", "rad", "platform rotation"),
+];
+
+parameters! {
+    /// The largest commands the drives are sent (m/s): by default 2 m/s and
+    /// 1 m/s, far above what the paper's experiments command.
+    #[derive(Copy)]
+    pub struct CommandLimits {
+        /// Trolley.
+        u_s_max: "u_s_max", "m/s", Positive, 2.0, "Largest trolley command; every command is clipped to it";
+        /// Each winch.
+        u_l_max: "u_l_max", "m/s", Positive, 1.0, "Largest winch command; every command is clipped to it";
     }
 }
 
@@ -147,71 +126,80 @@ impl CommandLimits {
     }
 }
 
-/// Everything the controller is built from.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct ControllerConfig {
-    pub mode: Mode,
-    /// `Full`, `FixedTrolley` or `Synchronous`.
-    pub variant: Variant,
-    /// The controller's internal model.
-    pub params: CableRobotParams,
-    /// Sample time (s).
-    pub ts: f64,
-    /// Start of the experiment (s); samples at `k ts` from here on.
-    pub t0: f64,
-    /// Activation time (s).
-    pub t_on: f64,
-    pub reference: ReferenceSpec,
-    /// Parameters (`reference`) or targets from the inputs (then
-    /// `reference.duration` is the duration of each move).
-    pub reference_source: ReferenceSource,
-    /// Latch the estimated position at `t_on` as a constant reference.
-    pub hold_at_on: bool,
-    /// Diagonal of `Q_LQR` (the first `2 len(y)` entries are used).
-    pub q: [f64; 12],
-    /// Diagonal of `R_LQR` (the first `len(u)` entries are used).
-    pub r: [f64; 3],
-    /// End of the LTV design horizon (s); the gain is held after it.
-    pub ltv_horizon: f64,
-    pub observer: ObserverSettings,
-    /// Start the observer from the first plausible readings (otherwise at
-    /// `start`).
-    pub init_from_readings: bool,
-    /// The observer's initial estimate when `init_from_readings` is false;
-    /// the trolley position of the fixed-trolley design.
-    pub start: StartPose,
-    pub limits: CommandLimits,
-}
+/// Scenario S3's state weights, the default.
+pub const Q_DEFAULT: [f64; 12] = [
+    1.0, 1.0, 1.0, 10.0, 10.0, 10.0, 0.1, 0.1, 0.1, 1.0, 1.0, 1.0,
+];
 
-/// A configuration that cannot work: the parameter and the reason.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ConfigError {
-    pub name: String,
-    pub reason: String,
-}
-
-impl std::fmt::Display for ConfigError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "parameter '{}': {}", self.name, self.reason)
-    }
-}
-
-impl std::error::Error for ConfigError {}
-
-pub(crate) fn err(name: impl Into<String>, reason: impl Into<String>) -> ConfigError {
-    ConfigError {
-        name: name.into(),
-        reason: reason.into(),
+parameters! {
+    /// Everything the controller is built from.
+    pub struct ControllerConfig {
+        /// Sample time (s).
+        ts: "Ts", "s", Positive, 0.01, "Sample time; samples at t = k Ts";
+        /// Activation time (s).
+        t_on: "t_on", "s", Finite, 0.0, "The controller is active when enable is true and t >= t_on";
+        /// The reference from the parameters; with the reference from the
+        /// inputs, `reference.duration` is the duration of every move.
+        reference: ReferenceSpec = group("");
+        /// End of the LTV design horizon (s); the gain is held after it.
+        ltv_horizon: "ltv_horizon", "s", Finite, 20.0, "controller = {controller:maggi_ltv}: the differential Riccati equation is solved backwards from here (at least the end of the motion); the gain is held after it";
+        /// Diagonal of the state weight (the first `2 len(y)` entries are used).
+        q: [f64; 12] = reals("Q_LQR", "", Finite, Q_DEFAULT, "Diagonal state weight on [y, y'] of the chosen variant (the first 2 len(y) are used; controller {controller:ode_minimal_lti}: [s, l, phi, s', l', phi'])");
+        /// Diagonal of the input weight (the first `len(u)` entries are used).
+        r: [f64; 3] = reals("R_LQR", "", Finite, [1.0; 3], "Diagonal input weight (the first len(u) are used)");
+        /// Spectral density of the white acceleration noise of the observer (m^2/s^3).
+        process_noise: "process_noise", "", NonNegative, 1e-3, "UKF process noise: spectral density of white acceleration noise per tangent coordinate (m2/s3)";
+        /// Sigma-point spread.
+        alpha: "ukf_alpha", "", Finite, SigmaParams::default().alpha, "Unscented transform: sigma-point spread alpha";
+        /// Distribution parameter (2 for a Gaussian).
+        beta: "ukf_beta", "", Finite, SigmaParams::default().beta, "Unscented transform: beta (2 for Gaussian)";
+        /// Secondary scaling.
+        kappa: "ukf_kappa", "", Finite, SigmaParams::default().kappa, "Unscented transform: secondary scaling kappa";
+        /// Initial standard deviation of the tangent positions (m).
+        init_sigma_position: "init_sigma_position", "m", Positive, 0.1, "Initial standard deviation of the estimate, tangent positions";
+        /// Initial standard deviation of the tangent velocities (m/s).
+        init_sigma_velocity: "init_sigma_velocity", "m/s", Positive, 0.1, "Initial standard deviation of the estimate, tangent velocities (the observer starts at rest)";
+        limits: CommandLimits = group("");
+        /// The observer's model of the sensors' noise.
+        sigmas: SensorSigmas = group("measurement noise model of the observer");
+        /// The controller's internal model.
+        params: CableRobotParams = group("the controller's model");
+        /// The observer's initial estimate when `init_from_readings` is
+        /// false; the trolley position of the fixed-trolley design.
+        start: StartPose = group("used only when init_from_readings is false");
+        mode: Mode = choice("controller", Mode::MaggiLti, "The feedback: {controller:feedforward_only} feedforward only; {controller:maggi_lti} Maggi/QR LQR, LTI; {controller:maggi_ltv} Maggi/QR LQR, LTV; {controller:descriptor_lti} descriptor LQR (Bender and Laub), LTI; {controller:ode_minimal_lti} ODE LQR in minimal coordinates (synchronous cables only); {controller:maggi_online} Maggi/QR LQR designed online at every sample");
+        /// The model the controller is designed on.
+        variant: Variant = choice("model_variant", Variant::Full, "The design model: {model_variant:full} full; {model_variant:fixed_trolley} fixed trolley; {model_variant:synchronous_cables} synchronous cables");
+        /// RK4 steps of the observer's prediction per sample.
+        ukf_substeps: usize = integer("ukf_substeps", 1, "RK4 steps of the UKF prediction per sample", range(1, 100));
+        /// Latch the estimated position at `t_on` as a constant reference.
+        hold_at_on: bool = boolean("hold_at_on", false, "Latch the estimated position at t_on as a constant reference (platform at rest below the trolley)");
+        /// The observer uses the cable force sensors.
+        use_force_sensors: bool = boolean("use_force_sensors", true, "The observer uses the cable force measurements (algebraic variables)");
+        /// Start the observer from the first plausible readings (otherwise
+        /// at `start`).
+        init_from_readings: bool = boolean("init_from_readings", true, "The observer starts from the state the first plausible readings imply (platform at rest below the measured cables); false: from the *_start parameters");
+        reference_source: ReferenceSource = choice("reference_source", ReferenceSource::Parameters, "{reference_source:parameters} parameters: one move from *_d_start to *_d_end; {reference_source:inputs} inputs: the reference starts where the first estimate puts the platform, and each new target (x_p_target, z_p_target, delta_p_target) starts a move of t_ref_duration from the current desired output");
+        /// Start of the experiment (s); samples at `t0 + k ts`.
+        t0: f64 = internal(0.0);
     }
 }
 
 impl ControllerConfig {
+    /// The fields of the start pose `s, x_p, z_p, delta_p`.
+    pub const START_POSE: [FieldId; 4] = [
+        Self::start.then(StartPose::s),
+        Self::start.then(StartPose::x_p),
+        Self::start.then(StartPose::z_p),
+        Self::start.then(StartPose::delta_p),
+    ];
+
     /// Number of coordinates of the design variant.
     pub fn n_coords(&self) -> usize {
         match self.variant {
             Variant::Full => 6,
             Variant::FixedTrolley => 5,
-            _ => 4,
+            Variant::Synchronous => 4,
         }
     }
 
@@ -223,107 +211,89 @@ impl ControllerConfig {
         }
     }
 
-    /// Refuse what cannot work, naming the parameter.
+    /// The observer's settings.
+    pub fn observer(&self) -> ObserverSettings {
+        ObserverSettings {
+            ts: self.ts,
+            substeps: self.ukf_substeps,
+            alpha: self.alpha,
+            beta: self.beta,
+            kappa: self.kappa,
+            process_noise: self.process_noise,
+            sigmas: self.sigmas,
+            use_force_sensors: self.use_force_sensors,
+            init_sigma_position: self.init_sigma_position,
+            init_sigma_velocity: self.init_sigma_velocity,
+        }
+    }
+
+    /// Refuse what cannot work, naming the fields: first each field by its
+    /// declaration, then the rules across fields.
     pub fn check(&self) -> Result<(), ConfigError> {
-        self.params.validate().map_err(|e| err(e.name, e.reason))?;
-        if !(self.ts.is_finite() && self.ts > 0.0) {
-            return Err(err("Ts", format!("must be positive, got {}", self.ts)));
-        }
-        for (name, v) in [
-            ("t_on", self.t_on),
-            ("t_ref_start", self.reference.t_start),
-            ("ltv_horizon", self.ltv_horizon),
-        ] {
-            if !v.is_finite() {
-                return Err(err(name, format!("must be finite, got {v}")));
-            }
-        }
-        if !(self.reference.duration.is_finite() && self.reference.duration >= 0.0) {
-            return Err(err(
-                "t_ref_duration",
-                format!("must be >= 0, got {}", self.reference.duration),
-            ));
-        }
-        let names = ["x_p_d", "z_p_d", "delta_p_d"];
-        for i in 0..3 {
-            for (which, z) in [
-                ("start", &self.reference.z_start),
-                ("end", &self.reference.z_end),
-            ] {
-                if !z[i].is_finite() {
-                    return Err(err(format!("{}_{which}", names[i]), "must be finite"));
-                }
-            }
-        }
+        self.validate()?;
+        let refuse = |field, problem| Err(ConfigError::new([field], problem));
         if self.reference_source == ReferenceSource::Inputs {
-            if !(self.reference.duration > 0.0) {
-                return Err(err(
-                    "t_ref_duration",
-                    format!(
-                        "with reference_source = 1 (inputs) each new target starts a move of this duration; it must be > 0, got {}",
-                        self.reference.duration
-                    ),
-                ));
+            let duration = self.reference.duration;
+            if !(duration > 0.0) {
+                return refuse(
+                    Self::reference.then(ReferenceSpec::duration),
+                    Problem::MoveNeedsDuration { duration },
+                );
             }
             if self.hold_at_on {
-                return Err(err(
-                    "hold_at_on",
-                    "latches a constant reference at t_on; with reference_source = 1 (inputs) the reference comes from the targets: set hold_at_on = false",
-                ));
+                return refuse(Self::hold_at_on, Problem::LatchWithTargets);
             }
         }
         if self.mode == Mode::OdeMinimal && self.variant != Variant::Synchronous {
-            return Err(err(
-                "controller",
-                "4 (ODE LQR in minimal coordinates) needs model_variant = 2 (synchronous cables)",
-            ));
-        }
-        if !Variant::SELECTABLE.iter().any(|v| v.0 == self.variant) {
-            return Err(err("model_variant", "must be 0, 1 or 2"));
+            return refuse(
+                Self::mode,
+                Problem::ModeNeedsVariant {
+                    mode: self.mode,
+                    variant: Variant::Synchronous,
+                },
+            );
         }
         let nq = if self.mode == Mode::OdeMinimal {
             6
         } else {
             2 * self.n_coords()
         };
-        for (i, &q) in self.q.iter().enumerate().take(nq) {
-            if !(q.is_finite() && q >= 0.0) {
-                return Err(err(
-                    format!("Q_LQR[{}]", i + 1),
-                    format!("weights must be finite and >= 0, got {q}"),
-                ));
+        if let Some((i, &q)) = self
+            .q
+            .iter()
+            .enumerate()
+            .take(nq)
+            .find(|(_, q)| !(**q >= 0.0))
+        {
+            return refuse(Self::q.at(i), Problem::StateWeight(q));
+        }
+        let nu = self.n_inputs();
+        if let Some((i, &r)) = self
+            .r
+            .iter()
+            .enumerate()
+            .take(nu)
+            .find(|(_, r)| !(**r > 0.0))
+        {
+            return refuse(Self::r.at(i), Problem::InputWeight(r));
+        }
+        // The observer divides by the noise of every sensor it uses.
+        let s = &self.sigmas;
+        let used = [
+            (SensorSigmas::encoder, s.encoder, true),
+            (SensorSigmas::acc, s.acc, true),
+            (SensorSigmas::gyro, s.gyro, true),
+            (SensorSigmas::force, s.force, self.use_force_sensors),
+        ];
+        for (field, value, in_use) in used {
+            if in_use && !Rule::Positive.admits(value) {
+                let rule = Rule::Positive;
+                return refuse(
+                    Self::sigmas.then(field),
+                    Problem::Field(FieldProblem::Rule { rule, value }),
+                );
             }
         }
-        for (i, &r) in self.r.iter().enumerate().take(self.n_inputs()) {
-            if !(r.is_finite() && r > 0.0) {
-                return Err(err(
-                    format!("R_LQR[{}]", i + 1),
-                    format!("input weights must be positive, got {r}"),
-                ));
-            }
-        }
-        for (name, v) in [
-            ("u_s_max", self.limits.u_s_max),
-            ("u_l_max", self.limits.u_l_max),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(err(
-                    name,
-                    format!("a command limit must be positive, got {v}"),
-                ));
-            }
-        }
-        self.start.validate().map_err(|e| err(e.name, e.reason))?;
-        self.observer.validate().map_err(|e| match e {
-            mbs_numerics::ukf::UkfError::InvalidSetting { name, reason } => {
-                let name = match name {
-                    "alpha" | "beta" | "kappa" | "substeps" => format!("ukf_{name}"),
-                    other => other.to_string(),
-                };
-                err(name, reason)
-            }
-            other => err("observer", other.to_string()),
-        })?;
         Ok(())
     }
 }

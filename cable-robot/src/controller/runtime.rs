@@ -9,69 +9,20 @@
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
-use super::config::ReferenceSource;
-use super::config::{err, ConfigError, ControllerConfig};
+use super::config::{ControllerConfig, ReferenceSource};
 use super::design::{Design, DesignState, TargetOutcome};
+use super::error::{ConfigError, Problem, ReferenceNote, SampleError};
+use super::outputs::ControllerOutputs;
+use super::report::SampleReport;
 use crate::model::{consistent_state, idx, CableRobot, Variant};
 use crate::observer::readings::hanging_state;
-use crate::observer::{Assessment, Estimator, EstimatorState, Restart};
+use crate::observer::{Estimator, EstimatorState, Restart};
 use crate::sensors::{self, SensorReadings};
 
 /// The fixed-trolley design is moved along the rail to the trolley's first
 /// estimate when that differs from `s_start` by more than this many
 /// encoder standard deviations.
 pub const RAIL_SHIFT_SIGMAS: f64 = 10.0;
-
-/// One sample's outputs.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct ControllerOutputs {
-    /// Command sent `[u_s, u_l1, u_l2]`.
-    pub u: [f64; 3],
-    /// Its feedforward part.
-    pub u_ff: [f64; 3],
-    /// Estimated `y`, `y'` of the full model (0 while there is none).
-    pub y_est: [f64; 6],
-    pub yd_est: [f64; 6],
-    pub tensions_est: [f64; 2],
-    pub phi_est: f64,
-    /// Desired `y`, `y'` of the full model.
-    pub y_d: [f64; 6],
-    pub yd_d: [f64; 6],
-    /// The controller (not the manual input) set the command.
-    pub active: bool,
-    /// The estimate can be acted on.
-    pub estimate_valid: bool,
-    /// A component of the command was clipped to its limit.
-    pub saturated: bool,
-    /// A move of the reference is under way.
-    pub moving: bool,
-}
-
-/// What the last sample met, for the log.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct SampleReport {
-    /// The sample took readings (the first of a communication step).
-    pub took_readings: bool,
-    /// What became of them.
-    pub assessment: Assessment,
-    /// The prediction failed (the filter was then restarted or lost).
-    pub prediction_failed: Option<String>,
-    /// Active, but the estimate is not valid: the drives are held.
-    pub held: bool,
-    /// The command was clipped to its limits.
-    pub saturated: bool,
-    /// The online design failed at this sample (the previous gain was
-    /// kept), and why.
-    pub design_failed: Option<String>,
-    /// Reference from the inputs: it started from the estimate at this
-    /// sample.
-    pub reference_started: bool,
-    /// Reference from the inputs: what became of a new target.
-    pub target: Option<TargetOutcome>,
-    /// Reference from the inputs: what the inverse model met (a slack
-    /// cable on the move, a failure), or why the reference could not start.
-    pub reference_note: Option<String>,
-}
 
 /// What evolves between samples (the tables follow from the
 /// configuration).
@@ -123,13 +74,14 @@ impl TwoDofController {
         config.check()?;
         let design = Design::new(&config, None)?;
         let model = CableRobot::new(config.params);
-        let observer = |e: mbs_numerics::ukf::UkfError| err("observer", e.to_string());
+        let observer = |e| ConfigError::new([], Problem::Observer(e));
         let estimator = if config.init_from_readings {
-            Estimator::from_readings(model, config.observer).map_err(observer)?
+            Estimator::from_readings(model, config.observer()).map_err(observer)?
         } else {
-            let (y0, yd0) = consistent_state(&model, &config.start)
-                .map_err(|e| err("s_start, x_p_start, z_p_start, delta_p_start", e))?;
-            Estimator::at(model, config.observer, &y0, &yd0).map_err(observer)?
+            let (y0, yd0) = consistent_state(&model, &config.start).map_err(|e| {
+                ConfigError::new(ControllerConfig::START_POSE, Problem::StartState(e))
+            })?;
+            Estimator::at(model, config.observer(), &y0, &yd0).map_err(observer)?
         };
         let mut c = Self {
             config,
@@ -236,7 +188,7 @@ impl TwoDofController {
         enable: bool,
         manual: [f64; 3],
         target: &[f64; 3],
-    ) -> Result<(), String> {
+    ) -> Result<(), SampleError> {
         let applied = SVector::from(self.out.u);
         self.report = SampleReport::default();
         if self.samples > 0 {
@@ -258,7 +210,7 @@ impl TwoDofController {
             if let Some((y, _)) = self.estimator.estimate() {
                 // The readings contradict s_start only beyond the encoders' noise.
                 let shift = y[idx::S] - self.config.start.s;
-                if shift.abs() > RAIL_SHIFT_SIGMAS * self.config.observer.sigmas.encoder {
+                if shift.abs() > RAIL_SHIFT_SIGMAS * self.config.sigmas.encoder {
                     self.rail_offset = shift;
                 }
             }
@@ -272,8 +224,7 @@ impl TwoDofController {
         let can_act = valid || !self.design.needs_estimate();
         if active && valid && self.config.hold_at_on && self.latched.is_none() {
             let (y, _) = self.estimator.estimate().expect("a valid estimate");
-            self.latch(&y)
-                .map_err(|e| format!("latching the reference at t = {t} s: {e}"))?;
+            self.latch(&y).map_err(|latch| SampleError { t, latch })?;
         }
         self.refresh_outputs(t);
         let wanted = match (active, can_act) {
@@ -323,8 +274,10 @@ impl TwoDofController {
             match self.design.anchor(&self.config, t, &y) {
                 Ok(started) => self.report.reference_started = started,
                 Err(why) => {
-                    self.report.reference_note =
-                        Some(format!("the reference cannot start at the estimate: {why}"));
+                    self.report.reference_note = Some(ReferenceNote::In(
+                        "the reference cannot start at the estimate",
+                        Box::new(why),
+                    ));
                 }
             }
         }

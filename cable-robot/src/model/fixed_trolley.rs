@@ -17,6 +17,9 @@ pub struct FixedTrolley {
     pub s: f64,
 }
 
+// The sizes every design on this model is made at.
+mbs_numerics::model_sizes!(FixedTrolley: NY = 5, NC = 2, NU = 2);
+
 impl FixedTrolley {
     pub fn new(p: CableRobotParams, s: f64) -> Self {
         Self {

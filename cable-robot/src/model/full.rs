@@ -80,6 +80,9 @@ pub struct CableRobot {
     pub p: CableRobotParams,
 }
 
+// The sizes every design on this model is made at.
+mbs_numerics::model_sizes!(CableRobot: NY = 6, NC = 2, NU = 3);
+
 impl CableRobot {
     pub fn new(p: CableRobotParams) -> Self {
         Self { p }

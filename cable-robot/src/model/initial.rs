@@ -7,14 +7,19 @@ use super::full::{idx, CableRobot};
 use mbs_numerics::model::MultibodyModel;
 use mbs_numerics::parameters;
 
+/// The platform's home pose `[x_p, z_p, delta_p]`, the paper's initial
+/// pose: hanging at rest below the trolley at `s = x_p`.
+pub const HOME: [f64; 3] = [16.0, 5.53, 0.0];
+
 parameters! {
     /// The user's start pose and velocities (default: the paper's initial
     /// pose, at rest).
+    #[derive(Copy)]
     pub struct StartPose {
-        s: "s_start", "m", Finite, 16.0, "Initial trolley position";
-        x_p: "x_p_start", "m", Finite, 16.0, "Initial platform x (centre of gravity)";
-        z_p: "z_p_start", "m", Finite, 5.53, "Initial platform z (centre of gravity, z down)";
-        delta_p: "delta_p_start", "rad", Finite, 0.0, "Initial platform rotation";
+        s: "s_start", "m", Finite, HOME[0], "Initial trolley position";
+        x_p: "x_p_start", "m", Finite, HOME[0], "Initial platform x (centre of gravity)";
+        z_p: "z_p_start", "m", Finite, HOME[1], "Initial platform z (centre of gravity, z down)";
+        delta_p: "delta_p_start", "rad", Finite, HOME[2], "Initial platform rotation";
         v_s: "v_s_start", "m/s", Finite, 0.0, "Initial trolley velocity";
         v_x_p: "v_x_p_start", "m/s", Finite, 0.0, "Initial platform velocity in x";
         v_z_p: "v_z_p_start", "m/s", Finite, 0.0, "Initial platform velocity in z";

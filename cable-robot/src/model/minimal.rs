@@ -13,6 +13,9 @@ pub struct MinimalSway {
     pub p: CableRobotParams,
 }
 
+// The sizes every design on this model is made at.
+mbs_numerics::model_sizes!(MinimalSway: NY = 3, NC = 0, NU = 2);
+
 impl MinimalSway {
     pub fn new(p: CableRobotParams) -> Self {
         Self { p }

@@ -12,8 +12,8 @@ pub mod variant;
 
 pub use fixed_trolley::FixedTrolley;
 pub use full::{idx, CableRobot, COORDINATES, INPUTS, TENSIONS};
-pub use initial::{consistent_state, StartPose};
+pub use initial::{consistent_state, StartPose, HOME};
 pub use minimal::MinimalSway;
-pub use params::{CableRobotParams, Fields, ParamError};
+pub use params::CableRobotParams;
 pub use synchronous::SynchronousCables;
 pub use variant::{DesignModel, Variant};

@@ -3,10 +3,10 @@
 //! the names are those of the FMUs' parameters.
 
 use mbs_numerics::parameters;
-pub use mbs_numerics::params::{Fields, ParamError};
 
 parameters! {
     /// Parameters of the cable robot (units: m, s, kg, N, rad).
+    #[derive(Copy)]
     pub struct CableRobotParams {
         /// Platform mass (kg).
         m_p: "m_p", "kg", Positive, 18.9, "Platform mass";

@@ -13,6 +13,9 @@ pub struct SynchronousCables {
     pub p: CableRobotParams,
 }
 
+// The sizes every design on this model is made at.
+mbs_numerics::model_sizes!(SynchronousCables: NY = 4, NC = 1, NU = 2);
+
 impl SynchronousCables {
     pub fn new(p: CableRobotParams) -> Self {
         Self { p }

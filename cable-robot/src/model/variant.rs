@@ -9,17 +9,16 @@ use super::full::{idx, CableRobot};
 use super::{FixedTrolley, MinimalSway, SynchronousCables};
 use mbs_numerics::model::OutputModel;
 
-/// The model the controller is designed on (`model_variant` of the FMU).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-pub enum Variant {
-    /// `y = [s, l1, l2, x_p, z_p, delta_p]`, inputs `[u_s, u_l1, u_l2]`.
-    Full,
-    /// `y = [l1, l2, x_p, z_p, delta_p]`, inputs `[u_l1, u_l2]`, `u_s = 0`.
-    FixedTrolley,
-    /// `y = [s, l, x_p, z_p]`, inputs `[u_s, u_l]`, `u_l1 = u_l2 = u_l`.
-    Synchronous,
-    /// `q = [s, l, phi]`, inputs `[u_s, u_l]` (ODE comparison controller).
-    Minimal,
+mbs_numerics::choice! {
+    /// The model the controller is designed on.
+    pub enum Variant as "ModelVariant", "The model the controller is designed on" {
+        /// `y = [s, l1, l2, x_p, z_p, delta_p]`, inputs `[u_s, u_l1, u_l2]`.
+        Full = "full", "Full model y = [s, l1, l2, x_p, z_p, delta_p], inputs [u_s, u_l1, u_l2]";
+        /// `y = [l1, l2, x_p, z_p, delta_p]`, inputs `[u_l1, u_l2]`, `u_s = 0`.
+        FixedTrolley = "fixed_trolley", "Trolley held (u_s = 0): y = [l1, l2, x_p, z_p, delta_p], inputs [u_l1, u_l2]";
+        /// `y = [s, l, x_p, z_p]`, inputs `[u_s, u_l]`, `u_l1 = u_l2 = u_l`.
+        Synchronous = "synchronous_cables", "Both cables driven together: y = [s, l, x_p, z_p], inputs [u_s, u_l]";
+    }
 }
 
 /// A model of the robot the controller is designed on, with `NY`

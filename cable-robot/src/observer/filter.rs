@@ -18,6 +18,7 @@ use nalgebra::{SMatrix, SVector};
 
 use crate::model::CableRobot;
 use crate::sensors::{self, SensorReadings, SensorSigmas};
+use mbs_numerics::lqr::ModelSizes;
 use mbs_numerics::maggi;
 use mbs_numerics::ukf::{
     DaeObserver, DaeObserverSettings, Innovation, MeasurementPoint, MeasurementPrediction,
@@ -25,9 +26,9 @@ use mbs_numerics::ukf::{
 };
 
 /// Number of tangent coordinates of the full model, `2 n` with `n = 4`.
-pub const TANGENT_DIM: usize = 8;
+pub const TANGENT_DIM: usize = <CableRobot as ModelSizes>::NT;
 /// Length of `[y, y']`.
-pub const STATE_DIM: usize = 12;
+pub const STATE_DIM: usize = <CableRobot as ModelSizes>::NX;
 /// Sensor signals, [`SensorReadings`] order.
 pub const SENSOR_COUNT: usize = 8;
 /// The force sensors in [`SensorReadings`] order.
@@ -36,7 +37,16 @@ pub const FORCE_SENSORS: [usize; 2] = [3, 4];
 /// The DAE filter of the full model: 6 coordinates, 2 constraints, 3
 /// inputs, 4 degrees of freedom, 12 states, 8 tangent coordinates and 17
 /// sigma points.
-pub type FullDaeObserver = DaeObserver<CableRobot, 6, 2, 3, 4, STATE_DIM, TANGENT_DIM, 17>;
+pub type FullDaeObserver = DaeObserver<
+    CableRobot,
+    { <CableRobot as ModelSizes>::NY },
+    { <CableRobot as ModelSizes>::NC },
+    { <CableRobot as ModelSizes>::NU },
+    { <CableRobot as ModelSizes>::N },
+    STATE_DIM,
+    TANGENT_DIM,
+    { 2 * TANGENT_DIM + 1 },
+>;
 /// One correction's innovation, all eight sensors.
 pub type SensorInnovation = Innovation<SENSOR_COUNT>;
 /// One correction's predicted readings.
@@ -87,18 +97,18 @@ impl Default for ObserverSettings {
 }
 
 impl ObserverSettings {
-    /// Refuse settings that cannot work, naming the setting.
+    /// Refuse settings that cannot work, naming the setting by its field.
     pub fn validate(&self) -> Result<(), UkfError> {
         let s = &self.sigmas;
         let positive: [(&'static str, f64); 7] = [
-            ("Ts", self.ts),
-            ("sigma_encoder", s.encoder),
-            ("sigma_acc", s.acc),
-            ("sigma_gyro", s.gyro),
+            ("ts", self.ts),
+            ("sigmas.encoder", s.encoder),
+            ("sigmas.acc", s.acc),
+            ("sigmas.gyro", s.gyro),
             ("init_sigma_position", self.init_sigma_position),
             ("init_sigma_velocity", self.init_sigma_velocity),
             (
-                "sigma_force",
+                "sigmas.force",
                 if self.use_force_sensors { s.force } else { 1.0 },
             ),
         ];

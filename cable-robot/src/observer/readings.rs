@@ -50,7 +50,9 @@ pub fn implausibility(
             return Some(format!("{} = {v} is not a number", SENSORS[i].name));
         }
     }
-    for (name, l) in [("l1_meas", z.l1), ("l2_meas", z.l2)] {
+    let name = |i: usize| SENSORS[i].name;
+    for (i, l) in [(1, z.l1), (2, z.l2)] {
+        let name = name(i);
         if !(l > 0.0) {
             return Some(format!("{name} = {l} m: a cable length must be positive"));
         }
@@ -61,9 +63,11 @@ pub fn implausibility(
     if let Some(longest) = sides.iter().copied().reduce(f64::max) {
         if longest > total - longest + margin {
             return Some(format!(
-                "l1_meas = {:.4} m and l2_meas = {:.4} m cannot both reach the platform from the trolley \
+                "{} = {:.4} m and {} = {:.4} m cannot both reach the platform from the trolley \
                  (cable exits {:.3} m apart, attachment points {:.3} m apart)",
+                name(1),
                 z.l1,
+                name(2),
                 z.l2,
                 2.0 * p.a,
                 2.0 * p.b
@@ -72,7 +76,8 @@ pub fn implausibility(
     }
     if use_force_sensors {
         let floor = -(TENSION_MARGIN_SIGMAS * sigmas.force + 0.05 * p.m_p * p.g);
-        for (name, f) in [("F1_meas", z.f1), ("F2_meas", z.f2)] {
+        for (i, f) in [(3, z.f1), (4, z.f2)] {
+            let name = name(i);
             if f < floor {
                 return Some(format!(
                     "{name} = {f:.3} N: a cable cannot push (below {floor:.3} N)"
@@ -84,7 +89,9 @@ pub fn implausibility(
     let band = (ACC_BAND * p.g).max(1.0);
     if (acc - p.g).abs() > band {
         return Some(format!(
-            "|(acc_x_meas, acc_z_meas)| = {acc:.3} m/s2 is far from g = {} m/s2",
+            "|({}, {})| = {acc:.3} m/s2 is far from g = {} m/s2",
+            name(5),
+            name(6),
             p.g
         ));
     }

@@ -12,6 +12,7 @@ use mbs_numerics::quantity::{Coordinate, Quantity};
 
 parameters! {
     /// The crane's parameters.
+    #[derive(Copy)]
     pub struct CraneParams {
         m_c: "m_c", "kg", Positive, 10.0, "Trolley mass";
         m_l: "m_l", "kg", Positive, 5.0, "Load mass";
@@ -24,6 +25,7 @@ parameters! {
 parameters! {
     /// Where the crane starts: trolley position and velocity, swing angle
     /// (from the vertical, towards +x) and rate.
+    #[derive(Copy)]
     pub struct CraneStart {
         x_c: "x_c_start", "m", Finite, 0.0, "Initial trolley position";
         v_c: "v_c_start", "m/s", Finite, 0.0, "Initial trolley velocity";

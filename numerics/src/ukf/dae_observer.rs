@@ -146,7 +146,7 @@ impl<
         const { check_sizes(NY, NC, N, NX, NT) };
         if !(settings.ts.is_finite() && settings.ts > 0.0) {
             return Err(UkfError::InvalidSetting {
-                name: "Ts",
+                name: "ts",
                 reason: format!("must be a positive finite time, got {}", settings.ts),
             });
         }

@@ -1,0 +1,217 @@
+//! Why a configuration cannot work, and what the reference from the inputs
+//! meets, as typed errors that name the configuration's fields by
+//! [`FieldId`]; whoever shows them spells the fields ([`Explain`]).
+
+use mbs_numerics::lqr::LqrError;
+use mbs_numerics::params::{
+    Choice, Explain, FieldError, FieldId, FieldProblem, Fields, Names, TableNames,
+};
+use mbs_numerics::ukf::UkfError;
+
+use super::config::{ControllerConfig, Mode, ReferenceSource, ReferenceSpec};
+use crate::model::Variant;
+
+/// Why the platform cannot be held at a pose.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ReachError {
+    #[error("a platform rotation of {:.1} deg is outside the reachable range (|delta_p| < 90 deg; beyond it the platform would hang upside down)", .0.to_degrees())]
+    Rotation(f64),
+    #[error("the model variant cannot hold the platform at {pose:?}: {why}")]
+    NoEquilibrium { pose: [f64; 3], why: String },
+    #[error("the platform at {pose:?} would need a cable length of {length:.3} m")]
+    CableLength { pose: [f64; 3], length: f64 },
+    #[error("holding the platform at {pose:?} needs a cable tension of {tension:.3} N; cables can only pull")]
+    Pushing { pose: [f64; 3], tension: f64 },
+    #[error("the minimal model cannot hold the platform at {pose:?}: {why}")]
+    Minimal { pose: [f64; 3], why: String },
+}
+
+/// What is wrong with a configuration.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Problem {
+    /// The field's declaration refuses its value.
+    Field(FieldProblem),
+    /// The reference from the inputs moves for a positive duration.
+    MoveNeedsDuration { duration: f64 },
+    /// A reference latched at activation while the reference comes from
+    /// the inputs.
+    LatchWithTargets,
+    /// The mode works on one variant only.
+    ModeNeedsVariant { mode: Mode, variant: Variant },
+    /// A state weight in use is negative.
+    StateWeight(f64),
+    /// An input weight in use is not positive.
+    InputWeight(f64),
+    /// The platform cannot be held at the pose of the fields.
+    Unreachable(ReachError),
+    /// With these weights the Riccati equation has no stabilising solution.
+    NoGain(LqrError),
+    /// The inverse model cannot follow the reference.
+    InverseModel(String),
+    /// The start state of the fields is not a state of the robot.
+    StartState(String),
+    /// The observer cannot start.
+    Observer(UkfError),
+}
+
+/// A configuration that cannot work: the fields at fault and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConfigError {
+    fields: Vec<FieldId>,
+    /// The fields' names in the configuration's table (`"Q_LQR[2]"`;
+    /// several: `"x_p_d_end, z_p_d_end, delta_p_d_end"`).
+    pub name: String,
+    pub problem: Problem,
+}
+
+impl ConfigError {
+    pub fn new(fields: impl IntoIterator<Item = FieldId>, problem: Problem) -> Self {
+        let fields: Vec<FieldId> = fields.into_iter().collect();
+        let table = TableNames(ControllerConfig::FIELDS);
+        let names: Vec<String> = fields.iter().map(|&f| table.field(f)).collect();
+        Self {
+            fields,
+            name: names.join(", "),
+            problem,
+        }
+    }
+}
+
+impl From<FieldError> for ConfigError {
+    fn from(e: FieldError) -> Self {
+        Self::new([e.field], Problem::Field(e.problem))
+    }
+}
+
+impl Explain for ConfigError {
+    fn fields(&self) -> Vec<FieldId> {
+        self.fields.clone()
+    }
+
+    fn explain(&self, n: &dyn Names) -> String {
+        type C = ControllerConfig;
+        let inputs = || {
+            let f = C::reference_source;
+            format!(
+                "{} = {}",
+                n.field(f),
+                n.choice(f, ReferenceSource::Inputs.index())
+            )
+        };
+        match &self.problem {
+            Problem::Field(p) => p.to_string(),
+            Problem::MoveNeedsDuration { duration } => format!(
+                "with {} each new target starts a move of this duration; it must be > 0, got {duration}",
+                inputs()
+            ),
+            Problem::LatchWithTargets => format!(
+                "latches a constant reference at {}; with {} the reference comes from the targets: set {} = false",
+                n.field(C::t_on),
+                inputs(),
+                n.field(C::hold_at_on)
+            ),
+            Problem::ModeNeedsVariant { mode, variant } => format!(
+                "{} needs {} = {}",
+                n.choice(C::mode, mode.index()),
+                n.field(C::variant),
+                n.choice(C::variant, variant.index())
+            ),
+            Problem::StateWeight(q) => format!("weights must be finite and >= 0, got {q}"),
+            Problem::InputWeight(r) => format!("input weights must be positive, got {r}"),
+            Problem::Unreachable(e) => e.to_string(),
+            Problem::NoGain(e) => format!(
+                "with these weights ({}, {}) the Riccati equation has no stabilising solution: {e}",
+                n.field(C::q),
+                n.field(C::r)
+            ),
+            Problem::InverseModel(e) => format!("the inverse model failed: {e}"),
+            Problem::StartState(e) => e.clone(),
+            Problem::Observer(e) => format!("the observer cannot start: {e}"),
+        }
+    }
+}
+
+impl std::fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message(&TableNames(ControllerConfig::FIELDS)))
+    }
+}
+
+impl std::error::Error for ConfigError {}
+
+/// What the reference from the inputs met at a sample, or why a target is
+/// refused.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ReferenceNote {
+    /// On the move a cable slackens (the move goes on).
+    Slackens { tension: f64, t: f64 },
+    /// On the planned move a cable would have to push (the target is
+    /// refused).
+    Pushes { tension: f64, t: f64 },
+    /// A design at the new reference cannot work (why, without the fields).
+    Design(Box<ConfigError>),
+    /// A note with what it happened in.
+    In(&'static str, Box<ReferenceNote>),
+    /// Anything else, in words that name no field.
+    Other(String),
+}
+
+impl Explain for ReferenceNote {
+    fn fields(&self) -> Vec<FieldId> {
+        Vec::new()
+    }
+
+    fn explain(&self, n: &dyn Names) -> String {
+        let duration = || n.field(ControllerConfig::reference.then(ReferenceSpec::duration));
+        match self {
+            ReferenceNote::Slackens { tension, t } => format!(
+                "the move to the target needs a cable tension of {tension:.1} N at t = {t:.3} s: cables can only pull, the cable will slacken (a longer {} avoids it)",
+                duration()
+            ),
+            ReferenceNote::Pushes { tension, t } => format!(
+                "on the move a cable would have to push ({tension:.1} N at t = {t:.3} s); cables can only pull (a longer {} may help)",
+                duration()
+            ),
+            ReferenceNote::Design(e) => e.explain(n),
+            ReferenceNote::In(what, note) => format!("{what}: {}", note.explain(n)),
+            ReferenceNote::Other(why) => why.clone(),
+        }
+    }
+}
+
+impl std::fmt::Display for ReferenceNote {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.explain(&TableNames(ControllerConfig::FIELDS)))
+    }
+}
+
+/// A sample that cannot be taken.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SampleError {
+    /// The sample's time (s).
+    pub t: f64,
+    /// The reference latched at `t_on` cannot work.
+    pub latch: ConfigError,
+}
+
+impl Explain for SampleError {
+    fn fields(&self) -> Vec<FieldId> {
+        Vec::new()
+    }
+
+    fn explain(&self, n: &dyn Names) -> String {
+        format!(
+            "latching the reference at t = {} s: {}",
+            self.t,
+            self.latch.message(n)
+        )
+    }
+}
+
+impl std::fmt::Display for SampleError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.explain(&TableNames(ControllerConfig::FIELDS)))
+    }
+}
+
+impl std::error::Error for SampleError {}

@@ -1,0 +1,115 @@
+//! The controller in a co-simulation: the samples that fall into a
+//! communication step (the plant receives one command per step, so only
+//! the first sample of a step takes the readings and sets the command;
+//! later ones inside the same step advance the filter with that command
+//! held), and the controller continued from a saved state.
+
+use mbs_numerics::params::{Explain, FieldId, Names};
+
+use super::config::ControllerConfig;
+use super::error::{ConfigError, SampleError};
+use super::runtime::{RuntimeState, TwoDofController};
+use crate::sensors::SensorReadings;
+
+/// What the controller reads at the start of a communication step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepInputs {
+    pub readings: SensorReadings,
+    /// The controller may act (from `t_on`).
+    pub enable: bool,
+    /// The command while the controller does not act.
+    pub manual: [f64; 3],
+    /// The target pose when the reference comes from the inputs.
+    pub target: [f64; 3],
+}
+
+/// Why a communication step cannot be taken.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepError {
+    /// A sample before the step's start was never taken.
+    Skipped {
+        sample: f64,
+        start: f64,
+    },
+    Sample(SampleError),
+}
+
+impl Explain for StepError {
+    fn fields(&self) -> Vec<FieldId> {
+        Vec::new()
+    }
+
+    fn explain(&self, names: &dyn Names) -> String {
+        match self {
+            StepError::Skipped { sample, start } => format!(
+                "the sample at t = {sample} s was skipped (the step started at t = {start} s)"
+            ),
+            StepError::Sample(e) => e.explain(names),
+        }
+    }
+}
+
+/// Why a saved state cannot be continued.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ResumeError {
+    /// The saved configuration does not work here.
+    Config(ConfigError),
+    /// The state does not belong to the configuration.
+    State(String),
+}
+
+impl TwoDofController {
+    /// Whether a communication step `h` is a multiple or a divisor of the
+    /// sample time (otherwise a sample inside a step uses the inputs set at
+    /// the step's start).
+    pub fn fits(&self, h: f64) -> bool {
+        let ts = self.config().ts;
+        let ratio = if h >= ts { h / ts } else { ts / h };
+        (ratio - ratio.round()).abs() <= 1e-6 * ratio
+    }
+
+    /// Every sample instant `t_k` in `[t, t + h)` with the inputs read at
+    /// `t`; `each(t_k, first, self)` after each sample, `first` for the one
+    /// that took the readings.
+    pub fn step(
+        &mut self,
+        t: f64,
+        h: f64,
+        inputs: &StepInputs,
+        mut each: impl FnMut(f64, bool, &Self),
+    ) -> Result<(), StepError> {
+        let eps = 1e-9 * self.config().ts;
+        let mut first = true;
+        while self.next_sample_time() < t + h - eps {
+            let tk = self.next_sample_time();
+            if tk < t - eps {
+                return Err(StepError::Skipped {
+                    sample: tk,
+                    start: t,
+                });
+            }
+            let readings = first.then_some(&inputs.readings);
+            self.sample(tk, readings, inputs.enable, inputs.manual, &inputs.target)
+                .map_err(StepError::Sample)?;
+            each(tk, first, self);
+            first = false;
+        }
+        Ok(())
+    }
+
+    /// The controller of `cfg` continued from `state`; the tables follow
+    /// from the configuration, so `previous` is reused when it holds the
+    /// same one.
+    pub fn resume(
+        previous: Option<Self>,
+        cfg: ControllerConfig,
+        state: &RuntimeState,
+    ) -> Result<Self, ResumeError> {
+        let mut ctrl = match previous {
+            Some(c) if *c.config() == cfg => c,
+            _ => Self::new(cfg).map_err(ResumeError::Config)?,
+        };
+        ctrl.restore_state(state).map_err(ResumeError::State)?;
+        Ok(ctrl)
+    }
+}
