@@ -6,8 +6,9 @@
 //! algorithm on faer matrices; and the whole design, for its share.
 //!
 //! `cargo bench -p cable-robot --bench descriptor_pencil` times them;
-//! `PENCIL=nalgebra|faer|design` runs one of them 200 times and nothing
-//! else, for an instruction count under `valgrind --tool=callgrind`.
+//! `PENCIL=nalgebra|faer|design` runs one of them `PENCIL_N` times (200)
+//! and nothing else, for an instruction count under
+//! `valgrind --tool=callgrind` (the count at `PENCIL_N=0` is the set-up).
 
 use cable_robot::{CableRobot, CableRobotParams};
 use criterion::{criterion_group, Criterion};
@@ -161,11 +162,14 @@ fn benches(c: &mut Criterion) {
 criterion_group!(group, benches);
 
 fn main() {
+    // Matrices of 14: no threads (faer would otherwise ask rayon).
+    faer::set_global_parallelism(faer::Par::Seq);
     match std::env::var("PENCIL").as_deref() {
         Ok(which) => {
             let (m, e, a) = pencil();
             let (fe, fa) = (to_faer(&e), to_faer(&a));
-            for _ in 0..200 {
+            let n = std::env::var("PENCIL_N").map_or(200, |n| n.parse().expect("PENCIL_N"));
+            for _ in 0..n {
                 match which {
                     "nalgebra" => drop(std::hint::black_box(deflating_subspaces(
                         &e, &a, None, 1e-10,
