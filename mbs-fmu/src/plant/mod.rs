@@ -11,7 +11,8 @@
 //!   and the model's direct-feedthrough outputs depend on the inputs at
 //!   once), the largest constraint residuals on position and velocity
 //!   level, the energy and the work of the drives, and the integrator's
-//!   parameters `rel_tol`, `abs_tol`, `max_step`, `baumgarte_alpha`;
+//!   parameters `rel_tol`, `abs_tol`, `max_step`, `baumgarte_alpha` (the
+//!   table [`Integrator`]; the kit's variables are in [`kit`]);
 //! - stepping: Dormand-Prince 5(4) on Maggi's formulation (Eq. 9) with the
 //!   inputs held over the communication step, projection onto the
 //!   constraints at the end of every step, the FMU's time as the reference;
@@ -22,21 +23,25 @@
 //! - the FMU state: the simulator, the model's extra state and the slack
 //!   bookkeeping, through serde.
 
+pub mod kit;
+
 use nalgebra::SVector;
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
 use fmi_export::conditions::{Condition, Report};
 use fmi_export::{
-    boolean, real, Boolean, CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, Real,
-    Reals, StateReader, StateWriter, Store, Table,
+    real, CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, StateReader, StateWriter,
+    Store, Table,
 };
-use mbs_numerics::integrate::Tolerances;
 use mbs_numerics::maggi::MaggiRhs;
 use mbs_numerics::model::MultibodyModel;
-use mbs_numerics::simulate::{SimSettings, Simulator};
+use mbs_numerics::simulate::Simulator;
 
 use crate::units::quantity;
+use kit::{declare_kit, inputs, read_settings};
+
+pub use kit::{Integrator, KitVars, LOG_SLACK};
 
 pub use mbs_numerics::quantity::{Coordinate, Quantity};
 
@@ -98,25 +103,6 @@ pub trait Plant<const NY: usize, const NC: usize, const NU: usize>: Sized + Send
     fn next_point(_extra: &mut Self::Extra) {}
 }
 
-/// The kit's variables.
-#[derive(Clone, Debug)]
-pub struct KitVars {
-    pub inputs: Reals,
-    pub y: Reals,
-    pub yd: Reals,
-    pub reactions: Reals,
-    pub constraint_residual: Real,
-    pub velocity_residual: Real,
-    pub energy: Real,
-    pub drive_work: Real,
-    pub tension_min: Option<Real>,
-    pub cable_slack: Option<Boolean>,
-    pub rel_tol: Real,
-    pub abs_tol: Real,
-    pub max_step: Real,
-    pub baumgarte: Real,
-}
-
 /// The handles of a [`MultibodyPlant`]: the kit's and the plant's.
 #[derive(Clone, Debug)]
 pub struct Handles<V> {
@@ -140,138 +126,6 @@ struct Running<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU:
 pub struct MultibodyPlant<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> {
     vars: Handles<P::Vars>,
     run: Option<Running<P, NY, NC, NU>>,
-}
-
-/// Category of the slack messages.
-pub const LOG_SLACK: &str = "logSlack";
-
-fn declare_kit(
-    t: &mut Table,
-    input_block: Reals,
-    cables: bool,
-    coords: &[Coordinate],
-    reactions: &[Quantity],
-    inputs: &[&'static str],
-) -> KitVars {
-    let outputs = |t: &mut Table, qs: &mut dyn Iterator<Item = Quantity>, feedthrough: bool| {
-        t.reals(qs.map(|q| {
-            let v = real(q.name).output().describe(q.description);
-            let v = if feedthrough { v.depends_on(inputs) } else { v };
-            quantity(v, q.unit)
-        }))
-    };
-    let y = outputs(t, &mut coords.iter().map(|c| c.position), false);
-    let yd = outputs(t, &mut coords.iter().map(|c| c.velocity), false);
-    let reactions = outputs(t, &mut reactions.iter().copied(), true);
-    let out = |t: &mut Table, name: &str, unit: &str, text: &str| {
-        t.real(quantity(real(name).output().describe(text), unit))
-    };
-    let constraint_residual = out(
-        t,
-        "constraint_residual",
-        "m",
-        "Largest |c_i(y)| of the constraints",
-    );
-    let velocity_residual = out(
-        t,
-        "velocity_residual",
-        "m/s",
-        "Largest |(C y')_i| of the constraints on velocity level",
-    );
-    let energy = out(
-        t,
-        "energy",
-        "J",
-        "Kinetic plus potential energy (drive masses included)",
-    );
-    let drive_work = out(
-        t,
-        "drive_work",
-        "J",
-        "Work done by the drives since the start",
-    );
-    let (tension_min, cable_slack) =
-        if cables {
-            (
-                Some(
-                    t.real(quantity(
-                        real("tension_min")
-                            .parameter()
-                            .start(1.0)
-                            .describe("Below this tension a cable counts as slack"),
-                        "N",
-                    )),
-                ),
-                Some(
-                    t.boolean(boolean("cable_slack").output().describe(
-                        "A tension fell below tension_min: the model is no longer valid",
-                    )),
-                ),
-            )
-        } else {
-            (None, None)
-        };
-    let param = |t: &mut Table, name: &str, unit: &str, start: f64, text: &str| {
-        t.real(quantity(
-            real(name).parameter().start(start).describe(text),
-            unit,
-        ))
-    };
-    KitVars {
-        inputs: input_block,
-        y,
-        yd,
-        reactions,
-        constraint_residual,
-        velocity_residual,
-        energy,
-        drive_work,
-        tension_min,
-        cable_slack,
-        rel_tol: param(t, "rel_tol", "", 1e-10, "Relative tolerance of the Dormand-Prince 5(4) integrator"),
-        abs_tol: param(t, "abs_tol", "", 1e-12, "Absolute tolerance of the integrator"),
-        max_step: param(t, "max_step", "s", 0.01, "Largest internal integration step"),
-        baumgarte: param(
-            t,
-            "baumgarte_alpha",
-            "1/s",
-            0.0,
-            "Baumgarte stabilisation rate of the constraints (0: off; end-of-step projection is always on)",
-        ),
-    }
-}
-
-fn read_settings(store: &Store, k: &KitVars) -> Result<SimSettings, String> {
-    let rtol = store.real(k.rel_tol);
-    let atol = store.real(k.abs_tol);
-    let h_max = store.real(k.max_step);
-    let alpha = store.real(k.baumgarte);
-    for (name, v) in [("rel_tol", rtol), ("abs_tol", atol), ("max_step", h_max)] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(format!(
-                "parameter '{name}' must be a positive finite number, got {v}"
-            ));
-        }
-    }
-    if rtol < 1e-14 {
-        return Err(format!(
-            "parameter 'rel_tol' = {rtol} is below what double precision can deliver (1e-14)"
-        ));
-    }
-    if !(alpha.is_finite() && alpha >= 0.0) {
-        return Err(format!(
-            "parameter 'baumgarte_alpha' must be a finite number >= 0, got {alpha}"
-        ));
-    }
-    Ok(SimSettings {
-        tol: Tolerances { rtol, atol, h_max },
-        baumgarte: alpha,
-        projection_tol: 1e-12,
-    })
-}
-
-fn inputs<const NU: usize>(store: &Store, k: &KitVars) -> SVector<f64, NU> {
-    SVector::from_column_slice(store.reals(k.inputs))
 }
 
 impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize>
