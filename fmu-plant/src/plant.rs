@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 use cable_robot::model::{COORDINATES, INPUTS, TENSIONS};
 use cable_robot::sensors::{self, SensorNoise, SensorSigmas, SENSORS};
 use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
-use fmi_export::{integer, real, Integer, ModelInfo, Real, Reals, Store, Table};
+use fmi_export::{real, ModelInfo, Real, Reals, Store, Table};
 use mbs_fmu::plant::{Coordinate, Plant, PlantView, Quantity, Start};
 use mbs_fmu::{model_info, quantity, FieldBlock};
 
@@ -21,7 +21,16 @@ pub struct Vars {
     model: FieldBlock<CableRobotParams>,
     start: FieldBlock<StartPose>,
     sigmas: FieldBlock<SensorSigmas>,
-    noise_seed: Integer,
+    noise: FieldBlock<NoiseSeed>,
+}
+
+mbs_numerics::parameters! {
+    /// Where the sensor noise starts.
+    #[derive(Copy)]
+    pub struct NoiseSeed {
+        /// Any value; the bits are the seed.
+        seed: i32 = integer("noise_seed", 1, "Seed of the sensor noise: the same seed gives the same run");
+    }
 }
 
 /// The sensor noise: the generator, and the noise of the current
@@ -95,12 +104,7 @@ impl Plant<6, 2, 3> for CableRobotPlant {
             model: FieldBlock::declare(t, &CableRobotParams::default(), ""),
             start: FieldBlock::declare(t, &StartPose::default(), ""),
             sigmas: FieldBlock::declare(t, &SensorSigmas::default(), "plant sensor noise"),
-            noise_seed: t.integer(
-                integer("noise_seed")
-                    .parameter()
-                    .start(1)
-                    .describe("Seed of the sensor noise: the same seed gives the same run"),
-            ),
+            noise: FieldBlock::declare(t, &NoiseSeed::default(), ""),
         }
     }
 
@@ -112,7 +116,7 @@ impl Plant<6, 2, 3> for CableRobotPlant {
         let (y, yd) = consistent_state(&model, &pose).map_err(|e| {
             format!("start pose (s_start, x_p_start, z_p_start, delta_p_start): {e}")
         })?;
-        let seed = store.integer(vars.noise_seed) as u32 as u64;
+        let seed = vars.noise.read(store, NoiseSeed::default())?.seed as u32 as u64;
         let mut generator = SensorNoise::new(sigmas, seed);
         let now = generator.sample();
         Ok(Start {
