@@ -3,13 +3,17 @@
 //! rule and description, in the order tools show them; and the rules
 //! across settings that refuse a configuration that cannot work.
 
+use mbs_numerics::lqr::ModelSizes;
 use mbs_numerics::params::{FieldId, FieldProblem, Fields, Rule};
 use mbs_numerics::quantity::Quantity;
 use mbs_numerics::ukf::SigmaParams;
 use mbs_numerics::{choice, parameters};
 
 use super::error::{ConfigError, Problem};
-use crate::model::{CableRobotParams, StartPose, Variant, HOME};
+use crate::model::{
+    CableRobot, CableRobotParams, FixedTrolley, MinimalSway, StartPose, SynchronousCables, Variant,
+    HOME,
+};
 use crate::observer::ObserverSettings;
 use crate::sensors::SensorSigmas;
 
@@ -197,17 +201,18 @@ impl ControllerConfig {
     /// Number of coordinates of the design variant.
     pub fn n_coords(&self) -> usize {
         match self.variant {
-            Variant::Full => 6,
-            Variant::FixedTrolley => 5,
-            Variant::Synchronous => 4,
+            Variant::Full => CableRobot::NY,
+            Variant::FixedTrolley => FixedTrolley::NY,
+            Variant::Synchronous => SynchronousCables::NY,
         }
     }
 
     /// Number of inputs of the design variant.
     pub fn n_inputs(&self) -> usize {
         match self.variant {
-            Variant::Full => 3,
-            _ => 2,
+            Variant::Full => CableRobot::NU,
+            Variant::FixedTrolley => FixedTrolley::NU,
+            Variant::Synchronous => SynchronousCables::NU,
         }
     }
 
@@ -254,7 +259,7 @@ impl ControllerConfig {
             );
         }
         let nq = if self.mode == Mode::OdeMinimal {
-            6
+            MinimalSway::NX
         } else {
             2 * self.n_coords()
         };

@@ -5,7 +5,7 @@
 use nalgebra::{SMatrix, SVector};
 
 use mbs_numerics::equilibrium::{static_equilibrium, Equilibrium};
-use mbs_numerics::lqr::maggi_lti;
+use mbs_numerics::lqr::{maggi_lti, ModelSizes};
 use mbs_numerics::maggi;
 
 use super::plan::{diag, no_gain};
@@ -14,11 +14,15 @@ use crate::controller::config::{ControllerConfig, ReferenceSpec};
 use crate::controller::error::{ConfigError, Problem, ReachError};
 use crate::model::{DesignModel, MinimalSway};
 
+/// A gain on the minimal coordinates and their rates.
+pub type MinimalGain =
+    SMatrix<f64, { <MinimalSway as ModelSizes>::NU }, { <MinimalSway as ModelSizes>::NX }>;
+
 /// The LTI gain on the minimal coordinates.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct MinimalFeedback {
     model: MinimalSway,
-    pub(super) k: SMatrix<f64, 2, 6>,
+    pub(super) k: MinimalGain,
 }
 
 impl MinimalFeedback {

@@ -13,7 +13,7 @@ pub mod plan;
 pub mod reach;
 pub mod targets;
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 use mbs_numerics::sized;
@@ -22,7 +22,7 @@ use super::config::{ControllerConfig, Mode, ReferenceSource};
 use super::error::{ConfigError, ReferenceNote};
 use crate::model::{CableRobot, FixedTrolley, SynchronousCables, Variant};
 use gain::Gain;
-use minimal::MinimalFeedback;
+use minimal::{MinimalFeedback, MinimalGain};
 use plan::Plan;
 
 pub use gain::Online;
@@ -54,7 +54,7 @@ pub type DesignState = PerVariant<
     sized!(PlanState for CableRobot),
     sized!(PlanState for FixedTrolley),
     sized!(PlanState for SynchronousCables),
-    SMatrix<f64, 2, 6>,
+    MinimalGain,
 >;
 
 /// `$body` with `$p` bound to the plan of whichever variant `$design` is.
