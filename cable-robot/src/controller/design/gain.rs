@@ -6,14 +6,10 @@ use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 use mbs_numerics::equilibrium::Equilibrium;
-use mbs_numerics::lqr::{
-    descriptor_lti, maggi_lti, maggi_ltv, GainTable, LqrError, OnlineDesign, TangentRiccati,
-};
+use mbs_numerics::lqr::{descriptor_lti, maggi_lti, maggi_ltv, GainTable, LqrError, OnlineDesign};
 
 use super::feedforward::Desired;
-use super::plan::Plan;
 use crate::controller::config::Mode;
-use crate::model::DesignModel;
 
 /// The feedback gain on the variant's `[y, y']`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -69,17 +65,7 @@ impl<
     }
 }
 
-impl<
-        M: DesignModel<NY, NC, NU> + TangentRiccati<NT, NU>,
-        const NY: usize,
-        const NC: usize,
-        const NU: usize,
-        const N: usize,
-        const NX: usize,
-        const NT: usize,
-        const NW: usize,
-    > Plan<M, NY, NC, NU, N, NX, NT, NW>
-{
+impl_plan! {
     /// The online design from scratch at the desired state `at`.
     pub(super) fn online_at(
         &self,

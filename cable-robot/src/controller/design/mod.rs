@@ -6,6 +6,28 @@
 //! ([`reach`]); the ODE comparison controller ([`minimal`]). [`Design`] is
 //! the plan of the configured variant, and dispatches to it.
 
+/// `impl Plan { .. }` for every variant model `M` with its sizes in the
+/// canonical order `NY, NC, NU, N, NX, NT, NW`: the generic header of the
+/// plan's methods, written once for the modules that add them.
+macro_rules! impl_plan {
+    ($($body:tt)*) => {
+        impl<
+                M: crate::model::DesignModel<NY, NC, NU>
+                    + mbs_numerics::lqr::TangentRiccati<NT, NU>,
+                const NY: usize,
+                const NC: usize,
+                const NU: usize,
+                const N: usize,
+                const NX: usize,
+                const NT: usize,
+                const NW: usize,
+            > crate::controller::design::plan::Plan<M, NY, NC, NU, N, NX, NT, NW>
+        {
+            $($body)*
+        }
+    };
+}
+
 pub mod feedforward;
 pub mod gain;
 pub mod minimal;

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use mbs_numerics::equilibrium::Equilibrium;
 use mbs_numerics::inverse::{solve_inverse, InverseSettings};
-use mbs_numerics::lqr::{LqrError, TangentRiccati};
+use mbs_numerics::lqr::LqrError;
 use mbs_numerics::maggi;
 use mbs_numerics::params::FieldId;
 use mbs_numerics::reference::RestToRest;
@@ -19,7 +19,7 @@ use super::gain::Gain;
 use super::reach::reach;
 use crate::controller::config::{ControllerConfig, Mode, ReferenceSource, ReferenceSpec};
 use crate::controller::error::{ConfigError, Problem};
-use crate::model::{DesignModel, StartPose};
+use crate::model::StartPose;
 
 type C = ControllerConfig;
 
@@ -80,17 +80,7 @@ pub struct PlanState<
     end: Equilibrium<NY, NC, NU>,
 }
 
-impl<
-        M: DesignModel<NY, NC, NU> + TangentRiccati<NT, NU>,
-        const NY: usize,
-        const NC: usize,
-        const NU: usize,
-        const N: usize,
-        const NX: usize,
-        const NT: usize,
-        const NW: usize,
-    > Plan<M, NY, NC, NU, N, NX, NT, NW>
-{
+impl_plan! {
     /// The plan of `cfg` on `model`; with `reference`, a constant reference
     /// there instead of the configured one.
     pub(super) fn new(

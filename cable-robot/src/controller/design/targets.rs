@@ -6,16 +6,13 @@ use nalgebra::SVector;
 
 use mbs_numerics::equilibrium::{static_equilibrium, Equilibrium};
 use mbs_numerics::inverse::InverseMarcher;
-use mbs_numerics::lqr::TangentRiccati;
 use mbs_numerics::reference::Move;
 
 use super::feedforward::{Feedforward, March};
 use super::gain::Gain;
-use super::plan::Plan;
 use super::reach::reach;
 use crate::controller::config::Mode;
 use crate::controller::error::ReferenceNote;
-use crate::model::DesignModel;
 
 /// What became of a target from the inputs.
 #[derive(Clone, Debug, PartialEq)]
@@ -49,17 +46,7 @@ type PlannedMove<
     Option<Gain<NY, NC, NU, N, NX, NT, NW>>,
 );
 
-impl<
-        M: DesignModel<NY, NC, NU> + TangentRiccati<NT, NU>,
-        const NY: usize,
-        const NC: usize,
-        const NU: usize,
-        const N: usize,
-        const NX: usize,
-        const NT: usize,
-        const NW: usize,
-    > Plan<M, NY, NC, NU, N, NX, NT, NW>
-{
+impl_plan! {
     /// The estimate (full state in the design's frame) gives the first
     /// reference at `t`, at rest in the equilibrium of the platform's
     /// estimated pose. `Ok(false)`: there already is one.
