@@ -261,6 +261,7 @@ mod tests {
             n: usize = integer("n", 2, "count", range(1, 5));
             on: bool = boolean("on", true, "switch");
             mode: Mode = choice("mode", Mode::On, "{mode:off} off, {mode:on} on");
+            ts: f64 = real("ts", "s", Positive, 0.01, "step", range(1e-4, 1.0));
         }
     }
 
@@ -269,7 +270,12 @@ mod tests {
         let mut t = Table::new();
         let block = FieldBlock::declare(&mut t, &Sample::default(), "note");
         let names: Vec<_> = t.variables().iter().map(|v| v.name.as_str()).collect();
-        assert_eq!(names, ["a", "w[1]", "w[2]", "n", "on", "mode"]);
+        assert_eq!(names, ["a", "w[1]", "w[2]", "n", "on", "mode", "ts"]);
+        // A range beside the rule is the variable's min and max.
+        assert!(matches!(
+            t.variables()[6].ty,
+            VarType::Real { min: Some(lo), max: Some(hi), .. } if (lo, hi) == (1e-4, 1.0)
+        ));
         let mode = &t.variables()[5];
         assert_eq!(mode.description.as_deref(), Some("0 off, 1 on (note)"));
         assert!(
