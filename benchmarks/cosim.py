@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Wall-clock time of one S3 co-simulation (20 s, both FMUs, fmpy, 10 ms
-steps, the master of scenarios/fmus.py) per controller mode: the median
+steps, the master of `cablerobot.cosim`) per controller mode: the median
 and range of `--repeat` runs, instantiation and initialisation included.
 
     python benchmarks/cosim.py [--repeat 5]
@@ -10,13 +10,9 @@ from __future__ import annotations
 
 import argparse
 import statistics
-import sys
 import time
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scenarios"))
-
-import s3_tracking  # noqa: E402
+from cablerobot.scenarios import s3_tracking
 
 
 def main() -> None:

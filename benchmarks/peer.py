@@ -9,7 +9,7 @@ constraints, measured by the eight sensors (tensions from Eq. 19, the IMU
 from the accelerations), and the command u = u_d - K (x_hat - x_d) with the
 LTI gain from SciPy's algebraic Riccati solver on the tangent coordinates.
 The model equations are those of the independent reference solution
-(tests/reference/plant_reference.py); no code is shared with the FMUs.
+(`cablerobot.reference`); no code is shared with the FMUs.
 
 Both run in the same process on the same readings: scenario S3 with the LTI
 controller (controller = 1) is co-simulated once through fmpy and the
@@ -42,13 +42,11 @@ import numpy as np
 import scipy.linalg
 from filterpy.kalman import MerweScaledSigmaPoints, UnscentedKalmanFilter
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "scenarios"))
-sys.path.insert(0, str(ROOT / "tests" / "reference"))
-
-import s3_tracking  # noqa: E402
-from fmus import CONTROLLER, PLANT, SENSORS, Fmu, cosimulate  # noqa: E402
-from plant_reference import CableRobot  # noqa: E402
+from cablerobot.cosim import SENSORS, cosimulate
+from cablerobot.fmu import Fmu
+from cablerobot.paths import CONTROLLER, PLANT
+from cablerobot.reference import CableRobot
+from cablerobot.scenarios import s3_tracking
 
 TS = 0.01
 SIGMAS = {"encoder": 1e-4, "force": 0.5, "acc": 0.02, "gyro": 0.002}
@@ -171,8 +169,8 @@ def main() -> int:
     # 1. The readings of S3 with the LTI controller.
     params = s3_tracking.controller_parameters(1)
     state = s3_tracking.STATE
-    plant = Fmu(PLANT, "plant", start=dict(s3_tracking.PLANT_PARAMS))
-    ctrl = Fmu(CONTROLLER, "controller", start=params)
+    plant = Fmu(PLANT, "plant", echo=True).initialize(dict(s3_tracking.PLANT_PARAMS))
+    ctrl = Fmu(CONTROLLER, "controller", echo=True).initialize(params)
     rec = cosimulate(
         plant,
         ctrl,
@@ -181,14 +179,14 @@ def main() -> int:
         controller_outputs=["u_s_ff", "u_l1_ff", "u_l2_ff"] + [f"{s}_d" for s in state],
         record_fed=True,
     )
-    ctrl.close()
-    plant.close()
+    ctrl.free()
+    plant.free()
     fed = rec["fed"]
     u_ff = np.stack([rec[f"{c}_ff"] for c in ("u_s", "u_l1", "u_l2")], axis=1)
     x_d = np.stack([rec[f"{s}_d"] for s in state], axis=1)
 
     # 2. The FMU alone on those readings, every sample timed.
-    fmu = Fmu(CONTROLLER, "timed", start=params)
+    fmu = Fmu(CONTROLLER, "timed", echo=True).initialize(params)
     c = fmu.slave.component
     set_real, get_real, do_step = (fmu.raw(f) for f in ("fmi2SetReal", "fmi2GetReal", "fmi2DoStep"))
     vr_in = (c_uint * 8)(*fmu.vrs(SENSORS))
@@ -206,7 +204,7 @@ def main() -> int:
         fmu_ns.append(time.perf_counter_ns() - t0)
         get_real(c, vr_est, 12, buf_est)
         fmu_est[k] = buf_est[:]
-    fmu.close()
+    fmu.free()
 
     # 3. The peer on the same readings.
     robot = CableRobot()

@@ -5,7 +5,8 @@
 #  - the Rust target x86_64-pc-windows-gnu (the FMUs' win64 binaries),
 #  - Wine (runs the Windows build of tests/test-master),
 #  - a Python venv in .venv with the pinned packages of tests/requirements.txt,
-#    among them zig (`ziglang`) and `cargo-zigbuild` for the cross builds.
+#    among them zig (`ziglang`) and `cargo-zigbuild` for the cross builds, and
+#    this repository's Python package `cablerobot` (editable).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -67,10 +68,13 @@ if [ ! -x .venv/bin/python ]; then
     echo "setup: creating .venv"
     "$PY" -m venv .venv
 fi
+# The pinned packages, then this repository's package `cablerobot` (python/,
+# pyproject.toml) in editable mode: its sources are used where they are.
 stamp=.venv/.requirements.sha256
-want=$(sha256sum tests/requirements.txt | cut -d' ' -f1)
+want=$(cat tests/requirements.txt pyproject.toml | sha256sum | cut -d' ' -f1)
 if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
-    echo "setup: installing tests/requirements.txt into .venv"
+    echo "setup: installing tests/requirements.txt and the package cablerobot into .venv"
     .venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/requirements.txt
+    .venv/bin/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
     echo "$want" > "$stamp"
 fi

@@ -1,12 +1,13 @@
-"""The campaign runner (scenarios/campaign) on a 2-worker Dask LocalCluster:
-a 6-point Pareto campaign of S2 against the scenario itself, its front,
-resuming a killed campaign, a task that fails, a worker that dies, and the
-reuse of FMU instances across tasks (fmi2Reset) against fresh instances.
+"""The campaign runner (`cablerobot.campaign`) on a 2-worker Dask
+LocalCluster: a 6-point Pareto campaign of S2 against the scenario itself,
+its front, resuming a killed campaign, a task that fails, a worker that
+dies, and the reuse of FMU instances across tasks (fmi2Reset) against fresh
+instances. test_campaigns_cluster.py runs campaigns on separate scheduler
+and worker processes.
 """
 
 from __future__ import annotations
 
-import json
 import os
 import signal
 import subprocess
@@ -16,22 +17,17 @@ import time
 import numpy as np
 import pytest
 
-from conftest import REPO_ROOT
-from test_controller_interface import require_controller, require_plant
-
-sys.path.insert(0, str(REPO_ROOT / "scenarios"))
-import s2_sway as s2  # noqa: E402
-from campaign import montecarlo, pareto, runner, worker  # noqa: E402
-from campaign.store import Journal, read_rows  # noqa: E402
+from cablerobot.campaign import montecarlo, pareto, runner, worker
+from cablerobot.campaign.store import Journal, read_rows
+from cablerobot.paths import ROOT
+from cablerobot.scenarios import s2_sway as s2
 
 POINTS = 6
 METRIC_COLUMNS = ["id", "index", "controller", "sway_scale", "input_scale", "status"] + pareto.METRICS
 
 
 @pytest.fixture(scope="module")
-def files():
-    require_plant()
-    require_controller()
+def files(plant_path, controller_path):
     return worker.local_files()
 
 
@@ -67,12 +63,12 @@ def dominated(p, q):
     return q[0] <= p[0] and q[1] <= p[1] and q != p
 
 
-def test_pareto_campaign_reproduces_s2_at_the_paper_weights(campaign6):
+def test_pareto_campaign_reproduces_s2_at_the_paper_weights(campaign6, s2_runs):
     out, tasks, outcome = campaign6
     assert outcome.counts == {"ok": 2 * POINTS}, outcome.line()
     got = pareto.default_energies(outcome.rows)
-    for label, spec in s2.CONTROLLERS.items():
-        want = s2.energies(s2.run(spec))  # the scenario itself, fresh instances in this process
+    for label in s2.CONTROLLERS:
+        want = s2.energies(s2_runs[label])  # the scenario itself, fresh instances in this process
         for key in ("E_u", "E_phi"):
             rel = abs(got[label][key] / want[key] - 1.0)
             print(f"\n{label} {key}: campaign {got[label][key]:.6g}, S2 {want[key]:.6g}, relative difference {rel:.1e}")
@@ -98,7 +94,7 @@ def test_pareto_front_is_exactly_the_non_dominated_set(campaign6):
 
 
 def cli(*args) -> list[str]:
-    return [sys.executable, "-m", "scenarios.campaign", *map(str, args)]
+    return [sys.executable, "-m", "cablerobot.campaign", *map(str, args)]
 
 
 def results_count(path) -> int:
@@ -118,7 +114,7 @@ def test_killed_campaign_resumes_with_only_the_rest(client, files, digests, tmp_
     out = tmp_path / "killed"
     results = out / "results.csv"
     cmd = cli("pareto", "--points", POINTS, "--t-end", t_end, "--out", out, "--workers", 2, "--no-progress")
-    proc = subprocess.Popen(cmd, cwd=REPO_ROOT, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    proc = subprocess.Popen(cmd, cwd=ROOT, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     try:
         deadline = time.monotonic() + 120
         while time.monotonic() < deadline and proc.poll() is None and results_count(results) < 3:
@@ -143,49 +139,6 @@ def test_killed_campaign_resumes_with_only_the_rest(client, files, digests, tmp_
     assert (out / "front.md").read_text() == (tmp_path / "uninterrupted" / "front.md").read_text()
 
 
-def test_campaign_on_a_running_scheduler_ships_code_and_fmus(files, digests, tmp_path):
-    """`--scheduler ADDRESS`: a scheduler and a worker started elsewhere (a
-    folder without this repository on their path) get the code and the FMUs
-    from the client."""
-    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
-    sched_file = tmp_path / "scheduler.json"
-    procs = []
-    try:
-        procs.append(subprocess.Popen(
-            [sys.executable, "-m", "dask", "scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard", "--scheduler-file", sched_file],
-            cwd=tmp_path, env=env, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-        ))  # fmt: skip
-        deadline = time.monotonic() + 60
-        while not sched_file.exists() and time.monotonic() < deadline:
-            time.sleep(0.1)
-        address = json.loads(sched_file.read_text())["address"]
-        procs.append(subprocess.Popen(
-            [sys.executable, "-m", "dask", "worker", address, "--nworkers", "1", "--nthreads", "1", "--no-dashboard"],
-            cwd=tmp_path, env=env, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-        ))  # fmt: skip
-        out = tmp_path / "remote"
-        run = subprocess.run(
-            cli("pareto", "--points", 1, "--t-end", 6.0, "--out", out, "--scheduler", address, "--no-progress"),
-            cwd=REPO_ROOT, capture_output=True, text=True, timeout=300,
-        )  # fmt: skip
-        assert run.returncode == 0, run.stdout + run.stderr
-    finally:
-        for p in procs:
-            os.killpg(p.pid, signal.SIGTERM)
-        for p in procs:
-            try:
-                p.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                os.killpg(p.pid, signal.SIGKILL)
-    rows = read_rows(out / "results.csv", pareto.COLUMNS)
-    assert [r["status"] for r in rows] == ["ok", "ok"], rows
-    worker.add_files(files)
-    local = {t["id"]: worker.run_task(t) for t in pareto.tasks(1, digests, t_end=6.0)}
-    worker.free_instances()
-    for r in rows:
-        assert r["E_u"] == local[r["id"]]["E_u"] and r["E_phi"] == local[r["id"]]["E_phi"]
-
-
 def test_failed_task_is_recorded_with_the_fmu_message(client, files, digests, tmp_path):
     """An input weight of 0 is refused by the controller; the campaign goes on."""
     tasks = pareto.tasks(1, digests, extra=[(1.0, 0.0)], t_end=6.0)
@@ -203,12 +156,20 @@ def test_failed_task_is_recorded_with_the_fmu_message(client, files, digests, tm
 
 
 def test_dead_worker_is_replaced_and_its_task_retried(client, files, digests, tmp_path):
-    import campaign_faults
+    run_task = worker.run_task
+    marker = tmp_path / "died"
+
+    def die_once(task: dict) -> dict:
+        """Kill the worker process the first time (marker file absent), then run the task
+        (a local function: Dask pickles it by value, the workers need no module of the tests)."""
+        if not marker.exists():
+            marker.write_text(str(os.getpid()))
+            os._exit(17)
+        return run_task(task)
 
     task = pareto.tasks(1, digests, t_end=6.0, controllers=["DAE-based"])[0]
-    task["die_marker"] = str(tmp_path / "died")
     before = set(client.scheduler_info()["workers"])
-    outcome = runner.run(tmp_path / "out", [task], pareto.COLUMNS, files, client=client, progress=False, task_fn=campaign_faults.die_once)
+    outcome = runner.run(tmp_path / "out", [task], pareto.COLUMNS, files, client=client, progress=False, task_fn=die_once)
     assert (tmp_path / "died").exists(), "the task never ran"
     assert outcome.counts == {"ok": 1}, f"{outcome.line()}: {outcome.rows}"
     dead_pid = (tmp_path / "died").read_text()

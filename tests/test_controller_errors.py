@@ -11,16 +11,9 @@ from __future__ import annotations
 import math
 
 import pytest
-
 from fmpy.fmi1 import FMICallException
 
-from conftest import FMI2_ERROR, H, assert_logged, expect_fmi_error
-from test_controller_interface import (  # noqa: F401  (fixtures)
-    controller_md,
-    controller_path,
-    controller_unzipdir,
-    new_controller,
-)
+from cablerobot.testing import FMI2_ERROR, REST, H, assert_logged, expect_fmi_error
 
 # case -> (parameters, words of which the error message must contain one)
 REFUSED = {
@@ -40,35 +33,18 @@ REFUSED = {
 }
 
 
-# the sensors of the plant at rest at its default pose
-REST = {"s_meas": 16.0, "l1_meas": 5.35, "l2_meas": 5.35, "F1_meas": 18.9 * 9.81 / 2, "F2_meas": 18.9 * 9.81 / 2,
-        "acc_x_meas": 0.0, "acc_z_meas": 9.81, "omega_meas": 0.0}  # fmt: skip
-
-
-@pytest.fixture
-def controller_alive(new_controller):
-    def check():
-        c = new_controller()
-        c.initialize()
-        c.set(REST)
-        c.step(0.0)
-        assert math.isfinite(c.get1("u_s"))
-
-    return check
-
-
 @pytest.mark.parametrize("case", list(REFUSED))
 def test_refused_at_exit_initialization_mode(new_controller, controller_alive, case):
     params, words = REFUSED[case]
     c = new_controller()
-    c.fmu.setupExperiment(startTime=0.0)
-    c.fmu.enterInitializationMode()
+    c.slave.setupExperiment(startTime=0.0)
+    c.slave.enterInitializationMode()
     try:
         c.set(params)  # normally accepted here: the set is judged as a whole ...
     except FMICallException as e:  # ... but a value out of its range may be refused at once
         assert e.status == FMI2_ERROR, f"setting {params}: expected fmi2Error, got status {e.status}"
     else:
-        expect_fmi_error(c.fmu.exitInitializationMode, f"exitInitializationMode with {params}")
+        expect_fmi_error(c.slave.exitInitializationMode, f"exitInitializationMode with {params}")
     r = assert_logged(c, words, f"refusal of {params}")
     print(f"\n{case}: {r}")
     controller_alive()

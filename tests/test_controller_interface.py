@@ -1,170 +1,38 @@
 """The controller FMU as a file: validation, modelDescription.xml against the
-interface spec (names, causality, variability, units, defaults), outputs
-without direct feedthrough.
-
-This module also holds the fixtures and helpers that the other
-`test_controller_*` modules and `test_scenarios.py` import: the controller
-FMU is expected at ``target/fmu/CableRobotController.fmu`` (``cargo xtask
-fmu``); a missing FMU fails every test that needs it.
+interface of docs/interface.md (names, causality, variability, units,
+defaults), outputs without direct feedthrough.
 """
 
 from __future__ import annotations
 
 import math
-import sys
 import zipfile
-from pathlib import Path
 
 import pytest
-
-from fmpy import extract, read_model_description
 from fmpy.validation import validate_fmu
 
-from conftest import (
-    FMU_PATH as PLANT_PATH,
-    PARAMETERS as PLANT_PARAMETERS,
-    REPO_ROOT,
+from cablerobot.testing import (
+    COMMANDS,
+    DESIRED,
+    ESTIMATES,
+    FEEDFORWARD,
+    MANUAL,
+    MODEL_PARAMETERS,
+    RATE_ESTIMATE,
+    REFERENCE,
+    S3_Q,
+    S3_R,
     SENSOR_OUTPUTS,
-    Plant,
+    SENSORS,
+    SIGMAS,
+    START_POSE,
+    by_name,
+    start_value,
     variable_unit,
 )
-
-sys.path.insert(0, str(REPO_ROOT / "scenarios"))
-
-CONTROLLER_PATH = REPO_ROOT / "target/fmu/CableRobotController.fmu"
-
-# ---------------------------------------------------------------------------
-# The contract (spec/fmu-interface.md)
-# ---------------------------------------------------------------------------
-
-SENSORS = list(SENSOR_OUTPUTS)
-COMMANDS = ["u_s", "u_l1", "u_l2"]
-MANUAL = ["u_s_manual", "u_l1_manual", "u_l2_manual"]
-FEEDFORWARD = ["u_s_ff", "u_l1_ff", "u_l2_ff"]
-POS_UNITS = {"s": "m", "l1": "m", "l2": "m", "x_p": "m", "z_p": "m", "delta_p": "rad"}
-VEL_UNITS = {"v_s": "m/s", "v_l1": "m/s", "v_l2": "m/s", "v_x_p": "m/s", "v_z_p": "m/s", "omega_p": "rad/s"}
-ESTIMATES = {f"{n}_est": u for n, u in POS_UNITS.items()}
-ESTIMATES.update({f"{n}_est": u for n, u in VEL_UNITS.items() if n != "omega_p"})
-ESTIMATES.update({"F1_est": "N", "F2_est": "N", "phi_est": "rad"})
-# the rate of delta_p: "their velocities v_*_est" -- omega_p_est (the plant's
-# name) or v_delta_p_est
-RATE_ESTIMATE = ("omega_p_est", "v_delta_p_est")
-DESIRED = {f"{n}_d": u for n, u in {**POS_UNITS, **VEL_UNITS}.items()}
-REFERENCE = ["x_p_d_start", "z_p_d_start", "delta_p_d_start", "x_p_d_end", "z_p_d_end", "delta_p_d_end",
-             "t_ref_start", "t_ref_duration"]  # fmt: skip
-S3_Q = [1, 1, 1, 10, 10, 10, 0.1, 0.1, 0.1, 1, 1, 1]
-S3_R = [1, 1, 1]
-MODEL_PARAMETERS = ["m_p", "I_p", "m_s", "m_w", "k_s", "k_w", "a", "b", "h", "g", "d_x", "d_z", "d_delta"]
-START_POSE = ["s_start", "x_p_start", "z_p_start", "delta_p_start"]
-SIGMAS = ["sigma_encoder", "sigma_force", "sigma_acc", "sigma_gyro"]
-
-
-# ---------------------------------------------------------------------------
-# Fixtures shared by the controller modules (import them from here)
-# ---------------------------------------------------------------------------
-
-
-def require_controller() -> Path:
-    if not CONTROLLER_PATH.is_file():
-        pytest.fail(
-            f"CableRobotController FMU not found at {CONTROLLER_PATH.relative_to(REPO_ROOT)} "
-            "(build it with `cargo xtask fmu`)",
-            pytrace=False,
-        )
-    return CONTROLLER_PATH
-
-
-def require_plant() -> Path:
-    if not PLANT_PATH.is_file():
-        pytest.fail(
-            f"CableRobotPlant FMU not found at {PLANT_PATH.relative_to(REPO_ROOT)} (build it with `cargo xtask fmu`)",
-            pytrace=False,
-        )
-    return PLANT_PATH
-
-
-@pytest.fixture(scope="session")
-def controller_path() -> Path:
-    return require_controller()
-
-
-@pytest.fixture(scope="session")
-def controller_md(controller_path):
-    return read_model_description(str(controller_path))
-
-
-@pytest.fixture(scope="session")
-def controller_unzipdir(controller_path, tmp_path_factory):
-    return extract(str(controller_path), unzipdir=str(tmp_path_factory.mktemp("CableRobotController")))
-
-
-@pytest.fixture(scope="session")
-def plant_md():
-    return read_model_description(str(require_plant()))
-
-
-@pytest.fixture(scope="session")
-def plant_unzipdir(plant_md, tmp_path_factory):
-    return extract(str(PLANT_PATH), unzipdir=str(tmp_path_factory.mktemp("CableRobotPlantC")))
-
-
-@pytest.fixture
-def new_controller(controller_unzipdir, controller_md):
-    """Factory: an instantiated controller (conftest.Plant is a generic
-    FMU2Slave wrapper with log capture); every instance is freed after the test."""
-    created: list[Plant] = []
-
-    def factory(name=None, logging_on=False) -> Plant:
-        c = Plant(controller_unzipdir, controller_md, name=name or f"controller{len(created) + 1}",
-                  logging_on=logging_on)  # fmt: skip
-        created.append(c)
-        return c
-
-    yield factory
-    for c in created:
-        c.free()
-
-
-@pytest.fixture
-def new_pair(plant_unzipdir, plant_md, controller_unzipdir, controller_md):
-    """Factory: (plant, controller) initialised with the given parameters."""
-    created: list[Plant] = []
-
-    def factory(plant_params=None, controller_params=None, stop_time=None):
-        p = Plant(plant_unzipdir, plant_md, name=f"plant{len(created)}")
-        created.append(p)
-        c = Plant(controller_unzipdir, controller_md, name=f"controller{len(created)}")
-        created.append(c)
-        p.initialize(plant_params or {}, stop_time=stop_time)
-        c.initialize(controller_params or {}, stop_time=stop_time)
-        return p, c
-
-    yield factory
-    for x in created:
-        x.free()
-
-
-def q_r(q, r) -> dict:
-    p = {f"Q_LQR[{i + 1}]": float(v) for i, v in enumerate(q)}
-    p.update({f"R_LQR[{j + 1}]": float(v) for j, v in enumerate(r)})
-    return p
-
-
-def by_name(md):
-    return {v.name: v for v in md.modelVariables}
-
-
-def start_value(v):
-    if v.start is None:
-        return None
-    if v.type == "Boolean":
-        return v.start in (True, "true", "1", 1)
-    if v.type in ("Integer", "Enumeration"):
-        return int(v.start)
-    if v.type == "Real":
-        return float(v.start)
-    return v.start
-
+from cablerobot.testing import (
+    PARAMETERS as PLANT_PARAMETERS,
+)
 
 # ---------------------------------------------------------------------------
 # The file

@@ -8,44 +8,17 @@ refused with a message or handled.
 from __future__ import annotations
 
 import math
-import sys
 
 import numpy as np
 import pytest
-
 from fmpy.fmi1 import FMICallException
 
-from conftest import FMI2_ERROR, H, REPO_ROOT
-
-sys.path.insert(0, str(REPO_ROOT / "scenarios"))
-from fmus import cosimulate  # noqa: E402
-from test_controller_interface import (  # noqa: E402, F401  (fixtures)
-    controller_md,
-    controller_path,
-    controller_unzipdir,
-    new_pair,
-    plant_md,
-    plant_unzipdir,
-    q_r,
-)
+from cablerobot.cosim import cosimulate
+from cablerobot.testing import FMI2_ERROR, NO_NOISE, S3_CONTROLLER, S3_PLANT, H
 
 PLANT_OUT = ["s", "l1", "l2", "x_p", "z_p", "delta_p", "v_x_p", "F1", "F2", "phi"]
 CTRL_OUT = ["u_s", "u_l1", "u_l2", "u_s_ff", "x_p_d", "z_p_d", "delta_p_d", "v_x_p_d", "v_z_p_d", "x_p_est", "z_p_est"]
 
-S3_START = {"s_start": 4.0, "x_p_start": 4.0, "z_p_start": 4.0, "v_x_p_start": -0.5}
-S3_PLANT = {**S3_START, "noise_seed": 1}
-S3_CONTROLLER = {
-    "model_variant": 0,
-    "controller": 2,
-    **S3_START,
-    "x_p_d_start": 4.0,
-    "z_p_d_start": 4.0,
-    "x_p_d_end": 6.0,
-    "z_p_d_end": 6.0,
-    "t_ref_start": 0.0,
-    "t_ref_duration": 10.0,
-    **q_r([1, 1, 1, 10, 10, 10, 0.1, 0.1, 0.1, 1, 1, 1], [1, 1, 1]),
-}
 T_STEPS = 8.0  # length of the step-size comparison runs, s
 
 
@@ -69,12 +42,10 @@ def s3_run(new_pair, h, t_end=T_STEPS, controller=2):
 
 
 @pytest.fixture(scope="module")
-def baseline(plant_unzipdir, plant_md, controller_unzipdir, controller_md):
+def baseline(make_plant, make_controller):
     """S3 with the LTV controller over T_STEPS at h = Ts = 10 ms."""
-    from conftest import Plant
-
-    p = Plant(plant_unzipdir, plant_md, name="baseline_plant").initialize(S3_PLANT)
-    c = Plant(controller_unzipdir, controller_md, name="baseline_controller").initialize(S3_CONTROLLER)
+    p = make_plant("baseline_plant").initialize(S3_PLANT)
+    c = make_controller("baseline_controller").initialize(S3_CONTROLLER)
     try:
         return cosimulate(p, c, T_STEPS, H, PLANT_OUT, CTRL_OUT)
     finally:
@@ -149,9 +120,6 @@ def common_grid(r, dt=0.1):
     return {n: v[k] for n, v in r.items()}
 
 
-NO_NOISE = {"sigma_encoder": 0.0, "sigma_force": 0.0, "sigma_acc": 0.0, "sigma_gyro": 0.0}
-
-
 def s3_quiet(new_pair, h, ts=H, t_end=T_STEPS):
     """S3 (LTV) without sensor noise (so that runs differ only by the step
     size, not by the noise drawn at different instants), Ts = ts."""
@@ -168,11 +136,9 @@ def deviation(a, b):
 
 
 @pytest.fixture(scope="module")
-def quiet_baseline(plant_unzipdir, plant_md, controller_unzipdir, controller_md):
-    from conftest import Plant
-
-    p = Plant(plant_unzipdir, plant_md, name="quiet_plant").initialize({**S3_PLANT, **NO_NOISE})
-    c = Plant(controller_unzipdir, controller_md, name="quiet_controller").initialize(S3_CONTROLLER)
+def quiet_baseline(make_plant, make_controller):
+    p = make_plant("quiet_plant").initialize({**S3_PLANT, **NO_NOISE})
+    c = make_controller("quiet_controller").initialize(S3_CONTROLLER)
     try:
         return cosimulate(p, c, T_STEPS, H, PLANT_OUT, CTRL_OUT)
     finally:

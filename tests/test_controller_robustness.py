@@ -9,27 +9,14 @@ never end the co-simulation with an error.
 from __future__ import annotations
 
 import math
-import sys
 
 import numpy as np
 import pytest
-
 from fmpy import simulate_fmu
 
-from conftest import FMI2_WARNING, H, REPO_ROOT
-
-sys.path.insert(0, str(REPO_ROOT / "scenarios"))
-import s3_tracking  # noqa: E402
-from fmus import cosimulate  # noqa: E402
-from test_controller_interface import (  # noqa: E402, F401  (fixtures)
-    controller_md,
-    controller_path,
-    controller_unzipdir,
-    new_controller,
-    new_pair,
-    plant_md,
-    plant_unzipdir,
-)
+from cablerobot.cosim import cosimulate
+from cablerobot.scenarios import s3_tracking
+from cablerobot.testing import FMI2_WARNING, H
 
 PLANT_OUT = ["s", "l1", "l2", "x_p", "z_p", "delta_p", "F1", "F2", "cable_slack"]
 CTRL_OUT = ["u_s", "u_l1", "u_l2", "x_p_d", "z_p_d", "x_p_est", "z_p_est", "estimate_valid", "saturated"]
@@ -37,7 +24,7 @@ U_MAX = np.array([2.0, 1.0, 1.0])
 
 
 def s3(new_pair, controller: int, plant_extra=None, readings=None, t_end=s3_tracking.T_END, seed=1):
-    """S3 as scripted in scenarios/: the controller is told only the reference."""
+    """S3 as `cablerobot.scenarios.s3_tracking` scripts it: the controller is told only the reference."""
     p, c = new_pair({**s3_tracking.PLANT_PARAMS, "noise_seed": seed, **(plant_extra or {})},
                     s3_tracking.controller_parameters(controller))  # fmt: skip
     r = cosimulate(p, c, t_end, H, PLANT_OUT, CTRL_OUT, readings=readings)
@@ -58,13 +45,11 @@ def late(r):
 
 
 @pytest.fixture(scope="module")
-def told_only_the_reference(plant_unzipdir, plant_md, controller_unzipdir, controller_md):
-    from conftest import Plant
-
+def told_only_the_reference(make_plant, make_controller):
     runs = {}
     for label, mode in [("LTI", 1), ("LTV", 2)]:
-        p = Plant(plant_unzipdir, plant_md, name=f"p_{label}").initialize(s3_tracking.PLANT_PARAMS)
-        c = Plant(controller_unzipdir, controller_md, name=f"c_{label}").initialize(
+        p = make_plant(f"p_{label}").initialize(s3_tracking.PLANT_PARAMS)
+        c = make_controller(f"c_{label}").initialize(
             s3_tracking.controller_parameters(mode))
         try:
             runs[label] = cosimulate(p, c, s3_tracking.T_END, H, PLANT_OUT, CTRL_OUT)
@@ -118,7 +103,7 @@ def test_the_controller_alone_with_its_inputs_never_set(new_controller):
         assert np.all(c.get(outs[:3]) == 0.0), f"t = {k * H}: commands {c.get(outs[:3])}"
         assert not c.get_bool("estimate_valid")
         assert all(math.isfinite(x) for x in c.get(outs))
-    c.fmu.terminate()
+    c.slave.terminate()
     # With debug logging on every FMI call is traced under logCalls; the
     # rest is what the controller has to say.
     lines = [x for x in c.logs() if x.category != "logCalls"]
@@ -163,14 +148,12 @@ def test_unplugged_sensors_for_a_second_in_mid_move(new_pair):
 
 
 @pytest.fixture(scope="module")
-def s3_clean_and_noise(plant_unzipdir, plant_md, controller_unzipdir, controller_md):
+def s3_clean_and_noise(make_plant, make_controller):
     """S3 LTV with seeds 1 and 2: the command's spread due to sensor noise."""
-    from conftest import Plant
-
     runs = []
     for seed in (1, 2):
-        p = Plant(plant_unzipdir, plant_md, name=f"pn{seed}").initialize({**s3_tracking.PLANT_PARAMS, "noise_seed": seed})
-        c = Plant(controller_unzipdir, controller_md, name=f"cn{seed}").initialize(s3_tracking.controller_parameters(2))
+        p = make_plant(f"pn{seed}").initialize({**s3_tracking.PLANT_PARAMS, "noise_seed": seed})
+        c = make_controller(f"cn{seed}").initialize(s3_tracking.controller_parameters(2))
         try:
             runs.append(cosimulate(p, c, 14.0, H, PLANT_OUT, CTRL_OUT))
         finally:
@@ -206,8 +189,8 @@ def test_a_platform_20_percent_heavier_than_the_controller_assumes(new_pair):
 
 
 @pytest.mark.parametrize("which", ["plant", "controller"])
-def test_each_fmu_alone_runs_its_default_experiment_in_fmpy(fmu_path, controller_path, which):
-    path = fmu_path if which == "plant" else controller_path
+def test_each_fmu_alone_runs_its_default_experiment_in_fmpy(plant_path, controller_path, which):
+    path = plant_path if which == "plant" else controller_path
     messages = []
 
     def logger(component, instanceName, status, category, message):

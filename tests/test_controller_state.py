@@ -8,26 +8,11 @@ controller alone, so that any difference comes from the controller.
 
 from __future__ import annotations
 
-import sys
-
 import numpy as np
 import pytest
 
-from conftest import H, REPO_ROOT
-
-sys.path.insert(0, str(REPO_ROOT / "scenarios"))
-from fmus import cosimulate  # noqa: E402
-from test_controller_interface import (  # noqa: E402, F401  (fixtures)
-    SENSORS,
-    controller_md,
-    controller_path,
-    controller_unzipdir,
-    new_controller,
-    new_pair,
-    plant_md,
-    plant_unzipdir,
-)
-from test_controller_loop import S3_CONTROLLER, S3_PLANT  # noqa: E402
+from cablerobot.cosim import cosimulate
+from cablerobot.testing import S3_CONTROLLER, S3_PLANT, SENSORS, H
 
 K1 = 100  # state taken at t = 1 s
 N = 100  # steps compared after it
@@ -46,9 +31,9 @@ def replay(c, meas, k0, outs):
     vr_in, vr_out = c.vrs(SENSORS), c.vrs(outs)
     rows = []
     for i, m in enumerate(meas):
-        c.fmu.setReal(vr_in, list(m))
-        c.fmu.doStep(currentCommunicationPoint=k0 * H + i * H, communicationStepSize=H)
-        rows.append(c.fmu.getReal(vr_out))
+        c.slave.setReal(vr_in, list(m))
+        c.slave.doStep(currentCommunicationPoint=k0 * H + i * H, communicationStepSize=H)
+        rows.append(c.slave.getReal(vr_out))
     return np.array(rows)
 
 
@@ -65,34 +50,34 @@ def loop_at_k1(new_pair):
 
 def test_rollback_reproduces_the_outputs_bit_for_bit(loop_at_k1):
     p, c = loop_at_k1
-    state = c.fmu.getFMUstate()
+    state = c.slave.getFMUstate()
     meas, a, outs = record_continuation(p, c, K1, N)
     assert np.any(np.diff(a[:, outs.index("u_s")]) != 0), "the command is constant: nothing to compare"
-    c.fmu.setFMUstate(state)
+    c.slave.setFMUstate(state)
     b = replay(c, meas, K1, outs)
     bad = differing(a, b, outs)
     assert not bad, f"after setFMUstate these outputs differ: {bad}"
     # a detour with other inputs leaves no trace after the second rollback
-    c.fmu.setFMUstate(state)
+    c.slave.setFMUstate(state)
     replay(c, meas + 0.05, K1, outs)
-    c.fmu.setFMUstate(state)
+    c.slave.setFMUstate(state)
     b2 = replay(c, meas, K1, outs)
     assert not differing(a, b2, outs), "the rolled-back detour left a trace"
-    c.fmu.freeFMUstate(state)
+    c.slave.freeFMUstate(state)
 
 
 def test_serialized_state_continues_in_a_fresh_instance(loop_at_k1, new_controller):
     p, c = loop_at_k1
-    state = c.fmu.getFMUstate()
-    data = c.fmu.serializeFMUstate(state)
-    c.fmu.freeFMUstate(state)
+    state = c.slave.getFMUstate()
+    data = c.slave.serializeFMUstate(state)
+    c.slave.freeFMUstate(state)
     assert isinstance(data, bytes) and len(data) > 0
     meas, a, outs = record_continuation(p, c, K1, N)
 
     q = new_controller()  # instantiated only, as fmpy.simulate_fmu(fmu_state=...) does
-    restored = q.fmu.deSerializeFMUstate(data)
-    q.fmu.setFMUstate(restored)
-    q.fmu.freeFMUstate(restored)
+    restored = q.slave.deSerializeFMUstate(data)
+    q.slave.setFMUstate(restored)
+    q.slave.freeFMUstate(restored)
     b = replay(q, meas, K1, outs)
     bad = differing(a, b, outs)
     assert not bad, f"the deserialized state continues differently in {bad}"

@@ -19,22 +19,12 @@ import math
 
 import numpy as np
 import pytest
+from fmpy import read_model_description, simulate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.validation import validate_fmu
 from scipy.integrate import quad
 
-from fmpy import read_model_description, simulate_fmu
-from fmpy.validation import validate_fmu
-
-from conftest import FMU_DIR
-
-CRANE = FMU_DIR / "OverheadCrane.fmu"
 M_C, M_L, L, G = 10.0, 5.0, 2.0, 9.81  # the FMU's defaults
-
-
-@pytest.fixture(scope="module")
-def crane_path():
-    if not CRANE.exists():
-        pytest.fail(f"{CRANE} is missing: build it with `cargo xtask fmu`")
-    return CRANE
 
 
 def test_the_crane_fmu_is_valid(crane_path):
@@ -103,6 +93,6 @@ def test_a_bad_parameter_is_refused_by_name(crane_path):
     def logger(*args):
         messages.append(args[-1].decode() if isinstance(args[-1], bytes) else str(args[-1]))
 
-    with pytest.raises(Exception):
+    with pytest.raises(FMICallException):
         simulate_fmu(str(crane_path), stop_time=1.0, start_values={"L": -1.0}, logger=logger)
     assert any("'L'" in m for m in messages), messages

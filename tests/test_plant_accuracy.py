@@ -1,5 +1,5 @@
 """The plant against the independent reference solution
-(tests/reference/plant_reference.py, data in tests/reference/data/).
+(`cablerobot.reference`, data in tests/reference/data/).
 
 Scenario "accuracy": default parameters and pose, sigmas 0, inputs
 u_s = 0.3 sin(0.7 t), u_l1 = 0.05 sin(0.5 t), u_l2 = -0.04 sin(0.9 t + 0.3)
@@ -14,14 +14,13 @@ import math
 import numpy as np
 import pytest
 
-from conftest import (
+from cablerobot.testing import (
     EXTRA_OUTPUTS,
-    H,
     NO_NOISE,
     POSITIONS,
-    Plant,
     REPORT_DIR,
     VELOCITIES,
+    H,
     load_csv,
     run_zoh,
     static_hold_inputs,
@@ -47,12 +46,12 @@ def reference():
 
 
 @pytest.fixture(scope="module")
-def accuracy_run(unzipdir, model_description, reference):
+def accuracy_run(make_plant, plant_md, reference):
     """Drive the FMU through the accuracy scenario once; compare; write a report."""
-    available = {v.name for v in model_description.modelVariables}
+    available = {v.name for v in plant_md.modelVariables}
     extra = [n for n in EXTRA_OUTPUTS if n in available]
     names = EXACT + SENSORS + extra
-    plant = Plant(unzipdir, model_description, name="accuracy")
+    plant = make_plant("accuracy")
     try:
         plant.initialize(NO_NOISE)
         u = np.column_stack([reference["u_s"], reference["u_l1"], reference["u_l2"]])

@@ -14,14 +14,13 @@ import re
 import numpy as np
 import pytest
 
-from conftest import (
+from cablerobot.testing import (
     FMI2_WARNING,
-    H,
     NO_NOISE,
+    H,
     assert_logged,
     expect_fmi_error,
 )
-
 
 # ---------------------------------------------------------------------------
 # Inputs and value references
@@ -36,7 +35,7 @@ def test_non_finite_input_refused(new_plant, plant_alive, name, value):
     vr = p.var(name).valueReference
 
     def set_and_step():
-        p.fmu.setReal([vr], [value])
+        p.slave.setReal([vr], [value])
         p.step(H)  # if the value was taken, the step must refuse it
 
     expect_fmi_error(set_and_step, f"{name} = {value}")
@@ -47,10 +46,10 @@ def test_non_finite_input_refused(new_plant, plant_alive, name, value):
 def test_unknown_value_reference_refused(new_plant, plant_alive):
     p = new_plant().initialize(NO_NOISE)
     vr = max(v.valueReference for v in p.md.modelVariables) + 1000
-    expect_fmi_error(lambda: p.fmu.setReal([vr], [1.0]), "fmi2SetReal of an unknown value reference")
+    expect_fmi_error(lambda: p.slave.setReal([vr], [1.0]), "fmi2SetReal of an unknown value reference")
     assert_logged(p, [str(vr)], "fmi2SetReal of an unknown value reference")
     q = new_plant().initialize(NO_NOISE)
-    expect_fmi_error(lambda: q.fmu.getReal([vr]), "fmi2GetReal of an unknown value reference")
+    expect_fmi_error(lambda: q.slave.getReal([vr]), "fmi2GetReal of an unknown value reference")
     assert_logged(q, [str(vr)], "fmi2GetReal of an unknown value reference")
     plant_alive()
 
@@ -58,18 +57,18 @@ def test_unknown_value_reference_refused(new_plant, plant_alive):
 def test_value_reference_of_another_type_refused(new_plant, plant_alive):
     """fmi2SetInteger / fmi2GetBoolean on a value reference that is no variable of that type."""
     p = new_plant()
-    p.fmu.setupExperiment(startTime=0.0)
-    p.fmu.enterInitializationMode()
+    p.slave.setupExperiment(startTime=0.0)
+    p.slave.enterInitializationMode()
     md = p.md
     integer_vrs = {v.valueReference for v in md.modelVariables if v.type == "Integer"}
     vr = next(v.valueReference for v in md.modelVariables
               if v.type == "Real" and v.valueReference not in integer_vrs)
-    expect_fmi_error(lambda: p.fmu.setInteger([vr], [2]), f"fmi2SetInteger on value reference {vr}")
+    expect_fmi_error(lambda: p.slave.setInteger([vr], [2]), f"fmi2SetInteger on value reference {vr}")
     assert_logged(p, [f"reference {vr}", f"vr {vr}", "fmi2SetInteger"], f"fmi2SetInteger on value reference {vr}")
     q = new_plant().initialize(NO_NOISE)
     boolean_vrs = {v.valueReference for v in md.modelVariables if v.type == "Boolean"}
     vr = max(boolean_vrs) + 1
-    expect_fmi_error(lambda: q.fmu.getBoolean([vr]), f"fmi2GetBoolean on value reference {vr}")
+    expect_fmi_error(lambda: q.slave.getBoolean([vr]), f"fmi2GetBoolean on value reference {vr}")
     assert_logged(q, [f"reference {vr}", f"vr {vr}", "fmi2GetBoolean"], f"fmi2GetBoolean on value reference {vr}")
     plant_alive()
 
@@ -89,10 +88,10 @@ def test_fixed_parameter_after_initialization_refused(new_plant, plant_alive, na
 
 
 def _init_refused(p, params, what):
-    p.fmu.setupExperiment(startTime=0.0)
-    p.fmu.enterInitializationMode()
+    p.slave.setupExperiment(startTime=0.0)
+    p.slave.enterInitializationMode()
     p.set(params)
-    expect_fmi_error(p.fmu.exitInitializationMode, what)
+    expect_fmi_error(p.slave.exitInitializationMode, what)
 
 
 @pytest.mark.parametrize("name", ["m_p", "I_p", "m_s", "m_w"])
@@ -153,16 +152,16 @@ def test_step_past_stop_time_refused(new_plant, plant_alive):
 
 UNSUPPORTED = {
     # Co-Simulation without asynchronous steps, input interpolation or output derivatives
-    "fmi2CancelStep": lambda p: p.fmu.cancelStep(),
-    "fmi2SetRealInputDerivatives": lambda p: p.fmu.setRealInputDerivatives(p.vrs(["u_s"]), [1], [0.1]),
-    "fmi2GetRealOutputDerivatives": lambda p: p.fmu.getRealOutputDerivatives(p.vrs(["s"]), [1]),
+    "fmi2CancelStep": lambda p: p.slave.cancelStep(),
+    "fmi2SetRealInputDerivatives": lambda p: p.slave.setRealInputDerivatives(p.vrs(["u_s"]), [1], [0.1]),
+    "fmi2GetRealOutputDerivatives": lambda p: p.slave.getRealOutputDerivatives(p.vrs(["s"]), [1]),
 }
 
 
 @pytest.mark.parametrize("function", sorted(UNSUPPORTED))
-def test_unsupported_functions_return_error(new_plant, plant_alive, model_description, function):
+def test_unsupported_functions_return_error(new_plant, plant_alive, plant_md, function):
     """Every FMI 2.0 function is exported; unsupported ones refuse without crashing."""
-    cs = model_description.coSimulation
+    cs = plant_md.coSimulation
     if function == "fmi2SetRealInputDerivatives" and cs.canInterpolateInputs:
         return  # supported: nothing to refuse
     if function == "fmi2GetRealOutputDerivatives" and cs.maxOutputDerivativeOrder > 0:

@@ -1,5 +1,6 @@
-"""The FMU as a file: validation, modelDescription.xml against the interface
-spec, ModelStructure, and a first run through fmpy.simulate_fmu."""
+"""The plant FMU as a file: validation, modelDescription.xml against the
+interface of docs/interface.md, ModelStructure, and a first run through
+fmpy.simulate_fmu."""
 
 from __future__ import annotations
 
@@ -8,11 +9,10 @@ import zipfile
 
 import numpy as np
 import pytest
-
 from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
-from conftest import (
+from cablerobot.testing import (
     BOOLEAN_OUTPUTS,
     EXACT_OUTPUTS,
     EXTRA_OUTPUTS,
@@ -21,46 +21,43 @@ from conftest import (
     NO_NOISE,
     PARAMETERS,
     SENSOR_OUTPUTS,
+    by_name,
     variable_unit,
 )
 
 
-def by_name(md):
-    return {v.name: v for v in md.modelVariables}
-
-
-def test_validate_fmu_reports_no_problems(fmu_path):
-    problems = validate_fmu(str(fmu_path))
+def test_validate_fmu_reports_no_problems(plant_path):
+    problems = validate_fmu(str(plant_path))
     assert problems == [], "fmpy.validate_fmu found problems:\n" + "\n".join(problems)
 
 
-def test_fmi_version_identifier_and_binary(fmu_path, model_description):
-    md = model_description
+def test_fmi_version_identifier_and_binary(plant_path, plant_md):
+    md = plant_md
     assert md.fmiVersion == "2.0"
     assert md.coSimulation is not None, "not a Co-Simulation FMU"
     assert md.coSimulation.modelIdentifier == "CableRobotPlant"
-    with zipfile.ZipFile(fmu_path) as zf:
+    with zipfile.ZipFile(plant_path) as zf:
         names = zf.namelist()
     assert "modelDescription.xml" in names
     assert "binaries/linux64/CableRobotPlant.so" in names
 
 
-def test_capability_flags(model_description):
-    cs = model_description.coSimulation
+def test_capability_flags(plant_md):
+    cs = plant_md.coSimulation
     assert cs.canHandleVariableCommunicationStepSize
     assert cs.canGetAndSetFMUstate
     assert cs.canSerializeFMUstate
     assert cs.canNotUseMemoryManagementFunctions
 
 
-def test_default_experiment_step_size(model_description):
-    de = model_description.defaultExperiment
+def test_default_experiment_step_size(plant_md):
+    de = plant_md.defaultExperiment
     assert de is not None and de.stepSize is not None
     assert float(de.stepSize) == pytest.approx(0.01, abs=0, rel=1e-12)
 
 
-def test_unit_definitions(model_description):
-    units = {u.name: u for u in model_description.unitDefinitions}
+def test_unit_definitions(plant_md):
+    units = {u.name: u for u in plant_md.unitDefinitions}
     for name in ["m", "m/s", "m/s2", "rad", "rad/s", "N", "kg", "kg.m2", "N.s/m", "s"]:
         assert name in units, f"unit {name!r} missing from UnitDefinitions (have {sorted(units)})"
     deg = [d for d in units["rad"].displayUnits if d.name == "deg"]
@@ -71,8 +68,8 @@ def test_unit_definitions(model_description):
 
 
 @pytest.mark.parametrize("name", INPUTS)
-def test_inputs(model_description, name):
-    v = by_name(model_description).get(name)
+def test_inputs(plant_md, name):
+    v = by_name(plant_md).get(name)
     assert v is not None, f"input {name} missing"
     assert (v.type, v.causality, v.variability) == ("Real", "input", "continuous")
     assert variable_unit(v) == "m/s"
@@ -80,40 +77,40 @@ def test_inputs(model_description, name):
 
 
 @pytest.mark.parametrize("name,unit", sorted({**SENSOR_OUTPUTS, **EXACT_OUTPUTS}.items()))
-def test_real_outputs(model_description, name, unit):
-    v = by_name(model_description).get(name)
+def test_real_outputs(plant_md, name, unit):
+    v = by_name(plant_md).get(name)
     assert v is not None, f"output {name} missing"
     assert (v.type, v.causality, v.variability) == ("Real", "output", "continuous")
     assert variable_unit(v) == unit
 
 
 @pytest.mark.parametrize("name", ["delta_p", "phi"])
-def test_angle_outputs_display_in_degrees(model_description, name):
-    v = by_name(model_description)[name]
+def test_angle_outputs_display_in_degrees(plant_md, name):
+    v = by_name(plant_md)[name]
     display = v.displayUnit or (v.declaredType.displayUnit if v.declaredType else None)
     assert display == "deg", f"{name}: displayUnit {display!r}"
 
 
 @pytest.mark.parametrize("name", BOOLEAN_OUTPUTS)
-def test_boolean_outputs(model_description, name):
-    v = by_name(model_description).get(name)
+def test_boolean_outputs(plant_md, name):
+    v = by_name(plant_md).get(name)
     assert v is not None, f"output {name} missing"
     assert (v.type, v.causality) == ("Boolean", "output")
     assert v.variability == "discrete"
 
 
 @pytest.mark.parametrize("name,unit", sorted(EXTRA_OUTPUTS.items()))
-def test_energy_outputs_used_by_this_suite(model_description, name, unit):
-    v = by_name(model_description).get(name)
+def test_energy_outputs_used_by_this_suite(plant_md, name, unit):
+    v = by_name(plant_md).get(name)
     assert v is not None, f"output {name} (needed by the energy balance test) missing"
     assert (v.type, v.causality) == ("Real", "output")
     assert variable_unit(v) == unit
 
 
 @pytest.mark.parametrize("name", sorted(PARAMETERS))
-def test_parameters(model_description, name):
+def test_parameters(plant_md, name):
     default, unit = PARAMETERS[name]
-    v = by_name(model_description).get(name)
+    v = by_name(plant_md).get(name)
     assert v is not None, f"parameter {name} missing"
     assert v.causality == "parameter" and v.variability == "fixed", (v.causality, v.variability)
     expected_type = "Integer" if name in INTEGER_PARAMETERS else "Real"
@@ -126,10 +123,10 @@ def test_parameters(model_description, name):
     )
 
 
-def test_integrator_parameters_are_fixed_parameters(model_description):
+def test_integrator_parameters_are_fixed_parameters(plant_md):
     """Whatever the integrator needs beyond the spec's list is a parameter too."""
     spec = set(PARAMETERS)
-    for v in model_description.modelVariables:
+    for v in plant_md.modelVariables:
         if v.causality == "parameter" and v.name not in spec:
             assert v.variability in ("fixed", "tunable"), v.name
             assert v.start is not None, f"{v.name} has no default"
@@ -156,15 +153,15 @@ def output_dependencies(md):
     return deps
 
 
-def test_every_output_in_model_structure(model_description):
-    listed = set(output_dependencies(model_description))
-    outputs = {v.name for v in model_description.modelVariables if v.causality == "output"}
+def test_every_output_in_model_structure(plant_md):
+    listed = set(output_dependencies(plant_md))
+    outputs = {v.name for v in plant_md.modelVariables if v.causality == "output"}
     assert outputs == listed, f"outputs missing from ModelStructure: {sorted(outputs - listed)}"
 
 
 @pytest.mark.parametrize("name", DIRECT_FEEDTHROUGH)
-def test_direct_feedthrough_declared(model_description, name):
-    deps = output_dependencies(model_description)
+def test_direct_feedthrough_declared(plant_md, name):
+    deps = output_dependencies(plant_md)
     assert name in deps, f"{name} not listed in ModelStructure/Outputs"
     d = deps[name]
     if d is not None:  # no 'dependencies' attribute means: depends on every input
@@ -172,16 +169,16 @@ def test_direct_feedthrough_declared(model_description, name):
         assert not missing, f"{name} must depend directly on {sorted(missing)}"
 
 
-def test_true_accelerations_feedthrough_if_present(model_description):
-    deps = output_dependencies(model_description)
+def test_true_accelerations_feedthrough_if_present(plant_md):
+    deps = output_dependencies(plant_md)
     for name in OPTIONAL_DIRECT_FEEDTHROUGH:
         if name in deps and deps[name] is not None:
             assert set(INPUTS) <= deps[name], name
 
 
 @pytest.mark.parametrize("name", NO_FEEDTHROUGH)
-def test_no_feedthrough_declared(model_description, name):
-    deps = output_dependencies(model_description)
+def test_no_feedthrough_declared(plant_md, name):
+    deps = output_dependencies(plant_md)
     assert name in deps, f"{name} not listed in ModelStructure/Outputs"
     d = deps[name]
     assert d is not None, f"{name}: no 'dependencies' attribute, i.e. it would depend on every input"
@@ -193,14 +190,14 @@ def test_no_feedthrough_declared(model_description, name):
 # ---------------------------------------------------------------------------
 
 
-def test_simulate_fmu_with_input_table(fmu_path):
+def test_simulate_fmu_with_input_table(plant_path):
     # 0..1.5 s: trolley forward (+x); 1.5..3 s: trolley stops, both cables paid out
     signals = np.array(
         [(0.0, 0.4, 0.0, 0.0), (1.5, 0.4, 0.0, 0.0), (1.5, 0.0, 0.1, 0.1), (3.0, 0.0, 0.1, 0.1)],
         dtype=[("time", np.float64), ("u_s", np.float64), ("u_l1", np.float64), ("u_l2", np.float64)],
     )
     result = simulate_fmu(
-        str(fmu_path),
+        str(plant_path),
         start_time=0.0,
         stop_time=3.0,
         output_interval=0.01,

@@ -13,7 +13,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import NO_NOISE, PARAMETERS, Plant, run_zoh, static_hold_inputs
+from cablerobot.testing import NO_NOISE, PARAMETERS, run_zoh, static_hold_inputs
 
 N_STILL = 2000  # 20 s at 10 ms
 G = 9.81
@@ -49,10 +49,10 @@ def errors(run, sensor):
 
 
 @pytest.fixture(scope="module")
-def seed1_runs(unzipdir, model_description, reference_summary):
+def seed1_runs(make_plant, reference_summary):
     runs = []
     for _ in range(2):
-        p = Plant(unzipdir, model_description)
+        p = make_plant()
         try:
             p.initialize({"noise_seed": 1})
             out = run_zoh(p, static_hold_inputs(reference_summary["static_default"], N_STILL), NAMES)

@@ -10,10 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from fmpy.fmi1 import FMICallException
 
-from conftest import FMI2_ERROR, H, Plant, load_csv, run_zoh
+from cablerobot.testing import FMI2_ERROR, Fmu, H, load_csv, run_zoh
 
 N1 = 100  # state taken at t = 1 s
 N2 = 200  # compared up to t = 2 s
@@ -25,7 +24,7 @@ def inputs():
     return np.column_stack([ref["u_s"], ref["u_l1"], ref["u_l2"]])
 
 
-def recorded(plant: Plant) -> list[str]:
+def recorded(plant: Fmu) -> list[str]:
     return plant.real_outputs()
 
 
@@ -51,18 +50,18 @@ def test_rollback_is_bit_identical(new_plant, inputs):
     p = new_plant().initialize()
     names = recorded(p)
     first_part(p, inputs, names)
-    state = p.fmu.getFMUstate()
+    state = p.slave.getFMUstate()
     a = continue_run(p, inputs, N1, N2, names)
     slack_a = p.get_bool("cable_slack")
-    p.fmu.setFMUstate(state)
+    p.slave.setFMUstate(state)
     b = continue_run(p, inputs, N1, N2, names)
     assert_bit_identical(a, b, names, "continuation after setFMUstate")
     assert p.get_bool("cable_slack") == slack_a
     # the same state can be restored more than once
-    p.fmu.setFMUstate(state)
+    p.slave.setFMUstate(state)
     c = continue_run(p, inputs, N1, N2, names)
     assert_bit_identical(a, c, names, "second continuation after setFMUstate")
-    p.fmu.freeFMUstate(state)
+    p.slave.freeFMUstate(state)
 
 
 def test_rollback_then_different_input_then_back(new_plant, inputs):
@@ -70,45 +69,45 @@ def test_rollback_then_different_input_then_back(new_plant, inputs):
     p = new_plant().initialize()
     names = recorded(p)
     first_part(p, inputs, names)
-    state = p.fmu.getFMUstate()
+    state = p.slave.getFMUstate()
     a = continue_run(p, inputs, N1, N1 + 20, names)
-    p.fmu.setFMUstate(state)
+    p.slave.setFMUstate(state)
     other = inputs.copy()
     other[:, 0] += 0.2
     x = continue_run(p, other, N1, N1 + 20, names)
     assert not np.array_equal(a, x), "different inputs gave the same outputs"
-    p.fmu.setFMUstate(state)
+    p.slave.setFMUstate(state)
     b = continue_run(p, inputs, N1, N1 + 20, names)
     assert_bit_identical(a, b, names, "continuation after the rolled-back detour")
-    p.fmu.freeFMUstate(state)
+    p.slave.freeFMUstate(state)
 
 
 def test_serialized_state_continues_in_a_fresh_instance(new_plant, inputs):
     p = new_plant().initialize()
     names = recorded(p)
     first_part(p, inputs, names)
-    state = p.fmu.getFMUstate()
-    data = p.fmu.serializeFMUstate(state)
-    p.fmu.freeFMUstate(state)
+    state = p.slave.getFMUstate()
+    data = p.slave.serializeFMUstate(state)
+    p.slave.freeFMUstate(state)
     assert isinstance(data, bytes) and len(data) > 0
     a = continue_run(p, inputs, N1, N2, names)
 
     # as fmpy.simulate_fmu(fmu_state=bytes) does: instantiate, deserialize, set
     q = new_plant()
-    restored = q.fmu.deSerializeFMUstate(data)
-    q.fmu.setFMUstate(restored)
-    q.fmu.freeFMUstate(restored)
+    restored = q.slave.deSerializeFMUstate(data)
+    q.slave.setFMUstate(restored)
+    q.slave.freeFMUstate(restored)
     b = continue_run(q, inputs, N1, N2, names)
     assert_bit_identical(a, b, names, "continuation of the deserialized state")
 
     # the restored instance carries on like any other: its own state serializes and restores
-    s2 = q.fmu.getFMUstate()
-    data2 = q.fmu.serializeFMUstate(s2)
-    q.fmu.freeFMUstate(s2)
+    s2 = q.slave.getFMUstate()
+    data2 = q.slave.serializeFMUstate(s2)
+    q.slave.freeFMUstate(s2)
     r = new_plant()
-    restored = r.fmu.deSerializeFMUstate(data2)
-    r.fmu.setFMUstate(restored)
-    r.fmu.freeFMUstate(restored)
+    restored = r.slave.deSerializeFMUstate(data2)
+    r.slave.setFMUstate(restored)
+    r.slave.freeFMUstate(restored)
     assert r.get(names).tobytes() == q.get(names).tobytes()
 
 
@@ -128,21 +127,21 @@ def _garbage_cases(data: bytes):
 def test_corrupt_serialized_state_refused(new_plant, plant_alive, case):
     p = new_plant().initialize()
     p.step(0.0)
-    state = p.fmu.getFMUstate()
-    data = p.fmu.serializeFMUstate(state)
-    p.fmu.freeFMUstate(state)
+    state = p.slave.getFMUstate()
+    data = p.slave.serializeFMUstate(state)
+    p.slave.freeFMUstate(state)
     bad = _garbage_cases(data)[case]
     q = new_plant()
     with pytest.raises(FMICallException) as info:
-        q.fmu.deSerializeFMUstate(bad)
+        q.slave.deSerializeFMUstate(bad)
     assert info.value.status == FMI2_ERROR, info.value.status
     assert q.logs(FMI2_ERROR), f"no error message logged; logged:\n{q.log_text()}"
     plant_alive()
     # the good bytes still work in another fresh instance
     r = new_plant()
-    good = r.fmu.deSerializeFMUstate(data)
-    r.fmu.setFMUstate(good)
-    r.fmu.freeFMUstate(good)
+    good = r.slave.deSerializeFMUstate(data)
+    r.slave.setFMUstate(good)
+    r.slave.freeFMUstate(good)
     r.step(H)
 
 
@@ -151,7 +150,7 @@ def test_reset_reproduces_the_first_run(new_plant, inputs):
     names = recorded(p)
     p.initialize({"noise_seed": 5})
     a = run_zoh(p, inputs[:N2 + 1], names)
-    p.fmu.reset()
+    p.slave.reset()
     p.initialize({"noise_seed": 5})
     b = run_zoh(p, inputs[:N2 + 1], names)
     assert_bit_identical(a, b, names, "run after fmi2Reset")
@@ -162,7 +161,7 @@ def test_reset_restores_default_start_values(new_plant, inputs):
     names = recorded(p)
     p.initialize({"noise_seed": 5, "z_p_start": 4.0, "sigma_force": 3.0})
     run_zoh(p, inputs[:50], names)
-    p.fmu.reset()
+    p.slave.reset()
     p.initialize()  # defaults again
     a = run_zoh(p, inputs[:N1 + 1], names)
     q = new_plant().initialize()

@@ -1,47 +1,31 @@
-"""The paper's three experiments in co-simulation (scenarios/s1_orientation.py,
-s2_sway.py, s3_tracking.py: plant and controller FMU, controller first,
-10 ms, plant noise on with noise_seed = 1), checked against the expectations
-of spec/scenarios.md; and the SSP file of S3 run by fmpy's SSP master.
+"""The paper's three experiments in co-simulation (`cablerobot.scenarios`:
+s1_orientation, s2_sway, s3_tracking: plant and controller FMU, controller
+first, 10 ms, plant noise on with noise_seed = 1), checked against the
+expectations of docs/scenarios.md; and the SSP file of S3 run by fmpy's SSP
+master and by Ecos.
 
-Each scenario runs once per module (module-scoped fixtures) and its tests
-share the arrays. Angles are compared in degrees, on the plant's true state.
+Each scenario runs once per session (`s1_runs` ... in conftest.py, shared
+with the docs check) and its tests share the arrays. Angles are compared in
+degrees, on the plant's true state.
 """
 
 from __future__ import annotations
 
 import math
-import sys
 import zipfile
 
 import numpy as np
 import pytest
-
 from fmpy.fmi1 import FMICallException
 
-from conftest import REPO_ROOT
-from test_controller_interface import require_controller, require_plant
-
-sys.path.insert(0, str(REPO_ROOT / "scenarios"))
-import make_ssp  # noqa: E402
-import s1_orientation as s1  # noqa: E402
-import s2_sway as s2  # noqa: E402
-import s3_tracking as s3  # noqa: E402
-
-
-@pytest.fixture(scope="module")
-def fmus_present():
-    require_plant()
-    require_controller()
-
+from cablerobot import ssp as make_ssp
+from cablerobot.scenarios import s1_orientation as s1
+from cablerobot.scenarios import s2_sway as s2
+from cablerobot.scenarios import s3_tracking as s3
 
 # ---------------------------------------------------------------------------
 # S1 platform orientation
 # ---------------------------------------------------------------------------
-
-
-@pytest.fixture(scope="module")
-def s1_runs(fmus_present):
-    return s1.run_all()
 
 
 @pytest.mark.parametrize("label", list(s1.CONTROLLERS))
@@ -65,7 +49,7 @@ def test_s1_orientation_over_time(s1_runs, label, t, expected):
 def test_s1_centre_of_gravity_shifts_towards_minus_x(s1_runs, label):
     r = s1_runs[label]
     shift = 100 * (r["x_p"][-1] - r["x_p"][0])
-    # scenarios.md: about -1.6 cm once at 5 deg; at 90 s delta_p is ~4.7 deg
+    # docs/scenarios.md: about -1.6 cm once at 5 deg; at 90 s delta_p is ~4.7 deg
     assert -2.1 < shift < -1.1, f"{label}: x_p shift {shift:.2f} cm"
 
 
@@ -82,8 +66,8 @@ def test_s1_both_controllers_give_nearly_the_same_curves(s1_runs):
 
 
 @pytest.fixture(scope="module")
-def s2_energies(fmus_present):
-    runs = s2.run_all()
+def s2_energies(s2_runs):
+    runs = s2_runs
     return runs, {label: s2.energies(r) for label, r in runs.items()}
 
 
@@ -127,8 +111,8 @@ def test_s2_dae_controller_leaves_more_sway(s2_energies):
 
 
 @pytest.fixture(scope="module")
-def s3_summary(fmus_present):
-    runs = s3.run_all()
+def s3_summary(s3_runs):
+    runs = s3_runs
     return runs, {label: s3.summary(r) for label, r in runs.items()}
 
 
@@ -165,7 +149,7 @@ def test_s3_online_design_works_along_the_reference(s3_summary):
 
 
 def test_s3_reference_ends_at_the_target(s3_summary):
-    for label, r in s3_summary[0].items():
+    for r in s3_summary[0].values():
         assert r["x_p_d"][-1] == pytest.approx(6.0, abs=1e-9) and r["z_p_d"][-1] == pytest.approx(6.0, abs=1e-9)
         assert r["x_p_d"][0] == pytest.approx(4.0, abs=1e-9) and r["z_p_d"][0] == pytest.approx(4.0, abs=1e-9)
 
@@ -176,7 +160,7 @@ def test_s3_reference_ends_at_the_target(s3_summary):
 
 
 @pytest.fixture(scope="module")
-def ssp_file(fmus_present, tmp_path_factory):
+def ssp_file(scenario_fmus, tmp_path_factory):
     return make_ssp.build(tmp_path_factory.mktemp("ssp") / "CableRobotS3.ssp")
 
 
@@ -197,7 +181,7 @@ def test_ssp_runs_in_fmpy_and_reaches_the_target(ssp_file):
     """fmpy's SSP master (0.3.32) sets every connector to 0.0 before its
     first step and exchanges values only after all components have stepped,
     so the controller's first sample sees all sensors at 0 and the plant gets
-    each command one step later than in scenarios.md. The loop must survive
+    each command one step later than in docs/scenarios.md. The loop must survive
     both and still reach the target."""
     try:
         result = make_ssp.simulate(ssp_file)

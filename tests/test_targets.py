@@ -9,28 +9,15 @@ in the middle of a move.
 from __future__ import annotations
 
 import math
-import sys
 
 import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
 
-from conftest import FMI2_ERROR, FMI2_WARNING, H, REPO_ROOT, expect_fmi_error
-
-sys.path.insert(0, str(REPO_ROOT / "scenarios"))
-import s3_tracking  # noqa: E402
-import s4_waypoints as s4  # noqa: E402
-from fmus import cosimulate  # noqa: E402
-from test_controller_interface import (  # noqa: E402, F401  (fixtures)
-    SENSORS,
-    controller_md,
-    controller_path,
-    controller_unzipdir,
-    new_controller,
-    new_pair,
-    plant_md,
-    plant_unzipdir,
-)
+from cablerobot.cosim import cosimulate
+from cablerobot.scenarios import s3_tracking
+from cablerobot.scenarios import s4_waypoints as s4
+from cablerobot.testing import FMI2_ERROR, FMI2_WARNING, SENSORS, H, expect_fmi_error
 
 PLANT_OUT = ["x_p", "z_p", "delta_p", "F1", "F2"]
 CTRL_OUT = ["u_s", "u_l1", "u_l2", "x_p_d", "z_p_d", "delta_p_d", "moving"]
@@ -71,11 +58,6 @@ def test_s3_through_the_inputs_matches_s3_through_the_parameters(new_pair, contr
     assert np.array_equal(a["moving"], b["moving"])
     assert b["moving"].sum() == 1000 and b["moving"][0] and not b["moving"][1000]
     assert not a["errors"] and not b["errors"]
-
-
-@pytest.fixture(scope="module")
-def s4_runs():
-    return s4.run_all()
 
 
 @pytest.mark.parametrize("label", list(s4.CONTROLLERS))
@@ -151,14 +133,14 @@ def test_a_non_finite_target_is_an_error(new_pair):
 )
 def test_configurations_that_cannot_work_are_refused(new_controller, params, name):
     c = new_controller()
-    c.fmu.setupExperiment(startTime=0.0)
-    c.fmu.enterInitializationMode()
+    c.slave.setupExperiment(startTime=0.0)
+    c.slave.enterInitializationMode()
     try:
         c.set({"reference_source": 1, **params})
     except FMICallException as e:  # a value out of its range may be refused at once
         assert e.status == FMI2_ERROR
     else:
-        expect_fmi_error(c.fmu.exitInitializationMode, f"exitInitializationMode with {params}")
+        expect_fmi_error(c.slave.exitInitializationMode, f"exitInitializationMode with {params}")
     assert any(name in str(x) for x in c.logs(FMI2_ERROR)), [str(x) for x in c.logs()]
 
 
@@ -197,10 +179,10 @@ def replay(c, meas, k0, outs, targets):
     rows = []
     for i, m in enumerate(meas):
         if k0 + i in targets:
-            c.fmu.setReal(vr_t, [targets[k0 + i][n] for n in TARGET])
-        c.fmu.setReal(vr_in, list(m))
-        c.fmu.doStep(currentCommunicationPoint=(k0 + i) * H, communicationStepSize=H)
-        rows.append(c.fmu.getReal(vr_out))
+            c.slave.setReal(vr_t, [targets[k0 + i][n] for n in TARGET])
+        c.slave.setReal(vr_in, list(m))
+        c.slave.doStep(currentCommunicationPoint=(k0 + i) * H, communicationStepSize=H)
+        rows.append(c.slave.getReal(vr_out))
     return np.array(rows)
 
 
@@ -209,19 +191,19 @@ def test_rollback_in_mid_move_across_a_target_change_is_bit_for_bit(new_pair, ne
     k0, n = 550, 100  # from 5.5 s, across the new target at 6 s
     p, c = loop_until(new_pair, controller, k0)
     targets = {600: dict(zip(TARGET, (5.0, 4.5, 0.0)))}
-    state = c.fmu.getFMUstate()
-    data = c.fmu.serializeFMUstate(state)
+    state = c.slave.getFMUstate()
+    data = c.slave.serializeFMUstate(state)
     meas, a, outs = continue_loop(p, c, k0, n, targets)
     assert np.ptp(a[:, outs.index("x_p_d")]) > 0.01, "the reference does not move: nothing to compare"
-    c.fmu.setFMUstate(state)
+    c.slave.setFMUstate(state)
     b = replay(c, meas, k0, outs, targets)
     bad = [m for i, m in enumerate(outs) if a[:, i].tobytes() != b[:, i].tobytes()]
     assert not bad, f"after setFMUstate these outputs differ: {bad}"
-    c.fmu.freeFMUstate(state)
+    c.slave.freeFMUstate(state)
     q = new_controller()
-    restored = q.fmu.deSerializeFMUstate(data)
-    q.fmu.setFMUstate(restored)
-    q.fmu.freeFMUstate(restored)
+    restored = q.slave.deSerializeFMUstate(data)
+    q.slave.setFMUstate(restored)
+    q.slave.freeFMUstate(restored)
     b2 = replay(q, meas, k0, outs, targets)
     bad = [m for i, m in enumerate(outs) if a[:, i].tobytes() != b2[:, i].tobytes()]
     assert not bad, f"the deserialized state continues differently in {bad}"

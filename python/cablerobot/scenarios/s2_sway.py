@@ -16,7 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from fmus import H, integral, q_r_parameters, run_pair, setup_matplotlib
+from cablerobot.cosim import H, integral, q_r_parameters, run_pair
+from cablerobot.plotting import setup_matplotlib
 
 T_END = 40.0
 T_ON = 5.5
@@ -31,7 +32,7 @@ PLANT_PARAMS = {"noise_seed": 1}
 PLANT_OUTPUTS = ["s", "l1", "l2", "x_p", "z_p", "delta_p", "phi", "F1", "F2"]
 CONTROLLER_OUTPUTS = ["u_s", "u_l1", "u_l2", "u_s_ff", "phi_est", "s_est", "x_p_est", "s_d", "x_p_d", "l1_d"]
 
-# scenarios.md: reference with exact state feedback, and the paper (lab robot)
+# docs/scenarios.md: reference with exact state feedback, and the paper (lab robot)
 EXPECTED = {
     "sway": 7.7,
     "sway_paper": 7.3,
@@ -58,7 +59,7 @@ EVENTS = {0.0: {"u_s_manual": U_EXCITE}, T_EXCITE: {"u_s_manual": 0.0}}
 
 
 def definition(spec: dict = DAE, t_end: float = T_END) -> dict:
-    """The co-simulation of one S2 run as the arguments of `fmus.run_pair` (the campaigns build theirs from it)."""
+    """The co-simulation of one S2 run as the arguments of `cosim.run_pair` (the campaigns build theirs from it)."""
     return {
         "plant_params": dict(PLANT_PARAMS),
         "controller_params": controller_parameters(spec),
@@ -69,12 +70,12 @@ def definition(spec: dict = DAE, t_end: float = T_END) -> dict:
     }
 
 
-def run(spec: dict = DAE, t_end: float = T_END, h: float = H, callbacks=None) -> dict:
-    return run_pair(**definition(spec, t_end), h=h, callbacks=callbacks)
+def run(spec: dict = DAE, t_end: float = T_END, h: float = H) -> dict:
+    return run_pair(**definition(spec, t_end), h=h)
 
 
-def run_all(t_end: float = T_END, callbacks=None) -> dict:
-    return {label: run(spec, t_end, callbacks=callbacks) for label, spec in CONTROLLERS.items()}
+def run_all(t_end: float = T_END) -> dict:
+    return {label: run(spec, t_end) for label, spec in CONTROLLERS.items()}
 
 
 def energies(r: dict, t_on: float = T_ON, h: float = H) -> dict:

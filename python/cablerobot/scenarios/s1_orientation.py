@@ -14,7 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-from fmus import H, q_r_parameters, run_pair, setup_matplotlib
+from cablerobot.cosim import H, q_r_parameters, run_pair
+from cablerobot.plotting import setup_matplotlib
 
 T_END = 90.0
 DELTA_P_D = math.radians(5.0)
@@ -30,7 +31,7 @@ CONTROLLER_OUTPUTS = [
     "delta_p_d", "x_p_d", "z_p_d", "l1_d", "l2_d",
 ]  # fmt: skip
 
-# scenarios.md (reference with exact state feedback) and the paper
+# docs/scenarios.md (reference with exact state feedback) and the paper
 EXPECTED = {"delta_p_10": 1.43, "delta_p_45": 3.87, "delta_p_80": 4.62, "x_p_d": 15.98424, "l1_d": 5.30711, "l2_d": 5.39426}
 
 
@@ -44,7 +45,7 @@ def controller_parameters(controller: int) -> dict:
     }
 
 
-def run(controller: int = 1, t_end: float = T_END, h: float = H, callbacks=None) -> dict:
+def run(controller: int = 1, t_end: float = T_END, h: float = H) -> dict:
     """One run; arrays by name (plant's exact outputs, controller outputs)."""
     return run_pair(
         PLANT_PARAMS,
@@ -53,12 +54,11 @@ def run(controller: int = 1, t_end: float = T_END, h: float = H, callbacks=None)
         PLANT_OUTPUTS,
         CONTROLLER_OUTPUTS,
         h=h,
-        callbacks=callbacks,
     )
 
 
-def run_all(t_end: float = T_END, callbacks=None) -> dict:
-    return {label: run(c, t_end, callbacks=callbacks) for label, c in CONTROLLERS.items()}
+def run_all(t_end: float = T_END) -> dict:
+    return {label: run(c, t_end) for label, c in CONTROLLERS.items()}
 
 
 def at(r: dict, name: str, t: float) -> float:

@@ -19,7 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
-from fmus import H, integral, q_r_parameters, run_pair, setup_matplotlib
+from cablerobot.cosim import H, integral, q_r_parameters, run_pair
+from cablerobot.plotting import setup_matplotlib
 
 T_END = 20.0
 LATE_FROM = 15.0  # the late position error is the largest over [LATE_FROM, T_END]
@@ -48,12 +49,12 @@ FEEDFORWARD = [f"{n}_ff" for n in COMMANDS]
 PLANT_OUTPUTS = STATE + ["phi", "F1", "F2"]
 CONTROLLER_OUTPUTS = COMMANDS + FEEDFORWARD + DESIRED + ["x_p_est", "z_p_est", "delta_p_est"]
 
-# scenarios.md (reference with exact state feedback)
+# docs/scenarios.md (reference with exact state feedback)
 EXPECTED = {
     "feedforward only": {"rms": "23.9 cm", "late": "34 cm (never damped)", "J": "-", "tilt": "-"},
     "LTI": {"rms": "4.05 cm", "late": "< 0.1 mm", "J": "0.935", "tilt": "1.06 deg"},
     "LTV": {"rms": "4.65 cm", "late": "< 0.1 mm", "J": "0.861 (lower than LTI)", "tilt": "0.91 deg (lower than LTI)"},
-    # not in scenarios.md: the frozen-time design along the reference
+    # not in docs/scenarios.md: the frozen-time design along the reference
     "online": {"rms": "-", "late": "< 0.1 mm", "J": "between LTV and LTI", "tilt": "-"},
 }
 
@@ -74,7 +75,7 @@ def ssp_parameters() -> tuple[dict, dict]:
 
 
 def definition(controller: int = 2, t_end: float = T_END) -> dict:
-    """The co-simulation of one S3 run as the arguments of `fmus.run_pair` (the campaigns build theirs from it)."""
+    """The co-simulation of one S3 run as the arguments of `cosim.run_pair` (the campaigns build theirs from it)."""
     return {
         "plant_params": dict(PLANT_PARAMS),
         "controller_params": controller_parameters(controller),
@@ -85,16 +86,16 @@ def definition(controller: int = 2, t_end: float = T_END) -> dict:
     }
 
 
-def run(controller: int = 2, t_end: float = T_END, h: float = H, callbacks=None) -> dict:
-    return run_pair(**definition(controller, t_end), h=h, callbacks=callbacks)
+def run(controller: int = 2, t_end: float = T_END, h: float = H) -> dict:
+    return run_pair(**definition(controller, t_end), h=h)
 
 
-def run_all(t_end: float = T_END, callbacks=None) -> dict:
-    return {label: run(c, t_end, callbacks=callbacks) for label, c in CONTROLLERS.items()}
+def run_all(t_end: float = T_END) -> dict:
+    return {label: run(c, t_end) for label, c in CONTROLLERS.items()}
 
 
 def sigma(tau):
-    """The degree-9 rest-to-rest time law of scenarios.md."""
+    """The degree-9 rest-to-rest time law of docs/scenarios.md."""
     tau = np.clip(tau, 0.0, 1.0)
     return 126 * tau**5 - 420 * tau**6 + 540 * tau**7 - 315 * tau**8 + 70 * tau**9
 

@@ -1,14 +1,17 @@
 """What runs on a worker: one co-simulation per task, on FMU instances that
 the worker process loads once and reuses.
 
-FMU files reach a worker as bytes (`FmuFiles`, a Dask worker plugin, so a
-replaced worker gets them too) or, in this process, as the paths of
-`target/fmu/`. Each process extracts every FMU once (keyed by the digest of
-its contents); each thread keeps one plant and one controller instance and
-brings them back to their start values with fmi2Reset before the next task
-(`REUSE`; `bench` in the CLI measures it against fresh instances). An
-instance that failed is reset as well: FMI 2.0 allows fmi2Reset in the error
-state; if even that fails, it is freed and instantiated anew.
+FMU files reach a worker as files in its local directory, uploaded by
+Dask's own `UploadFile` plugin (`runner.fmu_plugins`): a worker that joins
+later or replaces a dead one gets them too, and unpickling the plugin needs
+nothing of this package. In the client's own process they are added as
+bytes (`add_files`). Each process extracts every FMU once (keyed by the
+digest of its contents); each thread keeps one plant and one controller
+instance and brings them back to their start values with fmi2Reset before
+the next task (`REUSE`; `bench` in the CLI measures it against fresh
+instances). An instance that failed is reset as well: FMI 2.0 allows
+fmi2Reset in the error state; if even that fails, it is freed and
+instantiated anew.
 
 A co-simulation that fails (refused parameters, a step that errs) gives a
 row with status "failed" and the FMU's log messages; the task itself does not
@@ -20,7 +23,6 @@ from __future__ import annotations
 import atexit
 import hashlib
 import io
-import itertools
 import os
 import shutil
 import socket
@@ -28,32 +30,22 @@ import tempfile
 import threading
 import time
 import zipfile
-from ctypes import byref
+from pathlib import Path
 
-from fmpy import calloc, free, read_model_description
-from fmpy.fmi2 import (
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-)
-from fmpy.logging import addLoggerProxy
+from fmpy import read_model_description
 
-import fmus
+from cablerobot.campaign import code
+from cablerobot.cosim import couple
+from cablerobot.fmu import Fmu
+from cablerobot.logs import FMI2_ERROR, FMI2_FATAL, FMI2_WARNING, install_proxy
+from cablerobot.paths import CONTROLLER, PLANT, require_fmu
 
-ROLES = {"plant": fmus.PLANT, "controller": fmus.CONTROLLER}
+ROLES = {"plant": PLANT, "controller": CONTROLLER}
 
 # How a reused instance gets back to its start values between tasks:
 # "reset" (fmi2Reset) or "reinstantiate" (fmi2FreeInstance + fmi2Instantiate
 # on the library already loaded). `cli bench` measures both.
 REUSE = "reset"
-
-FMI2_WARNING, FMI2_ERROR, FMI2_FATAL = 1, 3, 4
-
-try:  # Dask is only needed when the campaign runs on a cluster
-    from distributed.diagnostics.plugin import WorkerPlugin
-except ImportError:  # pragma: no cover
-    WorkerPlugin = object
 
 
 # ---------------------------------------------------------------------------
@@ -70,30 +62,33 @@ def digest_bytes(data: bytes) -> str:
     return h.hexdigest()[:16]
 
 
+def file_name(digest: str) -> str:
+    """The name an FMU is uploaded under into a worker's local directory."""
+    return f"cablerobot-fmu-{digest}.fmu"
+
+
 def local_files() -> dict[str, bytes]:
     """role -> bytes of the packaged FMUs in target/fmu/."""
     out = {}
     for role, name in ROLES.items():
-        path = fmus.fmu_path(name)
-        if not path.exists():
-            raise SystemExit(f"{path} is missing: build it with `cargo xtask fmu`")
-        out[role] = path.read_bytes()
+        try:
+            out[role] = require_fmu(name).read_bytes()
+        except FileNotFoundError as e:
+            raise SystemExit(str(e)) from None
     return out
 
 
 _LOCK = threading.Lock()
-_SOURCES: dict[str, bytes] = {}  # digest -> .fmu bytes
+_SOURCES: dict[str, bytes] = {}  # digest -> .fmu bytes given to this process
 _DIRS: dict[str, str] = {}  # digest -> extracted folder
 _MD: dict[str, object] = {}  # digest -> model description
 _ROOT: list[str] = []  # this process's folder for extractions
 
 
-def add_files(files: dict[str, bytes], directory: str | None = None, extract_now: bool = True) -> dict[str, str]:
+def add_files(files: dict[str, bytes], extract_now: bool = True) -> dict[str, str]:
     """Make FMU bytes known to this process; returns role -> digest."""
     digests = {}
     with _LOCK:
-        if directory is not None and not _ROOT:
-            _ROOT.append(tempfile.mkdtemp(prefix="cable-robot-fmus-", dir=directory))
         for role, data in files.items():
             d = digest_bytes(data)
             digests[role] = d
@@ -104,17 +99,38 @@ def add_files(files: dict[str, bytes], directory: str | None = None, extract_now
     return digests
 
 
+def _dask_worker():
+    try:
+        from distributed import get_worker
+
+        return get_worker()
+    except (ImportError, ValueError):  # not in a Dask worker
+        return None
+
+
+def _source(digest: str, worker) -> bytes:
+    if digest in _SOURCES:
+        return _SOURCES[digest]
+    if worker is not None:
+        path = Path(worker.local_directory) / file_name(digest)
+        if path.is_file():
+            return path.read_bytes()
+    where = f"{socket.gethostname()}, pid {os.getpid()}" + (f", {worker.address}" if worker is not None else "")
+    raise RuntimeError(f"FMU {digest} was never sent to this worker ({where})")
+
+
 def unzipped(digest: str) -> str:
     """The folder the FMU `digest` is extracted to in this process (extracting it the first time)."""
     with _LOCK:
         if digest in _DIRS:
             return _DIRS[digest]
-        if digest not in _SOURCES:
-            raise RuntimeError(f"FMU {digest} was never sent to this worker ({socket.gethostname()}, pid {os.getpid()})")
+        worker = _dask_worker()
+        data = _source(digest, worker)
         if not _ROOT:
-            _ROOT.append(tempfile.mkdtemp(prefix="cable-robot-fmus-"))
+            parent = worker.local_directory if worker is not None else None
+            _ROOT.append(tempfile.mkdtemp(prefix="cablerobot-fmus-", dir=parent))
         target = os.path.join(_ROOT[0], digest)
-        with zipfile.ZipFile(io.BytesIO(_SOURCES[digest])) as z:
+        with zipfile.ZipFile(io.BytesIO(data)) as z:
             z.extractall(target)
         _MD[digest] = read_model_description(target)
         _DIRS[digest] = target
@@ -132,110 +148,43 @@ def _remove_extractions() -> None:
         shutil.rmtree(root, ignore_errors=True)
 
 
-class FmuFiles(WorkerPlugin):
-    """Worker plugin: hands the FMU bytes to every worker, also to one that
-    joins or replaces a dead one later, and extracts them there once."""
-
-    idempotent = True  # registering the same files again is a no-op
-
-    def __init__(self, files: dict[str, bytes]):
-        self.files = files
-        # one plugin per set of FMUs
-        self.name = "cable-robot-fmus-" + "-".join(digest_bytes(files[r]) for r in sorted(files))
-
-    def setup(self, worker):
-        add_files(self.files, directory=worker.local_directory)
-
-
-# ---------------------------------------------------------------------------
-# Log capture: one Python target behind fmpy's native formatting proxy per
-# process, messages told apart by each instance's componentEnvironment.
-# ---------------------------------------------------------------------------
-
-_RECORDS: dict[int, list[tuple[int, str]]] = {}
-_env_keys = itertools.count(1 << 24)  # far from the small keys other code in the process may use
-
-
-def _log_target(env, instance_name, status, category, message):
-    text = (message or b"").decode("utf-8", "replace")
-    if env in _RECORDS:
-        _RECORDS[env].append((int(status), text))
-    else:  # an instance that is not ours: print it, as fmpy's default logger would
-        print(f"[{int(status)}] {(instance_name or b'').decode('utf-8', 'replace')}: {text}")
-
-
-_TARGET = fmi2CallbackLoggerTYPE(_log_target)
-_ALLOCATE = fmi2CallbackAllocateMemoryTYPE(calloc)
-_FREE = fmi2CallbackFreeMemoryTYPE(free)
-
-
-def _install_proxy():
-    """(Re-)install our target behind the proxy; other code in the process may have replaced it."""
-    cb = fmi2CallbackFunctions()
-    cb.logger = _TARGET
-    addLoggerProxy(byref(cb))
-    return cb.logger
-
-
-def _callbacks(env: int) -> fmi2CallbackFunctions:
-    cb = fmi2CallbackFunctions()
-    cb.logger = _install_proxy()
-    cb.allocateMemory = _ALLOCATE
-    cb.freeMemory = _FREE
-    cb.componentEnvironment = env
-    return cb
-
-
 # ---------------------------------------------------------------------------
 # Reused instances, one plant and one controller per thread
 # ---------------------------------------------------------------------------
 
 
 class Instance:
-    """An `fmus.Fmu` of one role that is reused from task to task."""
+    """An `Fmu` of one role that is reused from task to task."""
 
     def __init__(self, role: str, digest: str):
         self.role, self.digest = role, digest
-        self.env = next(_env_keys)
-        _RECORDS[self.env] = []
-        self.callbacks = _callbacks(self.env)
-        self.fmu = fmus.Fmu(
-            ROLES[role],
-            role,
-            path=fmus.fmu_path(ROLES[role]),
-            unzipdir=unzipped(digest),
-            callbacks=self.callbacks,
-            initialize=False,
-            md=model_description(digest),
-        )
+        self.fmu = Fmu(ROLES[role], role, unzipdir=unzipped(digest), md=model_description(digest))
         self.used = False
         self.broken = False
 
-    def fresh(self) -> fmus.Fmu:
+    def fresh(self) -> Fmu:
         """The instance at its start values, ready for setupExperiment."""
-        _install_proxy()
         if self.used or self.broken:
             try:
                 if REUSE == "reset":
                     self.fmu.reset()
                 else:
-                    self.fmu.slave.fmi2FreeInstance(self.fmu.slave.component)
-                    self.fmu.slave.instantiate(callbacks=self.callbacks)
+                    install_proxy()
+                    slave = self.fmu.slave
+                    slave.fmi2FreeInstance(slave.component)
+                    slave.instantiate(callbacks=self.fmu.callbacks)
             except Exception:
                 self.close()
                 raise
         self.used, self.broken = True, False
-        _RECORDS[self.env].clear()
+        self.fmu.capture.clear()
         return self.fmu
 
     def messages(self, status: int) -> list[str]:
-        return [m for s, m in _RECORDS.get(self.env, []) if s == status]
+        return self.fmu.messages(status)
 
     def close(self) -> None:
-        try:
-            self.fmu.close()
-        finally:
-            _RECORDS.pop(self.env, None)
+        self.fmu.free()
 
 
 _local = threading.local()
@@ -276,18 +225,16 @@ def free_instances() -> None:
 
 
 def simulate(task: dict) -> tuple[dict, dict]:
-    """Run the task's co-simulation; returns (arrays of `fmus.couple`, instances).
+    """Run the task's co-simulation; returns (arrays of `cosim.couple`, instances).
 
     Raises on a failed co-simulation (the instances are then marked broken).
     """
     c = task["cosim"]
     inst = _instances(task["fmus"])
     try:
-        plant = inst["plant"].fmu
-        ctrl = inst["controller"].fmu
-        plant.initialize(c["plant_params"])
-        ctrl.initialize(c["controller_params"])
-        r = fmus.couple(plant, ctrl, c["t_end"], c["plant_outputs"], c["controller_outputs"], c["h"], c["events"])
+        plant = inst["plant"].fmu.initialize(c["plant_params"])
+        ctrl = inst["controller"].fmu.initialize(c["controller_params"])
+        r = couple(plant, ctrl, c["t_end"], c["plant_outputs"], c["controller_outputs"], c["h"], c["events"])
         return r, inst
     except BaseException:
         for i in inst.values():
@@ -297,11 +244,11 @@ def simulate(task: dict) -> tuple[dict, dict]:
 
 def _metrics(kind: str, r: dict) -> dict:
     if kind == "pareto":
-        from campaign import pareto
+        from cablerobot.campaign import pareto
 
         return pareto.metrics(r)
     if kind == "montecarlo":
-        from campaign import montecarlo
+        from cablerobot.campaign import montecarlo
 
         return montecarlo.metrics(r)
     raise ValueError(f"unknown campaign kind {kind!r}")
@@ -315,8 +262,22 @@ def _failure_message(inst: dict | None, exc: BaseException) -> str:
     return " ".join(text.split())  # one line: the journal has one row per line
 
 
+def check_code(task: dict) -> None:
+    """A task of a campaign (it carries the digest of the client's package)
+    runs only on the same code: a worker with another version of this
+    package would write results the campaign cannot reproduce."""
+    want = task.get("code")
+    if want is not None and want != code.digest():
+        raise RuntimeError(
+            f"this worker ({socket.gethostname()}, pid {os.getpid()}) runs the package at {code.digest()}, "
+            f"the campaign's client at {want}: restart the worker, or let the client upload its package"
+        )
+
+
 def run_task(task: dict) -> dict:
-    """One co-simulation -> one result row (status "ok" or "failed", never raises for a failed run)."""
+    """One co-simulation -> one result row (status "ok" or "failed", never raises for a failed run;
+    raises for a worker that runs other code than the client, see `check_code`)."""
+    check_code(task)
     t0, c0 = time.perf_counter(), time.process_time()
     row = {"id": task["id"], "index": task["index"], **task["params"]}
     inst = None

@@ -1,9 +1,8 @@
-#!/usr/bin/env python3
 """Independent reference solution of the planar cable robot.
 
-Implements the model of ``spec/cable-robot.md`` from the specification alone
-(it shares no code with the Rust plant) and regenerates the reference data in
-``tests/reference/data/``:
+Implements the model of ``docs/model.md`` from its equations alone (it
+shares no code with the Rust plant, nor with the rest of this package) and
+regenerates the reference data of the tests in ``tests/reference/data/``:
 
 * ``plant_accuracy.csv``   scenario "accuracy" (0..20 s, 2001 rows)
 * ``sway_excitation.csv``  scenario S2's open-loop excitation (0..5.5 s)
@@ -41,7 +40,7 @@ the algebraic quantities (tensions, accelerations) evaluated with the input
 applied from ``t_k`` on, ``u(t_k)`` (the value a master sets at ``t_k``
 before it reads the direct-feedthrough outputs and calls doStep).
 
-Run ``python3 tests/reference/plant_reference.py`` to regenerate the data;
+Run ``python -m cablerobot.reference`` to regenerate the data;
 ``--check-convergence`` re-runs scenario "accuracy" with tighter tolerances
 and prints the differences instead (about 1e-13 m in the positions).
 """
@@ -58,13 +57,13 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import root
 
-DATA_DIR = Path(__file__).resolve().parent / "data"
+DATA_DIR = Path(__file__).resolve().parents[2] / "tests" / "reference" / "data"
 
 H_COMM = 0.01  # communication step, s
 RTOL = 1e-12
 ATOL = 1e-12
 
-# Defaults table of spec/cable-robot.md
+# The defaults of docs/model.md
 DEFAULT_PARAMETERS = {
     "m_p": 18.9,
     "I_p": 2.5,
@@ -483,7 +482,7 @@ def main() -> int:
     _, lam_free = robot.accel(y0, v0, np.zeros(3))
     assert abs(static_default["x_p"] - 16.0) < 1e-12
     static_tilted = static_equilibrium(robot, 16.0, 5.53, math.radians(5.0))
-    # S1 of spec/scenarios.md: x_p,d = 15.98424, l1,d = 5.30711, l2,d = 5.39426
+    # S1 of docs/scenarios.md: x_p,d = 15.98424, l1,d = 5.30711, l2,d = 5.39426
     assert abs(static_tilted["x_p"] - 15.98424) < 1e-5, static_tilted
     assert abs(static_tilted["l1"] - 5.30711) < 1e-5, static_tilted
     assert abs(static_tilted["l2"] - 5.39426) < 1e-5, static_tilted

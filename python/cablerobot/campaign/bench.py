@@ -19,12 +19,12 @@ import statistics
 import tempfile
 import time
 
+from cablerobot.campaign import pareto, runner, worker
+from cablerobot.fmu import Fmu
+from cablerobot.paths import CONTROLLER, PLANT
 
-import fmus
-from campaign import pareto, runner, worker
 
-
-def _initialize(plant: fmus.Fmu, ctrl: fmus.Fmu, task: dict) -> None:
+def _initialize(plant: Fmu, ctrl: Fmu, task: dict) -> None:
     plant.initialize(task["cosim"]["plant_params"])
     ctrl.initialize(task["cosim"]["controller_params"])
 
@@ -59,20 +59,20 @@ def reuse(repeat: int = 20) -> dict:
 
     # a new instance from the extracted folder: the library is loaded again
     def new_instance():
-        p = fmus.Fmu(fmus.PLANT, "plant", unzipdir=worker.unzipped(digests["plant"]), md=worker.model_description(digests["plant"]), initialize=False)
-        c = fmus.Fmu(fmus.CONTROLLER, "controller", unzipdir=worker.unzipped(digests["controller"]), md=worker.model_description(digests["controller"]), initialize=False)
+        p = Fmu(PLANT, "plant", unzipdir=worker.unzipped(digests["plant"]), md=worker.model_description(digests["plant"]))
+        c = Fmu(CONTROLLER, "controller", unzipdir=worker.unzipped(digests["controller"]), md=worker.model_description(digests["controller"]))
         _initialize(p, c, task)
-        p.close()
-        c.close()
+        p.free()
+        c.free()
 
     timed("new instances from the extracted folder (library loaded again)", new_instance)
 
     def extract_each_time():
-        p = fmus.Fmu(fmus.PLANT, "plant", initialize=False)  # extracts into a new temp folder
-        c = fmus.Fmu(fmus.CONTROLLER, "controller", initialize=False)
+        p = Fmu(PLANT, "plant")  # extracts into a new temp folder
+        c = Fmu(CONTROLLER, "controller")
         _initialize(p, c, task)
-        p.close()
-        c.close()
+        p.free()
+        c.free()
 
     timed("extract the .fmu files for every task (avoided)", extract_each_time)
 

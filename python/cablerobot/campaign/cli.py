@@ -1,10 +1,10 @@
 """Command line of the campaigns.
 
-    python -m scenarios.campaign pareto --points 64 --out out/pareto
-    python -m scenarios.campaign montecarlo --runs 200 --out out/mc
-    python -m scenarios.campaign rerun out/mc ID       # one task alone, in this process (or: run=16 mode=1)
-    python -m scenarios.campaign bench                  # fmi2Reset against fresh instances
-    python -m scenarios.campaign throughput --workers 1 2
+    python -m cablerobot.campaign pareto --points 64 --out out/pareto
+    python -m cablerobot.campaign montecarlo --runs 200 --out out/mc
+    python -m cablerobot.campaign rerun out/mc ID       # one task alone, in this process (or: run=16 mode=1)
+    python -m cablerobot.campaign bench                  # fmi2Reset against fresh instances
+    python -m cablerobot.campaign throughput --workers 1 2
 
 `--scheduler ADDRESS` runs on a running Dask cluster, otherwise a
 LocalCluster with one single-threaded worker per core (`--workers N`).
@@ -21,11 +21,11 @@ import sys
 import time
 from pathlib import Path
 
-from campaign import montecarlo, pareto, runner, worker
-from campaign.store import read_rows
+from cablerobot.campaign import code, montecarlo, pareto, runner, worker
+from cablerobot.campaign.store import read_rows
 
 KINDS = {pareto.KIND: pareto, montecarlo.KIND: montecarlo}
-RERUN = "python -m scenarios.campaign rerun"
+RERUN = "python -m cablerobot.campaign rerun"
 
 
 def _common(p: argparse.ArgumentParser, out: str) -> None:
@@ -35,6 +35,9 @@ def _common(p: argparse.ArgumentParser, out: str) -> None:
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--retry-failed", action="store_true", help="run the tasks recorded as failed again")
     p.add_argument("--t-end", type=float, help="shorter co-simulations, for a quick try (default: the scenario's)")
+    p.add_argument("--no-upload", action="store_true", help="with --scheduler: the workers have this package installed, do not send it")
+    p.add_argument("--stall-timeout", type=float, default=runner.STALL_TIMEOUT, metavar="SECONDS",
+                   help=f"write the remaining tasks as lost after this long without any result (default {runner.STALL_TIMEOUT:.0f})")
 
 
 def _meta(kind: str, args, digests: dict) -> dict:
@@ -46,6 +49,7 @@ def _meta(kind: str, args, digests: dict) -> dict:
         "kind": kind,
         "options": opts,
         "fmus": digests,
+        "code": code.digest(),
         "python": platform.python_version(),
         "dask": dask.__version__,
         "distributed": distributed.__version__,
@@ -61,6 +65,8 @@ def _run(kind: str, args, tasks: list[dict], files: dict, digests: dict) -> runn
         files,
         scheduler=args.scheduler,
         workers=args.workers,
+        upload_code=False if args.no_upload else None,
+        stall_timeout=args.stall_timeout,
         progress=not args.no_progress,
         retry_failed=args.retry_failed,
         meta=_meta(kind, args, digests),
@@ -124,27 +130,27 @@ def cmd_rerun(args) -> None:
     folder = out / f"rerun-{args.id}"
     folder.mkdir(exist_ok=True)
     if meta["kind"] == montecarlo.KIND:
-        import s3_tracking as scenario
+        from cablerobot.scenarios import s3_tracking as scenario
     else:
-        import s2_sway as scenario
+        from cablerobot.scenarios import s2_sway as scenario
     print(f"figure: {scenario.plot({old['controller']: r}, folder)}")
     worker.free_instances()
 
 
 def cmd_bench(args) -> None:
-    from campaign import bench
+    from cablerobot.campaign import bench
 
     bench.reuse(args.repeat)
 
 
 def cmd_throughput(args) -> None:
-    from campaign import bench
+    from cablerobot.campaign import bench
 
     bench.throughput(args.workers, args.points, args.t_end)
 
 
 def main(argv=None) -> None:
-    ap = argparse.ArgumentParser(prog="python -m scenarios.campaign", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(prog="python -m cablerobot.campaign", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="command", required=True)
 
     p = sub.add_parser("pareto", help="S2 over LQR weight scalings, DAE- and ODE-based")

@@ -11,22 +11,23 @@ from pathlib import Path
 
 import numpy as np
 
-from fmus import Fmu
+from cablerobot.fmu import Fmu
+from cablerobot.paths import PLANT
 
 OUTPUTS = ["s", "x_p", "z_p", "phi", "F1", "F2", "F1_meas", "constraint_residual"]
 
 
 def run(t_end: float = 12.0, h: float = 0.01) -> dict:
-    plant = Fmu("CableRobotPlant")
+    plant = Fmu(PLANT, "plant", echo=True).initialize()
     rows = []
     n = int(round(t_end / h))
     for k in range(n + 1):
         t = k * h
         plant.set({"u_s": -0.5 if t < 2.0 else 0.0, "u_l1": 0.0, "u_l2": 0.0})
-        rows.append([t] + list(plant.get(OUTPUTS).values()))
+        rows.append([t, *plant.get(OUTPUTS)])
         if k < n:
             plant.step(t, h)
-    plant.close()
+    plant.free()
     a = np.array(rows)
     return {name: a[:, i] for i, name in enumerate(["t"] + OUTPUTS)}
 

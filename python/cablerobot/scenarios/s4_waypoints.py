@@ -20,7 +20,8 @@ from pathlib import Path
 
 import numpy as np
 
-from fmus import H, q_r_parameters, run_pair, setup_matplotlib
+from cablerobot.cosim import H, q_r_parameters, run_pair
+from cablerobot.plotting import setup_matplotlib
 
 T_END = 40.0
 DURATION = 10.0
@@ -70,12 +71,12 @@ def definition(controller: int = 2, t_end: float = T_END) -> dict:
     }
 
 
-def run(controller: int = 2, t_end: float = T_END, h: float = H, callbacks=None) -> dict:
-    return run_pair(**definition(controller, t_end), h=h, callbacks=callbacks)
+def run(controller: int = 2, t_end: float = T_END, h: float = H) -> dict:
+    return run_pair(**definition(controller, t_end), h=h)
 
 
-def run_all(t_end: float = T_END, callbacks=None) -> dict:
-    return {label: run(c, t_end, callbacks=callbacks) for label, c in CONTROLLERS.items()}
+def run_all(t_end: float = T_END) -> dict:
+    return {label: run(c, t_end) for label, c in CONTROLLERS.items()}
 
 
 def settled_moves() -> list[tuple[float, float, tuple]]:

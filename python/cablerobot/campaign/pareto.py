@@ -20,9 +20,9 @@ import math
 import warnings
 from pathlib import Path
 
-import s2_sway as s2
-from campaign.runner import COMMON_COLUMNS, TRAILING_COLUMNS, make_task
-from campaign.store import finite, write_table
+from cablerobot.campaign.runner import COMMON_COLUMNS, TRAILING_COLUMNS, make_task
+from cablerobot.campaign.store import finite, write_table
+from cablerobot.scenarios import s2_sway as s2
 
 KIND = "pareto"
 # 0-based entries of Q_LQR that weight the sway, per controller of s2_sway.CONTROLLERS
@@ -161,7 +161,7 @@ def report(rows: list[dict], out: Path) -> str:
 
 
 def plot(rows: list[dict], front: dict[str, list[dict]], out: Path) -> Path:
-    from fmus import setup_matplotlib
+    from cablerobot.plotting import setup_matplotlib
 
     plt = setup_matplotlib()
     fig, ax = plt.subplots(figsize=(7, 5))

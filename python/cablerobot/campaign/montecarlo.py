@@ -21,10 +21,10 @@ from pathlib import Path
 import numpy as np
 from fmpy import read_model_description
 
-import fmus
-import s3_tracking as s3
-from campaign.runner import COMMON_COLUMNS, TRAILING_COLUMNS, make_task
-from campaign.store import finite, write_table
+from cablerobot.campaign.runner import COMMON_COLUMNS, TRAILING_COLUMNS, make_task
+from cablerobot.campaign.store import finite, write_table
+from cablerobot.paths import CONTROLLER, PLANT, fmu_path
+from cablerobot.scenarios import s3_tracking as s3
 
 KIND = "montecarlo"
 FACTORS = ["m_p", "I_p", "k_w"]  # controller model parameters that get an error
@@ -36,7 +36,7 @@ PREFERRED_MODES = [1, 2, 5]
 
 def available_modes(controller_md=None) -> dict[int, str]:
     """mode -> label of the controller's `controller` parameter (Enumeration items or Integer min..max)."""
-    md = controller_md or read_model_description(str(fmus.fmu_path(fmus.CONTROLLER)))
+    md = controller_md or read_model_description(str(fmu_path(CONTROLLER)))
     v = next(x for x in md.modelVariables if x.name == "controller")
     names = {c: label for label, c in s3.CONTROLLERS.items()}
     items = getattr(v.declaredType, "items", None) or []
@@ -53,7 +53,7 @@ def default_modes(available: dict[int, str]) -> list[int]:
 
 def plant_values(plant_params: dict, plant_md=None) -> dict[str, float]:
     """The plant's m_p, I_p, k_w in S3 (its parameters, else the FMU's start values)."""
-    md = plant_md or read_model_description(str(fmus.fmu_path(fmus.PLANT)))
+    md = plant_md or read_model_description(str(fmu_path(PLANT)))
     start = {v.name: v.start for v in md.modelVariables}
     return {n: float(plant_params.get(n, start[n])) for n in FACTORS}
 
@@ -172,7 +172,7 @@ def report(rows: list[dict], out: Path, rerun_hint: str) -> str:
 
 
 def plot(rows: list[dict], out: Path) -> Path:
-    from fmus import setup_matplotlib
+    from cablerobot.plotting import setup_matplotlib
 
     plt = setup_matplotlib()
     fig, axes = plt.subplots(2, 2, figsize=(8, 6))
