@@ -8,5 +8,5 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cargo xtask fmu
 mkdir -p out
-.venv/bin/python scenarios/run_all.py --out out
-.venv/bin/python -m scenarios.campaign pareto --points 8 --out out/campaign-pareto
+.venv/bin/python -m cablerobot.scenarios --out out
+.venv/bin/python -m cablerobot.campaign pareto --points 8 --out out/campaign-pareto

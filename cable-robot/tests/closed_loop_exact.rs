@@ -1,7 +1,7 @@
 //! The paper's experiments S1 and S2 with exact state feedback: the full
 //! robot (`Simulator`, 10 ms zero-order hold) under the LQR designs of the
 //! reduced variants, against the independent reference numbers of
-//! `scenarios.md`.
+//! `docs/scenarios.md`.
 
 use cable_robot::model::DesignModel;
 use cable_robot::{
@@ -100,7 +100,7 @@ fn s1_orientation_maggi_and_descriptor_agree_with_the_reference() {
             d[8000],
             d.iter().cloned().fold(f64::MIN, f64::max)
         );
-        // scenarios.md: 1.43 deg at 10 s, 3.87 at 45 s, 4.62 at 80 s.
+        // docs/scenarios.md: 1.43 deg at 10 s, 3.87 at 45 s, 4.62 at 80 s.
         assert!((d[1000] - 1.43).abs() < 0.1, "{name} at 10 s: {}", d[1000]);
         assert!((d[4500] - 3.87).abs() < 0.1, "{name} at 45 s: {}", d[4500]);
         assert!((d[8000] - 4.62).abs() < 0.1, "{name} at 80 s: {}", d[8000]);

@@ -113,7 +113,7 @@ fn constant_reference_gives_the_static_equilibrium_and_its_holding_input() {
 
 #[test]
 fn fixed_trolley_orientation_reference_of_s1() {
-    // scenarios.md, S1: x_p,d = 15.98424, l1,d = 5.30711, l2,d = 5.39426.
+    // docs/scenarios.md, S1: x_p,d = 15.98424, l1,d = 5.30711, l2,d = 5.39426.
     let model = FixedTrolley::new(CableRobotParams::default(), 16.0);
     let guess = Vector5::new(5.35, 5.35, 16.0, 5.53, 0.0);
     let r = RestToRest::constant(Vector2::new(5.53, 5f64.to_radians()));

@@ -14,7 +14,7 @@ use nalgebra::{SMatrix, SVector};
 
 #[test]
 fn orientation_reference_of_scenario_s1() {
-    // scenarios.md, S1: x_p,d = 15.98424, l1,d = 5.30711, l2,d = 5.39426.
+    // docs/scenarios.md, S1: x_p,d = 15.98424, l1,d = 5.30711, l2,d = 5.39426.
     let m = FixedTrolley::new(CableRobotParams::default(), 16.0);
     let guess = SVector::<f64, 5>::new(5.35, 5.35, 16.0, 5.53, 0.0);
     let z = SVector::<f64, 2>::new(5.53, 5f64.to_radians());

@@ -5,7 +5,7 @@
 //!   delta_p,d = 5 deg and z_p,d = 5.53 m, the weights of paper Eqs.
 //!   (22)-(23), plant noise seed 1; at every 10 ms communication point the
 //!   controller gets the plant's sensors and steps first, then the plant
-//!   gets its commands and steps (scenarios/fmus.py, `cosimulate`).
+//!   gets its commands and steps (`cablerobot.cosim.cosimulate`).
 //! * [`plant_accuracy`]: the plant alone with the sensor noise off, driven
 //!   by the inputs of tests/reference/data/plant_accuracy.csv held over each
 //!   step, outputs read after the inputs are set (tests/test_plant_accuracy.py).
