@@ -175,7 +175,9 @@ def run(
     `client`: an existing Dask client (then `scheduler`/`workers` are unused
     and it stays open). `upload_code`: send this package to the cluster
     (default: for a scheduler given by address, not for a LocalCluster,
-    whose workers import it from this installation). `task_fn` (default
+    whose workers import it from this installation; never for a scheduler
+    in this process, which would import the zip over this process's
+    modules). `task_fn` (default
     `worker.run_task`) is pickled by reference if importable, by value
     otherwise.
     """

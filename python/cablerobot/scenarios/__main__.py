@@ -13,6 +13,7 @@ import argparse
 import time
 from pathlib import Path
 
+from cablerobot.paths import FmuMissing
 from cablerobot.scenarios import SCENARIOS, plant_sway
 
 
@@ -60,4 +61,7 @@ def main(argv=None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except FmuMissing as e:
+        raise SystemExit(str(e)) from None
