@@ -1,4 +1,4 @@
-//! Scenario S3 of the specification (paper Fig. 7): where the robot
+//! Scenario S3 of docs/scenarios.md (paper Fig. 7): where the robot
 //! starts and the move of the platform, for the tests and benchmarks that
 //! use them.
 

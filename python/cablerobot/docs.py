@@ -485,8 +485,13 @@ def _variables_table(md, causality: str) -> str:
             continue
         kind = v.declaredType.name if v.type == "Enumeration" and v.declaredType is not None else v.type
         start = "" if v.start is None else str(v.start)
-        rows.append([f"`{v.name}`", kind, variable_unit(v) or "", start, (v.description or "").replace("|", "\\|")])
+        rows.append([f"`{v.name}`", kind, variable_unit(v) or "", start, _md_text(v.description)])
     return table(["name", "type", "unit", "start", "description"], rows) if rows else "(none)"
+
+
+def _md_text(text: str | None) -> str:
+    """A description as table text: no cell breaks, no emphasis by accident."""
+    return (text or "").replace("|", "\\|").replace("*", "\\*")
 
 
 def _enumerations(md) -> str:
@@ -494,7 +499,9 @@ def _enumerations(md) -> str:
     for t in md.typeDefinitions:
         items = getattr(t, "items", None) or []
         if items:
-            out.append(f"`{t.name}` ({t.description or ''}): " + "; ".join(f"{i.value} `{i.name}`" for i in items) + ".")
+            about = f" ({_md_text(t.description)})" if getattr(t, "description", None) else ""
+            listed = "; ".join(f"{i.value} `{i.name}`" + (f": {_md_text(i.description)}" if i.description else "") for i in items)
+            out.append(f"`{t.name}`{about}: {listed}.")
     return "\n".join(f"- {line}" for line in out)
 
 

@@ -1,5 +1,5 @@
 //! Physical parameters of the planar cable robot with their defaults (the
-//! project's model specification; `m_p` from the paper), declared once:
+//! project's model, docs/model.md; `m_p` from the paper), declared once:
 //! the names are those of the FMUs' parameters.
 
 use mbs_numerics::parameters;

@@ -1,6 +1,6 @@
 //! The cable robot's observer: the DAE unscented Kalman filter
 //! ([`crate::ukf::DaeObserver`], paper Eqs. 13-19) on the full model with
-//! the eight sensors of the model specification.
+//! the eight sensors of the model (docs/model.md).
 //!
 //! Measurement model, in [`SensorReadings`] order:
 //! `z = [s, l1, l2, lambda_1, lambda_2, acc_x, acc_z, omega]`, with the
