@@ -117,7 +117,7 @@ def test_no_file_points_outside_the_repository():
         path = ROOT / f
         if path.suffix not in (".md", ".py", ".rs", ".toml", ".sh", ".txt") or not path.is_file():
             continue
-        in_docs = f.startswith("docs/")  # there, `scenarios.md` is the file next door
+        in_docs = f.startswith("docs/")  # there, a bare name is the file next door
         for i, line in enumerate(path.read_text(errors="replace").splitlines(), 1):
             hits = spec.findall(line)
             hits += [m.group(0) for m in bare.finditer(line) if not (in_docs and (ROOT / "docs" / m.group(0)).exists())]

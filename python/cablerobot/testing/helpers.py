@@ -14,6 +14,7 @@ from fmpy.fmi1 import FMICallException
 from cablerobot.fmu import Fmu, H
 from cablerobot.logs import FMI2_ERROR, STATUS_LABEL
 from cablerobot.paths import ROOT
+from cablerobot.scenarios import s3_tracking
 from cablerobot.testing.contract import INPUTS
 
 REFERENCE_DATA = ROOT / "tests" / "reference" / "data"
@@ -24,21 +25,9 @@ REST = {"s_meas": 16.0, "l1_meas": 5.35, "l2_meas": 5.35, "F1_meas": 18.9 * 9.81
         "acc_x_meas": 0.0, "acc_z_meas": 9.81, "omega_meas": 0.0}  # fmt: skip
 
 # S3 with the controller told where the plant starts (pose and the -0.5 m/s).
-S3_START = {"s_start": 4.0, "x_p_start": 4.0, "z_p_start": 4.0, "v_x_p_start": -0.5}
-S3_PLANT = {**S3_START, "noise_seed": 1}
-S3_CONTROLLER = {
-    "model_variant": 0,
-    "controller": 2,
-    **S3_START,
-    "x_p_d_start": 4.0,
-    "z_p_d_start": 4.0,
-    "x_p_d_end": 6.0,
-    "z_p_d_end": 6.0,
-    "t_ref_start": 0.0,
-    "t_ref_duration": 10.0,
-    **{f"Q_LQR[{i + 1}]": float(v) for i, v in enumerate([1, 1, 1, 10, 10, 10, 0.1, 0.1, 0.1, 1, 1, 1])},
-    **{f"R_LQR[{j + 1}]": 1.0 for j in range(3)},
-}
+S3_START = dict(s3_tracking.START)
+S3_PLANT = dict(s3_tracking.PLANT_PARAMS)
+S3_CONTROLLER = {**s3_tracking.controller_parameters(2), **S3_START}
 
 
 # ---------------------------------------------------------------------------
