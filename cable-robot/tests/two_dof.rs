@@ -40,6 +40,7 @@ fn s3_config(mode: Mode) -> ControllerConfig {
             ..StartPose::default()
         },
         limits: CommandLimits::default(),
+        command_delay: 0,
     }
 }
 

@@ -132,6 +132,15 @@ fn config(store: &Store, v: &Vars) -> Result<ControllerConfig, String> {
             u_s_max: store.real(v.u_s_max),
             u_l_max: store.real(v.u_l_max),
         },
+        command_delay: u32::try_from(store.integer(v.command_delay))
+            .ok()
+            .filter(|&d| d <= 1)
+            .ok_or_else(|| {
+                format!(
+                    "parameter 'command_delay' = {} must be 0 or 1",
+                    store.integer(v.command_delay)
+                )
+            })?,
     })
 }
 

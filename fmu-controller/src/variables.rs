@@ -86,6 +86,7 @@ pub struct Vars {
     pub use_force_sensors: Boolean,
     pub init_from_readings: Boolean,
     pub reference_source: Integer,
+    pub command_delay: Integer,
     pub target: Reals,
     pub moving: Boolean,
 }
@@ -442,6 +443,14 @@ pub fn declare(t: &mut Table) -> Vars {
                 .parameter()
                 .start(0)
                 .describe("0 parameters: one move from *_d_start to *_d_end; 1 inputs: the reference starts where the first estimate puts the platform, and each new target (x_p_target, z_p_target, delta_p_target) starts a move of t_ref_duration from the current desired output"),
+        ),
+        command_delay: t.integer(
+            integer("command_delay")
+                .parameter()
+                .start(0)
+                .min(0)
+                .max(1)
+                .describe("Communication steps until a command reaches the plant, for the observer's prediction: 0 the master passes the command on before the plant steps (controller first, then plant); 1 it steps both and exchanges afterwards (Jacobi: SSP readers, libcosim, Ecos, OMSimulator)"),
         ),
         target: t.reals([
             ("x_p_target", "m", home.x_p, "platform x"),

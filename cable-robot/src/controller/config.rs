@@ -181,6 +181,13 @@ pub struct ControllerConfig {
     /// the trolley position of the fixed-trolley design.
     pub start: StartPose,
     pub limits: CommandLimits,
+    /// Communication steps between the sample that sets a command and the
+    /// plant applying it: 0 when the master passes the command on before the
+    /// plant steps (controller first, then the plant: Gauss-Seidel), 1 when
+    /// both step with the values of the last exchange (Jacobi: SSP readers,
+    /// libcosim, Ecos, OMSimulator). The observer predicts with the command
+    /// the plant applies.
+    pub command_delay: u32,
 }
 
 /// A configuration that cannot work: the parameter and the reason.
@@ -226,6 +233,12 @@ impl ControllerConfig {
     /// Refuse what cannot work, naming the parameter.
     pub fn check(&self) -> Result<(), ConfigError> {
         self.params.validate().map_err(|e| err(e.name, e.reason))?;
+        if self.command_delay > 1 {
+            return Err(err(
+                "command_delay",
+                format!("must be 0 or 1, got {}", self.command_delay),
+            ));
+        }
         if !(self.ts.is_finite() && self.ts > 0.0) {
             return Err(err("Ts", format!("must be positive, got {}", self.ts)));
         }

@@ -85,6 +85,9 @@ pub struct RuntimeState {
     /// What of the design changes at run time (online design, reference
     /// from the inputs).
     pub design: Option<DesignState>,
+    /// The command the plant applies now (with `command_delay = 1`).
+    #[serde(default)]
+    pub in_plant: [f64; 3],
 }
 
 /// The sampled two-degree-of-freedom controller.
@@ -102,6 +105,10 @@ pub struct TwoDofController {
     /// shift).
     rail_offset: f64,
     out: ControllerOutputs,
+    /// The command the plant applies since the last communication point:
+    /// the one of the step before when the master exchanges after stepping
+    /// both (`command_delay = 1`).
+    in_plant: [f64; 3],
     report: SampleReport,
 }
 
@@ -139,6 +146,7 @@ impl TwoDofController {
             latched: None,
             rail_offset: 0.0,
             out: ControllerOutputs::default(),
+            in_plant: [0.0; 3],
             report: SampleReport::default(),
         };
         c.refresh_outputs(c.config.t0);
@@ -181,6 +189,7 @@ impl TwoDofController {
     /// Sets the command that acts until the first sample.
     pub fn set_initial_command(&mut self, manual: [f64; 3]) {
         (self.out.u, self.out.saturated) = self.config.limits.clip(manual);
+        self.in_plant = self.out.u;
     }
 
     /// The desired state of the full model and the feedforward at `t`.
@@ -237,7 +246,16 @@ impl TwoDofController {
         manual: [f64; 3],
         target: &[f64; 3],
     ) -> Result<(), String> {
-        let applied = SVector::from(self.out.u);
+        // The command that acted since the last sample.
+        let applied = SVector::from(match self.config.command_delay {
+            0 => self.out.u,
+            _ => self.in_plant,
+        });
+        if z.is_some() {
+            // A communication point: the master now passes on the command
+            // of the step before (with a delay), which acts until the next one.
+            self.in_plant = self.out.u;
+        }
         self.report = SampleReport::default();
         if self.samples > 0 {
             self.report.prediction_failed = self.estimator.predict(&applied);
@@ -359,6 +377,7 @@ impl TwoDofController {
             rail_offset: self.rail_offset,
             out: self.out.clone(),
             design: self.design.save(),
+            in_plant: self.in_plant,
         }
     }
 
@@ -379,6 +398,7 @@ impl TwoDofController {
         self.samples = s.samples;
         self.rail_offset = s.rail_offset;
         self.out = s.out.clone();
+        self.in_plant = s.in_plant;
         self.report = SampleReport::default();
         Ok(())
     }
