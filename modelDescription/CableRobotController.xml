@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CableRobotController" guid="{6aac1651-7e20-4a5d-f34c-6d25ff2a8e8a}" description="Two-degree-of-freedom controller of the planar cable robot: servo-constraint feedforward, LQR on the Maggi/QR projection (LTI, LTV, or designed online at every sample), descriptor LQR after Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman filter that uses the cable-force measurements. Samples at t = k Ts, zero-order hold, no direct feedthrough." version="0.1.0" license="MIT OR Apache-2.0" generationTool="mbs-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CableRobotController" guid="{df036f94-a93b-36a0-ac10-8c415fa68a08}" description="Two-degree-of-freedom controller of the planar cable robot: servo-constraint feedforward, LQR on the Maggi/QR projection (LTI, LTV, or designed online at every sample), descriptor LQR after Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman filter that uses the cable-force measurements. Samples at t = k Ts, zero-order hold, no direct feedthrough." version="0.1.0" license="MIT OR Apache-2.0" generationTool="mbs-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CableRobotController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -44,31 +44,6 @@
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="Controller" description="The feedback of the two-degree-of-freedom controller">
-      <Enumeration>
-        <Item name="feedforward_only" value="0" description="Servo-constraint feedforward u_d alone"/>
-        <Item name="maggi_lti" value="1" description="Feedforward plus LQR on the Maggi/QR projection, LTI at the final reference point"/>
-        <Item name="maggi_ltv" value="2" description="Feedforward plus LQR on the Maggi/QR projection, LTV along the reference (differential Riccati)"/>
-        <Item name="descriptor_lti" value="3" description="Feedforward plus descriptor LQR (Bender and Laub 1987), LTI"/>
-        <Item name="ode_minimal_lti" value="4" description="Feedforward plus LQR on the minimal-coordinate ODE model (synchronous cables only), LTI"/>
-        <Item name="maggi_online" value="5" description="Feedforward plus LQR on the Maggi/QR projection, designed online at every sample&apos;s desired state (CARE warm-started from the previous sample)"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="ModelVariant" description="The model the controller is designed on">
-      <Enumeration>
-        <Item name="full" value="0" description="Full model y = [s, l1, l2, x_p, z_p, delta_p], inputs [u_s, u_l1, u_l2]"/>
-        <Item name="fixed_trolley" value="1" description="Trolley held (u_s = 0): y = [l1, l2, x_p, z_p, delta_p], inputs [u_l1, u_l2]"/>
-        <Item name="synchronous_cables" value="2" description="Both cables driven together: y = [s, l, x_p, z_p], inputs [u_s, u_l]"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="ReferenceSource" description="Where the controller&apos;s reference comes from">
-      <Enumeration>
-        <Item name="parameters" value="0" description="One move from *_d_start to *_d_end, fixed by the parameters"/>
-        <Item name="inputs" value="1" description="Targets from the inputs x_p_target, z_p_target, delta_p_target at run time; each new target starts a move of t_ref_duration from the current desired output"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
     <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
@@ -513,12 +488,12 @@
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="controller" valueReference="0" description="The feedback: 0 feedforward only; 1 Maggi/QR LQR, LTI; 2 Maggi/QR LQR, LTV; 3 descriptor LQR (Bender and Laub), LTI; 4 ODE LQR in minimal coordinates (synchronous cables only); 5 Maggi/QR LQR designed online at every sample" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Controller" start="1"/>
+    <ScalarVariable name="controller" valueReference="0" description="The feedback (feedforward alone, or with Maggi/QR LQR LTI or LTV, descriptor LQR, ODE LQR on the synchronous cables, Maggi/QR LQR designed online at every sample): 0 = feedforward_only, 1 = maggi_lti, 2 = maggi_ltv, 3 = descriptor_lti, 4 = ode_minimal_lti, 5 = maggi_online" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="5" start="1"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="model_variant" valueReference="1" description="The design model: 0 full; 1 fixed trolley; 2 synchronous cables" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="ModelVariant" start="0"/>
+    <ScalarVariable name="model_variant" valueReference="1" description="The design model: 0 = full, 1 = fixed_trolley, 2 = synchronous_cables" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- index 110 -->
     <ScalarVariable name="ukf_substeps" valueReference="2" description="RK4 steps of the UKF prediction per sample" causality="parameter" variability="fixed" initial="exact">
@@ -537,8 +512,8 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="reference_source" valueReference="3" description="0 parameters: one move from *_d_start to *_d_end; 1 inputs: the reference starts where the first estimate puts the platform, and each new target (x_p_target, z_p_target, delta_p_target) starts a move of t_ref_duration from the current desired output" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="ReferenceSource" start="0"/>
+    <ScalarVariable name="reference_source" valueReference="3" description="Where the reference comes from (parameters: one move from *_d_start to *_d_end; inputs: each new target x_p_target, z_p_target, delta_p_target starts a move of t_ref_duration from the current desired output): 0 = parameters, 1 = inputs" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 115 -->
     <ScalarVariable name="command_delay" valueReference="4" description="Communication steps until a command reaches the plant, for the observer&apos;s prediction: 0 the master passes the command on before the plant steps (controller first, then plant); 1 it steps both and exchanges afterwards (Jacobi: SSP readers, libcosim, Ecos, OMSimulator)" causality="parameter" variability="fixed" initial="exact">

@@ -292,21 +292,23 @@ def test_controller_and_variant_parameters(controller_md):
     assert start_value(vs["hold_at_on"]) is False
 
 
-def test_enumerations_list_the_choices(controller_md):
-    """controller and model_variant are FMI enumerations with named items,
-    values and defaults as before (0..4 and 0..2)."""
+def test_selectors_are_integers_with_their_choices_named(controller_md):
+    """controller, model_variant and reference_source are FMI 2.0 Integers
+    (libcosim ignores Enumeration variables, Ecos cannot set them) from the
+    first to the last choice, each choice's number and name in the
+    description; values and defaults as before."""
     vs = by_name(controller_md)
-    for name, n, names in [
-        ("controller", 5, ["feedforward_only", "maggi_lti", "maggi_ltv", "descriptor_lti", "ode_minimal_lti"]),
-        ("model_variant", 3, ["full", "fixed_trolley", "synchronous_cables"]),
+    for name, names, start in [
+        ("controller", ["feedforward_only", "maggi_lti", "maggi_ltv", "descriptor_lti", "ode_minimal_lti", "maggi_online"], 1),
+        ("model_variant", ["full", "fixed_trolley", "synchronous_cables"], 0),
+        ("reference_source", ["parameters", "inputs"], 0),
     ]:
         v = vs[name]
-        assert v.type == "Enumeration", f"{name}: type {v.type}"
-        items = v.declaredType.items
-        assert sorted(int(i.value) for i in items)[:n] == list(range(n)), f"{name}: items {items}"
-        got = {int(i.value): i.name for i in items}
-        assert [got[k] for k in range(n)] == names
-        assert all(i.description for i in items), f"{name}: items without a description"
+        assert v.type == "Integer", f"{name}: type {v.type}"
+        assert (int(v.min), int(v.max)) == (0, len(names) - 1), f"{name}: range {v.min}..{v.max}"
+        assert int(v.start) == start
+        for i, n in enumerate(names):
+            assert f"{i} = {n}" in v.description, f"{name}: choice {i} = {n} not in {v.description!r}"
 
 
 def test_robustness_parameters_and_outputs(controller_md):

@@ -18,7 +18,7 @@ use fmi_export::{
     Store, Table,
 };
 
-use crate::variables::{declare, enumeration_types, Vars};
+use crate::variables::{declare, Vars};
 
 /// Log categories of the controller's conditions.
 pub const LOG_READINGS: &str = "logReadings";
@@ -397,7 +397,6 @@ impl CoSimModel for Controller {
     const STATE_LAYOUT: u32 = 2;
 
     fn info() -> ModelInfo {
-        let [controller, variant, source] = enumeration_types();
         mbs_fmu::model_info(
             "CableRobotController",
             "Two-degree-of-freedom controller of the planar cable robot: servo-constraint \
@@ -407,9 +406,6 @@ impl CoSimModel for Controller {
              zero-order hold, no direct feedthrough.",
             env!("CARGO_PKG_VERSION"),
         )
-        .enumeration_type(controller)
-        .enumeration_type(variant)
-        .enumeration_type(source)
         .log_category(LOG_READINGS, "Readings refused as implausible or surprising, or left out as outliers: when it starts and when it ends")
         .log_category(LOG_OBSERVER, "Observer start, restarts and losses, and while the estimate is not valid")
         .log_category(LOG_LIMITS, "Commands clipped to u_s_max or u_l_max: when it starts and when it ends")

@@ -7,9 +7,7 @@ use cable_robot::model::{COORDINATES, INPUTS};
 use cable_robot::observer::ObserverSettings;
 use cable_robot::sensors::{SensorSigmas, SENSORS};
 use cable_robot::{CableRobotParams, StartPose, Variant};
-use fmi_export::{
-    boolean, enumeration, integer, real, Boolean, EnumType, Integer, Real, Reals, Table,
-};
+use fmi_export::{boolean, integer, real, Boolean, EnumType, Integer, Real, Reals, Table};
 use mbs_fmu::{quantity, FieldBlock};
 use mbs_numerics::quantity::{Coordinate, Quantity};
 
@@ -18,6 +16,22 @@ pub const Q_DEFAULT: [f64; 12] = [
     1.0, 1.0, 1.0, 10.0, 10.0, 10.0, 0.1, 0.1, 0.1, 1.0, 1.0, 1.0,
 ];
 pub const R_DEFAULT: [f64; 3] = [1.0, 1.0, 1.0];
+
+/// An FMI 2.0 selector: an Integer from the first to the last choice,
+/// with the choices' numbers and names in its description. Not an
+/// Enumeration: libcosim ignores FMI 2.0 enumerations and Ecos cannot set
+/// them, so no mode but the default could be chosen there.
+fn selector(name: &str, lead: &str, choices: &[(i32, &str)], start: i32) -> fmi_export::Variable {
+    let min = choices.iter().map(|c| c.0).min().unwrap_or(0);
+    let max = choices.iter().map(|c| c.0).max().unwrap_or(0);
+    let names: Vec<String> = choices.iter().map(|(i, n)| format!("{i} = {n}")).collect();
+    integer(name)
+        .parameter()
+        .start(start)
+        .min(min)
+        .max(max)
+        .describe(format!("{lead}: {}", names.join(", ")))
+}
 
 /// The enumeration types of the controller's choices.
 pub fn enumeration_types() -> [EnumType; 3] {
@@ -400,18 +414,18 @@ pub fn declare(t: &mut Table) -> Vars {
         sigmas,
         model,
         start,
-        controller: t.integer(
-            enumeration("controller", "Controller")
-                .parameter()
-                .start(Mode::MaggiLti.index())
-                .describe("The feedback: 0 feedforward only; 1 Maggi/QR LQR, LTI; 2 Maggi/QR LQR, LTV; 3 descriptor LQR (Bender and Laub), LTI; 4 ODE LQR in minimal coordinates (synchronous cables only); 5 Maggi/QR LQR designed online at every sample"),
-        ),
-        model_variant: t.integer(
-            enumeration("model_variant", "ModelVariant")
-                .parameter()
-                .start(0)
-                .describe("The design model: 0 full; 1 fixed trolley; 2 synchronous cables"),
-        ),
+        controller: t.integer(selector(
+            "controller",
+            "The feedback (feedforward alone, or with Maggi/QR LQR LTI or LTV, descriptor LQR, ODE LQR on the synchronous cables, Maggi/QR LQR designed online at every sample)",
+            &Mode::ALL.map(|m| (m.1, m.2)),
+            Mode::MaggiLti.index(),
+        )),
+        model_variant: t.integer(selector(
+            "model_variant",
+            "The design model",
+            &Variant::SELECTABLE.map(|v| (v.1, v.2)),
+            0,
+        )),
         ukf_substeps: t.integer(
             integer("ukf_substeps")
                 .parameter()
@@ -438,12 +452,12 @@ pub fn declare(t: &mut Table) -> Vars {
             true,
             "The observer starts from the state the first plausible readings imply (platform at rest below the measured cables); false: from the *_start parameters",
         ),
-        reference_source: t.integer(
-            enumeration("reference_source", "ReferenceSource")
-                .parameter()
-                .start(0)
-                .describe("0 parameters: one move from *_d_start to *_d_end; 1 inputs: the reference starts where the first estimate puts the platform, and each new target (x_p_target, z_p_target, delta_p_target) starts a move of t_ref_duration from the current desired output"),
-        ),
+        reference_source: t.integer(selector(
+            "reference_source",
+            "Where the reference comes from (parameters: one move from *_d_start to *_d_end; inputs: each new target x_p_target, z_p_target, delta_p_target starts a move of t_ref_duration from the current desired output)",
+            &ReferenceSource::ALL.map(|r| (r.1, r.2)),
+            0,
+        )),
         command_delay: t.integer(
             integer("command_delay")
                 .parameter()
