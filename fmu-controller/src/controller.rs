@@ -248,14 +248,33 @@ fn note(
 
 impl Conditions {
     /// Logs what the sample at `t` met.
-    fn observe(&mut self, t: f64, r: &SampleReport, limits: &CommandLimits, log: &Logger) {
+    ///
+    /// `unset`: the first sample, every sensor input still at 0: a master
+    /// that exchanges values only after the first step has not set them yet
+    /// (fmpy's SSP master). Said as information, not as implausible readings.
+    fn observe(
+        &mut self,
+        t: f64,
+        r: &SampleReport,
+        limits: &CommandLimits,
+        log: &Logger,
+        unset: bool,
+    ) {
         let a = &r.assessment;
+        if unset && a.implausible.is_some() {
+            log.info(
+                LOG_READINGS,
+                format!(
+                    "fmi2DoStep: every sensor input is 0 at the first sample t = {t:.3} s (not set by the master yet); the observer waits for readings"
+                ),
+            );
+        }
         note(
             log,
             &IMPLAUSIBLE,
             &mut self.implausible,
             t,
-            a.implausible.is_some(),
+            a.implausible.is_some() && !unset,
             || {
                 format!(
                     "{}; no state of the robot gives them, they are never taken",
@@ -460,7 +479,9 @@ impl CoSimModel for Controller {
                 ),
             );
         }
-        let z = SensorReadings::from_array(store.reals_array(v.meas));
+        let meas = store.reals_array(v.meas);
+        let unset = ctrl.samples() == 0 && meas.iter().all(|&x| x == 0.0);
+        let z = SensorReadings::from_array(meas);
         let enable = store.boolean(v.enable);
         let manual = store.reals_array(v.manual);
         let target = store.reals_array(v.target);
@@ -482,7 +503,8 @@ impl CoSimModel for Controller {
             ctrl.sample(tk, readings, enable, manual, &target)
                 .map_err(ModelError::new)?;
             if fresh {
-                self.conditions.observe(tk, ctrl.report(), &limits, log);
+                self.conditions
+                    .observe(tk, ctrl.report(), &limits, log, unset);
             }
             reference_events(tk, ctrl.report(), log);
             fresh = false;
