@@ -44,6 +44,16 @@ PARAMETER_SET = "S3"
 PLANT_MONITORED = ["x_p", "z_p", "delta_p", "phi"]
 CONTROLLER_MONITORED = ["x_p_d", "z_p_d"]
 
+# Every SSP reader here (fmpy, Ecos, libcosim, OMSimulator) steps both
+# components and exchanges afterwards (Jacobi): the plant applies each
+# command one communication step late, which the controller's observer is
+# told.
+JACOBI = {"command_delay": 1}
+# OMSimulator needs its own annotation to know the system is a
+# co-simulation ("weakly coupled") system with a fixed communication step;
+# SSP allows vendor annotations, other readers ignore it.
+OMS_NS = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
+
 NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
     "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
@@ -105,6 +115,7 @@ def _component_xml(name: str, model: str, connectors: list[tuple[str, str]], par
 
 def ssd_xml() -> str:
     plant_params, controller_params = s3_tracking.ssp_parameters()
+    controller_params = {**controller_params, **JACOBI}
     ctrl = _component_xml(
         "controller",
         CONTROLLER,
@@ -123,9 +134,9 @@ def ssd_xml() -> str:
         for a, b, c, d in connections
     )
     return f"""<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription xmlns:ssd="{NS["ssd"]}" xmlns:ssc="{NS["ssc"]}" xmlns:ssv="{NS["ssv"]}"
+<ssd:SystemStructureDescription xmlns:ssd="{NS["ssd"]}" xmlns:ssc="{NS["ssc"]}" xmlns:ssv="{NS["ssv"]}" xmlns:oms="{OMS_NS}"
     version="1.0" name="CableRobotS3"
-    description="Scenario S3 of the cable robot: LTV tracking of a straight line (4, 4) -> (6, 6) m with the initial error x_p' = -0.5 m/s. Communication step 0.01 s (the controller's Ts); step the controller before the plant at every communication point.">
+    description="Scenario S3 of the cable robot: LTV tracking of a straight line (4, 4) -> (6, 6) m with the initial error x_p' = -0.5 m/s. Communication step 0.01 s (the controller's Ts). Written for masters that step both components and exchange afterwards (Jacobi), as every SSP reader does: the controller's command_delay = 1.">
   <ssd:System name="CableRobotS3">
     <ssd:Elements>
 {ctrl}
@@ -134,6 +145,15 @@ def ssd_xml() -> str:
     <ssd:Connections>
 {conns}
     </ssd:Connections>
+    <ssd:Annotations>
+      <ssc:Annotation type="org.openmodelica">
+        <oms:Annotations>
+          <oms:SimulationInformation>
+            <oms:FixedStepMaster description="oms-ma" stepSize="{H}" relativeTolerance="1e-4"/>
+          </oms:SimulationInformation>
+        </oms:Annotations>
+      </ssc:Annotation>
+    </ssd:Annotations>
   </ssd:System>
   <ssd:DefaultExperiment startTime="0.0" stopTime="{T_END}"/>
 </ssd:SystemStructureDescription>
