@@ -40,11 +40,13 @@ fn outputs_have_no_direct_feedthrough() {
 }
 
 #[test]
-fn choices_are_enumerations_and_initial_commands_follow_the_manual_inputs() {
+fn choices_are_integers_and_initial_commands_follow_the_manual_inputs() {
     let xml = fmu_controller::model_description_xml();
-    assert!(xml.contains("<Enumeration declaredType=\"Controller\" start=\"1\"/>"));
-    assert!(xml.contains("<Enumeration declaredType=\"ModelVariant\" start=\"0\"/>"));
-    assert!(xml.contains("<Item name=\"maggi_ltv\" value=\"2\""));
+    // FMI 2.0 Integers (every master can set them), the choices named in the description.
+    assert!(xml.contains("<Integer min=\"0\" max=\"5\" start=\"1\"/>"));
+    assert!(xml.contains("<Integer min=\"0\" max=\"2\" start=\"0\"/>"));
+    assert!(xml.contains("2 = maggi_ltv"));
+    assert!(!xml.contains("<Enumeration"));
     let vars = fmi_export::variables::<Controller>();
     let index = |name: &str| vars.iter().position(|v| v.name == name).unwrap() + 1;
     let initial = &xml[xml.find("<InitialUnknowns>").unwrap()..];
