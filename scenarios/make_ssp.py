@@ -36,7 +36,11 @@ from fmus import COMMANDS, CONTROLLER, H, PLANT, ROOT, SENSORS, fmu_path  # noqa
 
 SSP_PATH = ROOT / "target" / "ssp" / "CableRobotS3.ssp"
 T_END = s3_tracking.T_END
-COMPONENTS = {"controller": CONTROLLER, "plant": PLANT}  # document order = stepping order
+# Component names that are no variable's name: OMSimulator's Python API
+# drops every part of a parameter's path that also names the component
+# (`controller.controller` became `model.root.controller`: "Unknown signal").
+CONTROLLER_COMPONENT = "control"
+COMPONENTS = {CONTROLLER_COMPONENT: CONTROLLER, "plant": PLANT}  # document order = stepping order
 # One name for the parameter sets of all components: masters such as Ecos
 # apply a parameter set by name to every component (`--parameterSet S3`).
 PARAMETER_SET = "S3"
@@ -117,7 +121,7 @@ def ssd_xml() -> str:
     plant_params, controller_params = s3_tracking.ssp_parameters()
     controller_params = {**controller_params, **JACOBI}
     ctrl = _component_xml(
-        "controller",
+        CONTROLLER_COMPONENT,
         CONTROLLER,
         [(n, "input") for n in SENSORS] + [(n, "output") for n in COMMANDS + CONTROLLER_MONITORED],
         controller_params,
@@ -128,7 +132,8 @@ def ssd_xml() -> str:
         [(n, "input") for n in COMMANDS] + [(n, "output") for n in SENSORS + PLANT_MONITORED],
         plant_params,
     )
-    connections = [("plant", n, "controller", n) for n in SENSORS] + [("controller", n, "plant", n) for n in COMMANDS]
+    c = CONTROLLER_COMPONENT
+    connections = [("plant", n, c, n) for n in SENSORS] + [(c, n, "plant", n) for n in COMMANDS]
     conns = "\n".join(
         f'      <ssd:Connection startElement="{a}" startConnector="{b}" endElement="{c}" endConnector="{d}"/>'
         for a, b, c, d in connections

@@ -187,10 +187,10 @@ def test_ssp_archive_layout(ssp_file):
     assert {"SystemStructure.ssd", "resources/CableRobotPlant.fmu", "resources/CableRobotController.fmu"} <= names
     ssd_model, params = make_ssp.bound_parameters(ssp_file)  # parses and validates against the SSP 1.0 schema
     names = {p.name: p.value for p in params.parameters}
-    assert float(names["plant.v_x_p_start"]) == -0.5 and int(names["controller.controller"]) == 2
-    assert float(names["controller.x_p_d_end"]) == 6.0 and float(names["controller.t_ref_duration"]) == 10.0
-    assert 'startElement="controller" startConnector="u_s" endElement="plant" endConnector="u_s"' in ssd
-    assert 'startElement="plant" startConnector="F1_meas" endElement="controller" endConnector="F1_meas"' in ssd
+    assert float(names["plant.v_x_p_start"]) == -0.5 and int(names["control.controller"]) == 2
+    assert float(names["control.x_p_d_end"]) == 6.0 and float(names["control.t_ref_duration"]) == 10.0
+    assert 'startElement="control" startConnector="u_s" endElement="plant" endConnector="u_s"' in ssd
+    assert 'startElement="plant" startConnector="F1_meas" endElement="control" endConnector="F1_meas"' in ssd
 
 
 def test_ssp_runs_in_fmpy_and_reaches_the_target(ssp_file):
@@ -224,8 +224,8 @@ def test_ssp_runs_in_ecos_with_one_parameter_set_for_both(ssp_file):
         # pose, the controller's reference is S3's.
         assert sim.get_real("plant::x_p") == pytest.approx(4.0)
         assert sim.get_real("plant::v_x_p") == pytest.approx(-0.5)
-        assert sim.get_real("controller::t_ref_duration") == pytest.approx(10.0)
-        assert sim.get_real("controller::x_p_d_end") == pytest.approx(6.0)
+        assert sim.get_real("control::t_ref_duration") == pytest.approx(10.0)
+        assert sim.get_real("control::x_p_d_end") == pytest.approx(6.0)
         sim.step_until(20.0)
         x, z = sim.get_real("plant::x_p"), sim.get_real("plant::z_p")
     print(f"\nEcos: x_p = {x:.4f} m, z_p = {z:.4f} m at 20 s")
