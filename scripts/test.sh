@@ -22,5 +22,8 @@ echo "== Rust tests"
 # Release profile: shares the compiled dependencies with the FMU build above.
 cargo test --workspace --release --quiet
 
-echo "== fmpy tests"
+echo "== fmpy tests (with Ecos and libcosim on the S3 .ssp: tests/test_interop.py)"
 .venv/bin/python -m pytest -q tests
+
+echo "== OMSimulator on the S3 .ssp (when installed, see scripts/interop.sh)"
+bash scripts/interop.sh

@@ -35,10 +35,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scenarios"))
 
+from make_ssp import CONTROLLER_COMPONENT  # noqa: E402
+
 T_END = 20.0
 H = 0.01
 TARGET = (6.0, 6.0)
-CONTROLLER_COMPONENT = "controller"
 SELECTORS = ("controller", "model_variant", "reference_source", "command_delay")
 # What the file asks of the controller (make_ssp.py: S3 with LTV, Jacobi).
 EXPECTED = {"controller": 2, "model_variant": 0, "reference_source": 0, "command_delay": 1}
@@ -106,7 +107,70 @@ def run_libcosim(ssp: str) -> dict:
     return out
 
 
+def _oms_home() -> Path | None:
+    home = os.environ.get("OMSIMULATOR_HOME")
+    return Path(home) if home and (Path(home) / "bin" / "OMSimulator").is_file() else None
+
+
+def run_omsimulator_cli(ssp: str) -> dict:
+    """`OMSimulator --stopTime=20 file.ssp` as a user types it (for an .ssp
+    the command line takes start and stop time from its own options, 0 and
+    1 s by default, not from the file's DefaultExperiment); the result file
+    holds the plant's outputs."""
+    import csv
+    import tempfile
+
+    out_dir = tempfile.mkdtemp()
+    result = os.path.join(out_dir, "s3.csv")
+    proc = subprocess.run(
+        [str(_oms_home() / "bin" / "OMSimulator"), f"--stopTime={T_END}", f"--resultFile={result}", f"--tempDir={out_dir}", ssp],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    print(proc.stdout + proc.stderr, flush=True)
+    if proc.returncode != 0:
+        raise SystemExit(f"OMSimulator exited with {proc.returncode}")
+    rows = list(csv.reader(open(result)))
+    col = {name.strip().strip('"').split(".", 2)[-1]: i for i, name in enumerate(rows[0])}
+    data = [[float(v) for v in row] for row in rows[1:]]
+    ts = [r[0] for r in data]
+    xs = [r[col["plant.x_p"]] for r in data]
+    zs = [r[col["plant.z_p"]] for r in data]
+    # the command line writes no parameters: the mode shows in what only LTV does
+    out = {"t_end": ts[-1]}
+    out["end"], out["late"] = _errors(xs, zs, ts)
+    return out
+
+
+def run_omsimulator_python(ssp: str) -> dict:
+    home = _oms_home()
+    package = [home / lib for lib in ("lib", "lib64", "lib/x86_64-linux-gnu") if (home / lib / "OMSimulator").is_dir()]
+    sys.path.insert(0, os.environ.get("OMSIMULATOR_PYTHONPATH") or str(package[0]))
+    from OMSimulator import SSP, CRef
+
+    model = SSP(ssp).instantiate()
+    system = "CableRobotS3"
+    # The Python API does not take the step from OMSimulator's annotation.
+    model.setFixedStepSize(H)
+    model.setResultFile("")
+    model.initialize()
+    out = {"read": {n: model.getValue(CRef(system, CONTROLLER_COMPONENT, n)) for n in SELECTORS}}
+    ts, xs, zs = [], [], []
+    for k in range(round(T_END / H)):
+        t = (k + 1) * H
+        model.stepUntil(t)
+        ts.append(t)
+        xs.append(model.getValue(CRef(system, "plant", "x_p")))
+        zs.append(model.getValue(CRef(system, "plant", "z_p")))
+    model.terminate()
+    model.delete()
+    out["end"], out["late"] = _errors(xs, zs, ts)
+    return out
+
+
 READERS = {"ecos": run_ecos, "libcosim": run_libcosim}
+OMSIMULATOR = {"omsimulator-cli": run_omsimulator_cli, "omsimulator-python": run_omsimulator_python}
 
 
 def run_reader(master: str, ssp: Path) -> tuple[dict, str]:
@@ -136,7 +200,7 @@ def reader_refusals(log: str) -> list[str]:
 
 
 if __name__ == "__main__":
-    result = READERS[sys.argv[1]](sys.argv[2])
+    result = {**READERS, **OMSIMULATOR}[sys.argv[1]](sys.argv[2])
     print("RESULT " + json.dumps(result), flush=True)
     sys.exit(0)
 
@@ -199,4 +263,35 @@ def test_s3_ssp_runs_with_its_mode_and_a_clean_start(ssp_file, master):
     assert result["read"] == EXPECTED, f"{master} did not apply the file's selectors: {result['read']}"
     assert not reader_refusals(log), "\n".join(reader_refusals(log))
     assert not fmu_warnings(log), "\n".join(fmu_warnings(log))
+    assert result["end"] < 0.02 and result["late"] < 0.005
+
+
+def fmu_condition_starts(log: str) -> list[str]:
+    """The FMU warnings that start a condition (not the lines that end one)."""
+    return [line for line in fmu_warnings(log) if " at t = " in line and " ended at " not in line]
+
+
+@pytest.mark.parametrize("master", sorted(OMSIMULATOR))
+def test_s3_ssp_runs_in_omsimulator(ssp_file, master):
+    """Run by scripts/interop.sh where OMSimulator is installed (it is on no
+    package registry). OMSimulator exchanges after stepping both FMUs, but
+    evaluates the plant's outputs again after setting its new inputs, so the
+    readings of the direct-feedthrough sensors (forces, IMU) at t_k belong
+    to the command the plant applies from t_k on, its motion to the one
+    before: with command_delay = 1 one sample of outliers remains at the
+    first command (t = 0.05 s), no refusal and no restart (with 0 the whole
+    cascade). Asserted as it stands; a clean start there needs the observer
+    told that too."""
+    if _oms_home() is None:
+        pytest.skip("OMSimulator not installed: run scripts/interop.sh (it says where it looks)")
+    result, log = run_reader(master, ssp_file)
+    print(f"\n{master}: {result}")
+    if "read" in result:
+        assert result["read"] == EXPECTED, f"{master} did not apply the file's selectors: {result['read']}"
+    else:
+        assert result["t_end"] == pytest.approx(T_END)
+    assert not reader_refusals(log), "\n".join(reader_refusals(log))
+    starts = fmu_condition_starts(log)
+    assert not [w for w in starts if "outliers" not in w], "\n".join(starts)
+    assert len(starts) <= 1 and all("t = 0.050 s" in w for w in starts), "\n".join(starts)
     assert result["end"] < 0.02 and result["late"] < 0.005
