@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CableRobotController" guid="{df036f94-a93b-36a0-ac10-8c415fa68a08}" description="Two-degree-of-freedom controller of the planar cable robot: servo-constraint feedforward, LQR on the Maggi/QR projection (LTI, LTV, or designed online at every sample), descriptor LQR after Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman filter that uses the cable-force measurements. Samples at t = k Ts, zero-order hold, no direct feedthrough." version="0.1.0" license="MIT OR Apache-2.0" generationTool="mbs-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CableRobotController" guid="{c578a6e7-9af5-0463-7f27-13d2d1850919}" description="Two-degree-of-freedom controller of the planar cable robot: servo-constraint feedforward, LQR on the Maggi/QR projection (LTI, LTV, or designed online at every sample), descriptor LQR after Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman filter that uses the cable-force measurements. Samples at t = k Ts, zero-order hold, no direct feedthrough." version="0.1.0" license="MIT OR Apache-2.0" generationTool="mbs-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CableRobotController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -292,55 +292,55 @@
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="ltv_horizon" valueReference="54" description="controller = 2: the differential Riccati equation is solved backwards from here (at least the end of the motion); the gain is held after it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ltv_horizon" valueReference="54" description="controller = 2 (maggi_ltv): the differential Riccati equation is solved backwards from here (at least the end of the motion); the gain is held after it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="20.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="Q_LQR[1]" valueReference="55" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[1]" valueReference="55" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="Q_LQR[2]" valueReference="56" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[2]" valueReference="56" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="Q_LQR[3]" valueReference="57" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[3]" valueReference="57" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="Q_LQR[4]" valueReference="58" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[4]" valueReference="58" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real start="10.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="Q_LQR[5]" valueReference="59" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[5]" valueReference="59" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real start="10.0"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="Q_LQR[6]" valueReference="60" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[6]" valueReference="60" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real start="10.0"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="Q_LQR[7]" valueReference="61" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[7]" valueReference="61" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.1"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="Q_LQR[8]" valueReference="62" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[8]" valueReference="62" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.1"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="Q_LQR[9]" valueReference="63" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[9]" valueReference="63" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.1"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="Q_LQR[10]" valueReference="64" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[10]" valueReference="64" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="Q_LQR[11]" valueReference="65" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[11]" valueReference="65" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="Q_LQR[12]" valueReference="66" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[12]" valueReference="66" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 72 -->
@@ -488,11 +488,11 @@
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="controller" valueReference="0" description="The feedback (feedforward alone, or with Maggi/QR LQR LTI or LTV, descriptor LQR, ODE LQR on the synchronous cables, Maggi/QR LQR designed online at every sample): 0 = feedforward_only, 1 = maggi_lti, 2 = maggi_ltv, 3 = descriptor_lti, 4 = ode_minimal_lti, 5 = maggi_online" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="controller" valueReference="0" description="The feedback: 0 (feedforward_only) feedforward only; 1 (maggi_lti) Maggi/QR LQR, LTI; 2 (maggi_ltv) Maggi/QR LQR, LTV; 3 (descriptor_lti) descriptor LQR (Bender and Laub), LTI; 4 (ode_minimal_lti) ODE LQR in minimal coordinates (synchronous cables only); 5 (maggi_online) Maggi/QR LQR designed online at every sample" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="5" start="1"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="model_variant" valueReference="1" description="The design model: 0 = full, 1 = fixed_trolley, 2 = synchronous_cables" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="model_variant" valueReference="1" description="The design model: 0 (full) full; 1 (fixed_trolley) fixed trolley; 2 (synchronous_cables) synchronous cables" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- index 110 -->
@@ -512,11 +512,11 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="reference_source" valueReference="3" description="Where the reference comes from (parameters: one move from *_d_start to *_d_end; inputs: each new target x_p_target, z_p_target, delta_p_target starts a move of t_ref_duration from the current desired output): 0 = parameters, 1 = inputs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="reference_source" valueReference="3" description="0 (parameters) parameters: one move from *_d_start to *_d_end; 1 (inputs) inputs: the reference starts where the first estimate puts the platform, and each new target (x_p_target, z_p_target, delta_p_target) starts a move of t_ref_duration from the current desired output" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="command_delay" valueReference="4" description="Communication steps until a command reaches the plant, for the observer&apos;s prediction: 0 the master passes the command on before the plant steps (controller first, then plant); 1 it steps both and exchanges afterwards (Jacobi: SSP readers, libcosim, Ecos, OMSimulator)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="command_delay" valueReference="4" description="Communication steps until a command reaches the plant, for the observer&apos;s prediction: 0 the master passes each command on before the plant steps (controller first, then plant: Gauss-Seidel; the project&apos;s own master); 1 it steps both with the values of the last exchange (Jacobi: SSP readers, libcosim, Ecos, OMSimulator, FMU containers in parallel mode)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 116 -->

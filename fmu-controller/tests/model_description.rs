@@ -45,7 +45,7 @@ fn choices_are_integers_and_initial_commands_follow_the_manual_inputs() {
     // FMI 2.0 Integers (every master can set them), the choices named in the description.
     assert!(xml.contains("<Integer min=\"0\" max=\"5\" start=\"1\"/>"));
     assert!(xml.contains("<Integer min=\"0\" max=\"2\" start=\"0\"/>"));
-    assert!(xml.contains("2 = maggi_ltv"));
+    assert!(xml.contains("2 (maggi_ltv)"));
     assert!(!xml.contains("<Enumeration"));
     let vars = fmi_export::variables::<Controller>();
     let index = |name: &str| vars.iter().position(|v| v.name == name).unwrap() + 1;

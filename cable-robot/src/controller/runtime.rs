@@ -9,9 +9,11 @@
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
-use super::config::ReferenceSource;
-use super::config::{err, ConfigError, ControllerConfig};
+use super::config::{ControllerConfig, ReferenceSource};
 use super::design::{Design, DesignState, TargetOutcome};
+use super::error::{ConfigError, Problem, ReferenceNote, SampleError};
+use super::outputs::ControllerOutputs;
+use super::report::SampleReport;
 use crate::model::{consistent_state, idx, CableRobot, Variant};
 use crate::observer::readings::hanging_state;
 use crate::observer::{Assessment, Estimator, EstimatorState, Restart};
@@ -21,57 +23,6 @@ use crate::sensors::{self, SensorReadings};
 /// estimate when that differs from `s_start` by more than this many
 /// encoder standard deviations.
 pub const RAIL_SHIFT_SIGMAS: f64 = 10.0;
-
-/// One sample's outputs.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct ControllerOutputs {
-    /// Command sent `[u_s, u_l1, u_l2]`.
-    pub u: [f64; 3],
-    /// Its feedforward part.
-    pub u_ff: [f64; 3],
-    /// Estimated `y`, `y'` of the full model (0 while there is none).
-    pub y_est: [f64; 6],
-    pub yd_est: [f64; 6],
-    pub tensions_est: [f64; 2],
-    pub phi_est: f64,
-    /// Desired `y`, `y'` of the full model.
-    pub y_d: [f64; 6],
-    pub yd_d: [f64; 6],
-    /// The controller (not the manual input) set the command.
-    pub active: bool,
-    /// The estimate can be acted on.
-    pub estimate_valid: bool,
-    /// A component of the command was clipped to its limit.
-    pub saturated: bool,
-    /// A move of the reference is under way.
-    pub moving: bool,
-}
-
-/// What the last sample met, for the log.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct SampleReport {
-    /// The sample took readings (the first of a communication step).
-    pub took_readings: bool,
-    /// What became of them.
-    pub assessment: Assessment,
-    /// The prediction failed (the filter was then restarted or lost).
-    pub prediction_failed: Option<String>,
-    /// Active, but the estimate is not valid: the drives are held.
-    pub held: bool,
-    /// The command was clipped to its limits.
-    pub saturated: bool,
-    /// The online design failed at this sample (the previous gain was
-    /// kept), and why.
-    pub design_failed: Option<String>,
-    /// Reference from the inputs: it started from the estimate at this
-    /// sample.
-    pub reference_started: bool,
-    /// Reference from the inputs: what became of a new target.
-    pub target: Option<TargetOutcome>,
-    /// Reference from the inputs: what the inverse model met (a slack
-    /// cable on the move, a failure), or why the reference could not start.
-    pub reference_note: Option<String>,
-}
 
 /// What evolves between samples (the tables follow from the
 /// configuration).
@@ -106,8 +57,7 @@ pub struct TwoDofController {
     rail_offset: f64,
     out: ControllerOutputs,
     /// The command the plant applies since the last communication point:
-    /// the one of the step before when the master exchanges after stepping
-    /// both (`command_delay = 1`).
+    /// with `command_delay = 1` the one of the sample before.
     in_plant: [f64; 3],
     report: SampleReport,
 }
@@ -130,13 +80,14 @@ impl TwoDofController {
         config.check()?;
         let design = Design::new(&config, None)?;
         let model = CableRobot::new(config.params);
-        let observer = |e: mbs_numerics::ukf::UkfError| err("observer", e.to_string());
+        let observer = |e| ConfigError::new([], Problem::Observer(e));
         let estimator = if config.init_from_readings {
-            Estimator::from_readings(model, config.observer).map_err(observer)?
+            Estimator::from_readings(model, config.observer()).map_err(observer)?
         } else {
-            let (y0, yd0) = consistent_state(&model, &config.start)
-                .map_err(|e| err("s_start, x_p_start, z_p_start, delta_p_start", e))?;
-            Estimator::at(model, config.observer, &y0, &yd0).map_err(observer)?
+            let (y0, yd0) = consistent_state(&model, &config.start).map_err(|e| {
+                ConfigError::new(ControllerConfig::START_POSE, Problem::StartState(e))
+            })?;
+            Estimator::at(model, config.observer(), &y0, &yd0).map_err(observer)?
         };
         let mut c = Self {
             config,
@@ -245,16 +196,16 @@ impl TwoDofController {
         enable: bool,
         manual: [f64; 3],
         target: &[f64; 3],
-    ) -> Result<(), String> {
-        // The command that acted since the last sample.
-        let applied = SVector::from(match self.config.command_delay {
-            0 => self.out.u,
-            _ => self.in_plant,
-        });
+    ) -> Result<(), SampleError> {
+        // The command that acted since the last sample, and the one the
+        // master has passed on to the plant at this communication point.
+        let (applied, passed) = match self.config.command_delay {
+            0 => (self.out.u, self.out.u),
+            _ => (self.in_plant, self.out.u),
+        };
+        let applied = SVector::from(applied);
         if z.is_some() {
-            // A communication point: the master now passes on the command
-            // of the step before (with a delay), which acts until the next one.
-            self.in_plant = self.out.u;
+            self.in_plant = passed;
         }
         self.report = SampleReport::default();
         if self.samples > 0 {
@@ -270,13 +221,16 @@ impl TwoDofController {
             return Ok(());
         };
         self.report.took_readings = true;
-        self.report.assessment = self.estimator.correct(t, &applied, z);
+        // Every sensor input exactly 0 at the first sample: not set by the
+        // master yet (one that exchanges only after the first step).
+        self.report.unset = self.samples == 1 && z.to_array().iter().all(|&v| v == 0.0);
+        self.report.assessment = self.correct(t, &applied, &SVector::from(passed), z);
         let first = matches!(self.report.assessment.restart, Some(Restart::FirstReadings));
         if first && self.config.variant == Variant::FixedTrolley {
             if let Some((y, _)) = self.estimator.estimate() {
                 // The readings contradict s_start only beyond the encoders' noise.
                 let shift = y[idx::S] - self.config.start.s;
-                if shift.abs() > RAIL_SHIFT_SIGMAS * self.config.observer.sigmas.encoder {
+                if shift.abs() > RAIL_SHIFT_SIGMAS * self.config.sigmas.encoder {
                     self.rail_offset = shift;
                 }
             }
@@ -290,8 +244,7 @@ impl TwoDofController {
         let can_act = valid || !self.design.needs_estimate();
         if active && valid && self.config.hold_at_on && self.latched.is_none() {
             let (y, _) = self.estimator.estimate().expect("a valid estimate");
-            self.latch(&y)
-                .map_err(|e| format!("latching the reference at t = {t} s: {e}"))?;
+            self.latch(&y).map_err(|latch| SampleError { t, latch })?;
         }
         self.refresh_outputs(t);
         let wanted = match (active, can_act) {
@@ -311,6 +264,34 @@ impl TwoDofController {
         self.report.held = active && !can_act;
         self.report.saturated = self.out.saturated;
         Ok(())
+    }
+
+    /// The readings taken with the command that acted on the plant; with
+    /// `command_delay = 1`, when some are outliers under it but fewer under
+    /// the command just passed on, taken with that one: a master that reads
+    /// the plant's outputs again after setting its new inputs (OMSimulator)
+    /// hands over direct-feedthrough readings (forces, IMU) that belong to
+    /// the new command, while the motion up to `t` belongs to the old one.
+    fn correct(
+        &mut self,
+        t: f64,
+        applied: &SVector<f64, 3>,
+        passed: &SVector<f64, 3>,
+        z: &SensorReadings,
+    ) -> Assessment {
+        let fallback = (applied != passed).then(|| self.estimator.clone());
+        let a = self.estimator.correct(t, applied, z);
+        let Some(mut other) = fallback.filter(|_| a.outliers != 0 || a.refused) else {
+            return a;
+        };
+        let b = other.correct(t, passed, z);
+        let misfit = |a: &Assessment| (a.refused, a.outliers.count_ones());
+        if misfit(&b) < misfit(&a) {
+            self.estimator = other;
+            self.report.feedthrough_next = true;
+            return b;
+        }
+        a
     }
 
     /// Reference from the inputs: started from the first estimate, then
@@ -341,8 +322,10 @@ impl TwoDofController {
             match self.design.anchor(&self.config, t, &y) {
                 Ok(started) => self.report.reference_started = started,
                 Err(why) => {
-                    self.report.reference_note =
-                        Some(format!("the reference cannot start at the estimate: {why}"));
+                    self.report.reference_note = Some(ReferenceNote::In(
+                        "the reference cannot start at the estimate",
+                        Box::new(why),
+                    ));
                 }
             }
         }

@@ -1,0 +1,379 @@
+//! Any multibody model as an FMI 2.0 co-simulation FMU.
+//!
+//! A plant FMU implements [`Plant`]: its model type, the names of its
+//! inputs, coordinates and reaction forces, its own extra variables
+//! (sensors, parameters) and how to start and what to write;
+//! [`MultibodyPlant<P>`] does the rest and implements
+//! [`fmi_export::CoSimModel`]:
+//!
+//! - variables: the inputs (continuous, start 0), the coordinates `y`, their
+//!   velocities `y'` and the reaction forces `lambda` (paper Eq. 19; they
+//!   and the model's direct-feedthrough outputs depend on the inputs at
+//!   once), the largest constraint residuals on position and velocity
+//!   level, the energy and the work of the drives, and the integrator's
+//!   parameters `rel_tol`, `abs_tol`, `max_step`, `baumgarte_alpha` (the
+//!   table [`Integrator`]; the kit's variables are in [`kit`]);
+//! - stepping: Dormand-Prince 5(4) on Maggi's formulation (Eq. 9) with the
+//!   inputs held over the communication step, projection onto the
+//!   constraints at the end of every step, the FMU's time as the reference;
+//! - cables: with [`Plant::CABLES`] the reaction forces are cable tensions,
+//!   a `tension_min` parameter and a `cable_slack` output are added, and a
+//!   cable going slack is logged when it starts and when it ends (category
+//!   `logSlack`, at most one line per cable and second);
+//! - the FMU state: the simulator, the model's extra state and the slack
+//!   bookkeeping, through serde.
+
+pub mod kit;
+
+use nalgebra::SVector;
+use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
+
+use fmi_export::conditions::{Condition, Report};
+use fmi_export::{
+    real, CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, StateReader, StateWriter,
+    Store, Table,
+};
+use mbs_numerics::maggi::MaggiRhs;
+use mbs_numerics::model::MultibodyModel;
+use mbs_numerics::simulate::Simulator;
+
+use crate::units::quantity;
+use kit::{declare_kit, inputs, read_settings};
+
+pub use kit::{Integrator, KitVars, LOG_SLACK};
+
+pub use mbs_numerics::quantity::{Coordinate, Quantity};
+
+/// What a plant starts from at `fmi2ExitInitializationMode`.
+pub struct Start<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> {
+    pub model: P::Model,
+    /// Consistent coordinates and velocities.
+    pub y: SVector<f64, NY>,
+    pub yd: SVector<f64, NY>,
+    pub extra: P::Extra,
+}
+
+/// What the plant's outputs are written from.
+pub struct PlantView<'a, P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> {
+    pub model: &'a P::Model,
+    pub t: f64,
+    pub y: &'a SVector<f64, NY>,
+    pub yd: &'a SVector<f64, NY>,
+    pub u: &'a SVector<f64, NU>,
+    /// Accelerations and reaction forces at `(y, y', u)` (Eqs. 9, 19).
+    pub rhs: &'a MaggiRhs<f64, NY, NC>,
+    pub extra: &'a P::Extra,
+}
+
+/// What a multibody FMU writes itself, for a model with `NY` coordinates,
+/// `NC` constraints and `NU` inputs.
+pub trait Plant<const NY: usize, const NC: usize, const NU: usize>: Sized + Send + 'static {
+    type Model: MultibodyModel<NY, NC, NU> + Clone + Send + Serialize + DeserializeOwned + 'static;
+    /// Handles of the plant's own variables.
+    type Vars: Clone + Send + 'static;
+    /// State the plant keeps beyond the simulator (e.g. a noise generator).
+    type Extra: Clone + Send + Serialize + DeserializeOwned + 'static;
+
+    /// The inputs, in the order of the model's input vector `u`.
+    const INPUTS: [Quantity; NU];
+    /// The coordinates `y` with their velocities, in the model's order.
+    const COORDINATES: [Coordinate; NY];
+    /// The reaction forces, one per constraint, in the model's order.
+    const REACTIONS: [Quantity; NC];
+    /// The reaction forces are cable tensions that must stay positive.
+    const CABLES: bool;
+    /// See [`CoSimModel::STATE_LAYOUT`]; the kit's own layout is added.
+    const STATE_LAYOUT: u32 = 1;
+
+    fn info() -> ModelInfo;
+
+    /// The plant's own variables (declared after the inputs); `inputs` are
+    /// the input names, for direct-feedthrough outputs.
+    fn declare(t: &mut Table, inputs: &[&'static str]) -> Self::Vars;
+
+    /// The model and its consistent start from the parameters; the error
+    /// names the parameter.
+    fn start(store: &Store, vars: &Self::Vars) -> Result<Start<Self, NY, NC, NU>, String>;
+
+    /// Writes the plant's own outputs.
+    fn write_outputs(store: &mut Store, vars: &Self::Vars, view: &PlantView<Self, NY, NC, NU>);
+
+    /// A new communication point was reached (e.g. draw fresh noise).
+    fn next_point(_extra: &mut Self::Extra) {}
+}
+
+/// The handles of a [`MultibodyPlant`]: the kit's and the plant's.
+#[derive(Clone, Debug)]
+pub struct Handles<V> {
+    pub kit: KitVars,
+    pub plant: V,
+}
+
+/// What exists once the plant is initialised.
+#[derive(Serialize, Deserialize)]
+#[serde(bound = "")]
+struct Running<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> {
+    sim: Simulator<P::Model, NY, NC, NU>,
+    extra: P::Extra,
+    tension_min: f64,
+    /// Per cable: slack, reported when it starts and ends.
+    slack: Vec<Condition>,
+    slack_ever: bool,
+}
+
+/// A co-simulation model for the multibody plant `P`.
+pub struct MultibodyPlant<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> {
+    vars: Handles<P::Vars>,
+    run: Option<Running<P, NY, NC, NU>>,
+}
+
+impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize>
+    MultibodyPlant<P, NY, NC, NU>
+{
+    /// Build the running plant from the parameters in the store.
+    fn start(&self, store: &Store) -> Result<Running<P, NY, NC, NU>, String> {
+        let k = &self.vars.kit;
+        let settings = read_settings(store, k)?;
+        let tension_min = match k.tension_min {
+            Some(h) => {
+                let v = store.real(h);
+                if !v.is_finite() {
+                    return Err(format!("parameter 'tension_min' must be finite, got {v}"));
+                }
+                v
+            }
+            None => f64::NEG_INFINITY,
+        };
+        let s = P::start(store, &self.vars.plant)?;
+        let t0 = store.experiment().start_time;
+        let sim = Simulator::new(s.model, settings, t0, s.y, s.yd);
+        if P::CABLES {
+            let lambda = sim.evaluate(&inputs(store, k)).lambda;
+            for (i, &t) in lambda.iter().enumerate() {
+                if !(t >= tension_min) {
+                    return Err(format!(
+                        "the start pose would leave {} slack: its tension {t:.3} N is below tension_min = {tension_min} N",
+                        P::REACTIONS.get(i).map_or("a cable", |q| q.name)
+                    ));
+                }
+            }
+        }
+        Ok(Running {
+            sim,
+            extra: s.extra,
+            tension_min,
+            slack: vec![Condition::new(1.0); P::REACTIONS.len()],
+            slack_ever: false,
+        })
+    }
+
+    /// Every output, with the accelerations and reaction forces `r` at the
+    /// current state and inputs.
+    fn write_with(
+        &self,
+        run: &Running<P, NY, NC, NU>,
+        store: &mut Store,
+        u: &SVector<f64, NU>,
+        r: &MaggiRhs<f64, NY, NC>,
+    ) {
+        let k = &self.vars.kit;
+        let sim = &run.sim;
+        store.set_reals(k.y, sim.y.as_slice());
+        store.set_reals(k.yd, sim.yd.as_slice());
+        store.set_reals(k.reactions, r.lambda.as_slice());
+        store.set_real(k.constraint_residual, sim.constraint_residual());
+        store.set_real(k.velocity_residual, sim.velocity_residual());
+        store.set_real(k.energy, sim.model.energy(&sim.y, &sim.yd));
+        store.set_real(k.drive_work, sim.work);
+        if let Some(h) = k.cable_slack {
+            store.set_boolean(h, run.slack_ever);
+        }
+        let view = PlantView {
+            model: &sim.model,
+            t: sim.t,
+            y: &sim.y,
+            yd: &sim.yd,
+            u,
+            rhs: r,
+            extra: &run.extra,
+        };
+        P::write_outputs(store, &self.vars.plant, &view);
+    }
+
+    fn write_outputs(&self, run: &Running<P, NY, NC, NU>, store: &mut Store) {
+        let u = inputs(store, &self.vars.kit);
+        let r = run.sim.evaluate(&u);
+        self.write_with(run, store, &u, &r);
+    }
+}
+
+/// Raise `cable_slack` and log each cable's slack episodes.
+fn check_slack<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize>(
+    run: &mut Running<P, NY, NC, NU>,
+    lambda: &SVector<f64, NC>,
+    log: &Logger,
+) {
+    if !P::CABLES {
+        return;
+    }
+    let t_now = run.sim.t;
+    for (i, &t) in lambda.iter().enumerate() {
+        let slack = !(t >= run.tension_min);
+        run.slack_ever |= slack;
+        let name = P::REACTIONS.get(i).map_or("cable", |q| q.name);
+        if let Some(rep) = run.slack[i].update(t_now, slack) {
+            let detail = match rep {
+                Report::Started { .. } => format!(
+                    "tension {name} = {t:.3} N below tension_min = {} N; the model is no longer valid (cable_slack stays true)",
+                    run.tension_min
+                ),
+                _ => String::new(),
+            };
+            log.warning(
+                LOG_SLACK,
+                Condition::describe(&rep, &format!("cable {} slack", i + 1), &detail),
+            );
+        }
+    }
+}
+
+impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> CoSimModel
+    for MultibodyPlant<P, NY, NC, NU>
+{
+    type Vars = Handles<P::Vars>;
+    const STATE_LAYOUT: u32 = 1000 + P::STATE_LAYOUT;
+
+    fn info() -> ModelInfo {
+        let info = P::info();
+        if P::CABLES {
+            info.log_category(
+                LOG_SLACK,
+                "A cable tension below tension_min: when it starts and when it ends",
+            )
+        } else {
+            info
+        }
+    }
+
+    fn declare(t: &mut Table) -> Self::Vars {
+        let names: Vec<&'static str> = P::INPUTS.iter().map(|q| q.name).collect();
+        let inputs = t.reals(P::INPUTS.iter().map(|q| {
+            quantity(
+                real(q.name).input().start(0.0).describe(q.description),
+                q.unit,
+            )
+        }));
+        let plant = P::declare(t, &names);
+        let kit = declare_kit(t, inputs, P::CABLES, &P::COORDINATES, &P::REACTIONS, &names);
+        Handles { kit, plant }
+    }
+
+    fn instantiate(_ctx: &InstanceContext, vars: &Self::Vars) -> Self {
+        MultibodyPlant {
+            vars: vars.clone(),
+            run: None,
+        }
+    }
+
+    fn exit_initialization(&mut self, store: &mut Store, log: &Logger) -> Result<(), ModelError> {
+        let mut run = self.start(store).map_err(ModelError::new)?;
+        let u = inputs(store, &self.vars.kit);
+        let r = run.sim.evaluate(&u);
+        check_slack(&mut run, &r.lambda, log);
+        self.write_with(&run, store, &u, &r);
+        self.run = Some(run);
+        Ok(())
+    }
+
+    fn update_in_initialization(
+        &mut self,
+        store: &mut Store,
+        _log: &Logger,
+    ) -> Result<(), ModelError> {
+        // Show the initial outputs of the parameters set so far; a parameter
+        // that cannot work is reported at fmi2ExitInitializationMode.
+        if let Ok(run) = self.start(store) {
+            self.write_outputs(&run, store);
+        }
+        Ok(())
+    }
+
+    fn update_outputs(&mut self, store: &mut Store, _log: &Logger) -> Result<(), ModelError> {
+        // Reaction forces and feedthrough outputs respond at once to new inputs.
+        if let Some(run) = self.run.take() {
+            self.write_outputs(&run, store);
+            self.run = Some(run);
+        }
+        Ok(())
+    }
+
+    fn do_step(
+        &mut self,
+        store: &mut Store,
+        t: f64,
+        h: f64,
+        log: &Logger,
+    ) -> Result<(), ModelError> {
+        let mut run = self
+            .run
+            .take()
+            .ok_or_else(|| ModelError::new("fmi2DoStep: the plant is not initialised"))?;
+        let u = inputs(store, &self.vars.kit);
+        // `advance` leaves the state untouched when it fails.
+        if let Err(e) = run.sim.advance(&u, h) {
+            self.run = Some(run);
+            return Err(ModelError::new(format!(
+                "integration from t = {t} s over h = {h} s failed: {e}"
+            )));
+        }
+        // Exact time bookkeeping: the layer's time is the reference.
+        run.sim.t = t + h;
+        P::next_point(&mut run.extra);
+        let r = run.sim.evaluate(&u);
+        check_slack(&mut run, &r.lambda, log);
+        self.write_with(&run, store, &u, &r);
+        self.run = Some(run);
+        Ok(())
+    }
+
+    fn terminate(&mut self, _store: &mut Store, log: &Logger) {
+        let Some(run) = self.run.as_mut() else { return };
+        let t = run.sim.t;
+        for (i, c) in run.slack.iter_mut().enumerate() {
+            for rep in c.finish(t) {
+                log.warning(
+                    LOG_SLACK,
+                    Condition::describe(&rep, &format!("cable {} slack", i + 1), ""),
+                );
+            }
+        }
+    }
+
+    fn reset(&mut self) {
+        self.run = None;
+    }
+
+    fn save_state(&self, w: &mut StateWriter) -> Result<(), ModelError> {
+        w.put(&self.run)
+    }
+
+    fn load_state(&mut self, r: &mut StateReader) -> Result<(), ModelError> {
+        // The sizes are fixed by the types; a state of another size does
+        // not deserialise.
+        let run: Option<Running<P, NY, NC, NU>> = r.get()?;
+        if let Some(run) = &run {
+            let s = &run.sim;
+            let finite = s.y.iter().chain(s.yd.iter()).all(|v| v.is_finite())
+                && s.t.is_finite()
+                && s.work.is_finite();
+            if !finite {
+                return Err(ModelError::new(
+                    "FMU state: the simulator state is not a finite state of this model",
+                ));
+            }
+        }
+        self.run = run;
+        Ok(())
+    }
+}
