@@ -35,8 +35,8 @@ struct Saved {
 
 impl CoSimModel for Controller {
     type Vars = Vars;
-    /// 3: the configuration as its table declares it.
-    const STATE_LAYOUT: u32 = 3;
+    /// 4: command_delay in the configuration, the command in the plant in the state.
+    const STATE_LAYOUT: u32 = 4;
 
     fn info() -> ModelInfo {
         mbs_fmu::model_info(

@@ -37,7 +37,6 @@ pub struct RuntimeState {
     /// from the inputs).
     pub design: Option<DesignState>,
     /// The command the plant applies now (with `command_delay = 1`).
-    #[serde(default)]
     pub in_plant: [f64; 3],
 }
 
