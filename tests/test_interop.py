@@ -83,14 +83,40 @@ def _check(master: str, result: dict, log: str) -> None:
 
 
 @pytest.fixture(scope="module")
-def runs(ssp_file):
-    """Every pinned reader on the file, at the same time (each is one process
-    on one core)."""
+def jacobi_unknown_ssp(ssp_file, tmp_path_factory):
+    """The same file with the controller not told of the Jacobi coupling
+    (`command_delay` = 0): the start-up cascade the warnings check must see."""
+    path = tmp_path_factory.mktemp("delay0") / "CableRobotS3.ssp"
+    with zipfile.ZipFile(ssp_file) as src, zipfile.ZipFile(path, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item)
+            if item.filename == "SystemStructure.ssd":
+                told = b'<ssv:Parameter name="command_delay"><ssv:Integer value="1"/>'
+                assert data.count(told) == 1
+                data = data.replace(told, told.replace(b'"1"', b'"0"'))
+            dst.writestr(item, data)
+    return path
+
+
+@pytest.fixture(scope="module")
+def runs(ssp_file, jacobi_unknown_ssp):
+    """Every pinned reader on the file, and libcosim on the file with
+    `command_delay` = 0, at the same time (each is one process)."""
     from concurrent.futures import ThreadPoolExecutor
 
-    with ThreadPoolExecutor(len(READERS)) as pool:
+    with ThreadPoolExecutor(len(READERS) + 1) as pool:
         futures = {m: pool.submit(run_reader, m, ssp_file) for m in READERS}
+        futures["libcosim, command_delay = 0"] = pool.submit(run_reader, "libcosim", jacobi_unknown_ssp)
         return {m: f.result() for m, f in futures.items()}
+
+
+def test_the_warnings_check_sees_the_cascade(runs):
+    """Not told of the Jacobi coupling, the controller warns at the start
+    (outliers, refusals, a restart): the check above can fail."""
+    result, log = runs["libcosim, command_delay = 0"]
+    assert result["read"]["command_delay"] == 0
+    warned = fmu_warnings(log)
+    assert any("outliers" in w for w in warned) and any("refused" in w for w in warned), "\n".join(warned)
 
 
 @pytest.mark.parametrize("master", sorted(READERS))
@@ -103,7 +129,7 @@ def test_s3_ssp_runs_with_its_mode_and_a_clean_start(runs, master):
 
 def test_the_readers_agree(runs):
     """All three step both components and exchange afterwards: the same run."""
-    ends = {m: r["end"] for m, (r, _) in runs.items()}
+    ends = {m: runs[m][0]["end"] for m in READERS}
     assert max(ends.values()) - min(ends.values()) < 1e-6, ends
 
 

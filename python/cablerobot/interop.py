@@ -58,15 +58,10 @@ def errors(ts, xs, zs) -> tuple[float, float]:
 
 
 def run_fmpy(ssp: str) -> dict:
-    """fmpy's SSP master (`cablerobot.ssp.simulate`), the FMUs' logging on
-    so that their warnings show (fmpy.ssp instantiates with it off)."""
-    from functools import partialmethod
-
-    from fmpy.fmi2 import FMU2Slave
-
+    """fmpy's SSP master (`cablerobot.ssp.simulate`); fmpy prints the FMUs'
+    warnings (they log them with logging off too)."""
     from cablerobot import ssp as make_ssp
 
-    FMU2Slave.instantiate = partialmethod(FMU2Slave.instantiate, loggingOn=True)
     r = make_ssp.simulate(Path(ssp))
     out = {}
     out["end"], out["late"] = errors(r["time"], r["plant.x_p"], r["plant.z_p"])
