@@ -21,7 +21,7 @@ and function-scoped:
 - `plant_alive()`, `controller_alive()`: call after provoking an error, to
   check that a new instance still works in this process.
 
-The scenario runs that several modules check (`s1_runs` ... `s4_runs`, the
+`ssp_file` is the S3 `.ssp`. The scenario runs that several modules check (`s1_runs` ... `s4_runs`, the
 scenarios' `run_all()`) are session-scoped too. Helpers and tables are in
 `cablerobot.testing`; test modules import from there, not from each other.
 """
@@ -221,6 +221,14 @@ def reference_summary():
 def scenario_fmus(plant_path, controller_path):
     """Both FMUs are there (the scenarios open them from target/fmu/ themselves)."""
     return plant_path, controller_path
+
+
+@pytest.fixture(scope="session")
+def ssp_file(scenario_fmus, tmp_path_factory):
+    """The S3 .ssp (`cablerobot.ssp`), built once from the packaged FMUs."""
+    from cablerobot import ssp
+
+    return ssp.build(tmp_path_factory.mktemp("ssp") / "CableRobotS3.ssp")
 
 
 @pytest.fixture(scope="session")

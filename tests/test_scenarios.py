@@ -1,8 +1,8 @@
 """The paper's three experiments in co-simulation (`cablerobot.scenarios`:
 s1_orientation, s2_sway, s3_tracking: plant and controller FMU, controller
 first, 10 ms, plant noise on with noise_seed = 1), checked against the
-expectations of docs/scenarios.md; and the SSP file of S3 run by fmpy's SSP
-master and by Ecos.
+expectations of docs/scenarios.md; and the layout of the SSP file of S3
+(the readers run it in tests/test_interop.py).
 
 Each scenario runs once per session (`s1_runs` ... in conftest.py, shared
 with the docs check) and its tests share the arrays. Angles are compared in
@@ -16,7 +16,6 @@ import zipfile
 
 import numpy as np
 import pytest
-from fmpy.fmi1 import FMICallException
 
 from cablerobot import ssp as make_ssp
 from cablerobot.scenarios import s1_orientation as s1
@@ -155,13 +154,8 @@ def test_s3_reference_ends_at_the_target(s3_summary):
 
 
 # ---------------------------------------------------------------------------
-# S3 as an SSP file, run by fmpy.ssp
+# S3 as an SSP file (run by fmpy.ssp, Ecos, libcosim: tests/test_interop.py)
 # ---------------------------------------------------------------------------
-
-
-@pytest.fixture(scope="module")
-def ssp_file(scenario_fmus, tmp_path_factory):
-    return make_ssp.build(tmp_path_factory.mktemp("ssp") / "CableRobotS3.ssp")
 
 
 def test_ssp_archive_layout(ssp_file):
@@ -171,46 +165,7 @@ def test_ssp_archive_layout(ssp_file):
     assert {"SystemStructure.ssd", "resources/CableRobotPlant.fmu", "resources/CableRobotController.fmu"} <= names
     ssd_model, params = make_ssp.bound_parameters(ssp_file)  # parses and validates against the SSP 1.0 schema
     names = {p.name: p.value for p in params.parameters}
-    assert float(names["plant.v_x_p_start"]) == -0.5 and int(names["controller.controller"]) == 2
-    assert float(names["controller.x_p_d_end"]) == 6.0 and float(names["controller.t_ref_duration"]) == 10.0
-    assert 'startElement="controller" startConnector="u_s" endElement="plant" endConnector="u_s"' in ssd
-    assert 'startElement="plant" startConnector="F1_meas" endElement="controller" endConnector="F1_meas"' in ssd
-
-
-def test_ssp_runs_in_fmpy_and_reaches_the_target(ssp_file):
-    """fmpy's SSP master (0.3.32) sets every connector to 0.0 before its
-    first step and exchanges values only after all components have stepped,
-    so the controller's first sample sees all sensors at 0 and the plant gets
-    each command one step later than in docs/scenarios.md. The loop must survive
-    both and still reach the target."""
-    try:
-        result = make_ssp.simulate(ssp_file)
-    except FMICallException as e:
-        pytest.fail(f"fmpy.ssp.simulate_ssp failed: {e} (see the FMUs' log above)", pytrace=False)
-    t = result["time"]
-    assert t[1] - t[0] == pytest.approx(0.01)
-    x, z = result["plant.x_p"][-1], result["plant.z_p"][-1]
-    late = t >= 15.0
-    swing = np.max(np.hypot(result["plant.x_p"][late] - 6.0, result["plant.z_p"][late] - 6.0))
-    print(f"\nfmpy.ssp: t = {t[-1] + 0.01:.2f} s, x_p = {x:.4f} m, z_p = {z:.4f} m, largest error at 15-20 s {1000 * swing:.1f} mm")
-    assert abs(x - 6.0) < 0.02 and abs(z - 6.0) < 0.02, f"platform at ({x:.3f}, {z:.3f}) at 20 s"
-    assert swing < 0.02
-
-
-def test_ssp_runs_in_ecos_with_one_parameter_set_for_both(ssp_file):
-    """A second SSP reader: Ecos applies a parameter set by name to every
-    component (`--parameterSet S3`); both components must get theirs."""
-    from ecospy import EcosSimulation
-
-    with EcosSimulation(ssp_path=str(ssp_file), step_size=0.01) as sim:
-        sim.init(parameter_set=make_ssp.PARAMETER_SET)
-        # Parameters of both FMUs were applied: the plant starts at S3's
-        # pose, the controller's reference is S3's.
-        assert sim.get_real("plant::x_p") == pytest.approx(4.0)
-        assert sim.get_real("plant::v_x_p") == pytest.approx(-0.5)
-        assert sim.get_real("controller::t_ref_duration") == pytest.approx(10.0)
-        assert sim.get_real("controller::x_p_d_end") == pytest.approx(6.0)
-        sim.step_until(20.0)
-        x, z = sim.get_real("plant::x_p"), sim.get_real("plant::z_p")
-    print(f"\nEcos: x_p = {x:.4f} m, z_p = {z:.4f} m at 20 s")
-    assert abs(x - 6.0) < 0.02 and abs(z - 6.0) < 0.02
+    assert float(names["plant.v_x_p_start"]) == -0.5 and int(names["control.controller"]) == 2
+    assert float(names["control.x_p_d_end"]) == 6.0 and float(names["control.t_ref_duration"]) == 10.0
+    assert 'startElement="control" startConnector="u_s" endElement="plant" endConnector="u_s"' in ssd
+    assert 'startElement="plant" startConnector="F1_meas" endElement="control" endConnector="F1_meas"' in ssd

@@ -2,8 +2,9 @@
 //! feedback) closed around the simulated robot with noisy sensors.
 
 use cable_robot::controller::{
-    ControllerConfig, Mode, ReferenceSource, ReferenceSpec, TwoDofController,
+    ControllerConfig, Finding, Mode, ReferenceSource, ReferenceSpec, TwoDofController,
 };
+use cable_robot::observer::Restart;
 use cable_robot::sensors::{exact_readings, SensorNoise, SensorReadings, SensorSigmas};
 use cable_robot::{consistent_state, CableRobot, StartPose, Variant};
 use mbs_numerics::simulate::{SimSettings, Simulator};
@@ -119,4 +120,105 @@ fn unconnected_sensors_reading_zero_are_never_taken() {
         assert_eq!(out.u, [0.0; 3], "the drives are held");
         assert!(ctrl.estimator().estimate().is_none());
     }
+}
+
+/// How a master couples the controller and the plant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Coupling {
+    /// Controller first, its command to the plant, then the plant
+    /// (Gauss-Seidel, the project's own master).
+    Sequential,
+    /// Both step with the values of the last exchange (Jacobi).
+    Jacobi,
+    /// Jacobi, and the plant's outputs read again after its new inputs
+    /// are set: the readings' direct-feedthrough part (forces, IMU)
+    /// belongs to the new command (OMSimulator).
+    JacobiReread,
+}
+
+/// S3 (LTV) for 3 s under `coupling` with `command_delay`: the samples
+/// whose readings had outliers or were refused, and those taken with the
+/// command just passed on.
+fn s3_start(coupling: Coupling, command_delay: u32) -> (Vec<f64>, usize) {
+    let cfg = ControllerConfig {
+        command_delay,
+        ..s3_config(Mode::MaggiLtv)
+    };
+    let mut ctrl = TwoDofController::new(cfg.clone()).unwrap();
+    let model = CableRobot::new(cfg.params);
+    let pose = StartPose {
+        v_x_p: -0.5,
+        ..cfg.start
+    };
+    let (y, yd) = consistent_state(&model, &pose).unwrap();
+    let mut sim = Simulator::new(model, SimSettings::default(), 0.0, y, yd);
+    let mut noise = SensorNoise::new(SensorSigmas::default(), 1);
+    // What the plant applies over the current step, and the controller's
+    // last command.
+    let (mut applied, mut sent) = (SVector::<f64, 3>::zeros(), SVector::<f64, 3>::zeros());
+    let (mut surprises, mut next) = (Vec::new(), 0);
+    for k in 0..300 {
+        let t = k as f64 * 0.01;
+        let feed = if coupling == Coupling::JacobiReread {
+            sent
+        } else {
+            applied
+        };
+        let r = sim.evaluate(&feed);
+        let exact = exact_readings(&model.p, &sim.y, &sim.yd, &r.ydd, &r.lambda).to_array();
+        let n = noise.sample();
+        let z = SensorReadings::from_array(std::array::from_fn(|i| exact[i] + n[i]));
+        ctrl.sample(t, Some(&z), true, [0.0; 3], &[0.0; 3]).unwrap();
+        let a = &ctrl.report().assessment;
+        if a.outliers != 0
+            || a.refused
+            || matches!(a.restart, Some(Restart::Refused | Restart::Failure(_)))
+        {
+            surprises.push(t);
+        }
+        next += ctrl.report().feedthrough_next as usize;
+        let command = SVector::from(ctrl.outputs().u);
+        applied = if coupling == Coupling::Sequential {
+            command
+        } else {
+            sent
+        };
+        sent = command;
+        sim.advance(&applied, 0.01).unwrap();
+    }
+    (surprises, next)
+}
+
+#[test]
+fn the_observer_predicts_with_the_command_the_plant_applies() {
+    // The cause of the start-up warnings under Jacobi coupling: the plant
+    // applies each command one step after the observer assumed it.
+    let (seq, _) = s3_start(Coupling::Sequential, 0);
+    let (jacobi, _) = s3_start(Coupling::Jacobi, 0);
+    assert!(seq.is_empty(), "sequential, delay 0: {seq:?}");
+    assert!(!jacobi.is_empty(), "Jacobi, delay 0 shows the cause");
+    let (jacobi, next) = s3_start(Coupling::Jacobi, 1);
+    assert!(jacobi.is_empty(), "Jacobi, delay 1: {jacobi:?}");
+    assert_eq!(next, 0, "plain Jacobi readings fit the applied command");
+    let (seq, _) = s3_start(Coupling::Sequential, 1);
+    assert!(!seq.is_empty(), "a wrong setting shows");
+    // Readings re-read after the new command is set: their feedthrough
+    // part fits the new command, and they are taken with it.
+    let (reread, next) = s3_start(Coupling::JacobiReread, 1);
+    assert!(reread.is_empty(), "re-read Jacobi, delay 1: {reread:?}");
+    assert!(next >= 1);
+}
+
+#[test]
+fn readings_all_zero_at_the_first_sample_are_not_implausible() {
+    // A master that exchanges only after the first step (fmpy's SSP
+    // master) has not set them yet.
+    let mut ctrl = TwoDofController::new(s3_config(Mode::MaggiLti)).unwrap();
+    let zeros = SensorReadings::default();
+    ctrl.sample(0.0, Some(&zeros), true, [0.0; 3], &[0.0; 3])
+        .unwrap();
+    assert!(ctrl.report().unset && !ctrl.report().shows(Finding::Implausible));
+    ctrl.sample(0.01, Some(&zeros), true, [0.0; 3], &[0.0; 3])
+        .unwrap();
+    assert!(!ctrl.report().unset && ctrl.report().shows(Finding::Implausible));
 }

@@ -76,6 +76,12 @@ impl Conditions {
         names: &dyn Names,
         log: &Logger,
     ) {
+        if r.unset && r.assessment.implausible.is_some() {
+            let text = format!(
+                "fmi2DoStep: every sensor input is 0 at the first sample t = {t:.3} s (not set by the master yet); the observer waits for readings"
+            );
+            log.info(LOG_READINGS, text);
+        }
         for (i, f) in Finding::ALL.into_iter().enumerate() {
             if f == Finding::Held && r.observer_started() {
                 let text =

@@ -1,19 +1,21 @@
 //! A block of FMU parameters declared from a parameter table
 //! ([`mbs_numerics::params::Fields`]): one fixed parameter per field (a
 //! Real, a Real per element of an array, an Integer, a Boolean, an
-//! Enumeration of the field's choice type), with its name, unit, start and
-//! description, read back into the struct and checked by its rules; and
-//! the names errors about these fields are told with ([`Names`]).
+//! Integer for a choice), with its name, unit, start and description, read
+//! back into the struct and checked by its rules; and the names errors
+//! about these fields are told with ([`Names`]).
 //!
-//! FMI 2.0 spells an array `Q_LQR` as `Q_LQR[1]` .. `Q_LQR[n]` and a choice
-//! by its item's position (`{controller:maggi_ltv}` in a description reads
-//! `2`).
+//! FMI 2.0 spells an array `Q_LQR` as `Q_LQR[1]` .. `Q_LQR[n]`. A choice is
+//! an `Integer` from 0 to its last item, not an `Enumeration`: libcosim
+//! ignores FMI 2.0 enumerations and Ecos cannot set them, so no item but
+//! the default could be chosen there. Its items are named in the
+//! descriptions (`{controller:maggi_ltv}` reads `2 (maggi_ltv)`); FMI 3.0
+//! keeps the enumeration types ([`enumeration_types`]).
 
 use std::marker::PhantomData;
 
 use fmi_export::{
-    boolean, enumeration, integer, real, Boolean, EnumType, Integer, Real, Reals, Store, Table,
-    Variable,
+    boolean, integer, real, Boolean, EnumType, Integer, Real, Reals, Store, Table, Variable,
 };
 use mbs_numerics::params::{
     element_name, leaves, Explain, FieldId, Fields, Leaf, Names, Slot, Spec,
@@ -68,7 +70,7 @@ fn render(text: &str, table: &[Leaf]) -> String {
                 _ => None,
             })
             .unwrap_or_else(|| panic!("a description names {field}:{item}, no item of a field"));
-        out.push_str(&code.to_string());
+        out.push_str(&format!("{code} ({item})"));
         rest = &rest[close + 1..];
     }
     out.push_str(rest);
@@ -78,7 +80,7 @@ fn render(text: &str, table: &[Leaf]) -> String {
 /// The variable of a field with the start value `v`.
 fn parameter(leaf: &Leaf, name: String, text: String) -> Variable {
     let v = match leaf.meta.spec {
-        Spec::Choice(t) => enumeration(name, t.name),
+        Spec::Choice(t) => integer(name).min(0).max(t.items.len() as i32 - 1),
         Spec::Integer { .. } => integer(name),
         Spec::Boolean => boolean(name),
         _ => real(name),
@@ -277,10 +279,20 @@ mod tests {
             VarType::Real { min: Some(lo), max: Some(hi), .. } if (lo, hi) == (1e-4, 1.0)
         ));
         let mode = &t.variables()[5];
-        assert_eq!(mode.description.as_deref(), Some("0 off, 1 on (note)"));
-        assert!(
-            matches!(&mode.ty, VarType::Enumeration { declared_type, start: Some(1) } if declared_type == "Mode")
+        assert_eq!(
+            mode.description.as_deref(),
+            Some("0 (off) off, 1 (on) on (note)")
         );
+        // An Integer over the items, not an Enumeration (FMI 2.0 masters
+        // that ignore enumerations can set it).
+        assert!(matches!(
+            mode.ty,
+            VarType::Integer {
+                start: Some(1),
+                min: Some(0),
+                max: Some(1)
+            }
+        ));
         assert!(matches!(
             t.variables()[3].ty,
             VarType::Integer {

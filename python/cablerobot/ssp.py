@@ -1,8 +1,8 @@
 """Builds target/ssp/CableRobotS3.ssp: scenario S3 (LTV controller) as an SSP.
 
 The archive holds `SystemStructure.ssd` and both FMUs under `resources/`.
-The SSD lists the controller before the plant (the order in which a master
-that follows the document order steps them), declares the connectors that
+The SSD lists the controller (component `control`) before the plant,
+declares the connectors that
 are wired (plant sensors -> controller inputs of the same names, controller
 commands -> plant inputs) and a few unconnected outputs to record (the
 platform pose, the reference) and binds the S3 parameter set to each component
@@ -35,7 +35,21 @@ from cablerobot.scenarios import s3_tracking
 
 SSP_PATH = ROOT / "target" / "ssp" / "CableRobotS3.ssp"
 T_END = s3_tracking.T_END
-COMPONENTS = {"controller": CONTROLLER, "plant": PLANT}  # document order = stepping order
+# Component names that are no variable's name: OMSimulator's Python API
+# drops every part of a parameter's path that also names the component
+# (`controller.controller` became `model.root.controller`: "Unknown signal").
+CONTROLLER_COMPONENT = "control"
+COMPONENTS = {CONTROLLER_COMPONENT: CONTROLLER, "plant": PLANT}  # document order = stepping order
+# Every SSP reader here (fmpy, Ecos, libcosim, OMSimulator) steps both
+# components and exchanges afterwards (Jacobi): the plant applies each
+# command one communication step late, which the controller's observer is
+# told (the project's own master passes each command on at once: 0).
+JACOBI = {"command_delay": 1}
+# OMSimulator needs its own annotation to know the system is a
+# co-simulation system with a fixed communication step, and one in the
+# default experiment (without it: "Wrong/deprecated content detected"); SSP
+# allows vendor annotations, the other readers ignore them.
+OMS_NS = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
 # One name for the parameter sets of all components: masters such as Ecos
 # apply a parameter set by name to every component (`--parameterSet S3`).
 PARAMETER_SET = "S3"
@@ -104,8 +118,10 @@ def _component_xml(name: str, model: str, connectors: list[tuple[str, str]], par
 
 def ssd_xml() -> str:
     plant_params, controller_params = s3_tracking.ssp_parameters()
+    controller_params = {**controller_params, **JACOBI}
+    c = CONTROLLER_COMPONENT
     ctrl = _component_xml(
-        "controller",
+        c,
         CONTROLLER,
         [(n, "input") for n in SENSORS] + [(n, "output") for n in COMMANDS + CONTROLLER_MONITORED],
         controller_params,
@@ -116,15 +132,15 @@ def ssd_xml() -> str:
         [(n, "input") for n in COMMANDS] + [(n, "output") for n in SENSORS + PLANT_MONITORED],
         plant_params,
     )
-    connections = [("plant", n, "controller", n) for n in SENSORS] + [("controller", n, "plant", n) for n in COMMANDS]
+    connections = [("plant", n, c, n) for n in SENSORS] + [(c, n, "plant", n) for n in COMMANDS]
     conns = "\n".join(
         f'      <ssd:Connection startElement="{a}" startConnector="{b}" endElement="{c}" endConnector="{d}"/>'
         for a, b, c, d in connections
     )
     return f"""<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription xmlns:ssd="{NS["ssd"]}" xmlns:ssc="{NS["ssc"]}" xmlns:ssv="{NS["ssv"]}"
+<ssd:SystemStructureDescription xmlns:ssd="{NS["ssd"]}" xmlns:ssc="{NS["ssc"]}" xmlns:ssv="{NS["ssv"]}" xmlns:oms="{OMS_NS}"
     version="1.0" name="CableRobotS3"
-    description="Scenario S3 of the cable robot: LTV tracking of a straight line (4, 4) -> (6, 6) m with the initial error x_p' = -0.5 m/s. Communication step 0.01 s (the controller's Ts); step the controller before the plant at every communication point.">
+    description="Scenario S3 of the cable robot: LTV tracking of a straight line (4, 4) -> (6, 6) m with the initial error x_p' = -0.5 m/s. Communication step 0.01 s (the controller's Ts). Written for masters that step both components and exchange afterwards (Jacobi), as every SSP reader does: the controller's command_delay = 1.">
   <ssd:System name="CableRobotS3">
     <ssd:Elements>
 {ctrl}
@@ -133,8 +149,25 @@ def ssd_xml() -> str:
     <ssd:Connections>
 {conns}
     </ssd:Connections>
+    <ssd:Annotations>
+      <ssc:Annotation type="org.openmodelica">
+        <oms:Annotations>
+          <oms:SimulationInformation>
+            <oms:FixedStepMaster description="oms-ma" stepSize="{H}" relativeTolerance="1e-4"/>
+          </oms:SimulationInformation>
+        </oms:Annotations>
+      </ssc:Annotation>
+    </ssd:Annotations>
   </ssd:System>
-  <ssd:DefaultExperiment startTime="0.0" stopTime="{T_END}"/>
+  <ssd:DefaultExperiment startTime="0.0" stopTime="{T_END}">
+    <ssd:Annotations>
+      <ssc:Annotation type="org.openmodelica">
+        <oms:Annotations>
+          <oms:SimulationInformation resultFile="CableRobotS3_res.mat" loggingInterval="0" bufferSize="10"/>
+        </oms:Annotations>
+      </ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:DefaultExperiment>
 </ssd:SystemStructureDescription>
 """
 

@@ -184,6 +184,12 @@ parameters! {
         /// at `start`).
         init_from_readings: bool = boolean("init_from_readings", true, "The observer starts from the state the first plausible readings imply (platform at rest below the measured cables); false: from the *_start parameters");
         reference_source: ReferenceSource = choice("reference_source", ReferenceSource::Parameters, "{reference_source:parameters} parameters: one move from *_d_start to *_d_end; {reference_source:inputs} inputs: the reference starts where the first estimate puts the platform, and each new target (x_p_target, z_p_target, delta_p_target) starts a move of t_ref_duration from the current desired output");
+        /// Communication steps between the sample that sets a command and
+        /// the plant applying it: 0 when the master passes the command on
+        /// before the plant steps (Gauss-Seidel), 1 when it steps both with
+        /// the values of the last exchange (Jacobi). The observer predicts
+        /// with the command the plant applies.
+        command_delay: u32 = integer("command_delay", 0, "Communication steps until a command reaches the plant, for the observer's prediction: 0 the master passes each command on before the plant steps (controller first, then plant: Gauss-Seidel; the project's own master); 1 it steps both with the values of the last exchange (Jacobi: SSP readers, libcosim, Ecos, OMSimulator, FMU containers in parallel mode)", range(0, 1));
         /// Start of the experiment (s); samples at `t0 + k ts`.
         t0: f64 = internal(0.0);
     }

@@ -16,6 +16,12 @@ use crate::observer::{Assessment, Restart};
 pub struct SampleReport {
     /// The sample took readings (the first of a communication step).
     pub took_readings: bool,
+    /// The first sample's readings are all exactly 0: the master has not
+    /// set them yet (they are not taken, and not called implausible).
+    pub unset: bool,
+    /// With `command_delay = 1`, the readings fitted the command just
+    /// passed on better than the one that acted, and were taken with it.
+    pub feedthrough_next: bool,
     /// What became of them.
     pub assessment: Assessment,
     /// The prediction failed (the filter was then restarted or lost).
@@ -120,7 +126,7 @@ impl SampleReport {
     pub fn shows(&self, f: Finding) -> bool {
         let a = &self.assessment;
         match f {
-            Finding::Implausible => a.implausible.is_some(),
+            Finding::Implausible => a.implausible.is_some() && !self.unset,
             Finding::Outliers => a.outliers != 0,
             Finding::Refused => a.refused,
             Finding::Restarted => matches!(a.restart, Some(Restart::Refused | Restart::Failure(_))),

@@ -16,7 +16,7 @@ use super::outputs::ControllerOutputs;
 use super::report::SampleReport;
 use crate::model::{consistent_state, idx, CableRobot, Variant};
 use crate::observer::readings::hanging_state;
-use crate::observer::{Estimator, EstimatorState, Restart};
+use crate::observer::{Assessment, Estimator, EstimatorState, Restart};
 use crate::sensors::{self, SensorReadings};
 
 /// The fixed-trolley design is moved along the rail to the trolley's first
@@ -36,6 +36,8 @@ pub struct RuntimeState {
     /// What of the design changes at run time (online design, reference
     /// from the inputs).
     pub design: Option<DesignState>,
+    /// The command the plant applies now (with `command_delay = 1`).
+    pub in_plant: [f64; 3],
 }
 
 /// The sampled two-degree-of-freedom controller.
@@ -53,6 +55,9 @@ pub struct TwoDofController {
     /// shift).
     rail_offset: f64,
     out: ControllerOutputs,
+    /// The command the plant applies since the last communication point:
+    /// with `command_delay = 1` the one of the sample before.
+    in_plant: [f64; 3],
     report: SampleReport,
 }
 
@@ -91,6 +96,7 @@ impl TwoDofController {
             latched: None,
             rail_offset: 0.0,
             out: ControllerOutputs::default(),
+            in_plant: [0.0; 3],
             report: SampleReport::default(),
         };
         c.refresh_outputs(c.config.t0);
@@ -133,6 +139,7 @@ impl TwoDofController {
     /// Sets the command that acts until the first sample.
     pub fn set_initial_command(&mut self, manual: [f64; 3]) {
         (self.out.u, self.out.saturated) = self.config.limits.clip(manual);
+        self.in_plant = self.out.u;
     }
 
     /// The desired state of the full model and the feedforward at `t`.
@@ -189,7 +196,16 @@ impl TwoDofController {
         manual: [f64; 3],
         target: &[f64; 3],
     ) -> Result<(), SampleError> {
-        let applied = SVector::from(self.out.u);
+        // The command that acted since the last sample, and the one the
+        // master has passed on to the plant at this communication point.
+        let (applied, passed) = match self.config.command_delay {
+            0 => (self.out.u, self.out.u),
+            _ => (self.in_plant, self.out.u),
+        };
+        let applied = SVector::from(applied);
+        if z.is_some() {
+            self.in_plant = passed;
+        }
         self.report = SampleReport::default();
         if self.samples > 0 {
             self.report.prediction_failed = self.estimator.predict(&applied);
@@ -204,7 +220,10 @@ impl TwoDofController {
             return Ok(());
         };
         self.report.took_readings = true;
-        self.report.assessment = self.estimator.correct(t, &applied, z);
+        // Every sensor input exactly 0 at the first sample: not set by the
+        // master yet (one that exchanges only after the first step).
+        self.report.unset = self.samples == 1 && z.to_array().iter().all(|&v| v == 0.0);
+        self.report.assessment = self.correct(t, &applied, &SVector::from(passed), z);
         let first = matches!(self.report.assessment.restart, Some(Restart::FirstReadings));
         if first && self.config.variant == Variant::FixedTrolley {
             if let Some((y, _)) = self.estimator.estimate() {
@@ -244,6 +263,34 @@ impl TwoDofController {
         self.report.held = active && !can_act;
         self.report.saturated = self.out.saturated;
         Ok(())
+    }
+
+    /// The readings taken with the command that acted on the plant; with
+    /// `command_delay = 1`, when some are outliers under it but fewer under
+    /// the command just passed on, taken with that one: a master that reads
+    /// the plant's outputs again after setting its new inputs (OMSimulator)
+    /// hands over direct-feedthrough readings (forces, IMU) that belong to
+    /// the new command, while the motion up to `t` belongs to the old one.
+    fn correct(
+        &mut self,
+        t: f64,
+        applied: &SVector<f64, 3>,
+        passed: &SVector<f64, 3>,
+        z: &SensorReadings,
+    ) -> Assessment {
+        let fallback = (applied != passed).then(|| self.estimator.clone());
+        let a = self.estimator.correct(t, applied, z);
+        let Some(mut other) = fallback.filter(|_| a.outliers != 0 || a.refused) else {
+            return a;
+        };
+        let b = other.correct(t, passed, z);
+        let misfit = |a: &Assessment| (a.refused, a.outliers.count_ones());
+        if misfit(&b) < misfit(&a) {
+            self.estimator = other;
+            self.report.feedthrough_next = true;
+            return b;
+        }
+        a
     }
 
     /// Reference from the inputs: started from the first estimate, then
@@ -312,6 +359,7 @@ impl TwoDofController {
             rail_offset: self.rail_offset,
             out: self.out.clone(),
             design: self.design.save(),
+            in_plant: self.in_plant,
         }
     }
 
@@ -332,6 +380,7 @@ impl TwoDofController {
         self.samples = s.samples;
         self.rail_offset = s.rail_offset;
         self.out = s.out.clone();
+        self.in_plant = s.in_plant;
         self.report = SampleReport::default();
         Ok(())
     }
