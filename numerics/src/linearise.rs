@@ -194,11 +194,16 @@ where
     let t = tangent_map::<NY, N, NX, NT>(j);
     // d y''/du, column by column, with the factors at y.
     let qr = QrProjection::new(&model.constraint_jacobian(y));
+    let diagonal = model.diagonal_mass(y);
     let mm = model.mass_matrix(y);
     let bin = model.input_matrix(y);
     let mut b = SMatrix::<f64, NT, NU>::zeros();
     for k in 0..NU {
-        let dydd = qr.solve_tangent(&mm, &bin.column(k).into_owned());
+        let col = bin.column(k).into_owned();
+        let dydd = match &diagonal {
+            Some(d) => qr.solve_tangent_diagonal(d, &col),
+            None => qr.solve_tangent(&mm, &col),
+        };
         b.fixed_view_mut::<N, 1>(N, k).copy_from(&j.tr_mul(&dydd));
     }
     TangentSystem {

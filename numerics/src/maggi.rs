@@ -31,6 +31,9 @@ pub struct QrProjection<T: Scalar, const NY: usize, const NC: usize> {
     d: SVector<T, NC>,
     /// Reflection `j` is `-H_j` (sign `s_j = -1`).
     neg: [bool; NC],
+    /// `Q_1` formed once: Eq. 9, the reaction forces and the projections
+    /// multiply by `Q_1` or `Q_1^T` several times per factorisation.
+    q1: SMatrix<T, NY, NC>,
 }
 
 impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
@@ -70,13 +73,46 @@ impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
                     dot += f[(i, j)] * f[(i, k)];
                 }
                 let fk = two * dot;
-                for i in j..NY {
-                    let y = f[(i, k)] + -fk * f[(i, j)];
-                    f[(i, k)] = if neg[j] { -y } else { y };
+                // -(x - fk f) is computed as fk f - x: the same rounding.
+                if neg[j] {
+                    for i in j..NY {
+                        f[(i, k)] = fk * f[(i, j)] - f[(i, k)];
+                    }
+                } else {
+                    for i in j..NY {
+                        let y = f[(i, k)] + -fk * f[(i, j)];
+                        f[(i, k)] = y;
+                    }
                 }
             }
         }
-        Self { f, d, neg }
+        let mut qr = Self {
+            f,
+            d,
+            neg,
+            q1: SMatrix::zeros(),
+        };
+        for i in 0..NC {
+            // Q e_i: the reflections after the i-th leave e_i alone (they
+            // act on rows i + 1.. only, where e_i is zero); the i-th one
+            // gives e_i - 2 f_ii f_i on rows i.. (times its sign).
+            let mut e = SVector::<T, NY>::zeros();
+            let c = -(two * qr.f[(i, i)]);
+            for r in i..NY {
+                e[r] = c * qr.f[(r, i)];
+            }
+            e[i] += T::one();
+            if qr.neg[i] {
+                for r in i..NY {
+                    e[r] = -e[r];
+                }
+            }
+            for j in (0..i).rev() {
+                qr.reflect(j, &mut e);
+            }
+            qr.q1.set_column(i, &e);
+        }
+        qr
     }
 
     /// `v <- s_j H_j v`.
@@ -88,9 +124,15 @@ impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
             dot += self.f[(i, j)] * v[i];
         }
         let fk = two * dot;
-        for i in j..NY {
-            let y = v[i] + -fk * self.f[(i, j)];
-            v[i] = if self.neg[j] { -y } else { y };
+        // -(v - fk f) is computed as fk f - v: the same rounding.
+        if self.neg[j] {
+            for i in j..NY {
+                v[i] = fk * self.f[(i, j)] - v[i];
+            }
+        } else {
+            for i in j..NY {
+                v[i] -= fk * self.f[(i, j)];
+            }
         }
     }
 
@@ -125,7 +167,7 @@ impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
 
     /// `Q_1`, an orthonormal basis of the constraint directions.
     pub fn q1(&self) -> SMatrix<T, NY, NC> {
-        self.q().fixed_columns::<NC>(0).into_owned()
+        self.q1
     }
 
     /// `J = Q_2`, an orthonormal basis of the tangent space (`N = NY - NC`).
@@ -157,12 +199,29 @@ impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
     }
 
     /// `Q [w; 0] = Q_1 w`.
-    #[inline]
+    #[inline(always)]
     fn q1_mul(&self, w: &SVector<T, NC>) -> SVector<T, NY> {
         let mut x = SVector::<T, NY>::zeros();
-        x.fixed_rows_mut::<NC>(0).copy_from(w);
-        self.q_mul(&mut x);
+        for k in 0..NC {
+            for i in 0..NY {
+                x[i] += self.q1[(i, k)] * w[k];
+            }
+        }
         x
+    }
+
+    /// `Q_1^T v`.
+    #[inline(always)]
+    fn q1t_mul(&self, v: &SVector<T, NY>) -> SVector<T, NC> {
+        let mut w = SVector::<T, NC>::zeros();
+        for k in 0..NC {
+            let mut s = T::zero();
+            for i in 0..NY {
+                s += self.q1[(i, k)] * v[i];
+            }
+            w[k] = s;
+        }
+        w
     }
 
     /// `-Q_1 R_1^{-T} v`, the minimum-norm `x` with `C x = -v` (the `beta`,
@@ -189,9 +248,7 @@ impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
         if self.singular() {
             return SVector::from_element(cst(f64::NAN));
         }
-        let mut qtv = *v;
-        self.qt_mul(&mut qtv);
-        let mut w = qtv.fixed_rows::<NC>(0).into_owned();
+        let mut w = self.q1t_mul(v);
         for j in (0..NC).rev() {
             let mut x = w[j];
             for k in j + 1..NC {
@@ -205,9 +262,7 @@ impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
     /// `J J^T v = v - Q_1 Q_1^T v`, the tangent part of `v`.
     #[inline]
     pub fn tangent_part(&self, v: &SVector<T, NY>) -> SVector<T, NY> {
-        let mut qtv = *v;
-        self.qt_mul(&mut qtv);
-        v - self.q1_mul(&qtv.fixed_rows::<NC>(0).into_owned())
+        v - self.q1_mul(&self.q1t_mul(v))
     }
 
     /// The lower triangle of the trailing block `J^T K J` of `Q^T K Q`
@@ -220,29 +275,18 @@ impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
     /// `p = K v` (the signs `s_j` cancel), on the rows and columns it acts
     /// on; what later reflections no longer touch is not updated.
     #[inline]
-    fn congruence_trailing(&self, k: &mut SMatrix<T, NY, NY>, diagonal: Option<&SVector<T, NY>>) {
+    fn congruence_trailing(&self, k: &mut SMatrix<T, NY, NY>) {
         let two = T::one() + T::one();
         for j in 0..NC {
+            // p = K v over the block j.., from the lower triangle.
             let mut w = SVector::<T, NY>::zeros();
-            match diagonal {
-                // A diagonal K (before the first reflection): p = K v
-                // without the products with its zeros.
-                Some(d) if j == 0 => {
-                    for i in 0..NY {
-                        w[i] = d[i] * self.f[(i, 0)];
-                    }
+            for i in j..NY {
+                let mut s = T::zero();
+                for l in j..NY {
+                    let (r, c) = if i >= l { (i, l) } else { (l, i) };
+                    s += k[(r, c)] * self.f[(l, j)];
                 }
-                // p = K v over the block j.., from the lower triangle.
-                _ => {
-                    for i in j..NY {
-                        let mut s = T::zero();
-                        for l in j..NY {
-                            let (r, c) = if i >= l { (i, l) } else { (l, i) };
-                            s += k[(r, c)] * self.f[(l, j)];
-                        }
-                        w[i] = s;
-                    }
-                }
+                w[i] = s;
             }
             let mut kappa = T::zero();
             for i in j..NY {
@@ -271,20 +315,8 @@ impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
     /// place in a copy of `K`.
     #[inline]
     pub fn solve_tangent(&self, k: &SMatrix<T, NY, NY>, r: &SVector<T, NY>) -> SVector<T, NY> {
-        self.solve_tangent_with(k, None, r)
-    }
-
-    /// [`QrProjection::solve_tangent`] with the diagonal of `k` when `k` is
-    /// diagonal (the same result; the products with its zeros are skipped).
-    #[inline]
-    pub fn solve_tangent_with(
-        &self,
-        k: &SMatrix<T, NY, NY>,
-        diagonal: Option<&SVector<T, NY>>,
-        r: &SVector<T, NY>,
-    ) -> SVector<T, NY> {
         let mut z = *k;
-        self.congruence_trailing(&mut z, diagonal);
+        self.congruence_trailing(&mut z);
         for j in NC..NY {
             let d = z[(j, j)];
             // `!(d > 0)` also refuses NaN.
@@ -325,6 +357,80 @@ impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
         }
         self.q_mul(&mut w);
         w
+    }
+}
+
+impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
+    /// [`QrProjection::solve_tangent`] for the diagonal `K = diag(k)`,
+    /// through the complement of the projected matrix: with `W = K^{-1}`,
+    ///
+    /// `J (J^T K J)^{-1} J^T = W - W Q_1 (Q_1^T W Q_1)^{-1} Q_1^T W`
+    ///
+    /// (both sides map `K J` to `J` and `K W Q_1` to 0, and `[J, W Q_1]`
+    /// spans the space), so that the factorisation is of the `NC x NC`
+    /// matrix `Q_1^T W Q_1` (by `L D L^T`) instead of the `N x N` `J^T K J`;
+    /// equal up to rounding. NaN if an entry of `k` or a pivot is not
+    /// positive.
+    #[inline]
+    pub fn solve_tangent_diagonal(&self, k: &SVector<T, NY>, r: &SVector<T, NY>) -> SVector<T, NY> {
+        let nan = || SVector::from_element(cst(f64::NAN));
+        let mut w = SVector::<T, NY>::zeros();
+        for i in 0..NY {
+            // `!(k > 0)` also refuses NaN (comparisons only: the generic
+            // `is_finite` costs more than the rest of a row).
+            if !(k[i] > T::zero()) {
+                return nan();
+            }
+            w[i] = T::one() / k[i];
+        }
+        // S = Q_1^T W Q_1 (lower triangle), factorised in place as L D L^T
+        // (L unit lower triangular below the diagonal, D on it).
+        let mut s = SMatrix::<T, NC, NC>::zeros();
+        for b in 0..NC {
+            for a in b..NC {
+                let mut x = T::zero();
+                for i in 0..NY {
+                    x += self.q1[(i, a)] * (w[i] * self.q1[(i, b)]);
+                }
+                s[(a, b)] = x;
+            }
+        }
+        let mut inv_d = SVector::<T, NC>::zeros();
+        for j in 0..NC {
+            let d = s[(j, j)];
+            if !(d > T::zero()) {
+                return nan();
+            }
+            let id = T::one() / d;
+            inv_d[j] = id;
+            for c in j + 1..NC {
+                // Column j of L times d_j is still in s: update the rest first.
+                let lcj = s[(c, j)] * id;
+                for i in c..NC {
+                    let sij = s[(i, j)];
+                    s[(i, c)] -= sij * lcj;
+                }
+            }
+            for i in j + 1..NC {
+                s[(i, j)] *= id;
+            }
+        }
+        // z = S^{-1} Q_1^T W r, then W (r - Q_1 z).
+        let mut z = self.q1t_mul(&w.component_mul(r));
+        for j in 0..NC {
+            let x = z[j];
+            for i in j + 1..NC {
+                z[i] -= s[(i, j)] * x;
+            }
+        }
+        for j in (0..NC).rev() {
+            let mut x = z[j] * inv_d[j];
+            for i in j + 1..NC {
+                x -= s[(i, j)] * z[i];
+            }
+            z[j] = x;
+        }
+        (r - self.q1_mul(&z)).component_mul(&w)
     }
 }
 
@@ -372,7 +478,29 @@ pub fn rhs_with<M, T, const NY: usize, const NC: usize, const NU: usize>(
     baumgarte: f64,
     c: &SMatrix<T, NC, NY>,
     qr: &QrProjection<T, NY, NC>,
+    ctt: SVector<T, NC>,
+) -> MaggiRhs<T, NY, NC>
+where
+    M: MultibodyModel<NY, NC, NU>,
+    T: Scalar,
+{
+    eq9(model, y, yd, u, baumgarte, c, qr, ctt, true)
+}
+
+/// Eq. 9, and Eq. 19 when `reaction` is set (`lambda` is zero otherwise).
+/// A diagonal mass matrix takes [`QrProjection::solve_tangent_diagonal`].
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn eq9<M, T, const NY: usize, const NC: usize, const NU: usize>(
+    model: &M,
+    y: &SVector<T, NY>,
+    yd: &SVector<T, NY>,
+    u: &SVector<T, NU>,
+    baumgarte: f64,
+    c: &SMatrix<T, NC, NY>,
+    qr: &QrProjection<T, NY, NC>,
     mut ctt: SVector<T, NC>,
+    reaction: bool,
 ) -> MaggiRhs<T, NY, NC>
 where
     M: MultibodyModel<NY, NC, NU>,
@@ -385,15 +513,28 @@ where
         ct += model.constraints(y) * alpha;
     }
     let gamma = qr.min_norm(&ctt);
-    let m = model.mass_matrix(y);
-    let diagonal = model.diagonal_mass(y);
-    let mass_times = |v: &SVector<T, NY>| match &diagonal {
-        Some(d) => d.component_mul(v),
-        None => m * v,
-    };
     let f = model.forces(y, yd) + model.input_matrix(y) * u;
-    let ydd = qr.solve_tangent_with(&m, diagonal.as_ref(), &(f - mass_times(&gamma))) + gamma;
-    let lambda = qr.reaction(&(mass_times(&ydd) - f));
+    let (ydd, lambda) = match model.diagonal_mass(y) {
+        Some(d) => {
+            let ydd = qr.solve_tangent_diagonal(&d, &(f - d.component_mul(&gamma))) + gamma;
+            let lambda = if reaction {
+                qr.reaction(&(d.component_mul(&ydd) - f))
+            } else {
+                SVector::zeros()
+            };
+            (ydd, lambda)
+        }
+        None => {
+            let m = model.mass_matrix(y);
+            let ydd = qr.solve_tangent(&m, &(f - m * gamma)) + gamma;
+            let lambda = if reaction {
+                qr.reaction(&(m * ydd - f))
+            } else {
+                SVector::zeros()
+            };
+            (ydd, lambda)
+        }
+    };
     // Without the Baumgarte term `beta = -Q_1 R_1^{-T} 0` is zero.
     let mut ydp = qr.tangent_part(yd);
     if baumgarte > 0.0 {
@@ -441,7 +582,37 @@ where
     T: Scalar,
 {
     let (y, yd) = split::<T, NY, NX>(x);
-    let r = rhs(model, &y, &yd, u, baumgarte);
+    let (c, ctt) = model.kinematics(&y, &yd);
+    let qr = QrProjection::new(&c);
+    state_derivative_with(model, &y, &yd, u, baumgarte, &c, &qr, ctt)
+}
+
+/// [`state_derivative`] at `(y, y')` with `C(y)`, its QR split and the
+/// convective term already at hand (the reaction forces are not formed).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub fn state_derivative_with<
+    M,
+    T,
+    const NY: usize,
+    const NC: usize,
+    const NU: usize,
+    const NX: usize,
+>(
+    model: &M,
+    y: &SVector<T, NY>,
+    yd: &SVector<T, NY>,
+    u: &SVector<T, NU>,
+    baumgarte: f64,
+    c: &SMatrix<T, NC, NY>,
+    qr: &QrProjection<T, NY, NC>,
+    ctt: SVector<T, NC>,
+) -> SVector<T, NX>
+where
+    M: MultibodyModel<NY, NC, NU>,
+    T: Scalar,
+{
+    let r = eq9(model, y, yd, u, baumgarte, c, qr, ctt, false);
     join(&r.yd, &r.ydd)
 }
 
@@ -541,6 +712,62 @@ mod tests {
         assert!((r.yd - yd).amax() < 1e-14);
         let j = QrProjection::new(&Rod.constraint_jacobian(&y)).j::<1>();
         assert!((j.column(0).dot(&radial)).abs() < 1e-14);
+    }
+
+    /// A 5 x 2 constraint Jacobian with distinct masses (ratio 400, as the
+    /// cable robot's winch and platform inertia).
+    fn sample_system() -> (SMatrix<f64, 2, 5>, SVector<f64, 5>, SVector<f64, 5>) {
+        let c = SMatrix::<f64, 2, 5>::new(
+            0.6, 1.0, 0.0, -0.6, 0.31, //
+            -0.8, 0.0, 1.0, 0.8, -0.27,
+        );
+        let k = SVector::<f64, 5>::new(1000.0, 1000.0, 18.9, 18.9, 2.5);
+        let r = SVector::<f64, 5>::new(0.3, -185.4, 12.0, 7.5, -0.9);
+        (c, k, r)
+    }
+
+    #[test]
+    fn complement_solve_equals_the_projected_cholesky_solve() {
+        let (c, k, r) = sample_system();
+        let qr = QrProjection::new(&c);
+        let direct = qr.solve_tangent(&SMatrix::from_diagonal(&k), &r);
+        let complement = qr.solve_tangent_diagonal(&k, &r);
+        assert!(
+            (direct - complement).amax() <= 1e-14 * direct.amax(),
+            "{direct} against {complement}"
+        );
+        // Tangent (C x = 0) and the projected equation J^T K x = J^T r.
+        assert!((c * complement).amax() < 1e-13 * complement.amax());
+        let j = qr.j::<3>();
+        let defect = j.tr_mul(&(k.component_mul(&complement) - r));
+        assert!(defect.amax() < 1e-12 * r.amax(), "{defect}");
+        // A mass that is not positive gives NaN, as J^T K J not positive definite does.
+        let mut bad = k;
+        bad[2] = 0.0;
+        assert!(qr
+            .solve_tangent_diagonal(&bad, &r)
+            .iter()
+            .all(|v| v.is_nan()));
+        bad[2] = f64::NAN;
+        assert!(qr
+            .solve_tangent_diagonal(&bad, &r)
+            .iter()
+            .all(|v| v.is_nan()));
+    }
+
+    #[test]
+    fn explicit_q1_is_the_leading_block_of_q() {
+        let (c, ..) = sample_system();
+        let qr = QrProjection::new(&c);
+        assert_eq!(qr.q1(), qr.q().fixed_columns::<2>(0).into_owned());
+        let v = SVector::<f64, 5>::new(0.1, -0.2, 0.3, 0.7, -1.1);
+        // Q_1 Q_1^T v by the explicit factor against Q^T, Q by reflections.
+        let mut w = v;
+        qr.qt_mul(&mut w);
+        let mut lead = SVector::<f64, 5>::zeros();
+        lead.fixed_rows_mut::<2>(0).copy_from(&w.fixed_rows::<2>(0));
+        qr.q_mul(&mut lead);
+        assert!((qr.tangent_part(&v) - (v - lead)).amax() < 1e-15);
     }
 
     #[test]

@@ -334,8 +334,7 @@ where
             Some((c, qr)) => {
                 let (y, yd) = maggi::split::<f64, NY, NX>(xs);
                 let ctt = model.convective(&y, &yd);
-                let r = maggi::rhs_with(model, &y, &yd, u, 0.0, &c, &qr, ctt);
-                maggi::join(&r.yd, &r.ydd)
+                maggi::state_derivative_with(model, &y, &yd, u, 0.0, &c, &qr, ctt)
             }
             None => maggi::state_derivative(model, xs, u, 0.0),
         },
