@@ -13,7 +13,9 @@
 //! Kernels: `ukf_step`, `ukf_predict`, `ukf_update` (each on a fresh copy
 //! of the observer of the `ukf` benchmark, made outside the timing;
 //! `ukf_clone` is that copy alone), `maggi_rhs`, `qr`, `kinematics`,
-//! `solve_tangent`, `cold_design`, `warm_design`, `ltv_table`.
+//! `solve_tangent`, `cold_design`, `warm_design`, `linearise` (the tangent
+//! system at a point of a move), `dre_step` (one backward interval of the
+//! DRE there), `ltv_table`.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -178,6 +180,47 @@ fn main() {
                 |di| {
                     di.update::<_, 2, 15>(&m, black_box(&y), &SVector::zeros(), &u, &q, &r)
                         .unwrap();
+                },
+            );
+        }
+        "dre_step" | "linearise" => {
+            // One interval of the S3 LTV sweep's kind: the tangent system at
+            // a point of the move, and one backward DRE interval there.
+            use mbs_numerics::linalg::CholeskyFactor;
+            use mbs_numerics::linearise::{linearise_tangent, tangent_basis};
+            use mbs_numerics::riccati::{care, dre_step_back};
+            let pose = StartPose {
+                s: 16.0,
+                x_p: 16.01,
+                v_x_p: 0.2,
+                ..StartPose::default()
+            };
+            let (y, yd) = consistent_state(&m, &pose).unwrap();
+            let u = SVector::<f64, 3>::new(0.01, -0.0046, -0.0046);
+            let j = tangent_basis::<_, 6, 2, 3, 4>(&m, &y);
+            let ts = linearise_tangent::<_, 6, 2, 3, 4, 12, 8>(&m, &y, &yd, &u, &j);
+            let qt = ts.t.tr_mul(&(q * ts.t));
+            let p = care(&ts.sys.a, &ts.sys.b, &qt, &r, None).unwrap().p;
+            let rc = CholeskyFactor::new(&r).unwrap();
+            run(
+                n,
+                time,
+                || (),
+                |_| {
+                    if kernel == "dre_step" {
+                        black_box(
+                            dre_step_back(&ts.sys.a, &ts.sys.b, &qt, &rc, black_box(&p), 0.01, 1)
+                                .unwrap(),
+                        );
+                    } else {
+                        black_box(linearise_tangent::<_, 6, 2, 3, 4, 12, 8>(
+                            &m,
+                            black_box(&y),
+                            &yd,
+                            &u,
+                            &j,
+                        ));
+                    }
                 },
             );
         }

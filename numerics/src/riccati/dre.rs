@@ -54,6 +54,7 @@ use super::dense::{
     min_eigenvalue_unless_above, norm1, sym, sym_min_eigenvalue,
 };
 use super::dims::{RiccatiAllocator, StateDim};
+use super::dre_fixed;
 use super::error::RiccatiError;
 use crate::linalg::{CholeskyFactor, SquareAllocator, SquareDim};
 
@@ -169,11 +170,42 @@ where
     check_finite("A(t)", a)?;
     check_finite("B(t)", b)?;
     let g = sym(&(b * r.solve(&b.transpose())));
+    let mut out = p_next.clone_owned();
+    if let Some(done) = dre_fixed::step(
+        n,
+        a.as_slice(),
+        g.as_slice(),
+        q.as_slice(),
+        p_next.as_slice(),
+        dt,
+        substeps,
+        out.as_mut_slice(),
+    ) {
+        return done.map(|()| out);
+    }
+    step_generic(a, &g, q, p_next, dt, substeps)
+}
+
+/// [`dre_step_back`] for any size, with `g = B R^{-1} B^T`: the matrix
+/// code of nalgebra, and its scaling-and-squaring exponential when no
+/// Padé degree up to 9 suffices.
+fn step_generic<N: StateDim>(
+    a: &OMatrix<f64, N, N>,
+    g: &OMatrix<f64, N, N>,
+    q: &OMatrix<f64, N, N>,
+    p_next: &OMatrix<f64, N, N>,
+    dt: f64,
+    substeps: usize,
+) -> Result<OMatrix<f64, N, N>, RiccatiError>
+where
+    DefaultAllocator: SquareAllocator<N> + SquareAllocator<N::Double>,
+{
+    let n = a.nrows();
     let nd = a.shape_generic().0;
     let hd = nd.add(nd);
     let mut h = OMatrix::<f64, N::Double, N::Double>::zeros_generic(hd, hd);
     h.generic_view_mut((0, 0), (nd, nd)).copy_from(a);
-    h.generic_view_mut((0, n), (nd, nd)).copy_from(&(-&g));
+    h.generic_view_mut((0, n), (nd, nd)).copy_from(&(-g));
     h.generic_view_mut((n, 0), (nd, nd)).copy_from(&(-q));
     h.generic_view_mut((n, n), (nd, nd))
         .copy_from(&(-a.transpose()));
@@ -205,38 +237,8 @@ where
 /// Overwrite the columns of `b` (column-major, `n` rows) with `A^{-1} b`
 /// by Gaussian elimination with partial pivoting on the column-major
 /// `n x n` `a` (overwritten); `false` if a pivot is zero or not finite.
-/// Plain loops over contiguous columns: at the sizes of the DRE (`2n = 16`
-/// with 8 right-hand sides) nalgebra's generic triangular solves cost more
-/// than the arithmetic.
+/// (The sizes of the tangent systems take [`dre_fixed`] instead.)
 fn gauss_solve(a: &mut [f64], n: usize, b: &mut [f64]) -> bool {
-    // The same elimination with the size known at compile time for the
-    // sizes of the tangent Riccati equations (2, 4, ..., 12 and doubled).
-    macro_rules! fixed {
-        ($($k:literal),*) => {
-            match n {
-                $($k => return gauss_solve_sized::<$k>(a, b),)*
-                _ => {}
-            }
-        };
-    }
-    fixed!(2, 4, 6, 8, 10, 12, 16, 20, 24);
-    gauss_solve_sized_dyn(a, n, b)
-}
-
-/// [`gauss_solve`] for `n = K`.
-#[inline(never)]
-fn gauss_solve_sized<const K: usize>(a: &mut [f64], b: &mut [f64]) -> bool {
-    gauss_solve_body(a, K, b)
-}
-
-/// [`gauss_solve`] for any `n`.
-#[inline(never)]
-fn gauss_solve_sized_dyn(a: &mut [f64], n: usize, b: &mut [f64]) -> bool {
-    gauss_solve_body(a, n, b)
-}
-
-#[inline(always)]
-fn gauss_solve_body(a: &mut [f64], n: usize, b: &mut [f64]) -> bool {
     assert!(
         a.len() == n * n && b.len().is_multiple_of(n.max(1)),
         "Gaussian elimination: wrong sizes"
@@ -321,6 +323,32 @@ where
     Ok(p)
 }
 
+/// The degrees' thresholds `theta_m` (Higham 2005, Table 2.3) and the
+/// coefficients `b_k` of the diagonal Padé approximants of degree 3 to 9.
+pub(super) mod pade_table {
+    pub const THETA3: f64 = 1.495585217958292e-2;
+    pub const THETA5: f64 = 2.539_398_330_063_23e-1;
+    pub const THETA7: f64 = 9.504178996162932e-1;
+    pub const THETA9: f64 = 2.097847961257068e0;
+    pub const B3: [f64; 4] = [120.0, 60.0, 12.0, 1.0];
+    pub const B5: [f64; 6] = [30240.0, 15120.0, 3360.0, 420.0, 30.0, 1.0];
+    pub const B7: [f64; 8] = [
+        17297280.0, 8648640.0, 1995840.0, 277200.0, 25200.0, 1512.0, 56.0, 1.0,
+    ];
+    pub const B9: [f64; 10] = [
+        17643225600.0,
+        8821612800.0,
+        2075673600.0,
+        302702400.0,
+        30270240.0,
+        2162160.0,
+        110880.0,
+        3960.0,
+        90.0,
+        1.0,
+    ];
+}
+
 /// Numerator and denominator `(V + U, V - U)` of the diagonal Padé
 /// approximant `r_m(A) = (V - U)^{-1} (V + U)` of `expm(A)`, of the lowest
 /// degree `m` in 3, 5, 7, 9 whose backward error is below the unit
@@ -337,28 +365,7 @@ fn pade_factors<D: SquareDim>(
 where
     DefaultAllocator: SquareAllocator<D>,
 {
-    // Higham 2005, Table 2.3.
-    const THETA3: f64 = 1.495585217958292e-2;
-    const THETA5: f64 = 2.539_398_330_063_23e-1;
-    const THETA7: f64 = 9.504178996162932e-1;
-    const THETA9: f64 = 2.097847961257068e0;
-    const B3: [f64; 4] = [120.0, 60.0, 12.0, 1.0];
-    const B5: [f64; 6] = [30240.0, 15120.0, 3360.0, 420.0, 30.0, 1.0];
-    const B7: [f64; 8] = [
-        17297280.0, 8648640.0, 1995840.0, 277200.0, 25200.0, 1512.0, 56.0, 1.0,
-    ];
-    const B9: [f64; 10] = [
-        17643225600.0,
-        8821612800.0,
-        2075673600.0,
-        302702400.0,
-        30270240.0,
-        2162160.0,
-        110880.0,
-        3960.0,
-        90.0,
-        1.0,
-    ];
+    use pade_table::*;
     let (rows, cols) = a.shape_generic();
     let eye = OMatrix::<f64, D, D>::identity_generic(rows, cols);
     let a2 = a * a;
@@ -560,4 +567,68 @@ where
         tables.push(gain(&w.r, &b[k], &p), &p);
     }
     Ok(tables.into_solution(t))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::DMatrix;
+
+    /// Deterministic pseudo-random numbers in [-1, 1) (xorshift).
+    fn rng(seed: u64) -> impl FnMut() -> f64 {
+        let mut state = seed;
+        move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        }
+    }
+
+    /// The fixed-size interval equals the generic one to rounding, for
+    /// every size it takes and steps from a few sub-steps of degree 3 to
+    /// one of degree 9.
+    #[test]
+    fn fixed_size_interval_equals_the_generic_one() {
+        let mut rnd = rng(0x2545_f491_4f6c_dd1d);
+        for n in [2usize, 4, 6, 8, 10, 12] {
+            // The last case is nearly normal with ||H dt||_1 about 3.9: two
+            // sub-steps with eta close to their norm, 1.95 (degree 9).
+            for (scale, shift, dt) in [
+                (1.0, 0.0, 1e-4),
+                (1.0, 0.0, 0.01),
+                (3.0, 0.0, 0.1),
+                (0.3, 0.0, 0.5),
+                (30.0, 0.0, 0.01),
+                (0.01, 39.0, 0.1),
+            ] {
+                let a = DMatrix::from_fn(n, n, |i, j| {
+                    scale * rnd() + if i == j { shift } else { 0.0 }
+                });
+                let bm = DMatrix::from_fn(n, 2, |_, _| scale * rnd());
+                let g = sym(&(&bm * bm.transpose()));
+                let c = DMatrix::from_fn(n, n, |_, _| rnd());
+                let q = sym(&(c.transpose() * &c));
+                let pc = DMatrix::from_fn(n, n, |_, _| rnd());
+                let p = sym(&(pc.transpose() * &pc));
+                let generic = step_generic(&a, &g, &q, &p, dt, 1).unwrap();
+                let mut fixed = p.clone();
+                dre_fixed::step(
+                    n,
+                    a.as_slice(),
+                    g.as_slice(),
+                    q.as_slice(),
+                    p.as_slice(),
+                    dt,
+                    1,
+                    fixed.as_mut_slice(),
+                )
+                .expect("a size of the fixed path")
+                .unwrap();
+                let diff = (&fixed - &generic).amax() / generic.amax();
+                assert!(diff < 1e-12, "n = {n}, dt = {dt}: {diff:e}");
+                assert_eq!(fixed, fixed.transpose());
+            }
+        }
+    }
 }

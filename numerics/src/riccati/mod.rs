@@ -32,6 +32,7 @@ mod dense;
 pub mod descriptor;
 pub mod dims;
 pub mod dre;
+mod dre_fixed;
 pub mod error;
 pub mod generalized;
 pub mod lyapunov;
