@@ -15,6 +15,7 @@ pub mod dims;
 pub mod gauss_jordan;
 pub mod householder_qr;
 pub mod real_schur;
+mod schur_fixed;
 
 pub use cholesky::CholeskyFactor;
 pub use dims::{QrAllocator, SquareAllocator, SquareDim};

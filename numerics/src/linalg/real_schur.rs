@@ -1,15 +1,17 @@
-//! Real Schur form `A = U T U^T` (nalgebra's implicit double-shift QR
-//! iteration) with the block structure of `T` made explicit.
+//! Real Schur form `A = U T U^T` (the implicit double-shift QR iteration:
+//! on arrays for sizes up to 12, [`super::schur_fixed`], nalgebra's
+//! otherwise) with the block structure of `T` made explicit.
 //!
 //! `T` is upper quasi-triangular: its diagonal blocks are `1 x 1` (real
-//! eigenvalues) or `2 x 2` (a complex conjugate pair); nalgebra sets the
-//! negligible subdiagonal entries to exact zeros, so a nonzero `t[k+1, k]`
-//! marks the start of a `2 x 2` block.
+//! eigenvalues) or `2 x 2` (a complex conjugate pair); both iterations set
+//! the negligible subdiagonal entries to exact zeros, so a nonzero
+//! `t[k+1, k]` marks the start of a `2 x 2` block.
 
 use nalgebra::storage::Storage;
 use nalgebra::{Complex, DefaultAllocator, Matrix, OMatrix, OVector, Schur, U1};
 
 use super::dims::{SquareAllocator, SquareDim};
+use super::schur_fixed;
 
 /// `A = U T U^T` with `U` orthogonal and `T` upper quasi-triangular.
 #[derive(Clone, Debug)]
@@ -29,7 +31,15 @@ where
     /// within `1000 max(n, 10)` sweeps or the result is not quasi-triangular.
     pub fn new<S: Storage<f64, D, D>>(a: &Matrix<f64, D, D, S>) -> Option<Self> {
         let n = a.nrows();
-        let (u, t) = Schur::try_new(a.clone_owned(), f64::EPSILON, 1000 * n.max(10))?.unpack();
+        let a = a.clone_owned();
+        // Sizes up to 12 on arrays ([`super::schur_fixed`]); nalgebra's
+        // iteration for the others, and should that one not converge.
+        let (mut u, mut t) = (a.clone(), a.clone());
+        let (u, t) = match schur_fixed::real_schur(n, a.as_slice(), u.as_mut_slice(), t.as_mut_slice())
+        {
+            Some(true) => (u, t),
+            _ => Schur::try_new(a, f64::EPSILON, 1000 * n.max(10))?.unpack(),
+        };
         // Two consecutive nonzero subdiagonal entries: an unreduced 3 x 3 block.
         if (0..n.saturating_sub(2)).any(|k| t[(k + 1, k)] != 0.0 && t[(k + 2, k + 1)] != 0.0) {
             return None;
