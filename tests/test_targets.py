@@ -186,9 +186,17 @@ def replay(c, meas, k0, outs, targets):
     return np.array(rows)
 
 
-@pytest.mark.parametrize("controller", [1, 2, 5], ids=["LTI", "LTV", "online"])
-def test_rollback_in_mid_move_across_a_target_change_is_bit_for_bit(new_pair, new_controller, controller):
-    k0, n = 550, 100  # from 5.5 s, across the new target at 6 s
+@pytest.mark.parametrize(
+    "controller, k0",
+    [(1, 550), (2, 550), (5, 550), (2, 50), (2, 200)],
+    ids=["LTI", "LTV", "online", "LTV-table-ahead", "LTV-table-backwards"],
+)
+def test_rollback_in_mid_move_across_a_target_change_is_bit_for_bit(new_pair, new_controller, controller, k0):
+    # From 5.5 s, across the new target at 6 s; for LTV also from inside the
+    # first target's table (spread over the samples after t = 0: at 0.5 s
+    # the inverse model runs ahead, at 2 s the Riccati equation backwards,
+    # handed over before 3 s).
+    n = 100
     p, c = loop_until(new_pair, controller, k0)
     targets = {600: dict(zip(TARGET, (5.0, 4.5, 0.0)))}
     state = c.slave.getFMUstate()

@@ -169,8 +169,8 @@ fn main() {
                 };
                 consistent_state(&m, &pose).unwrap().0
             };
-            let mut d = OnlineDesign::<6, 4, 8, 3, 12>::default();
-            d.update::<_, 2, 15>(&m, &point(15.999), &SVector::zeros(), &u, &q, &r)
+            let mut d = OnlineDesign::<6, 2, 3, 4, 12, 8, 15>::default();
+            d.update(&m, &point(15.999), &SVector::zeros(), &u, &q, &r)
                 .unwrap();
             let y = point(16.0);
             run(
@@ -178,7 +178,7 @@ fn main() {
                 time,
                 || d.clone(),
                 |di| {
-                    di.update::<_, 2, 15>(&m, black_box(&y), &SVector::zeros(), &u, &q, &r)
+                    di.update(&m, black_box(&y), &SVector::zeros(), &u, &q, &r)
                         .unwrap();
                 },
             );

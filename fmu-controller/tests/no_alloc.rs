@@ -134,13 +134,14 @@ fn after_the_start_from_the_readings_nothing_is_allocated() {
 }
 
 #[test]
-fn with_targets_from_the_inputs_only_ltv_and_descriptor_targets_allocate() {
+fn with_targets_from_the_inputs_only_descriptor_targets_allocate() {
     // The first sample starts the reference (the hanging equilibrium) and
     // the move to (6, 6, 0); a new target mid-move at 6 s. At the new target
     // the equilibrium there and the LTI and online designs are made on the
-    // stack; the LTV design tabulates the new move and the descriptor
-    // design works on its run-time sized pencil. The inverse model's march
-    // and every other sample allocate nothing.
+    // stack; the LTV table is made over the following samples in buffers
+    // reserved at initialisation; the descriptor design works on its
+    // run-time sized pencil. The inverse model's march and every other
+    // sample allocate nothing.
     for (mode, variant) in [(0, 0), (1, 0), (2, 0), (3, 0), (5, 0), (1, 1), (4, 2)] {
         let c = s3_controller_from_inputs(mode, variant);
         let (sites, worst, at_target) =
@@ -156,7 +157,7 @@ fn with_targets_from_the_inputs_only_ltv_and_descriptor_targets_allocate() {
             sites.len(),
             sites[0]
         );
-        if mode == 2 || mode == 3 {
+        if mode == 3 {
             assert!(
                 at_target > 0,
                 "controller {mode}: the design at the target was not made"

@@ -35,11 +35,11 @@ where
         // Sizes up to 12 on arrays ([`super::schur_fixed`]); nalgebra's
         // iteration for the others, and should that one not converge.
         let (mut u, mut t) = (a.clone(), a.clone());
-        let (u, t) = match schur_fixed::real_schur(n, a.as_slice(), u.as_mut_slice(), t.as_mut_slice())
-        {
-            Some(true) => (u, t),
-            _ => Schur::try_new(a, f64::EPSILON, 1000 * n.max(10))?.unpack(),
-        };
+        let (u, t) =
+            match schur_fixed::real_schur(n, a.as_slice(), u.as_mut_slice(), t.as_mut_slice()) {
+                Some(true) => (u, t),
+                _ => Schur::try_new(a, f64::EPSILON, 1000 * n.max(10))?.unpack(),
+            };
         // Two consecutive nonzero subdiagonal entries: an unreduced 3 x 3 block.
         if (0..n.saturating_sub(2)).any(|k| t[(k + 1, k)] != 0.0 && t[(k + 2, k + 1)] != 0.0) {
             return None;

@@ -30,7 +30,7 @@ pub mod sizes;
 pub mod tangent;
 
 pub use descriptor::descriptor_lti;
-pub use ltv::{maggi_ltv, GainTable};
+pub use ltv::{maggi_ltv, GainTable, LtvSweep};
 pub use online::OnlineDesign;
 pub use sizes::{CareOut, ModelSizes, TangentRiccati};
 pub use tangent::maggi_lti;

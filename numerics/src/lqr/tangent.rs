@@ -9,7 +9,8 @@ use crate::linearise::{align_basis, linearise_tangent, tangent_basis};
 use crate::model::{check_sizes, MultibodyModel};
 
 /// The tangent system and weight at a point, with its basis `J`.
-pub(super) struct TangentPoint<
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct TangentPoint<
     const NY: usize,
     const N: usize,
     const NX: usize,

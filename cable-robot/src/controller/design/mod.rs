@@ -30,6 +30,7 @@ macro_rules! impl_plan {
 
 pub mod feedforward;
 pub mod gain;
+pub mod ltv_job;
 pub mod minimal;
 pub mod plan;
 pub mod reach;

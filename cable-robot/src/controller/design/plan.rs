@@ -16,6 +16,7 @@ use mbs_numerics::reference::RestToRest;
 
 use super::feedforward::{Desired, Feedforward, FeedforwardTable, Live};
 use super::gain::Gain;
+use super::ltv_job::{table_points, LtvJob};
 use super::reach::reach;
 use crate::controller::config::{ControllerConfig, Mode, ReferenceSource, ReferenceSpec};
 use crate::controller::error::{ConfigError, Problem};
@@ -60,6 +61,9 @@ pub(crate) struct Plan<
     pub(super) r: SMatrix<f64, NU, NU>,
     /// The equilibrium at the end of the reference (the current target).
     pub(super) end: Equilibrium<NY, NC, NU>,
+    /// The LTV table under way for a target from the inputs
+    /// (`Mode::MaggiLtv` with a live reference only).
+    pub(super) ltv: Option<Box<LtvJob<NY, NC, NU, N, NX, NT, NW>>>,
 }
 
 /// What of a plan changes at run time, for the FMU state: the live
@@ -78,6 +82,7 @@ pub struct PlanState<
     live: Option<Live<NY, NC, NU>>,
     gain: Option<Gain<NY, NC, NU, N, NX, NT, NW>>,
     end: Equilibrium<NY, NC, NU>,
+    ltv: Option<LtvJob<NY, NC, NU, N, NX, NT, NW>>,
 }
 
 impl_plan! {
@@ -111,6 +116,12 @@ impl_plan! {
                 march: None,
                 refused: None,
             };
+            // Room for the longest table a target can need, reserved now
+            // so that no sample allocates (at most an hour of samples).
+            let ltv = (cfg.mode == Mode::MaggiLtv).then(|| {
+                let longest = table_points(cfg.t0, cfg.t0 + spec.duration, cfg.ltv_horizon, cfg.ts);
+                Box::new(LtvJob::new(longest.min((3600.0 / cfg.ts) as usize)))
+            });
             let mut plan = Self {
                 model,
                 mode: cfg.mode,
@@ -119,6 +130,7 @@ impl_plan! {
                 q,
                 r,
                 end: rest,
+                ltv,
             };
             plan.gain = plan.gain_at_rest(&rest).map_err(no_gain)?;
             return Ok(plan);
@@ -142,6 +154,7 @@ impl_plan! {
             q,
             r,
             end,
+            ltv: None,
         };
         plan.gain = match (cfg.mode, &plan.ff) {
             (Mode::MaggiLtv, Feedforward::Table(ff)) if moving => {
@@ -238,6 +251,7 @@ impl_plan! {
             live,
             gain: Some(self.gain.clone()),
             end: self.end,
+            ltv: self.ltv.as_deref().cloned(),
         })
     }
 
@@ -253,6 +267,11 @@ impl_plan! {
         }
         if let Some(g) = &s.gain {
             self.gain = g.clone();
+        }
+        match (self.ltv.as_deref_mut(), &s.ltv) {
+            (Some(job), Some(saved)) => job.restore(saved, &mut self.gain),
+            (None, None) => {}
+            _ => return Err("the saved LTV table does not belong to this configuration".into()),
         }
         self.end = s.end;
         Ok(())
@@ -277,7 +296,13 @@ impl_plan! {
     ) -> (SVector<f64, 3>, Option<String>) {
         let (y_d, yd_d, u_d) = self.ff.at(t);
         let mut failed = None;
+        let bridged = self.bridging_gain(t, &(y_d, yd_d, u_d));
         let k = match &mut self.gain {
+            _ if bridged.is_some() => {
+                let (k, f) = bridged.expect("checked");
+                failed = f;
+                k
+            }
             Gain::None => return (self.model.expand_input(&u_d), None),
             Gain::Constant(k) => *k,
             Gain::Table(tab) => *tab.at(t),

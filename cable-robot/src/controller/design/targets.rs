@@ -125,14 +125,15 @@ impl_plan! {
                 }
             }
         }
-        note
+        let job_note = self.work_on_table();
+        note.or(job_note)
     }
 
     /// A target from the inputs at `t`. A new one (more than 1e-9 from the
     /// current one) starts a move of the configured duration from the
     /// current desired output with its derivatives; the gain of the mode is
-    /// designed for it (`Mode::MaggiLtv`: the LTV table along the new move, from a
-    /// copy of the inverse model run ahead). Targets that cannot work are
+    /// designed for it (`Mode::MaggiLtv`: the LTV table along the new move
+    /// is started, made over the following samples). Targets that cannot work are
     /// refused with the reason.
     pub(super) fn request(&mut self, t: f64, target: &[f64; 3]) -> TargetOutcome {
         let Feedforward::Live(live) = &self.ff else {
@@ -161,6 +162,9 @@ impl_plan! {
                 if let Some(g) = gain {
                     self.gain = g;
                 }
+                if self.mode == Mode::MaggiLtv {
+                    self.start_table(t);
+                }
                 TargetOutcome::Started {
                     design_seconds: clock.elapsed().as_secs_f64(),
                 }
@@ -187,29 +191,8 @@ impl_plan! {
         let mv = march.mv.retarget(t, *z, live.duration);
         let gain = match self.mode {
             Mode::MaggiOnline | Mode::FeedforwardOnly | Mode::OdeMinimal => None,
-            Mode::MaggiLtv => {
-                // The inverse model run ahead along the new move, then the
-                // differential Riccati equation backwards along it.
-                let horizon = live.ltv_horizon.max(mv.t_end() + live.settings.dt);
-                let n = ((horizon - t) / live.settings.dt).round().max(1.0) as usize + 1;
-                let mut ahead = march.marcher;
-                let mut traj = Vec::with_capacity(n);
-                let s = ahead.sample();
-                traj.push((s.y, s.yd, s.u));
-                for _ in 1..n {
-                    let s = ahead
-                        .step(&self.model, &mv)
-                        .map_err(|e| other(format!("the inverse model fails on the move: {e}")))?;
-                    if let Some(&tension) = s.lambda.iter().find(|f| !(**f > 0.0)) {
-                        return Err(ReferenceNote::Pushes { tension, t: s.t });
-                    }
-                    traj.push((s.y, s.yd, s.u));
-                }
-                Some(
-                    self.gain_along(&traj, t, live.settings.dt)
-                        .map_err(|e| other(format!("the LTV design along the move failed: {e}")))?,
-                )
-            }
+            // The table is made over the following samples (`ltv_job`).
+            Mode::MaggiLtv => None,
             Mode::MaggiLti | Mode::Descriptor => Some(
                 self.gain_at_rest(&eq)
                     .map_err(|e| other(format!("the LQR design at the target failed: {e}")))?,
