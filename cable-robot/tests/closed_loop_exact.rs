@@ -267,6 +267,34 @@ fn ltv_design_on_a_constant_trajectory_is_the_lti_design() {
         .map(|w| (w[1] - w[0]).amax())
         .fold(0.0, f64::max);
     assert!(jump < 1e-2 * k_lti.amax(), "gain jumps by {jump}");
+    // The same design spread over samples (as the controller does for a
+    // target from the inputs): 7 points or intervals at a time, twice in
+    // the same buffers, gives the same table bit for bit without growing
+    // them.
+    use mbs_numerics::lqr::{GainTable, LtvSweep};
+    let mut sweep = LtvSweep::<6, 4, 12, 8, 3>::with_capacity(traj.len());
+    let mut sliced = GainTable {
+        t0: 0.0,
+        dt: 1.0,
+        k: Vec::with_capacity(traj.len()),
+    };
+    for _ in 0..2 {
+        sweep.start(0.0, TS);
+        for chunk in traj.chunks(7) {
+            for (y, yd, u) in chunk {
+                sweep.push::<_, 2, 15>(&m, y, yd, u, &q);
+            }
+        }
+        sweep.begin_back::<CableRobot>(&r).unwrap();
+        let mut slices = 0;
+        while !sweep.step_back::<CableRobot>(&r, 7).unwrap() {
+            slices += 1;
+        }
+        assert_eq!(slices, 200 / 7, "intervals per slice");
+        sweep.hand_over(&mut sliced);
+        assert_eq!(sliced.k, table.k, "the sliced sweep differs");
+        assert!(sliced.k.capacity() == traj.len());
+    }
 }
 
 #[test]
