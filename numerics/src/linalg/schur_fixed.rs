@@ -12,6 +12,9 @@
 //! At these sizes the generic matrix code costs more in loop and view
 //! overhead than in arithmetic.
 
+// Index loops over rows and columns, as in the algorithms' matrix notation.
+#![allow(clippy::needless_range_loop)]
+
 /// `(U, T)` of the column-major `n x n` `a`, written to `u` and `t`;
 /// `None` for a size not handled here; `Some(false)` if the iteration does
 /// not converge.

@@ -10,6 +10,9 @@
 //! Matrices are column-major arrays, `m[j][i]` the entry in row `i` and
 //! column `j`.
 
+// Index loops over rows and columns, as in the algorithms' matrix notation.
+#![allow(clippy::needless_range_loop)]
+
 use super::error::RiccatiError;
 
 /// A `K x K` matrix, column-major.
@@ -152,7 +155,7 @@ fn mul2<const K: usize>(a: &Sq<K>, b: &Sq<K>, c: &Sq<K>, d: &Sq<K>) -> Sq<K> {
 /// blocks of four rows by two columns held in registers.
 fn mul<const K: usize>(a: &Sq<K>, b: &Sq<K>) -> Sq<K> {
     let mut c: Sq<K> = [[0.0; K]; K];
-    if K % 4 == 0 {
+    if K.is_multiple_of(4) {
         for j in (0..K).step_by(2) {
             for r in (0..K).step_by(4) {
                 let (mut c0, mut c1) = ([0.0; 4], [0.0; 4]);
