@@ -48,8 +48,17 @@ def test_s3_through_the_inputs_matches_s3_through_the_parameters(new_pair, contr
     b = run(new_pair, plant, s3_through_the_inputs(controller), s3_tracking.T_END)
     d = np.hypot(a["x_p"] - b["x_p"], a["z_p"] - b["z_p"])
     dd = np.hypot(a["x_p_d"] - b["x_p_d"], a["z_p_d"] - b["z_p_d"])
-    print(f"controller {controller}: platforms apart by at most {1e3 * d.max():.3f} mm, desired outputs by {1e3 * dd.max():.3f} mm")
-    assert d.max() < 1e-3, f"the platforms are {1e3 * d.max():.2f} mm apart"
+    # LTV: through the inputs the table of the move is made over the samples
+    # after the target's arrival, the online design at the desired state
+    # commanding until it is handed over (before 3 s); from then on both
+    # follow the same table.
+    late = a["t"] >= 3.0 if controller == 2 else a["t"] >= 0.0
+    print(
+        f"controller {controller}: platforms apart by at most {1e3 * d.max():.3f} mm "
+        f"({1e3 * d[late].max():.3f} mm from {a['t'][late][0]:.0f} s), desired outputs by {1e3 * dd.max():.3f} mm"
+    )
+    assert d[late].max() < 1e-3, f"the platforms are {1e3 * d[late].max():.2f} mm apart"
+    assert d.max() < 2e-3, f"the platforms are {1e3 * d.max():.2f} mm apart"
     # The reference starts at the pose the first readings imply (encoder
     # noise), then both end at rest at (6, 6).
     assert dd.max() < 1e-3
@@ -186,9 +195,17 @@ def replay(c, meas, k0, outs, targets):
     return np.array(rows)
 
 
-@pytest.mark.parametrize("controller", [1, 2, 5], ids=["LTI", "LTV", "online"])
-def test_rollback_in_mid_move_across_a_target_change_is_bit_for_bit(new_pair, new_controller, controller):
-    k0, n = 550, 100  # from 5.5 s, across the new target at 6 s
+@pytest.mark.parametrize(
+    "controller, k0",
+    [(1, 550), (2, 550), (5, 550), (2, 50), (2, 200)],
+    ids=["LTI", "LTV", "online", "LTV-table-ahead", "LTV-table-backwards"],
+)
+def test_rollback_in_mid_move_across_a_target_change_is_bit_for_bit(new_pair, new_controller, controller, k0):
+    # From 5.5 s, across the new target at 6 s; for LTV also from inside the
+    # first target's table (spread over the samples after t = 0: at 0.5 s
+    # the inverse model runs ahead, at 2 s the Riccati equation backwards,
+    # handed over before 3 s).
+    n = 100
     p, c = loop_until(new_pair, controller, k0)
     targets = {600: dict(zip(TARGET, (5.0, 4.5, 0.0)))}
     state = c.slave.getFMUstate()
