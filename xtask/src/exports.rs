@@ -1,7 +1,9 @@
 //! The export lists handed to the linker, so that an FMU's shared library
-//! exports the FMI 2.0 functions and nothing else (no Rust internals).
+//! exports the FMI functions and nothing else (no Rust internals).
 //! rustc writes such a list itself, but cargo-zigbuild drops it for
-//! Windows, where the linker would then export every symbol.
+//! Windows, where the linker would then export every symbol; for ELF the
+//! version script also keeps the list in one place. macOS builds keep
+//! rustc's list (rust-lld takes it) and get their install name here.
 
 use std::path::{Path, PathBuf};
 
@@ -10,10 +12,15 @@ use fmi_export::FMI2_FUNCTIONS;
 use crate::platform::Platform;
 use crate::workspace::write;
 
+/// Every C function an FMU's library exports.
+pub fn functions() -> impl Iterator<Item = &'static str> {
+    FMI2_FUNCTIONS.iter().copied()
+}
+
 /// GNU/LLVM version script for ELF: the FMI functions global, all else local.
 pub fn version_script() -> String {
     let mut s = String::from("{\n  global:\n");
-    for f in FMI2_FUNCTIONS {
+    for f in functions() {
         s.push_str(&format!("    {f};\n"));
     }
     s.push_str("  local:\n    *;\n};\n");
@@ -23,36 +30,44 @@ pub fn version_script() -> String {
 /// Module-definition file for a Windows DLL.
 pub fn module_definition() -> String {
     let mut s = String::from("EXPORTS\n");
-    for f in FMI2_FUNCTIONS {
+    for f in functions() {
         s.push_str(&format!("    {f}\n"));
     }
     s
 }
 
-/// Writes the list for a zig build for `platform` under
-/// `<target>/fmu-link/` and returns the rustc arguments that pass it to the
-/// linker. (Native builds keep rustc's own list, which their linkers take.)
-pub fn rustc_args(target: &Path, platform: Platform) -> Result<Vec<String>, String> {
+/// The rustc arguments of a cross build of the FMU `identifier` for
+/// `platform`; the lists are written under `<target>/fmu-link/`. (Native
+/// builds keep rustc's own list, which their linkers take.)
+pub fn rustc_args(
+    target: &Path,
+    platform: Platform,
+    identifier: &str,
+) -> Result<Vec<String>, String> {
     let dir = target.join("fmu-link");
     let file = |name: &str, text: String| -> Result<PathBuf, String> {
         let path = dir.join(name);
         write(&path, text.as_bytes())?;
         Ok(path)
     };
+    let link_arg = |a: String| vec!["-C".to_owned(), format!("link-arg={a}")];
     Ok(match platform {
-        Platform::Linux64 => {
-            let map = file("fmi2-exports.map", version_script())?;
-            vec![
-                "-C".into(),
-                format!("link-arg=-Wl,--version-script={}", map.display()),
-            ]
+        Platform::X86_64Linux | Platform::Aarch64Linux => {
+            let map = file("fmi-exports.map", version_script())?;
+            link_arg(format!("-Wl,--version-script={}", map.display()))
         }
         // A .def file among the inputs, as zig cc and MinGW's ld take it.
-        Platform::Win64 => {
-            let def = file("fmi2-exports.def", module_definition())?;
-            vec!["-C".into(), format!("link-arg={}", def.display())]
+        Platform::X86_64Windows => {
+            let def = file("fmi-exports.def", module_definition())?;
+            link_arg(def.display().to_string())
         }
-        Platform::Darwin64 => Vec::new(),
+        // The name the library is known by once loaded: its own file name
+        // in the FMU, not the build folder's path.
+        Platform::X86_64Darwin | Platform::Aarch64Darwin => {
+            let mut a = link_arg("-install_name".into());
+            a.extend(link_arg(format!("@rpath/{identifier}.dylib")));
+            a
+        }
     })
 }
 
@@ -64,12 +79,30 @@ mod tests {
     fn lists_name_every_fmi_function_once() {
         let map = version_script();
         let def = module_definition();
-        for f in FMI2_FUNCTIONS {
+        for f in functions() {
             assert_eq!(map.matches(&format!(" {f};\n")).count(), 1, "{f}");
             assert_eq!(def.matches(&format!(" {f}\n")).count(), 1, "{f}");
         }
         assert!(map.trim_end().ends_with("local:\n    *;\n};"), "{map}");
         assert!(def.starts_with("EXPORTS\n"));
-        assert_eq!(def.lines().count(), FMI2_FUNCTIONS.len() + 1);
+        assert_eq!(def.lines().count(), functions().count() + 1);
+    }
+
+    #[test]
+    fn darwin_libraries_are_named_after_the_fmu() {
+        let dir = std::env::temp_dir().join(format!("xtask-exports-{}", std::process::id()));
+        let a = rustc_args(&dir, Platform::Aarch64Darwin, "Plant").unwrap();
+        assert_eq!(
+            a,
+            [
+                "-C",
+                "link-arg=-install_name",
+                "-C",
+                "link-arg=@rpath/Plant.dylib"
+            ]
+        );
+        let l = rustc_args(&dir, Platform::Aarch64Linux, "Plant").unwrap();
+        assert!(l[1].starts_with("link-arg=-Wl,--version-script="), "{l:?}");
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

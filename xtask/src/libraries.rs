@@ -11,15 +11,15 @@ use crate::workspace::{run, Workspace};
 /// returns their paths, in the order of `set.fmus`.
 pub fn build(ws: &Workspace, set: &FmuSet, platform: Platform) -> Result<Vec<PathBuf>, String> {
     let toolchain = platform.toolchain()?;
-    let link_args = match toolchain {
-        Toolchain::Zig(_) => exports::rustc_args(&ws.target, platform)?,
-        Toolchain::Native => Vec::new(),
-    };
     let dir = platform.release_dir(&ws.target)?;
     let mut libraries = Vec::new();
     // `cargo rustc` passes the link arguments to the FMU crate alone, so
     // the dependencies compiled for a target are shared by all FMUs.
     for fmu in &set.fmus {
+        let link_args = match toolchain {
+            Toolchain::Native => Vec::new(),
+            _ => exports::rustc_args(&ws.target, platform, &fmu.model_identifier)?,
+        };
         let mut cmd = toolchain.cargo(ws, "rustc")?;
         cmd.args(["--release", "--lib", "--manifest-path"])
             .arg(&set.manifest)
@@ -35,12 +35,15 @@ pub fn build(ws: &Workspace, set: &FmuSet, platform: Platform) -> Result<Vec<Pat
 }
 
 fn what(fmu: &FmuCrate, platform: Platform, toolchain: Toolchain) -> String {
+    let p = platform.tuple();
     match toolchain {
-        Toolchain::Zig(target) => format!(
-            "building {} for {} (cargo zigbuild, {target})",
-            fmu.package,
-            platform.folder()
-        ),
-        Toolchain::Native => format!("building {} for {}", fmu.package, platform.folder()),
+        Toolchain::Zig(target) => {
+            format!(
+                "building {} for {p} (cargo zigbuild, {target})",
+                fmu.package
+            )
+        }
+        Toolchain::Lld(target) => format!("building {} for {p} (rust-lld, {target})", fmu.package),
+        Toolchain::Native => format!("building {} for {p}", fmu.package),
     }
 }

@@ -1,10 +1,14 @@
 //! Project tasks (`cargo xtask <task>`):
 //!
-//! * `fmu [--demo] [--platform linux64,win64]`: build every FMU crate (the
-//!   packages with `[package.metadata.fmu]`) for each platform and package
-//!   `target/fmu/<modelIdentifier>.fmu` (`--demo`: the export layer's
-//!   reference FMU instead). Default platforms: linux64 (glibc 2.17) and
-//!   win64 on Linux, this machine's platform elsewhere.
+//! * `fmu [--demo] [--platform x86_64-linux,x86_64-windows,...]`: build
+//!   every FMU crate (the packages with `[package.metadata.fmu]`) for each
+//!   platform and package `target/fmu/<modelIdentifier>.fmu` (`--demo`: the
+//!   export layer's reference FMU instead), with the platforms FMI 2.0 has
+//!   folders for; every library also goes to
+//!   `target/fmu/binaries/<tuple>/<modelIdentifier>.<ext>`. Default
+//!   platforms on x86_64 Linux: x86_64-linux and aarch64-linux (glibc
+//!   2.17), x86_64-windows, x86_64-darwin and aarch64-darwin; this
+//!   machine's platform elsewhere.
 //! * `xml`: write `modelDescription/<modelIdentifier>.xml`, the committed
 //!   copies of the generated XML.
 //! * `check-xml`: fail if the committed copies differ from the generated XML.
@@ -15,6 +19,7 @@
 //! The XML and documentation come from each FMU's describe binary, built
 //! for this machine; this tool links no FMU crate.
 
+mod darwin;
 mod describe;
 mod exports;
 mod fmus;
@@ -34,7 +39,7 @@ use platform::Platform;
 use workspace::{run, Workspace};
 use xml_files::Generated;
 
-const USAGE: &str = "usage: cargo xtask <fmu [--demo] [--platform linux64,win64,darwin64] | xml | check-xml | cross <platform> <cargo command> [args]>";
+const USAGE: &str = "usage: cargo xtask <fmu [--demo] [--platform x86_64-linux,aarch64-linux,x86_64-windows,x86_64-darwin,aarch64-darwin] | xml | check-xml | cross <platform> <cargo command> [args]>";
 
 /// Where the export layer's reference FMU lives (its own workspace).
 const DEMO_MANIFEST: &str = "fmi-export/demo/Cargo.toml";
@@ -97,6 +102,7 @@ fn package_all(ws: &Workspace, opts: &FmuOptions) -> Result<Vec<PathBuf>, String
         let id = &fmu.model_identifier;
         let path = ws.target.join("fmu").join(format!("{id}.fmu"));
         package::write_fmu(&path, id, description, bins)?;
+        package::copy_binaries(&ws.target.join("fmu/binaries"), id, bins)?;
         out.push(path);
     }
     Ok(out)
@@ -121,7 +127,7 @@ fn cross(ws: &Workspace, platform: &str, command: &str, args: &[&str]) -> Result
     let platform = Platform::parse(platform)?;
     let mut cmd = platform.toolchain()?.cargo(ws, command)?;
     cmd.args(args);
-    run(cmd, &format!("cargo {command} for {}", platform.folder()))
+    run(cmd, &format!("cargo {command} for {}", platform.tuple()))
 }
 
 fn run_task(args: &[String]) -> Result<ExitCode, String> {
@@ -176,9 +182,12 @@ mod tests {
 
     #[test]
     fn fmu_arguments() {
-        let o = fmu_options(&["--demo", "--platform", "win64"]).unwrap();
+        let o = fmu_options(&["--demo", "--platform", "win64,aarch64-linux"]).unwrap();
         assert!(o.demo);
-        assert_eq!(o.platforms, vec![Platform::Win64]);
+        assert_eq!(
+            o.platforms,
+            vec![Platform::X86_64Windows, Platform::Aarch64Linux]
+        );
         assert!(fmu_options(&["--platform"]).is_err());
         assert!(fmu_options(&["--release"]).is_err());
     }

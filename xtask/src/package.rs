@@ -1,5 +1,6 @@
 //! The `.fmu` archive: modelDescription.xml, one shared library per
-//! platform under `binaries/<platform>/`, documentation/index.html.
+//! platform under `binaries/<platform>/`, documentation/index.html; and
+//! `target/fmu/binaries/<tuple>/`, every library built, by platform tuple.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -16,7 +17,8 @@ pub struct Binary {
     pub path: PathBuf,
 }
 
-/// The archive's entries: (name, content, unix mode).
+/// The archive's entries: (name, content, unix mode). A library of a
+/// platform FMI 2.0 has no folder for (aarch64) is left out.
 fn entries(
     identifier: &str,
     description: &Description,
@@ -28,11 +30,13 @@ fn entries(
         0o644,
     )];
     for b in binaries {
+        let Some(folder) = b.platform.fmi2_folder() else {
+            continue;
+        };
         let data =
             std::fs::read(&b.path).map_err(|e| format!("cannot read {}: {e}", b.path.display()))?;
         let name = format!(
-            "binaries/{}/{identifier}{}",
-            b.platform.folder(),
+            "binaries/{folder}/{identifier}{}",
             b.platform.library_suffix()
         );
         out.push((name, data, 0o755));
@@ -75,6 +79,20 @@ pub fn write_fmu(
     Ok(())
 }
 
+/// Copies every library to `<dir>/<tuple>/<identifier><suffix>`, the
+/// layout of an FMI 3.0 FMU's `binaries/` folder.
+pub fn copy_binaries(dir: &Path, identifier: &str, binaries: &[Binary]) -> Result<(), String> {
+    for b in binaries {
+        let to = dir
+            .join(b.platform.tuple())
+            .join(format!("{identifier}{}", b.platform.library_suffix()));
+        let data =
+            std::fs::read(&b.path).map_err(|e| format!("cannot read {}: {e}", b.path.display()))?;
+        crate::workspace::write(&to, &data)?;
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -86,6 +104,9 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let so = dir.join("libx.so");
         let dll = dir.join("x.dll");
+        let arm = dir.join("arm/libx.so");
+        std::fs::create_dir_all(dir.join("arm")).unwrap();
+        std::fs::write(&arm, b"\x7fELF arm").unwrap();
         std::fs::write(&so, b"\x7fELF fake").unwrap();
         std::fs::write(&dll, b"MZ fake").unwrap();
         let out = dir.join("fmu/X.fmu");
@@ -95,12 +116,17 @@ mod tests {
         };
         let binaries = [
             Binary {
-                platform: Platform::Linux64,
+                platform: Platform::X86_64Linux,
                 path: so,
             },
             Binary {
-                platform: Platform::Win64,
+                platform: Platform::X86_64Windows,
                 path: dll,
+            },
+            // FMI 2.0 has no folder for it: left out of the archive.
+            Binary {
+                platform: Platform::Aarch64Linux,
+                path: arm,
             },
         ];
         write_fmu(&out, "X", &description, &binaries).unwrap();
@@ -130,13 +156,24 @@ mod tests {
             z.by_name(name).unwrap().read_to_end(&mut b).unwrap();
             assert_eq!(b, content, "{name}");
         }
+        // Every library by its tuple.
+        let all = dir.join("binaries");
+        copy_binaries(&all, "X", &binaries).unwrap();
+        assert_eq!(
+            std::fs::read(all.join("aarch64-linux/X.so")).unwrap(),
+            b"\x7fELF arm"
+        );
+        assert_eq!(
+            std::fs::read(all.join("x86_64-windows/X.dll")).unwrap(),
+            b"MZ fake"
+        );
         // Same input, same bytes.
         let first = std::fs::read(&out).unwrap();
         write_fmu(&out, "X", &description, &binaries).unwrap();
         assert_eq!(std::fs::read(&out).unwrap(), first);
         // A missing library is an error naming it.
         let missing = [Binary {
-            platform: Platform::Win64,
+            platform: Platform::X86_64Windows,
             path: dir.join("missing.dll"),
         }];
         let e = write_fmu(&out, "X", &description, &missing).unwrap_err();

@@ -1,5 +1,10 @@
-//! The FMI 2.0 platforms an FMU carries binaries for, and the toolchain
-//! that builds each one.
+//! The platforms an FMU carries binaries for, their folder names in each
+//! standard, and the toolchain that builds each one.
+//!
+//! FMI 3.0 names a binaries folder by its platform tuple
+//! (`<arch>-<sys>`); FMI 2.0 has names for x86 only (`linux64`, `win64`,
+//! `darwin64`, where "64" means 64-bit x86), so an aarch64 library has no
+//! FMI 2.0 folder and goes into the FMI 3.0 archives only.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -7,12 +12,14 @@ use std::process::Command;
 use crate::workspace::{cargo, Workspace};
 use crate::zigbuild;
 
-/// An FMI 2.0 `binaries/<platform>/` folder.
+/// A machine an FMU's shared library runs on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Platform {
-    Linux64,
-    Win64,
-    Darwin64,
+    X86_64Linux,
+    X86_64Windows,
+    Aarch64Linux,
+    X86_64Darwin,
+    Aarch64Darwin,
 }
 
 /// How a platform's libraries are built on this machine.
@@ -21,23 +28,43 @@ pub enum Toolchain {
     /// `cargo zigbuild --target <target>`; a Linux target may end in a
     /// glibc version (`.2.17`), the oldest glibc the library loads on.
     Zig(&'static str),
+    /// Plain cargo with `--target <target>` and rustc's own `rust-lld` in
+    /// its ld64 flavour, against the `libSystem` stub that zig ships (see
+    /// [`crate::darwin`]): no Apple SDK needed.
+    Lld(&'static str),
     /// Plain cargo for this machine.
     Native,
 }
 
-/// The linux64 target: linked against glibc 2.17 (CentOS/RHEL 7), the
-/// oldest glibc the libraries load on.
+/// x86_64-linux: linked against glibc 2.17 (CentOS/RHEL 7), the oldest
+/// glibc the libraries load on.
 pub const LINUX_ZIG_TARGET: &str = "x86_64-unknown-linux-gnu.2.17";
-/// The win64 target when cross-building (MinGW-w64 ABI, UCRT).
+/// aarch64-linux: glibc 2.17 too, the first glibc release with aarch64.
+pub const AARCH64_LINUX_ZIG_TARGET: &str = "aarch64-unknown-linux-gnu.2.17";
+/// x86_64-windows when cross-building (MinGW-w64 ABI, UCRT).
 pub const WINDOWS_ZIG_TARGET: &str = "x86_64-pc-windows-gnu";
+pub const X86_64_DARWIN_TARGET: &str = "x86_64-apple-darwin";
+pub const AARCH64_DARWIN_TARGET: &str = "aarch64-apple-darwin";
 
 impl Toolchain {
-    /// `cargo <subcommand>` run by this toolchain (with `--target` for zig).
+    /// `cargo <subcommand>` run by this toolchain (with `--target` unless
+    /// native).
     pub fn cargo(self, ws: &Workspace, subcommand: &str) -> Result<Command, String> {
+        let mut extra_flags = Vec::new();
         let mut cmd = match self {
             Toolchain::Zig(target) => {
                 let mut c = zigbuild::command(&ws.root, &ws.target, subcommand)?;
                 c.args(["--target", target]);
+                c
+            }
+            Toolchain::Lld(target) => {
+                extra_flags = crate::darwin::rustflags(ws)?;
+                let mut c = cargo();
+                c.args([subcommand, "--target", target]);
+                c.env(
+                    "MACOSX_DEPLOYMENT_TARGET",
+                    crate::darwin::deployment_target(target),
+                );
                 c
             }
             Toolchain::Native => {
@@ -47,16 +74,17 @@ impl Toolchain {
             }
         };
         cmd.current_dir(&ws.root);
-        remap_source_paths(&mut cmd, &ws.root);
+        set_rustflags(&mut cmd, &ws.root, extra_flags);
         Ok(cmd)
     }
 }
 
 /// The shipped binaries name source files in their panic messages: the
 /// workspace's as `fmu/...` and the dependencies' (in cargo's registry and
-/// git folders) as `crates/...`, never this machine's folders. Added to
-/// whatever flags the caller's environment already sets.
-fn remap_source_paths(cmd: &mut Command, root: &Path) {
+/// git folders) as `crates/...`, never this machine's folders. Added, with
+/// the toolchain's own `extra` flags, to whatever flags the caller's
+/// environment already sets.
+fn set_rustflags(cmd: &mut Command, root: &Path, extra: Vec<String>) {
     let mut flags: Vec<String> = match std::env::var("CARGO_ENCODED_RUSTFLAGS") {
         Ok(f) if !f.is_empty() => f.split('\x1f').map(String::from).collect(),
         _ => std::env::var("RUSTFLAGS")
@@ -80,88 +108,131 @@ fn remap_source_paths(cmd: &mut Command, root: &Path) {
         }
     }
     remap(root, "fmu");
+    flags.extend(extra);
     cmd.env("CARGO_ENCODED_RUSTFLAGS", flags.join("\x1f"));
     cmd.env_remove("RUSTFLAGS");
 }
 
 impl Platform {
-    pub const ALL: [Platform; 3] = [Platform::Linux64, Platform::Win64, Platform::Darwin64];
+    pub const ALL: [Platform; 5] = [
+        Platform::X86_64Linux,
+        Platform::X86_64Windows,
+        Platform::Aarch64Linux,
+        Platform::X86_64Darwin,
+        Platform::Aarch64Darwin,
+    ];
 
-    pub fn folder(self) -> &'static str {
+    /// The FMI 3.0 platform tuple: `binaries/<tuple>/` in an FMI 3.0 FMU.
+    pub fn tuple(self) -> &'static str {
         match self {
-            Platform::Linux64 => "linux64",
-            Platform::Win64 => "win64",
-            Platform::Darwin64 => "darwin64",
+            Platform::X86_64Linux => "x86_64-linux",
+            Platform::X86_64Windows => "x86_64-windows",
+            Platform::Aarch64Linux => "aarch64-linux",
+            Platform::X86_64Darwin => "x86_64-darwin",
+            Platform::Aarch64Darwin => "aarch64-darwin",
         }
     }
 
+    /// The FMI 2.0 folder, if the standard names one: `linux64`, `win64`,
+    /// `darwin64` are 64-bit x86 by its definition.
+    pub fn fmi2_folder(self) -> Option<&'static str> {
+        match self {
+            Platform::X86_64Linux => Some("linux64"),
+            Platform::X86_64Windows => Some("win64"),
+            Platform::X86_64Darwin => Some("darwin64"),
+            Platform::Aarch64Linux | Platform::Aarch64Darwin => None,
+        }
+    }
+
+    /// By its tuple or by its FMI 2.0 folder name.
     pub fn parse(name: &str) -> Result<Platform, String> {
         Platform::ALL
             .into_iter()
-            .find(|p| p.folder() == name)
-            .ok_or_else(|| format!("unknown platform '{name}' (linux64, win64, darwin64)"))
+            .find(|p| p.tuple() == name || p.fmi2_folder() == Some(name))
+            .ok_or_else(|| {
+                let names: Vec<&str> = Platform::ALL.iter().map(|p| p.tuple()).collect();
+                format!(
+                    "unknown platform '{name}' ({}; or linux64, win64, darwin64)",
+                    names.join(", ")
+                )
+            })
     }
 
-    /// The platform of the running machine, if FMI 2.0 has a folder for it.
+    /// The platform of the running machine, if it is one of ours.
     pub fn host() -> Option<Platform> {
         use std::env::consts::{ARCH, OS};
         match (OS, ARCH) {
-            ("linux", "x86_64") => Some(Platform::Linux64),
-            ("windows", "x86_64") => Some(Platform::Win64),
-            ("macos", _) => Some(Platform::Darwin64),
+            ("linux", "x86_64") => Some(Platform::X86_64Linux),
+            ("linux", "aarch64") => Some(Platform::Aarch64Linux),
+            ("windows", "x86_64") => Some(Platform::X86_64Windows),
+            ("macos", "x86_64") => Some(Platform::X86_64Darwin),
+            ("macos", "aarch64") => Some(Platform::Aarch64Darwin),
             _ => None,
         }
     }
 
-    /// `cargo xtask fmu` without `--platform`: on Linux both shipped
-    /// platforms (cross builds); elsewhere this machine's platform.
+    /// `cargo xtask fmu` without `--platform`: on x86_64 Linux every
+    /// platform (cross builds); elsewhere this machine's platform.
     pub fn defaults() -> Result<Vec<Platform>, String> {
         match Platform::host() {
-            Some(Platform::Linux64) => Ok(vec![Platform::Linux64, Platform::Win64]),
+            Some(Platform::X86_64Linux) => Ok(Platform::ALL.to_vec()),
             Some(p) => Ok(vec![p]),
             None => Err(format!(
-                "FMI 2.0 defines no binaries folder for {}/{}; pass --platform",
+                "no FMU platform for {}/{}; pass --platform",
                 std::env::consts::OS,
                 std::env::consts::ARCH
             )),
         }
     }
 
-    /// linux64 is always built by zig, for its glibc floor; win64 too
-    /// except on Windows itself; darwin64 needs Apple's SDK, so a Mac.
+    /// Linux is always built by zig, for its glibc floor; Windows too
+    /// except on Windows itself; macOS by rust-lld except on a Mac.
     pub fn toolchain(self) -> Result<Toolchain, String> {
-        let host = Platform::host();
-        match self {
-            Platform::Linux64 => Ok(Toolchain::Zig(LINUX_ZIG_TARGET)),
-            Platform::Win64 if host == Some(Platform::Win64) => Ok(Toolchain::Native),
-            Platform::Win64 => Ok(Toolchain::Zig(WINDOWS_ZIG_TARGET)),
-            Platform::Darwin64 if host == Some(Platform::Darwin64) => Ok(Toolchain::Native),
-            Platform::Darwin64 => Err(
-                "darwin64 is built on a Mac (`cargo xtask fmu` there): it needs Apple's SDK"
-                    .to_owned(),
-            ),
+        if Platform::host() == Some(self) && !self.is_linux() {
+            return Ok(Toolchain::Native);
         }
+        Ok(match self {
+            Platform::X86_64Linux => Toolchain::Zig(LINUX_ZIG_TARGET),
+            Platform::Aarch64Linux => Toolchain::Zig(AARCH64_LINUX_ZIG_TARGET),
+            Platform::X86_64Windows => Toolchain::Zig(WINDOWS_ZIG_TARGET),
+            Platform::X86_64Darwin => Toolchain::Lld(X86_64_DARWIN_TARGET),
+            Platform::Aarch64Darwin => Toolchain::Lld(AARCH64_DARWIN_TARGET),
+        })
     }
 
-    /// The extension FMI 2.0 gives the library in this folder.
+    fn is_linux(self) -> bool {
+        matches!(self, Platform::X86_64Linux | Platform::Aarch64Linux)
+    }
+
+    pub fn is_darwin(self) -> bool {
+        matches!(self, Platform::X86_64Darwin | Platform::Aarch64Darwin)
+    }
+
+    pub fn is_windows(self) -> bool {
+        self == Platform::X86_64Windows
+    }
+
+    /// The extension the standards give the library on this platform.
     pub fn library_suffix(self) -> &'static str {
-        match self {
-            Platform::Linux64 => ".so",
-            Platform::Win64 => ".dll",
-            Platform::Darwin64 => ".dylib",
+        if self.is_windows() {
+            ".dll"
+        } else if self.is_darwin() {
+            ".dylib"
+        } else {
+            ".so"
         }
     }
 
     /// The file cargo writes for a cdylib named `lib_name`.
     pub fn cargo_library_file(self, lib_name: &str) -> String {
-        let prefix = if self == Platform::Win64 { "" } else { "lib" };
+        let prefix = if self.is_windows() { "" } else { "lib" };
         format!("{prefix}{lib_name}{}", self.library_suffix())
     }
 
     /// Where cargo writes the release artifacts for this platform.
     pub fn release_dir(self, target: &Path) -> Result<PathBuf, String> {
         Ok(match self.toolchain()? {
-            Toolchain::Zig(t) => target.join(rust_target(t)).join("release"),
+            Toolchain::Zig(t) | Toolchain::Lld(t) => target.join(rust_target(t)).join("release"),
             Toolchain::Native => target.join("release"),
         })
     }
@@ -176,7 +247,7 @@ pub fn rust_target(zig_target: &str) -> &str {
     }
 }
 
-/// `--platform linux64,win64`.
+/// `--platform x86_64-linux,win64`.
 pub fn parse_list(list: &str) -> Result<Vec<Platform>, String> {
     let mut out = Vec::new();
     for name in list.split(',').filter(|s| !s.is_empty()) {
@@ -198,16 +269,25 @@ mod tests {
     #[test]
     fn names_and_files() {
         for p in Platform::ALL {
-            assert_eq!(Platform::parse(p.folder()), Ok(p));
+            assert_eq!(Platform::parse(p.tuple()), Ok(p));
+            if let Some(f) = p.fmi2_folder() {
+                assert_eq!(Platform::parse(f), Ok(p));
+            }
         }
+        assert_eq!(Platform::Aarch64Linux.fmi2_folder(), None);
+        assert_eq!(Platform::X86_64Darwin.fmi2_folder(), Some("darwin64"));
         assert!(Platform::parse("linux32").is_err());
         assert_eq!(
-            Platform::Linux64.cargo_library_file("fmu_plant"),
+            Platform::X86_64Linux.cargo_library_file("fmu_plant"),
             "libfmu_plant.so"
         );
         assert_eq!(
-            Platform::Win64.cargo_library_file("fmu_plant"),
+            Platform::X86_64Windows.cargo_library_file("fmu_plant"),
             "fmu_plant.dll"
+        );
+        assert_eq!(
+            Platform::Aarch64Darwin.cargo_library_file("fmu_plant"),
+            "libfmu_plant.dylib"
         );
         assert_eq!(
             rust_target("x86_64-unknown-linux-gnu.2.17"),
@@ -218,8 +298,8 @@ mod tests {
             "x86_64-pc-windows-gnu"
         );
         assert_eq!(
-            parse_list("win64,linux64,win64"),
-            Ok(vec![Platform::Win64, Platform::Linux64])
+            parse_list("win64,linux64,x86_64-windows"),
+            Ok(vec![Platform::X86_64Windows, Platform::X86_64Linux])
         );
         assert!(parse_list("").is_err());
         assert!(parse_list("linux64,amiga").is_err());
@@ -228,15 +308,19 @@ mod tests {
     #[test]
     fn linux_is_built_for_the_old_glibc() {
         assert_eq!(
-            Platform::Linux64.toolchain(),
+            Platform::X86_64Linux.toolchain(),
             Ok(Toolchain::Zig("x86_64-unknown-linux-gnu.2.17"))
         );
-        if Platform::host() == Some(Platform::Linux64) {
+        assert_eq!(
+            Platform::Aarch64Linux.toolchain(),
+            Ok(Toolchain::Zig("aarch64-unknown-linux-gnu.2.17"))
+        );
+        if Platform::host() == Some(Platform::X86_64Linux) {
+            assert_eq!(Platform::defaults().unwrap(), Platform::ALL.to_vec());
             assert_eq!(
-                Platform::defaults().unwrap(),
-                vec![Platform::Linux64, Platform::Win64]
+                Platform::Aarch64Darwin.toolchain(),
+                Ok(Toolchain::Lld("aarch64-apple-darwin"))
             );
-            assert!(Platform::Darwin64.toolchain().is_err());
         }
     }
 }
