@@ -18,6 +18,7 @@ pub mod describe;
 pub mod docs;
 mod export;
 mod fmi2_functions;
+pub mod fmi3;
 pub mod fmu_state;
 mod hash;
 pub mod host;
@@ -34,6 +35,7 @@ pub mod xml;
 
 pub use conditions::{Condition, Report};
 pub use fmi2_functions::FMI2_FUNCTIONS;
+pub use fmi3::FMI3_FUNCTIONS;
 pub use fmu_state::{StateReader, StateWriter};
 pub use hash::guid_of;
 pub use logger::Logger;

@@ -1,0 +1,353 @@
+//! The FMI 3.0 view of a variable table: what an FMI 3.0 importer sees
+//! (one array variable where FMI 2.0 lists `Q[1]` ... `Q[n]`, an
+//! independent `time`, value references unique over all types) and where
+//! each value lives in the shared [`Store`](crate::store::Store).
+//!
+//! The table is the one source of truth; this view adds no name, unit or
+//! description. What it needs from the table is written down in
+//! [`ArrayGroup`]: until the table marks array groups itself, they are
+//! recognised as runs of `name[1]` ... `name[n]` that agree in everything
+//! but their start values.
+
+use std::collections::HashMap;
+
+use crate::variables::{VarType, Variable};
+
+/// The FMI 3.0 type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Fmi3Type {
+    Float64,
+    Int32,
+    /// Read and written with `fmi3GetInt64`/`fmi3SetInt64`.
+    Enumeration,
+    Boolean,
+    String,
+}
+
+impl Fmi3Type {
+    /// The element name in `<ModelVariables>`.
+    pub fn element(self) -> &'static str {
+        match self {
+            Fmi3Type::Float64 => "Float64",
+            Fmi3Type::Int32 => "Int32",
+            Fmi3Type::Enumeration => "Enumeration",
+            Fmi3Type::Boolean => "Boolean",
+            Fmi3Type::String => "String",
+        }
+    }
+
+    /// The `fmi3Get/Set` function family that reads this type.
+    pub fn access(self) -> &'static str {
+        match self {
+            Fmi3Type::Float64 => "Float64",
+            Fmi3Type::Int32 => "Int32",
+            Fmi3Type::Enumeration => "Int64",
+            Fmi3Type::Boolean => "Boolean",
+            Fmi3Type::String => "String",
+        }
+    }
+
+    fn of(v: &Variable) -> Fmi3Type {
+        match v.ty {
+            VarType::Real { .. } => Fmi3Type::Float64,
+            VarType::Integer { .. } => Fmi3Type::Int32,
+            VarType::Enumeration { .. } => Fmi3Type::Enumeration,
+            VarType::Boolean { .. } => Fmi3Type::Boolean,
+            VarType::String { .. } => Fmi3Type::String,
+        }
+    }
+}
+
+/// What the view needs from the table to declare an FMI 3.0 array: a run
+/// of consecutive table entries that form one variable `name` of `len`
+/// elements (FMI 2.0 writes them as `name[1]` ... `name[len]`). The
+/// elements share type, causality, variability, unit, bounds and
+/// description; only start values differ.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ArrayGroup {
+    pub name: String,
+    /// Index of the first element in the table.
+    pub first: usize,
+    pub len: usize,
+}
+
+/// One FMI 3.0 variable.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fmi3Variable {
+    pub name: String,
+    /// Unique over all types (FMI 3.0); `time` is 0.
+    pub value_reference: u32,
+    pub ty: Fmi3Type,
+    /// The table entries it is made of (one for a scalar); `None` for the
+    /// independent variable `time`, which lives in the instance.
+    pub elements: Option<std::ops::Range<usize>>,
+    /// Declared with `<Dimension start="n"/>`.
+    pub array: bool,
+}
+
+impl Fmi3Variable {
+    /// How many values `fmi3Get/Set` exchange for it.
+    pub fn len(&self) -> usize {
+        self.elements.as_ref().map_or(1, |r| r.len())
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// The FMI 3.0 variables of a table, in table order after `time`.
+#[derive(Clone, Debug)]
+pub struct ModelVariables {
+    pub vars: Vec<Fmi3Variable>,
+    by_vr: HashMap<u32, usize>,
+    by_name: HashMap<String, usize>,
+}
+
+/// Value reference of the independent variable.
+pub const TIME_VR: u32 = 0;
+
+/// `name[k]` -> (`name`, k).
+fn element_of(name: &str) -> Option<(&str, usize)> {
+    let open = name.rfind('[')?;
+    let index = name[open + 1..].strip_suffix(']')?.parse().ok()?;
+    Some((&name[..open], index))
+}
+
+/// Everything but the start value, for comparing array elements.
+fn same_but_start(a: &Variable, b: &Variable) -> bool {
+    let strip = |v: &Variable| {
+        let mut t = v.ty.clone();
+        match &mut t {
+            VarType::Real { start, .. } => *start = None,
+            VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => *start = None,
+            VarType::Boolean { start } => *start = None,
+            VarType::String { start } => *start = None,
+        }
+        t
+    };
+    strip(a) == strip(b)
+        && a.causality == b.causality
+        && a.variability == b.variability
+        && a.initial == b.initial
+        && a.description == b.description
+        && a.depends_on == b.depends_on
+        && a.initially_depends_on == b.initially_depends_on
+}
+
+/// The array groups of a table written in FMI 2.0's structured names:
+/// maximal runs `name[1]`, `name[2]`, ... of two or more like elements,
+/// and no other element of that name.
+pub fn array_groups(vars: &[Variable]) -> Vec<ArrayGroup> {
+    let mut groups = Vec::new();
+    let mut i = 0;
+    while i < vars.len() {
+        let Some((base, 1)) = element_of(&vars[i].name) else {
+            i += 1;
+            continue;
+        };
+        let mut len = 1;
+        while let Some(next) = vars.get(i + len) {
+            match element_of(&next.name) {
+                Some((b, k)) if b == base && k == len + 1 && same_but_start(&vars[i], next) => {
+                    len += 1
+                }
+                _ => break,
+            }
+        }
+        // A lone element, or a run with stray elements of the same name
+        // elsewhere, stays as FMI 2.0 named it.
+        let stray = vars.iter().enumerate().any(|(j, v)| {
+            !(i..i + len).contains(&j) && element_of(&v.name).is_some_and(|(b, _)| b == base)
+        });
+        if len >= 2 && !stray {
+            groups.push(ArrayGroup {
+                name: base.to_owned(),
+                first: i,
+                len,
+            });
+        }
+        i += len;
+    }
+    groups
+}
+
+impl ModelVariables {
+    /// The view of `vars` with `groups` as arrays.
+    pub fn new(vars: &[Variable], groups: &[ArrayGroup]) -> Result<ModelVariables, String> {
+        let mut out = vec![Fmi3Variable {
+            name: "time".to_owned(),
+            value_reference: TIME_VR,
+            ty: Fmi3Type::Float64,
+            elements: None,
+            array: false,
+        }];
+        let mut i = 0;
+        while i < vars.len() {
+            let (name, len, array) = match groups.iter().find(|g| g.first == i) {
+                Some(g) => {
+                    if g.len == 0 || i + g.len > vars.len() {
+                        return Err(format!("array '{}' runs past the table", g.name));
+                    }
+                    if let Some(odd) = vars[i + 1..i + g.len]
+                        .iter()
+                        .find(|e| !same_but_start(&vars[i], e))
+                    {
+                        return Err(format!(
+                            "array '{}': element '{}' differs from the first in more than its start value",
+                            g.name, odd.name
+                        ));
+                    }
+                    (g.name.clone(), g.len, true)
+                }
+                None => (vars[i].name.clone(), 1, false),
+            };
+            if name == "time" {
+                return Err("'time' is the FMI 3.0 independent variable; rename it".to_owned());
+            }
+            out.push(Fmi3Variable {
+                name,
+                value_reference: out.len() as u32,
+                ty: Fmi3Type::of(&vars[i]),
+                elements: Some(i..i + len),
+                array,
+            });
+            i += len;
+        }
+        let by_vr = out
+            .iter()
+            .enumerate()
+            .map(|(k, v)| (v.value_reference, k))
+            .collect();
+        let mut by_name = HashMap::new();
+        for (k, v) in out.iter().enumerate() {
+            if by_name.insert(v.name.clone(), k).is_some() {
+                return Err(format!("FMI 3.0 variable '{}' declared twice", v.name));
+            }
+        }
+        Ok(ModelVariables {
+            vars: out,
+            by_vr,
+            by_name,
+        })
+    }
+
+    /// The view with the groups found by [`array_groups`].
+    pub fn of_table(vars: &[Variable]) -> Result<ModelVariables, String> {
+        ModelVariables::new(vars, &array_groups(vars))
+    }
+
+    pub fn get(&self, vr: u32) -> Option<&Fmi3Variable> {
+        self.by_vr.get(&vr).map(|&k| &self.vars[k])
+    }
+
+    pub fn by_name(&self, name: &str) -> Option<&Fmi3Variable> {
+        self.by_name.get(name).map(|&k| &self.vars[k])
+    }
+
+    /// The FMI 3.0 variable a table entry belongs to.
+    pub fn containing(&self, table_index: usize) -> Option<&Fmi3Variable> {
+        self.vars.iter().find(|v| {
+            v.elements
+                .as_ref()
+                .is_some_and(|r| r.contains(&table_index))
+        })
+    }
+
+    /// The FMI 3.0 value reference of the variable named `name` in the
+    /// table (an element name `Q[3]` gives its array's).
+    pub fn vr_of_table_name(&self, vars: &[Variable], name: &str) -> Option<u32> {
+        let i = vars.iter().position(|v| v.name == name)?;
+        self.containing(i).map(|v| v.value_reference)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::table::Table;
+    use crate::variables::{enumeration, integer, real};
+
+    fn table() -> Vec<Variable> {
+        let mut t = Table::new();
+        t.real(real("u").input().start(0.0));
+        for (k, q) in [1.0, 2.0, 3.0].iter().enumerate() {
+            t.real(
+                real(format!("Q[{}]", k + 1))
+                    .parameter()
+                    .start(*q)
+                    .describe("weights"),
+            );
+        }
+        // Same base, but the second element differs in its description:
+        // not an array.
+        t.real(real("w[1]").parameter().start(1.0).describe("a"));
+        t.real(real("w[2]").parameter().start(1.0).describe("b"));
+        t.integer(integer("n").parameter().start(2));
+        t.integer(enumeration("mode", "Mode").parameter().start(1));
+        t.real(real("y").output());
+        t.into_variables()
+    }
+
+    #[test]
+    fn arrays_from_structured_names() {
+        let vars = table();
+        let groups = array_groups(&vars);
+        assert_eq!(
+            groups,
+            [ArrayGroup {
+                name: "Q".into(),
+                first: 1,
+                len: 3
+            },]
+        );
+        let m = ModelVariables::new(&vars, &groups).unwrap();
+        let names: Vec<&str> = m.vars.iter().map(|v| v.name.as_str()).collect();
+        assert_eq!(names, ["time", "u", "Q", "w[1]", "w[2]", "n", "mode", "y"]);
+        let q = m.by_name("Q").unwrap();
+        assert!(q.array);
+        assert_eq!(q.len(), 3);
+        assert_eq!(q.elements, Some(1..4));
+        assert_eq!(q.value_reference, 2);
+        assert_eq!(m.get(2), Some(q));
+        assert_eq!(m.vr_of_table_name(&vars, "Q[2]"), Some(2));
+        assert_eq!(m.by_name("mode").unwrap().ty.access(), "Int64");
+        assert_eq!(m.get(TIME_VR).unwrap().elements, None);
+        // Unique references over all types.
+        for (k, v) in m.vars.iter().enumerate() {
+            assert_eq!(v.value_reference, k as u32);
+        }
+    }
+
+    #[test]
+    fn a_group_of_unlike_elements_is_refused() {
+        let vars = table();
+        let bad = [ArrayGroup {
+            name: "w".into(),
+            first: 4,
+            len: 2,
+        }];
+        let e = ModelVariables::new(&vars, &bad).unwrap_err();
+        assert!(e.contains("'w[2]'"), "{e}");
+        // Two groups of one name.
+        let twice = [
+            ArrayGroup {
+                name: "w".into(),
+                first: 4,
+                len: 1,
+            },
+            ArrayGroup {
+                name: "w".into(),
+                first: 5,
+                len: 1,
+            },
+        ];
+        assert!(ModelVariables::new(&vars, &twice).is_err());
+        let past = [ArrayGroup {
+            name: "y".into(),
+            first: 8,
+            len: 2,
+        }];
+        assert!(ModelVariables::new(&vars, &past).is_err());
+    }
+}
