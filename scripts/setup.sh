@@ -2,8 +2,11 @@
 # Installs what the build and the tests need, idempotently:
 #  - libtbb12 (Ecos, the second SSP master of the tests),
 #  - libclang (bindgen of the `fmi` crate used by the second-master test),
-#  - the Rust target x86_64-pc-windows-gnu (the FMUs' win64 binaries),
+#  - the Rust targets x86_64-pc-windows-gnu, aarch64-unknown-linux-gnu,
+#    x86_64-apple-darwin and aarch64-apple-darwin (the FMUs' binaries),
 #  - Wine (runs the Windows build of tests/test-master),
+#  - qemu-user and Debian's aarch64 glibc (run the aarch64 build of
+#    tests/test-master),
 #  - a Python venv in .venv with the pinned packages of tests/requirements.txt,
 #    among them zig (`ziglang`) and `cargo-zigbuild` for the cross builds.
 set -euo pipefail
@@ -39,16 +42,25 @@ if ! command -v wine64 >/dev/null 2>&1 && ! command -v wine >/dev/null 2>&1 \
     apt_install wine64 "Wine"
 fi
 
-windows_target=x86_64-pc-windows-gnu
-if [ ! -d "$(rustc --print sysroot)/lib/rustlib/$windows_target/lib" ]; then
-    if command -v rustup >/dev/null 2>&1; then
-        echo "setup: adding the Rust target $windows_target"
-        rustup target add "$windows_target"
-    else
-        echo "setup: the Rust standard library for $windows_target is missing (rustup target add $windows_target)" >&2
-        exit 1
-    fi
+if ! command -v qemu-aarch64 >/dev/null 2>&1 && ! command -v qemu-aarch64-static >/dev/null 2>&1; then
+    apt_install qemu-user "qemu-user (qemu-aarch64)"
 fi
+if [ ! -f /usr/aarch64-linux-gnu/lib/ld-linux-aarch64.so.1 ]; then
+    apt_install libc6-arm64-cross "the aarch64 glibc for qemu"
+fi
+
+sysroot=$(rustc --print sysroot)
+for rust_target in x86_64-pc-windows-gnu aarch64-unknown-linux-gnu x86_64-apple-darwin aarch64-apple-darwin; do
+    if [ ! -d "$sysroot/lib/rustlib/$rust_target/lib" ]; then
+        if command -v rustup >/dev/null 2>&1; then
+            echo "setup: adding the Rust target $rust_target"
+            rustup target add "$rust_target"
+        else
+            echo "setup: the Rust standard library for $rust_target is missing (rustup target add $rust_target)" >&2
+            exit 1
+        fi
+    fi
+done
 
 # Ecos (ecospy, a second SSP reader in the tests) links Debian's libtbb12.
 if ! ldconfig -p 2>/dev/null | grep -q 'libtbb\.so\.12'; then

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every test of the project: style, the Rust unit and integration tests
-# (among them the packaged binaries' headers and the Windows builds under
-# Wine), the generated-XML check, and the fmpy suite against the packaged FMUs.
+# (among them the packaged binaries' headers, the Windows builds under
+# Wine and the aarch64 builds under qemu), the generated-XML check, and the
+# fmpy suite against the packaged FMUs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -10,13 +11,15 @@ echo "== style"
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 
-echo "== package the FMUs (linux64 for glibc 2.17, win64)"
+echo "== package the FMUs (x86_64 and aarch64 Linux for glibc 2.17, x86_64 Windows, x86_64 and arm64 macOS)"
 cargo xtask fmu
-cargo xtask fmu --demo   # the export layer's reference FMU, for the panic test under Wine
+# The export layer's reference FMU, for the panic tests under Wine and qemu.
+cargo xtask fmu --demo --platform x86_64-linux,x86_64-windows,aarch64-linux
 cargo xtask check-xml
 
-echo "== the test master for Windows (run under Wine by the Rust tests)"
+echo "== the test master for Windows and aarch64 Linux (run under Wine and qemu by the Rust tests)"
 cargo xtask cross win64 build --release --quiet -p fmu-test-master
+cargo xtask cross aarch64-linux build --release --quiet -p fmu-test-master
 
 echo "== Rust tests"
 # Release profile: shares the compiled dependencies with the FMU build above.

@@ -7,7 +7,9 @@
 //! one (`lib/libc/darwin/libSystem.tbd`). rustc also asks for `-lc` and
 //! `-lm`, which on macOS are the same library, so the stub is linked under
 //! those names too: every library then loads `/usr/lib/libSystem.B.dylib`
-//! alone.
+//! alone. The `libc` crate also asks for `-liconv`, whose functions no
+//! code here calls; the stub under that name resolves none of them, so a
+//! call would fail at link time rather than load a library by surprise.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -42,13 +44,13 @@ pub fn rustflags(ws: &Workspace) -> Result<Vec<String>, String> {
     .collect())
 }
 
-/// `<target>/fmu-link/darwin-sysroot/usr/lib/{libSystem,libc,libm}.tbd`.
+/// `<target>/fmu-link/darwin-sysroot/usr/lib/{libSystem,libc,libm,libiconv}.tbd`.
 fn sysroot(ws: &Workspace) -> Result<PathBuf, String> {
     let stub = zig_lib_dir(ws)?.join("libc/darwin/libSystem.tbd");
     let text = std::fs::read(&stub)
         .map_err(|e| format!("cannot read zig's libSystem stub {}: {e}", stub.display()))?;
     let root = ws.target.join("fmu-link/darwin-sysroot");
-    for name in ["libSystem.tbd", "libc.tbd", "libm.tbd"] {
+    for name in ["libSystem.tbd", "libc.tbd", "libm.tbd", "libiconv.tbd"] {
         write(&root.join("usr/lib").join(name), &text)?;
     }
     Ok(root)

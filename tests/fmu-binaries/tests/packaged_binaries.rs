@@ -2,17 +2,25 @@
 //! committed `modelDescription/<id>.xml`), read from their ELF and PE
 //! headers:
 //!
-//! * each archive holds `binaries/linux64/<id>.so` and
-//!   `binaries/win64/<id>.dll`, and the committed modelDescription.xml;
-//! * both libraries export exactly the FMI 2.0 functions;
-//! * the linux64 library binds no symbol to a glibc version newer than 2.17
-//!   and needs only glibc's libraries (and libgcc_s), with no run path;
+//! * each archive holds `binaries/linux64/<id>.so`,
+//!   `binaries/win64/<id>.dll`, `binaries/darwin64/<id>.dylib` and the
+//!   committed modelDescription.xml, and no aarch64 library (FMI 2.0 has
+//!   no folder for one); the aarch64 libraries are read from
+//!   `target/fmu/binaries/<tuple>/`;
+//! * every library exports exactly the FMI 2.0 functions;
+//! * the Linux libraries (x86_64, aarch64) bind no symbol to a glibc
+//!   version newer than 2.17 and need only glibc's libraries (and
+//!   libgcc_s), with no run path;
 //! * the win64 DLL imports only system DLLs of Windows 10 and later;
-//! * neither names a folder of the machine that built it (source paths in
+//! * the macOS libraries (x86_64, arm64) load libSystem alone, are known
+//!   as `@rpath/<id>.dylib`, say macOS 10.12 (x86_64) and 11.0 (arm64),
+//!   the oldest Rust supports, and the arm64 one carries the ad-hoc code
+//!   signature Apple silicon requires. They were not run on a Mac;
+//! * none names a folder of the machine that built it (source paths in
 //!   panic messages are remapped to `fmu/...` and `crates/...`).
 //!
 //! Needs `cargo xtask fmu`. Writes what it found to
-//! `target/test-reports/binaries.txt`.
+//! `target/test-reports/binaries_*.txt`.
 
 use std::collections::BTreeSet;
 use std::io::Read;
@@ -21,21 +29,55 @@ use std::path::{Path, PathBuf};
 use fmi_export::FMI2_FUNCTIONS;
 use fmu_binary_checks::elf::ElfLibrary;
 use fmu_binary_checks::glibc;
+use fmu_binary_checks::macho::MachOLibrary;
 use fmu_binary_checks::pe::PeLibrary;
 
 /// The oldest glibc the linux64 libraries must load on (CentOS/RHEL 7).
 const GLIBC_FLOOR: &str = "2.17";
 
-/// What a linux64 library may need: glibc's own libraries and libgcc_s.
-const LINUX_SYSTEM_LIBRARIES: [&str; 7] = [
+/// What a Linux library may need: glibc's own libraries (the dynamic
+/// loader of either architecture) and libgcc_s.
+const LINUX_SYSTEM_LIBRARIES: [&str; 8] = [
     "libc.so.6",
     "libm.so.6",
     "libpthread.so.0",
     "libdl.so.2",
     "librt.so.1",
     "ld-linux-x86-64.so.2",
+    "ld-linux-aarch64.so.1",
     "libgcc_s.so.1",
 ];
+
+/// The Linux libraries: (folder, where it comes from, ELF machine).
+const LINUX: [(&str, Source, u16); 2] = [
+    ("linux64", Source::Archive, object::elf::EM_X86_64),
+    ("aarch64-linux", Source::Built, object::elf::EM_AARCH64),
+];
+
+/// The macOS libraries: (folder, where it comes from, CPU type, minimum
+/// macOS).
+const DARWIN: [(&str, Source, u32, (u32, u32, u32)); 2] = [
+    (
+        "darwin64",
+        Source::Archive,
+        object::macho::CPU_TYPE_X86_64,
+        (10, 12, 0),
+    ),
+    (
+        "aarch64-darwin",
+        Source::Built,
+        object::macho::CPU_TYPE_ARM64,
+        (11, 0, 0),
+    ),
+];
+
+/// A library in the FMI 2.0 archive, or one FMI 2.0 has no folder for,
+/// as `cargo xtask fmu` leaves it in `target/fmu/binaries/<tuple>/`.
+#[derive(Clone, Copy)]
+enum Source {
+    Archive,
+    Built,
+}
 
 /// What a win64 DLL may import: DLLs every Windows 10 has (the Universal
 /// CRT and the API sets by prefix).
@@ -84,8 +126,27 @@ fn entry(id: &str, name: &str) -> Vec<u8> {
     data
 }
 
-fn linux64(id: &str) -> ElfLibrary {
-    ElfLibrary::parse(&entry(id, &format!("binaries/linux64/{id}.so"))).unwrap()
+fn library(id: &str, folder: &str, source: Source, ext: &str) -> Vec<u8> {
+    match source {
+        Source::Archive => entry(id, &format!("binaries/{folder}/{id}.{ext}")),
+        Source::Built => {
+            let path = root()
+                .join("target/fmu/binaries")
+                .join(folder)
+                .join(format!("{id}.{ext}"));
+            std::fs::read(&path).unwrap_or_else(|e| {
+                panic!("{}: {e} (build it with `cargo xtask fmu`)", path.display())
+            })
+        }
+    }
+}
+
+fn elf(id: &str, folder: &str, source: Source) -> ElfLibrary {
+    ElfLibrary::parse(&library(id, folder, source, "so")).unwrap()
+}
+
+fn macho(id: &str, folder: &str, source: Source) -> MachOLibrary {
+    MachOLibrary::parse(&library(id, folder, source, "dylib")).unwrap()
 }
 
 fn win64(id: &str) -> PeLibrary {
@@ -108,7 +169,7 @@ fn exported_set(id: &str, platform: &str, exports: &[String]) -> BTreeSet<String
 }
 
 #[test]
-fn archives_carry_linux64_and_win64_and_the_committed_xml() {
+fn archives_carry_linux64_win64_darwin64_and_the_committed_xml() {
     for id in identifiers() {
         let names: BTreeSet<String> = archive(&id)
             .file_names()
@@ -119,6 +180,7 @@ fn archives_carry_linux64_and_win64_and_the_committed_xml() {
             "documentation/index.html".to_owned(),
             format!("binaries/linux64/{id}.so"),
             format!("binaries/win64/{id}.dll"),
+            format!("binaries/darwin64/{id}.dylib"),
         ]
         .into();
         assert_eq!(names, expected, "{id}.fmu");
@@ -131,21 +193,73 @@ fn archives_carry_linux64_and_win64_and_the_committed_xml() {
 }
 
 #[test]
-fn linux64_libraries_export_exactly_the_fmi_functions() {
+fn linux_libraries_export_exactly_the_fmi_functions() {
     for id in identifiers() {
-        let lib = linux64(&id);
-        assert_eq!(lib.machine, object::elf::EM_X86_64, "{id}: not x86-64");
-        assert_eq!(
-            lib.file_type,
-            object::elf::ET_DYN,
-            "{id}: not a shared object"
-        );
-        assert_eq!(
-            exported_set(&id, "linux64", &lib.exports),
-            fmi_functions(),
-            "{id}"
-        );
+        for (folder, source, machine) in LINUX {
+            let lib = elf(&id, folder, source);
+            assert_eq!(lib.machine, machine, "{id} {folder}: other machine");
+            assert_eq!(
+                lib.file_type,
+                object::elf::ET_DYN,
+                "{id} {folder}: not a shared object"
+            );
+            assert_eq!(
+                exported_set(&id, folder, &lib.exports),
+                fmi_functions(),
+                "{id} {folder}"
+            );
+        }
     }
+}
+
+#[test]
+fn darwin_libraries_export_the_fmi_functions_and_load_libsystem_alone() {
+    let mut report = String::new();
+    for id in identifiers() {
+        for (folder, source, cpu, minimum) in DARWIN {
+            let lib = macho(&id, folder, source);
+            assert_eq!(lib.cpu_type, cpu, "{id} {folder}: other CPU");
+            assert_eq!(
+                lib.file_type,
+                object::macho::MH_DYLIB,
+                "{id} {folder}: not a dynamic library"
+            );
+            assert_eq!(
+                exported_set(&id, folder, &lib.exports),
+                fmi_functions(),
+                "{id} {folder}"
+            );
+            assert_eq!(
+                lib.loaded_dylibs,
+                ["/usr/lib/libSystem.B.dylib"],
+                "{id} {folder}"
+            );
+            assert_eq!(
+                lib.install_name.as_deref(),
+                Some(format!("@rpath/{id}.dylib").as_str()),
+                "{id} {folder}: install name"
+            );
+            assert!(lib.run_paths.is_empty(), "{id} {folder}: run path");
+            assert_eq!(
+                lib.minimum_os,
+                Some(minimum),
+                "{id} {folder}: minimum macOS"
+            );
+            // Apple silicon runs no unsigned code; x86_64 needs none.
+            assert_eq!(
+                lib.code_signature,
+                cpu == object::macho::CPU_TYPE_ARM64,
+                "{id} {folder}: code signature"
+            );
+            let (major, minor, _) = minimum;
+            report.push_str(&format!(
+                "{id}.dylib ({folder}): loads {}; macOS {major}.{minor} or later; signed {}\n",
+                lib.loaded_dylibs.join(", "),
+                lib.code_signature
+            ));
+        }
+    }
+    write_report("binaries_darwin.txt", &report);
 }
 
 #[test]
@@ -167,11 +281,14 @@ fn win64_dlls_export_exactly_the_fmi_functions() {
 }
 
 #[test]
-fn linux64_libraries_need_glibc_2_17_and_system_libraries_only() {
+fn linux_libraries_need_glibc_2_17_and_system_libraries_only() {
     let floor = glibc::parse(GLIBC_FLOOR);
     let mut report = String::new();
-    for id in identifiers() {
-        let lib = linux64(&id);
+    for (id, folder, source) in identifiers()
+        .into_iter()
+        .flat_map(|id| LINUX.map(|(f, s, _)| (id.clone(), f, s)))
+    {
+        let lib = elf(&id, folder, source);
         for n in &lib.needed {
             assert!(
                 LINUX_SYSTEM_LIBRARIES.contains(&n.as_str()),
@@ -202,11 +319,11 @@ fn linux64_libraries_need_glibc_2_17_and_system_libraries_only() {
         }
         let (_, newest) = newest.unwrap_or_else(|| panic!("{id}: no glibc-versioned symbol"));
         report.push_str(&format!(
-            "{id}.so: needs {}; newest glibc symbol {newest}\n",
+            "{id}.so ({folder}): needs {}; newest glibc symbol {newest}\n",
             lib.needed.join(", ")
         ));
     }
-    write_report("binaries_linux64.txt", &report);
+    write_report("binaries_linux.txt", &report);
 }
 
 #[test]
@@ -248,11 +365,14 @@ fn binaries_name_no_folder_of_the_build_machine() {
         folders.push(Path::new(&home).join("registry").display().to_string());
     }
     for id in identifiers() {
-        for (platform, file) in [
-            ("linux64", format!("{id}.so")),
-            ("win64", format!("{id}.dll")),
+        for (platform, source, ext) in [
+            ("linux64", Source::Archive, "so"),
+            ("win64", Source::Archive, "dll"),
+            ("darwin64", Source::Archive, "dylib"),
+            ("aarch64-linux", Source::Built, "so"),
+            ("aarch64-darwin", Source::Built, "dylib"),
         ] {
-            let bytes = entry(&id, &format!("binaries/{platform}/{file}"));
+            let bytes = library(&id, platform, source, ext);
             for folder in &folders {
                 assert!(
                     !contains(&bytes, folder.as_bytes()),

@@ -19,7 +19,9 @@ pub const CO_SIMULATION: c_int = 1;
 /// and the message as the one variadic argument. On the System V x86-64
 /// and the Windows x64 calling conventions a variadic call with integer
 /// and pointer arguments places them exactly where a fixed-arity callee
-/// with the same argument list reads them, so the logger is declared with
+/// with the same argument list reads them, and so does AArch64's AAPCS64
+/// on Linux (not Apple's variant, which passes variadic arguments on the
+/// stack), so the logger is declared with
 /// that sixth `const char*` parameter (stable Rust cannot define a
 /// variadic function).
 pub type Logger = unsafe extern "C" fn(

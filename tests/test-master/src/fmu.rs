@@ -10,9 +10,13 @@ use crate::ffi::{self, Component, Status};
 use crate::log::{self, Record, Records};
 use crate::model_description::{ModelDescription, VarType};
 
-/// The FMI 2.0 platform folder and library extension of this build.
+/// The binaries folder and library extension of this build: FMI 2.0's
+/// folder where the standard names one; for aarch64, which FMI 2.0 does
+/// not name, the FMI 3.0 platform tuple.
 pub const PLATFORM: (&str, &str) = if cfg!(windows) {
     ("win64", "dll")
+} else if cfg!(target_arch = "aarch64") {
+    ("aarch64-linux", "so")
 } else {
     ("linux64", "so")
 };

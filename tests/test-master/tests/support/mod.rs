@@ -1,6 +1,10 @@
-//! What the Windows-against-Linux tests need: the packaged FMUs extracted,
-//! the native master (this crate's binary), and the Windows master run
-//! under Wine next to the `bcryptprimitives.dll` stub.
+//! What the platform tests need: the packaged FMUs extracted, the native
+//! master (this crate's binary), the Windows master run under Wine next to
+//! the `bcryptprimitives.dll` stub, and the aarch64 master under qemu
+//! ([`qemu`]). Each test binary uses part of it.
+#![allow(dead_code)]
+
+pub mod qemu;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -288,7 +292,7 @@ pub fn report(name: &str, text: &str) {
 pub fn describe(diffs: &[ColumnDifference], title: &str) -> String {
     let identical = diffs.iter().filter(|d| d.largest == 0.0).count();
     let mut s = format!(
-        "{title}: largest |windows - linux| / max(1, |linux|) per column ({identical} of {} columns bit-identical)\n",
+        "{title}: largest difference / max(1, |reference|) per column ({identical} of {} columns bit-identical)\n",
         diffs.len()
     );
     for d in diffs.iter().take(12) {
