@@ -4,8 +4,11 @@
 //! lives here: the C types ([`types`]), the function list
 //! ([`FMI3_FUNCTIONS`]), the state machine ([`state_machine`]), the FMI 3.0
 //! view of the table (arrays, `time`, value references unique over all
-//! types: [`model_variables`]) and `modelDescription.xml` ([`xml`]).
+//! types: [`model_variables`]), what a get or set touches with its
+//! `nValues` check ([`access`]) and `modelDescription.xml` ([`xml`]).
+//! The C ABI on top of these follows (see `docs/fmi3.md`).
 
+pub mod access;
 pub mod functions;
 pub mod model_variables;
 pub mod state_machine;

@@ -54,9 +54,12 @@ const LINUX: [(&str, Source, u16); 2] = [
     ("aarch64-linux", Source::Built, object::elf::EM_AARCH64),
 ];
 
+/// A macOS version (major, minor, patch).
+type MacOs = (u32, u32, u32);
+
 /// The macOS libraries: (folder, where it comes from, CPU type, minimum
 /// macOS).
-const DARWIN: [(&str, Source, u32, (u32, u32, u32)); 2] = [
+const DARWIN: [(&str, Source, u32, MacOs); 2] = [
     (
         "darwin64",
         Source::Archive,
