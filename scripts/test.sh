@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Every test of the project: style, the Rust unit and integration tests
-# (among them the packaged binaries' headers, the Windows builds under
-# Wine and the aarch64 builds under qemu), the generated-XML check, and the
-# fmpy suite against the packaged FMUs.
+# Every test of the project: style (Rust and Python), the Rust unit and
+# integration tests (among them the packaged binaries' headers, the Windows
+# builds under Wine and the aarch64 builds under qemu), the generated-XML
+# check, and the fmpy suite against the packaged FMUs (with the check that the
+# numbers in README.md and docs/ are those the scenario runs give,
+# tests/test_docs.py).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -10,6 +12,7 @@ bash scripts/setup.sh
 echo "== style"
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets --quiet -- -D warnings
+.venv/bin/ruff check --quiet .
 
 echo "== package the FMUs (x86_64 and aarch64 Linux for glibc 2.17, x86_64 Windows, x86_64 and arm64 macOS)"
 cargo xtask fmu
