@@ -26,7 +26,7 @@ use crate::state_machine::{allowed, Call, State};
 use crate::types::*;
 use crate::{validate_model, xml};
 
-fn panic_message(p: &(dyn Any + Send)) -> String {
+pub(crate) fn panic_message(p: &(dyn Any + Send)) -> String {
     p.downcast_ref::<&str>()
         .map(|s| (*s).to_owned())
         .or_else(|| p.downcast_ref::<String>().cloned())
@@ -119,7 +119,11 @@ unsafe fn guarded_traced<M: CoSimModel>(
 }
 
 /// A host array of `n` elements as a slice (NULL is fine only for `n == 0`).
-unsafe fn slice_in<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
+pub(crate) unsafe fn slice_in<'a, T>(
+    p: *const T,
+    n: usize,
+    what: &str,
+) -> Result<&'a [T], Failure> {
     if n == 0 {
         return Ok(&[]);
     }
@@ -133,7 +137,11 @@ unsafe fn slice_in<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], 
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
 }
 
-unsafe fn slice_out<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
+pub(crate) unsafe fn slice_out<'a, T>(
+    p: *mut T,
+    n: usize,
+    what: &str,
+) -> Result<&'a mut [T], Failure> {
     if n == 0 {
         return Ok(&mut []);
     }
@@ -147,7 +155,7 @@ unsafe fn slice_out<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
 }
 
-fn non_null<T>(p: *const T, what: &str) -> Result<(), Failure> {
+pub(crate) fn non_null<T>(p: *const T, what: &str) -> Result<(), Failure> {
     if p.is_null() {
         Err(Failure::error(format!("{what} is NULL")))
     } else {

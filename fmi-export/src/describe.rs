@@ -1,5 +1,5 @@
 //! The `main` of an FMU crate's describe binary: prints the FMU's
-//! `modelDescription.xml` or `documentation/index.html`. The packaging
+//! `modelDescription.xml` (FMI 2.0 or FMI 3.0) or `documentation/index.html`. The packaging
 //! tool runs that binary instead of linking the FMU crate, whose shared
 //! library exports nothing but the FMI functions.
 //!
@@ -7,7 +7,11 @@
 //! // src/bin/<package>-describe.rs of an FMU crate that invokes `export_fmu!`:
 //! # mod fmu_demo { fmi_export::export_fmu!(fmi_export::demo::Oscillator); }
 //! fn main() -> std::process::ExitCode {
-//!     fmi_export::describe::main(fmu_demo::model_description_xml, fmu_demo::documentation_html)
+//!     fmi_export::describe::main(
+//!         fmu_demo::model_description_xml,
+//!         fmu_demo::model_description_xml3,
+//!         fmu_demo::documentation_html,
+//!     )
 //! }
 //! ```
 
@@ -18,16 +22,19 @@ use crate::CoSimModel;
 
 /// The argument that prints `modelDescription.xml`.
 pub const MODEL_DESCRIPTION: &str = "model-description";
+/// The argument that prints the FMI 3.0 `modelDescription.xml`.
+pub const MODEL_DESCRIPTION_FMI3: &str = "model-description-fmi3";
 /// The argument that prints `documentation/index.html`.
 pub const DOCUMENTATION: &str = "documentation";
 
-const USAGE: &str = "usage: <describe binary> <model-description | documentation>";
+const USAGE: &str =
+    "usage: <describe binary> <model-description | model-description-fmi3 | documentation>";
 
 /// Prints the document the single command-line argument names, exactly as
 /// generated (no trailing newline added).
-pub fn main(xml: fn() -> String, docs: fn() -> String) -> ExitCode {
+pub fn main(xml: fn() -> String, xml3: fn() -> String, docs: fn() -> String) -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    match document(&args, xml, docs) {
+    match document(&args, [xml, xml3, docs]) {
         Ok(text) => {
             let mut out = std::io::stdout().lock();
             match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
@@ -50,14 +57,16 @@ pub fn main(xml: fn() -> String, docs: fn() -> String) -> ExitCode {
 pub fn main_of<M: CoSimModel>() -> ExitCode {
     main(
         crate::model_description_xml::<M>,
+        || crate::fmi3::model_description_xml::<M>().unwrap_or_else(|e| panic!("{e}")),
         crate::documentation_html::<M>,
     )
 }
 
 /// The document `args` asks for, or the usage text.
-fn document(args: &[String], xml: fn() -> String, docs: fn() -> String) -> Result<String, String> {
+fn document(args: &[String], [xml, xml3, docs]: [fn() -> String; 3]) -> Result<String, String> {
     match args {
         [a] if a == MODEL_DESCRIPTION => Ok(xml()),
+        [a] if a == MODEL_DESCRIPTION_FMI3 => Ok(xml3()),
         [a] if a == DOCUMENTATION => Ok(docs()),
         _ => Err(USAGE.to_owned()),
     }
@@ -75,11 +84,15 @@ mod tests {
     #[test]
     fn prints_the_requested_document() {
         let xml = crate::model_description_xml::<Oscillator>;
+        let xml3 = || crate::fmi3::model_description_xml::<Oscillator>().unwrap();
         let docs = crate::documentation_html::<Oscillator>;
-        assert_eq!(document(&args(&[MODEL_DESCRIPTION]), xml, docs), Ok(xml()));
-        assert_eq!(document(&args(&[DOCUMENTATION]), xml, docs), Ok(docs()));
+        let all = [xml, xml3, docs];
+        assert_eq!(document(&args(&[MODEL_DESCRIPTION]), all), Ok(xml()));
+        assert_eq!(document(&args(&[MODEL_DESCRIPTION_FMI3]), all), Ok(xml3()));
+        assert!(xml3().contains("fmiVersion=\"3.0\""));
+        assert_eq!(document(&args(&[DOCUMENTATION]), all), Ok(docs()));
         for bad in [&[][..], &["xml"], &[MODEL_DESCRIPTION, DOCUMENTATION]] {
-            assert_eq!(document(&args(bad), xml, docs), Err(USAGE.to_owned()));
+            assert_eq!(document(&args(bad), all), Err(USAGE.to_owned()));
         }
     }
 }

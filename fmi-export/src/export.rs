@@ -1,7 +1,9 @@
 //! [`export_fmu!`](crate::export_fmu): the one line an FMU crate needs.
 
-/// Exports every FMI 2.0 function for the model type, plus
-/// `pub fn model_description_xml() -> String` and
+/// Exports every FMI 2.0 and every FMI 3.0 function for the model type
+/// (one library for both standards), plus
+/// `pub fn model_description_xml() -> String`, its FMI 3.0 twin
+/// `pub fn model_description_xml3() -> String` and
 /// `pub fn documentation_html() -> String` for the packaging tool.
 ///
 /// ```
@@ -19,6 +21,14 @@ macro_rules! export_fmu {
         pub fn model_description_xml() -> ::std::string::String {
             $crate::model_description_xml::<$model>()
         }
+
+        /// The FMI 3.0 `modelDescription.xml` of this FMU.
+        pub fn model_description_xml3() -> ::std::string::String {
+            $crate::fmi3::model_description_xml::<$model>()
+                .unwrap_or_else(|e| panic!("no FMI 3.0 view of the table: {e}"))
+        }
+
+        $crate::export_fmi3!($model);
 
         /// The `documentation/index.html` of this FMU.
         pub fn documentation_html() -> ::std::string::String {

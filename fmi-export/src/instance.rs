@@ -90,7 +90,7 @@ pub(crate) struct Instance<M: CoSimModel> {
     pub model: M,
     pub store: Store,
     start_store: Store,
-    vars: Vec<Variable>,
+    pub(crate) vars: Vec<Variable>,
     handles: M::Vars,
     index: HashMap<(Kind, u32), usize>,
     pub model_identifier: String,
@@ -110,6 +110,8 @@ pub(crate) struct Instance<M: CoSimModel> {
     pub fmu_states: HashSet<usize>,
     /// Keeps the strings returned by `fmi2GetString` alive until the next call.
     pub string_buf: Vec<CString>,
+    /// `fmi2` or `fmi3`: the functions' prefix in messages.
+    pub prefix: &'static str,
 }
 
 impl<M: CoSimModel> Instance<M> {
@@ -155,7 +157,13 @@ impl<M: CoSimModel> Instance<M> {
             dirty: false,
             fmu_states: HashSet::new(),
             string_buf: Vec::new(),
+            prefix: "fmi2",
         }
+    }
+
+    /// The variable table (FMI 2.0 value references per base type).
+    pub fn vars(&self) -> &[Variable] {
+        &self.vars
     }
 
     fn lookup(&self, kind: Kind, vr: u32) -> Result<&Variable, Failure> {
@@ -219,7 +227,7 @@ impl<M: CoSimModel> Instance<M> {
             Err(e) if e.status <= Status::Warning => {
                 self.log.warning(
                     CAT_WARNING,
-                    format!("fmi2ExitInitializationMode: {}", e.message),
+                    format!("{}ExitInitializationMode: {}", self.prefix, e.message),
                 );
                 Status::Warning
             }
@@ -256,7 +264,7 @@ impl<M: CoSimModel> Instance<M> {
     /// Lets the model update calculated values (initialization mode) or
     /// direct-feedthrough outputs (at a communication point) before values
     /// are read after a set.
-    fn refresh(&mut self) -> Result<(), Failure> {
+    pub fn refresh(&mut self) -> Result<(), Failure> {
         if !self.dirty {
             return Ok(());
         }
@@ -390,29 +398,78 @@ impl<M: CoSimModel> Instance<M> {
         }))
     }
 
+    /// Whether `x` may be written to the Real `vr` now (settable, finite,
+    /// within its bounds); the error names the variable and the reason.
+    pub fn check_real(&self, vr: u32, x: f64) -> Result<(), Failure> {
+        let v = self.lookup(Kind::Real, vr)?;
+        self.check_settable(v)?;
+        let n = &v.name;
+        if !x.is_finite() {
+            return Err(Failure::error(format!(
+                "'{n}' = {x} is not a finite number"
+            )));
+        }
+        if let VarType::Real { min, max, .. } = v.ty {
+            if let Some(lo) = min.filter(|&lo| x < lo) {
+                return Err(Failure::error(format!(
+                    "'{n}' = {x} is below its minimum {lo}"
+                )));
+            }
+            if let Some(hi) = max.filter(|&hi| x > hi) {
+                return Err(Failure::error(format!(
+                    "'{n}' = {x} is above its maximum {hi}"
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// As [`Instance::check_real`] for an Integer or Enumeration (range,
+    /// enumeration items).
+    pub fn check_integer(&self, vr: u32, x: i64) -> Result<(), Failure> {
+        let v = self.lookup(Kind::Integer, vr)?;
+        self.check_settable(v)?;
+        let Ok(x) = i32::try_from(x) else {
+            return Err(Failure::error(format!(
+                "'{}' = {x} is outside the 32-bit range of its values",
+                v.name
+            )));
+        };
+        match &v.ty {
+            VarType::Integer { min, max, .. }
+                if min.is_some_and(|lo| x < lo) || max.is_some_and(|hi| x > hi) =>
+            {
+                let range = |b: Option<i32>| b.map_or("-".to_owned(), |b| b.to_string());
+                Err(Failure::error(format!(
+                    "'{}' = {x} is outside its range [{}, {}]",
+                    v.name,
+                    range(*min),
+                    range(*max)
+                )))
+            }
+            VarType::Enumeration { declared_type, .. } => {
+                match self.enum_types.iter().find(|t| &t.name == declared_type) {
+                    Some(t) if t.item_name(x).is_none() => Err(Failure::error(format!(
+                        "'{}' = {x} is not one of its choices ({})",
+                        v.name,
+                        t.describe_items()
+                    ))),
+                    _ => Ok(()),
+                }
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// Whether the Boolean (or String, by `kind`) `vr` may be set now.
+    pub fn check_other(&self, kind: Kind, vr: u32) -> Result<(), Failure> {
+        self.check_settable(self.lookup(kind, vr)?)
+    }
+
     /// Checks every value first and writes only if all are acceptable.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Outcome {
         for (&vr, &x) in vrs.iter().zip(values) {
-            let v = self.lookup(Kind::Real, vr)?;
-            self.check_settable(v)?;
-            let n = &v.name;
-            if !x.is_finite() {
-                return Err(Failure::error(format!(
-                    "'{n}' = {x} is not a finite number"
-                )));
-            }
-            if let VarType::Real { min, max, .. } = v.ty {
-                if let Some(lo) = min.filter(|&lo| x < lo) {
-                    return Err(Failure::error(format!(
-                        "'{n}' = {x} is below its minimum {lo}"
-                    )));
-                }
-                if let Some(hi) = max.filter(|&hi| x > hi) {
-                    return Err(Failure::error(format!(
-                        "'{n}' = {x} is above its maximum {hi}"
-                    )));
-                }
-            }
+            self.check_real(vr, x)?;
         }
         for (&vr, &x) in vrs.iter().zip(values) {
             self.store.reals[vr as usize] = x;
@@ -423,33 +480,7 @@ impl<M: CoSimModel> Instance<M> {
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Outcome {
         for (&vr, &x) in vrs.iter().zip(values) {
-            let v = self.lookup(Kind::Integer, vr)?;
-            self.check_settable(v)?;
-            match &v.ty {
-                VarType::Integer { min, max, .. }
-                    if min.is_some_and(|lo| x < lo) || max.is_some_and(|hi| x > hi) =>
-                {
-                    let range = |b: Option<i32>| b.map_or("-".to_owned(), |b| b.to_string());
-                    return Err(Failure::error(format!(
-                        "'{}' = {x} is outside its range [{}, {}]",
-                        v.name,
-                        range(*min),
-                        range(*max)
-                    )));
-                }
-                VarType::Enumeration { declared_type, .. } => {
-                    if let Some(t) = self.enum_types.iter().find(|t| &t.name == declared_type) {
-                        if t.item_name(x).is_none() {
-                            return Err(Failure::error(format!(
-                                "'{}' = {x} is not one of its choices ({})",
-                                v.name,
-                                t.describe_items()
-                            )));
-                        }
-                    }
-                }
-                _ => {}
-            }
+            self.check_integer(vr, i64::from(x))?;
         }
         for (&vr, &x) in vrs.iter().zip(values) {
             self.store.integers[vr as usize] = x;
@@ -461,7 +492,7 @@ impl<M: CoSimModel> Instance<M> {
     /// Any non-zero value is true.
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Outcome {
         for &vr in vrs {
-            self.check_settable(self.lookup(Kind::Boolean, vr)?)?;
+            self.check_other(Kind::Boolean, vr)?;
         }
         for (&vr, &x) in vrs.iter().zip(values) {
             self.store.booleans[vr as usize] = x != 0;
@@ -472,7 +503,7 @@ impl<M: CoSimModel> Instance<M> {
 
     pub fn set_string(&mut self, vrs: &[u32], values: Vec<String>) -> Outcome {
         for &vr in vrs {
-            self.check_settable(self.lookup(Kind::String, vr)?)?;
+            self.check_other(Kind::String, vr)?;
         }
         for (&vr, x) in vrs.iter().zip(values) {
             self.store.strings[vr as usize] = x;
@@ -481,7 +512,7 @@ impl<M: CoSimModel> Instance<M> {
         Ok(Status::Ok)
     }
 
-    fn mark_set(&mut self) {
+    pub fn mark_set(&mut self) {
         if matches!(self.state, State::InitializationMode | State::StepComplete) {
             self.dirty = true;
         }
@@ -514,7 +545,7 @@ impl<M: CoSimModel> Instance<M> {
             Ok(()) => Status::Ok,
             Err(e) if e.status <= Status::Warning => {
                 self.log
-                    .warning(CAT_WARNING, format!("fmi2DoStep: {}", e.message));
+                    .warning(CAT_WARNING, format!("{}DoStep: {}", self.prefix, e.message));
                 Status::Warning
             }
             Err(e) if e.status == Status::Discard => {

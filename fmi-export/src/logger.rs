@@ -14,8 +14,26 @@
 
 use std::ffi::CString;
 
+use crate::fmi3::types::fmi3LogMessageCallback;
 use crate::model::Status;
 use crate::types::{fmi2CallbackLogger, fmi2ComponentEnvironment};
+
+/// The host's logger of either standard: FMI 2.0's is variadic and
+/// takes the instance name, FMI 3.0's takes the message as a plain string.
+#[derive(Clone, Copy)]
+pub(crate) enum Sink {
+    Fmi2(fmi2CallbackLogger),
+    Fmi3(fmi3LogMessageCallback),
+}
+
+impl Sink {
+    fn is_some(self) -> bool {
+        match self {
+            Sink::Fmi2(cb) => cb.is_some(),
+            Sink::Fmi3(cb) => cb.is_some(),
+        }
+    }
+}
 
 /// Category used for every message whose status is Error.
 pub const CAT_ERROR: &str = "logStatusError";
@@ -27,7 +45,7 @@ pub const CAT_ALL: &str = "logAll";
 
 /// Logger of one instance, handed to the model.
 pub struct Logger {
-    callback: fmi2CallbackLogger,
+    callback: Sink,
     env: fmi2ComponentEnvironment,
     instance_name: CString,
     categories: Vec<String>,
@@ -49,6 +67,40 @@ impl Logger {
     /// `logging_on` enables every declared category.
     pub(crate) fn new(
         callback: fmi2CallbackLogger,
+        env: fmi2ComponentEnvironment,
+        instance_name: &str,
+        categories: Vec<String>,
+        logging_on: bool,
+    ) -> Logger {
+        Logger::with_sink(
+            Sink::Fmi2(callback),
+            env,
+            instance_name,
+            categories,
+            logging_on,
+        )
+    }
+
+    /// The logger of an FMI 3.0 instance (`env` is the host's
+    /// `instanceEnvironment`).
+    pub(crate) fn fmi3(
+        callback: fmi3LogMessageCallback,
+        env: fmi2ComponentEnvironment,
+        instance_name: &str,
+        categories: Vec<String>,
+        logging_on: bool,
+    ) -> Logger {
+        Logger::with_sink(
+            Sink::Fmi3(callback),
+            env,
+            instance_name,
+            categories,
+            logging_on,
+        )
+    }
+
+    fn with_sink(
+        callback: Sink,
         env: fmi2ComponentEnvironment,
         instance_name: &str,
         categories: Vec<String>,
@@ -165,20 +217,31 @@ impl Logger {
     }
 
     fn emit(&self, status: Status, category: &str, message: &str) {
-        let Some(cb) = self.callback else { return };
         let category = to_cstring(category);
         let message = to_cstring(message);
         // SAFETY: the callback is the host's logger; every pointer passed is
         // a valid NUL-terminated string that outlives the call.
-        unsafe {
-            cb(
-                self.env,
-                self.instance_name.as_ptr(),
-                status.to_fmi2() as i32,
-                category.as_ptr(),
-                c"%s".as_ptr(),
-                message.as_ptr(),
-            );
+        match self.callback {
+            Sink::Fmi2(Some(cb)) => unsafe {
+                cb(
+                    self.env,
+                    self.instance_name.as_ptr(),
+                    status.to_fmi2() as i32,
+                    category.as_ptr(),
+                    c"%s".as_ptr(),
+                    message.as_ptr(),
+                );
+            },
+            // FMI 3.0's logger takes no format: the message is data already.
+            Sink::Fmi3(Some(cb)) => unsafe {
+                cb(
+                    self.env,
+                    status.to_fmi3(),
+                    category.as_ptr(),
+                    message.as_ptr(),
+                );
+            },
+            _ => {}
         }
     }
 }

@@ -30,6 +30,17 @@ impl Status {
             Status::Fatal => fmi2Status::fmi2Fatal,
         }
     }
+
+    pub fn to_fmi3(self) -> crate::fmi3::types::fmi3Status {
+        use crate::fmi3::types::fmi3Status as S;
+        match self {
+            Status::Ok => S::fmi3OK,
+            Status::Warning => S::fmi3Warning,
+            Status::Discard => S::fmi3Discard,
+            Status::Error => S::fmi3Error,
+            Status::Fatal => S::fmi3Fatal,
+        }
+    }
 }
 
 /// An error reported by a model: a message (logged by the layer) and the

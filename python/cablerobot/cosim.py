@@ -9,7 +9,9 @@ both FMUs, couples them and frees them.
 
 from __future__ import annotations
 
-from ctypes import c_double, c_int, c_uint
+import contextlib
+import contextvars
+from ctypes import c_bool, c_double, c_int, c_uint
 
 import numpy as np
 from fmpy.fmi1 import FMICallException
@@ -37,11 +39,60 @@ class _Block:
         self.view = np.ctypeslib.as_array(self.buf) if self.n else np.empty(0)
 
 
+def _fast(fmu):
+    """(get_reals(vr, n, buf), set_reals(vr, n, buf), do_step(t, h)): the
+    ctypes calls of the FMU's standard, each returning its status."""
+    if getattr(fmu, "fmi", 2) == 3:
+        return fmu.fast()
+    c = fmu.slave.component
+    get, set_, step = (fmu.raw(f) for f in ("fmi2GetReal", "fmi2SetReal", "fmi2DoStep"))
+    yes = c_int(1)
+    return (
+        lambda vr, n, buf: get(c, vr, n, buf),
+        lambda vr, n, buf: set_(c, vr, n, buf),
+        lambda t, h: step(c, c_double(t), c_double(h), yes),
+    )
+
+
+def _fast_bool(fmu):
+    if getattr(fmu, "fmi", 2) == 3:
+        return fmu.fast_bool()
+    c, get = fmu.slave.component, fmu.raw("fmi2GetBoolean")
+    return lambda vr, n, buf: get(c, vr, n, buf)
+
+
+# The standard `run_pair` instantiates (2 or 3); see `using_fmi3`.
+_STANDARD = contextvars.ContextVar("fmi_standard", default=2)
+
+
+@contextlib.contextmanager
+def using_fmi3():
+    """Within the block, `run_pair` (and so every scenario) runs the FMI 3.0 FMUs."""
+    token = _STANDARD.set(3)
+    try:
+        yield
+    finally:
+        _STANDARD.reset(token)
+
+
+def fmu_class():
+    """`Fmu` or `Fmu3`, as the current standard says."""
+    if _STANDARD.get() == 3:
+        from cablerobot.fmu3 import Fmu3
+
+        return Fmu3
+    return Fmu
+
+
 def _split_by_type(fmu, names) -> tuple[list[str], list[str]]:
     """(Real names, Boolean names) of `names`, in their order."""
     names = list(names)
     bools = [n for n in names if fmu.var(n).type == "Boolean"]
     return [n for n in names if n not in bools], bools
+
+
+def _bool_ctype(fmu):
+    return c_bool if getattr(fmu, "fmi", 2) == 3 else c_int
 
 
 def _check(res: int, fname: str) -> None:
@@ -95,46 +146,44 @@ def cosimulate(
     c_reals, c_bools = _split_by_type(controller, controller_outputs)
     rec_p = _Block(plant, p_reals)
     rec_c = _Block(controller, c_reals)
-    rec_pb = _Block(plant, p_bools, ctype=c_int)
-    rec_cb = _Block(controller, c_bools, ctype=c_int)
+    rec_pb = _Block(plant, p_bools, ctype=_bool_ctype(plant))
+    rec_cb = _Block(controller, c_bools, ctype=_bool_ctype(controller))
     out_p = np.empty((n, rec_p.n))
     out_c = np.empty((n, rec_c.n))
     out_pb = np.empty((n, rec_pb.n), dtype=bool)
     out_cb = np.empty((n, rec_cb.n), dtype=bool)
     fed = np.empty((n, 8)) if record_fed else None
 
-    pc, cc = plant.slave.component, controller.slave.component
-    p_get, p_set, p_step = (plant.raw(f) for f in ("fmi2GetReal", "fmi2SetReal", "fmi2DoStep"))
-    c_get, c_set, c_step = (controller.raw(f) for f in ("fmi2GetReal", "fmi2SetReal", "fmi2DoStep"))
-    p_getb, c_getb = plant.raw("fmi2GetBoolean"), controller.raw("fmi2GetBoolean")
-    yes = c_int(1)
+    p_get, p_set, p_step = _fast(plant)
+    c_get, c_set, c_step = _fast(controller)
+    p_getb, c_getb = _fast_bool(plant), _fast_bool(controller)
 
     for k in range(n):
         t = t0 + k * h
         for fmu, values in events.get(k, ()):
             fmu.set(values)
-        _check(p_get(pc, meas_p.vr, 8, meas_p.buf), "fmi2GetReal (plant sensors)")
+        _check(p_get(meas_p.vr, 8, meas_p.buf), "fmi2GetReal (plant sensors)")
         if readings is not None:
             readings(k, meas_p.view)
-        _check(c_set(cc, meas_c.vr, 8, meas_c.buf), "fmi2SetReal (controller sensors)")
+        _check(c_set(meas_c.vr, 8, meas_c.buf), "fmi2SetReal (controller sensors)")
         if fed is not None:
             fed[k] = meas_p.view
-        _check(c_step(cc, c_double(t), c_double(h), yes), f"fmi2DoStep (controller, t = {t:.4f})")
-        _check(c_get(cc, cmd_c.vr, 3, cmd_c.buf), "fmi2GetReal (controller commands)")
+        _check(c_step(t, h), f"fmi2DoStep (controller, t = {t:.4f})")
+        _check(c_get(cmd_c.vr, 3, cmd_c.buf), "fmi2GetReal (controller commands)")
         if rec_c.n:
-            _check(c_get(cc, rec_c.vr, rec_c.n, rec_c.buf), "fmi2GetReal (controller outputs)")
+            _check(c_get(rec_c.vr, rec_c.n, rec_c.buf), "fmi2GetReal (controller outputs)")
             out_c[k] = rec_c.view
         if rec_cb.n:
-            _check(c_getb(cc, rec_cb.vr, rec_cb.n, rec_cb.buf), "fmi2GetBoolean (controller outputs)")
+            _check(c_getb(rec_cb.vr, rec_cb.n, rec_cb.buf), "fmi2GetBoolean (controller outputs)")
             out_cb[k] = rec_cb.view != 0
-        _check(p_set(pc, cmd_p.vr, 3, cmd_p.buf), "fmi2SetReal (plant commands)")
+        _check(p_set(cmd_p.vr, 3, cmd_p.buf), "fmi2SetReal (plant commands)")
         if rec_p.n:
-            _check(p_get(pc, rec_p.vr, rec_p.n, rec_p.buf), "fmi2GetReal (plant outputs)")
+            _check(p_get(rec_p.vr, rec_p.n, rec_p.buf), "fmi2GetReal (plant outputs)")
             out_p[k] = rec_p.view
         if rec_pb.n:
-            _check(p_getb(pc, rec_pb.vr, rec_pb.n, rec_pb.buf), "fmi2GetBoolean (plant outputs)")
+            _check(p_getb(rec_pb.vr, rec_pb.n, rec_pb.buf), "fmi2GetBoolean (plant outputs)")
             out_pb[k] = rec_pb.view != 0
-        _check(p_step(pc, c_double(t), c_double(h), yes), f"fmi2DoStep (plant, t = {t:.4f})")
+        _check(p_step(t, h), f"fmi2DoStep (plant, t = {t:.4f})")
 
     r = {"t": t0 + h * np.arange(n)}
     for i, name in enumerate(rec_p.names):
@@ -180,10 +229,11 @@ def run_pair(
     communication point on (e.g. `{0.0: {"u_s_manual": -0.5}}`). With `echo`
     the FMUs' log messages are printed as they come.
     """
-    plant = Fmu(PLANT, "plant", echo=echo)
+    cls = fmu_class()
+    plant = cls(PLANT, "plant", echo=echo)
     try:
         plant.initialize(plant_params)
-        ctrl = Fmu(CONTROLLER, "controller", echo=echo)
+        ctrl = cls(CONTROLLER, "controller", echo=echo)
         try:
             ctrl.initialize(controller_params)
             return couple(plant, ctrl, t_end, plant_outputs, controller_outputs, h, events)

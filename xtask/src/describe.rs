@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 use std::process::Command;
 
-use fmi_export::describe::{DOCUMENTATION, MODEL_DESCRIPTION};
+use fmi_export::describe::{DOCUMENTATION, MODEL_DESCRIPTION, MODEL_DESCRIPTION_FMI3};
 
 use crate::fmus::{FmuCrate, FmuSet};
 use crate::workspace::{cargo, run, Workspace};
@@ -12,6 +12,8 @@ use crate::workspace::{cargo, run, Workspace};
 /// What an FMU's describe binary prints.
 pub struct Description {
     pub xml: String,
+    /// The FMI 3.0 modelDescription.xml.
+    pub xml3: String,
     pub docs: String,
 }
 
@@ -69,8 +71,15 @@ pub fn describe(ws: &Workspace, fmu: &FmuCrate) -> Result<Description, String> {
             fmu.package, fmu.model_identifier
         ));
     }
+    let xml3 = print(ws, fmu, MODEL_DESCRIPTION_FMI3)?;
+    if model_identifier(&xml3).ok().as_deref() != Some(fmu.model_identifier.as_str()) {
+        return Err(format!(
+            "{}: its FMI 3.0 modelDescription.xml does not name {}",
+            fmu.package, fmu.model_identifier
+        ));
+    }
     let docs = print(ws, fmu, DOCUMENTATION)?;
-    Ok(Description { xml, docs })
+    Ok(Description { xml, xml3, docs })
 }
 
 /// `CoSimulation/@modelIdentifier` of a modelDescription.xml.

@@ -7,14 +7,15 @@
 
 use std::path::{Path, PathBuf};
 
-use fmi_export::FMI2_FUNCTIONS;
+use fmi_export::{FMI2_FUNCTIONS, FMI3_FUNCTIONS};
 
 use crate::platform::Platform;
 use crate::workspace::write;
 
-/// Every C function an FMU's library exports.
+/// Every C function an FMU's library exports: the FMI 2.0 and the FMI 3.0
+/// ones (one library serves both standards).
 pub fn functions() -> impl Iterator<Item = &'static str> {
-    FMI2_FUNCTIONS.iter().copied()
+    FMI2_FUNCTIONS.iter().chain(FMI3_FUNCTIONS.iter()).copied()
 }
 
 /// GNU/LLVM version script for ELF: the FMI functions global, all else local.

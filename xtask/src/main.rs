@@ -9,8 +9,9 @@
 //!   platforms on x86_64 Linux: x86_64-linux and aarch64-linux (glibc
 //!   2.17), x86_64-windows, x86_64-darwin and aarch64-darwin; this
 //!   machine's platform elsewhere.
-//! * `xml`: write `modelDescription/<modelIdentifier>.xml`, the committed
-//!   copies of the generated XML.
+//! * `xml`: write `modelDescription/<modelIdentifier>.xml` and
+//!   `modelDescription/fmi3/<modelIdentifier>.xml`, the committed copies of
+//!   the generated XML.
 //! * `check-xml`: fail if the committed copies differ from the generated XML.
 //! * `cross <platform> <cargo command> [args]`: run a cargo command (e.g.
 //!   `build --release -p x`) with the toolchain that builds the FMUs for that
@@ -102,8 +103,11 @@ fn package_all(ws: &Workspace, opts: &FmuOptions) -> Result<Vec<PathBuf>, String
         let id = &fmu.model_identifier;
         let path = ws.target.join("fmu").join(format!("{id}.fmu"));
         package::write_fmu(&path, id, description, bins)?;
+        let path3 = ws.target.join("fmu/fmi3").join(format!("{id}.fmu"));
+        package::write_fmu3(&path3, id, description, bins)?;
         package::copy_binaries(&ws.target.join("fmu/binaries"), id, bins)?;
         out.push(path);
+        out.push(path3);
     }
     Ok(out)
 }
@@ -115,9 +119,17 @@ fn generated_xml(ws: &Workspace) -> Result<Vec<Generated>, String> {
         .fmus
         .iter()
         .zip(descriptions)
-        .map(|(f, d)| Generated {
-            identifier: f.model_identifier.clone(),
-            xml: d.xml,
+        .flat_map(|(f, d)| {
+            [
+                Generated {
+                    identifier: f.model_identifier.clone(),
+                    xml: d.xml,
+                },
+                Generated {
+                    identifier: format!("fmi3/{}", f.model_identifier),
+                    xml: d.xml3,
+                },
+            ]
         })
         .collect())
 }

@@ -49,15 +49,59 @@ fn entries(
     Ok(out)
 }
 
-/// Writes `<out>`. Timestamps are fixed so the archive depends on its
-/// content only.
+/// The FMI 3.0 archive's entries: its modelDescription.xml and every
+/// library under `binaries/<tuple>/`.
+fn entries3(
+    identifier: &str,
+    description: &Description,
+    binaries: &[Binary],
+) -> Result<Vec<(String, Vec<u8>, u32)>, String> {
+    let mut out = vec![(
+        "modelDescription.xml".to_owned(),
+        description.xml3.as_bytes().to_vec(),
+        0o644,
+    )];
+    for b in binaries {
+        let data =
+            std::fs::read(&b.path).map_err(|e| format!("cannot read {}: {e}", b.path.display()))?;
+        let name = format!(
+            "binaries/{}/{identifier}{}",
+            b.platform.tuple(),
+            b.platform.library_suffix()
+        );
+        out.push((name, data, 0o755));
+    }
+    out.push((
+        "documentation/index.html".to_owned(),
+        description.docs.as_bytes().to_vec(),
+        0o644,
+    ));
+    Ok(out)
+}
+
+/// Writes the FMI 2.0 archive `<out>`. Timestamps are fixed so the
+/// archive depends on its content only.
 pub fn write_fmu(
     out: &Path,
     identifier: &str,
     description: &Description,
     binaries: &[Binary],
 ) -> Result<(), String> {
-    let entries = entries(identifier, description, binaries)?;
+    write_zip(out, entries(identifier, description, binaries)?)
+}
+
+/// Writes the FMI 3.0 archive `<out>` (same libraries, every platform by
+/// its tuple).
+pub fn write_fmu3(
+    out: &Path,
+    identifier: &str,
+    description: &Description,
+    binaries: &[Binary],
+) -> Result<(), String> {
+    write_zip(out, entries3(identifier, description, binaries)?)
+}
+
+fn write_zip(out: &Path, entries: Vec<(String, Vec<u8>, u32)>) -> Result<(), String> {
     if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir)
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
@@ -112,6 +156,7 @@ mod tests {
         let out = dir.join("fmu/X.fmu");
         let description = Description {
             xml: "<xml/>".into(),
+            xml3: "<xml3/>".into(),
             docs: "<html/>".into(),
         };
         let binaries = [
@@ -156,6 +201,28 @@ mod tests {
             z.by_name(name).unwrap().read_to_end(&mut b).unwrap();
             assert_eq!(b, content, "{name}");
         }
+        // FMI 3.0: every library by its tuple, the FMI 3.0 XML.
+        let out3 = dir.join("fmu/fmi3/X.fmu");
+        write_fmu3(&out3, "X", &description, &binaries).unwrap();
+        let mut z3 = zip::ZipArchive::new(std::fs::File::open(&out3).unwrap()).unwrap();
+        let mut names3: Vec<String> = z3.file_names().map(|n| n.unwrap().into_owned()).collect();
+        names3.sort();
+        assert_eq!(
+            names3,
+            [
+                "binaries/aarch64-linux/X.so",
+                "binaries/x86_64-linux/X.so",
+                "binaries/x86_64-windows/X.dll",
+                "documentation/index.html",
+                "modelDescription.xml"
+            ]
+        );
+        let mut s3 = String::new();
+        z3.by_name("modelDescription.xml")
+            .unwrap()
+            .read_to_string(&mut s3)
+            .unwrap();
+        assert_eq!(s3, "<xml3/>");
         // Every library by its tuple.
         let all = dir.join("binaries");
         copy_binaries(&all, "X", &binaries).unwrap();

@@ -6,10 +6,14 @@
 //! view of the table (arrays, `time`, value references unique over all
 //! types: [`model_variables`]), what a get or set touches with its
 //! `nValues` check ([`access`]) and `modelDescription.xml` ([`xml`]).
-//! The C ABI on top of these follows (see `docs/fmi3.md`).
+//! On top of these: the instance ([`instance`]), the C functions
+//! ([`abi`]) and their export ([`export_fmi3!`](crate::export_fmi3)).
 
+pub mod abi;
 pub mod access;
+mod export;
 pub mod functions;
+pub(crate) mod instance;
 pub mod model_variables;
 pub mod state_machine;
 pub mod types;

@@ -2,6 +2,7 @@
 fn main() -> std::process::ExitCode {
     fmi_export::describe::main(
         fmu_plant::model_description_xml,
+        fmu_plant::model_description_xml3,
         fmu_plant::documentation_html,
     )
 }

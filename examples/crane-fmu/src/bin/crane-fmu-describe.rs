@@ -2,6 +2,7 @@
 fn main() -> std::process::ExitCode {
     fmi_export::describe::main(
         crane_fmu::model_description_xml,
+        crane_fmu::model_description_xml3,
         crane_fmu::documentation_html,
     )
 }
