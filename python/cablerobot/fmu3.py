@@ -24,8 +24,8 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi3 import FMU3Slave
 
 from cablerobot import paths
-from cablerobot.logs import FMI2_OK, LogRecord
 from cablerobot.fmu import H
+from cablerobot.logs import FMI2_OK, LogRecord
 
 _ELEMENT = re.compile(r"^(.*)\[(\d+)\]$")
 FMI3_DIR = "fmi3"
