@@ -14,8 +14,10 @@ cargo fmt --all -- --check
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 .venv/bin/ruff check --quiet .
 
-echo "== package the FMUs (x86_64 and aarch64 Linux for glibc 2.17, x86_64 Windows, x86_64 and arm64 macOS)"
-cargo xtask fmu
+echo "== package the FMUs, FMI 2.0 and FMI 3.0 (x86_64 and aarch64 Linux for glibc 2.17, x86_64 Windows)"
+# The macOS libraries (headers only, never run here) are built by a plain
+# `cargo xtask fmu` for a release, not here: two more dependency builds.
+cargo xtask fmu --platform x86_64-linux,x86_64-windows,aarch64-linux
 # The export layer's reference FMU, for the panic tests under Wine and qemu.
 cargo xtask fmu --demo --platform x86_64-linux,x86_64-windows,aarch64-linux
 cargo xtask check-xml

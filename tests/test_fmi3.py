@@ -7,8 +7,10 @@ the controller alone and half-wired.
 
 from __future__ import annotations
 
+import io
 import math
 import shutil
+import zipfile
 from ctypes import byref, c_bool, c_double, c_size_t, c_uint
 
 import numpy as np
@@ -321,3 +323,31 @@ def test_half_wired_controller_holds_its_drives(made):
     assert not errors(c) and not errors(p)
     assert c.logs(FMI2_WARNING), "the refused readings are explained"
 
+
+
+# --- S3 as an SSP file with the FMI 3.0 FMUs ------------------------------------
+
+
+def test_s3_ssp_with_the_fmi3_fmus_runs_in_ecos(tmp_path):
+    """fmpy 0.3.32's SSP master instantiates FMI 2.0 FMUs only; Ecos
+    (libcosim) reads FMI 3.0. The file validates against the SSP 1.0
+    schema and Ecos brings the platform to S3's target."""
+    from ecospy import EcosSimulation
+
+    from cablerobot import ssp as make_ssp
+
+    for model in (paths.PLANT, paths.CONTROLLER):
+        _path(model)
+    path = make_ssp.build(tmp_path / "CableRobotS3-fmi3.ssp", fmi=3)
+    with zipfile.ZipFile(path) as z:
+        md = read_model_description(io.BytesIO(z.read(f"resources/{paths.PLANT}.fmu")))
+        assert md.fmiVersion == "3.0"
+    make_ssp.bound_parameters(path)  # parses and validates against the SSP 1.0 schema
+    with EcosSimulation(ssp_path=str(path), step_size=0.01) as sim:
+        sim.init(parameter_set=make_ssp.PARAMETER_SET)
+        assert sim.get_real("plant::x_p") == pytest.approx(4.0)
+        assert sim.get_real("controller::x_p_d_end") == pytest.approx(6.0)
+        sim.step_until(20.0)
+        x, z = sim.get_real("plant::x_p"), sim.get_real("plant::z_p")
+    print(f"\nEcos, FMI 3.0: x_p = {x:.4f} m, z_p = {z:.4f} m at 20 s")
+    assert abs(x - 6.0) < 0.02 and abs(z - 6.0) < 0.02

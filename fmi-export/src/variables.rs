@@ -146,6 +146,10 @@ pub struct Variable {
     /// depends on, in addition to `depends_on` (the `InitialUnknowns`
     /// dependencies; parameters are added by the XML writer).
     pub initially_depends_on: Vec<String>,
+    /// The fixed-length array this variable is an element of, as the
+    /// declaring table says (`Q_LQR` for `Q_LQR[3]`): FMI 2.0 lists the
+    /// elements, FMI 3.0 declares one array variable of that name.
+    pub array: Option<String>,
 }
 
 /// A Real variable (local, continuous until told otherwise).
@@ -216,6 +220,7 @@ impl Variable {
             description: None,
             depends_on: None,
             initially_depends_on: Vec::new(),
+            array: None,
         }
     }
 
@@ -302,6 +307,12 @@ impl Variable {
     }
     pub fn calculated(self) -> Self {
         self.initial(Initial::Calculated)
+    }
+    /// Declares the variable an element of the array `name` (consecutive
+    /// elements of one name form the array, in table order).
+    pub fn element_of(mut self, name: impl Into<String>) -> Self {
+        self.array = Some(name.into());
+        self
     }
     /// Human-readable description (`description=`).
     pub fn describe(mut self, text: impl Into<String>) -> Self {

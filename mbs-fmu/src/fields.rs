@@ -120,7 +120,8 @@ impl<S: Fields> FieldBlock<S> {
                     }
                     (Spec::Reals { unit, range, .. }, V::Reals(xs)) => {
                         Handle::Reals(t.reals(xs.iter().enumerate().map(|(e, &x)| {
-                            let v = quantity(var(element_name(meta.name, Some(e))).start(x), unit);
+                            let v = quantity(var(element_name(meta.name, Some(e))).start(x), unit)
+                                .element_of(meta.name);
                             match range {
                                 Some(r) => v.min(r.min).max(r.max),
                                 None => v,

@@ -16,6 +16,15 @@ platform ends. fmpy 0.3.32 reads the inline parameter sets but does not
 apply the SSD's bindings itself: it takes one `parameter_set` argument with
 names `<component>.<variable>`, which `check()` builds from the bindings it
 reads back from the file.
+
+`build(path, fmi=3)` writes the same system with the FMI 3.0 FMUs
+(`target/fmu/fmi3/`): connectors and parameters by their SSP 1.0 types
+(`Float64` as `ssc:Real`, enumerations by number). SSP 1.0 has no array
+parameter values: an element `Q_LQR[k]` equal to the array's start value
+is left out (S3's weights are the controller's defaults), any other is
+refused. fmpy 0.3.32's SSP master instantiates FMI 2.0 FMUs only
+(`FMU2Slave` for every FMU that is not FMI 1.0); Ecos (libcosim) reads
+FMI 3.0.
 """
 
 from __future__ import annotations
@@ -34,6 +43,20 @@ from cablerobot.paths import CONTROLLER, PLANT, ROOT, fmu_path
 from cablerobot.scenarios import s3_tracking
 
 SSP_PATH = ROOT / "target" / "ssp" / "CableRobotS3.ssp"
+SSP3_PATH = ROOT / "target" / "ssp" / "CableRobotS3-fmi3.ssp"
+
+
+def _fmu(model: str, fmi: int) -> Path:
+    if fmi == 3:
+        from cablerobot.fmu3 import fmu3_path
+
+        return fmu3_path(model)
+    return fmu_path(model)
+
+
+def _ssp_type(t: str) -> str:
+    """The SSP 1.0 type of an FMI 2.0 or FMI 3.0 variable type."""
+    return {"Float64": "Real", "Int32": "Integer", "Enumeration": "Integer"}.get(t, t)
 T_END = s3_tracking.T_END
 COMPONENTS = {"controller": CONTROLLER, "plant": PLANT}  # document order = stepping order
 # One name for the parameter sets of all components: masters such as Ecos
@@ -51,11 +74,11 @@ NS = {
 
 
 def _parameter_xml(name: str, value, variable) -> str:
-    if variable.type == "Real":
+    if _ssp_type(variable.type) == "Real":
         unit = variable.unit or (variable.declaredType.unit if variable.declaredType is not None else None)
         u = f" unit={quoteattr(unit)}" if unit else ""
         return f'<ssv:Parameter name={quoteattr(name)}><ssv:Real value="{float(value)!r}"{u}/></ssv:Parameter>'
-    if variable.type in ("Integer", "Enumeration"):
+    if _ssp_type(variable.type) == "Integer":
         # An enumeration by its number: Ecos and libcosim cannot read
         # ssv:Enumeration (they refuse or abort on the whole file); with
         # ssv:Integer they load it, and fmpy applies it.
@@ -65,9 +88,25 @@ def _parameter_xml(name: str, value, variable) -> str:
     raise ValueError(f"{name}: type {variable.type} not supported here")
 
 
-def _component_xml(name: str, model: str, connectors: list[tuple[str, str]], params: dict) -> str:
-    md = read_model_description(str(fmu_path(model)))
+def _scalar_params(params: dict, variables: dict, model: str) -> dict:
+    """FMI 3.0: array elements left out where they equal the start value."""
+    out = {}
+    for n, v in params.items():
+        if n in variables or "[" not in n:
+            out[n] = v
+            continue
+        base, k = n[:-1].split("[")
+        start = [float(x) for x in str(variables[base].start).split()]
+        if float(v) != start[int(k) - 1]:
+            raise SystemExit(f"{model}: {n} = {v} differs from its start value; SSP 1.0 cannot set an array element")
+    return out
+
+
+def _component_xml(name: str, model: str, connectors: list[tuple[str, str]], params: dict, fmi: int = 2) -> str:
+    md = read_model_description(str(_fmu(model, fmi)))
     variables = {v.name: v for v in md.modelVariables}
+    if fmi == 3:
+        params = _scalar_params(params, variables, model)
     for c, kind in connectors:
         v = variables.get(c)
         if v is None or v.causality != kind:
@@ -78,9 +117,10 @@ def _component_xml(name: str, model: str, connectors: list[tuple[str, str]], par
     def connector(c: str, kind: str) -> str:
         # The type element is optional in SSP 1.0, but some masters (libcosim) need it.
         v = variables[c]
-        unit = f" unit={quoteattr(v.unit)}" if v.type == "Real" and v.unit else ""
+        t = _ssp_type(v.type)
+        unit = f" unit={quoteattr(v.unit)}" if t == "Real" and v.unit else ""
         return (f"        <ssd:Connector name={quoteattr(c)} kind={quoteattr(kind)}>"
-                f"<ssc:{v.type}{unit}/></ssd:Connector>")  # fmt: skip
+                f"<ssc:{t}{unit}/></ssd:Connector>")  # fmt: skip
 
     conn = "\n".join(connector(c, k) for c, k in connectors)
     pars = "\n".join(f"              {_parameter_xml(n, v, variables[n])}" for n, v in params.items())
@@ -102,19 +142,21 @@ def _component_xml(name: str, model: str, connectors: list[tuple[str, str]], par
     </ssd:Component>"""
 
 
-def ssd_xml() -> str:
+def ssd_xml(fmi: int = 2) -> str:
     plant_params, controller_params = s3_tracking.ssp_parameters()
     ctrl = _component_xml(
         "controller",
         CONTROLLER,
         [(n, "input") for n in SENSORS] + [(n, "output") for n in COMMANDS + CONTROLLER_MONITORED],
         controller_params,
+        fmi,
     )
     plant = _component_xml(
         "plant",
         PLANT,
         [(n, "input") for n in COMMANDS] + [(n, "output") for n in SENSORS + PLANT_MONITORED],
         plant_params,
+        fmi,
     )
     connections = [("plant", n, "controller", n) for n in SENSORS] + [("controller", n, "plant", n) for n in COMMANDS]
     conns = "\n".join(
@@ -139,17 +181,17 @@ def ssd_xml() -> str:
 """
 
 
-def build(path: Path = SSP_PATH) -> Path:
+def build(path: Path = SSP_PATH, fmi: int = 2) -> Path:
     for model in COMPONENTS.values():
-        if not fmu_path(model).exists():
-            raise SystemExit(f"{fmu_path(model)} is missing: build it with `cargo xtask fmu`")
+        if not _fmu(model, fmi).exists():
+            raise SystemExit(f"{_fmu(model, fmi)} is missing: build it with `cargo xtask fmu`")
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(".tmp")
     with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
-        z.writestr("SystemStructure.ssd", ssd_xml())
+        z.writestr("SystemStructure.ssd", ssd_xml(fmi))
         for model in COMPONENTS.values():
-            z.write(fmu_path(model), f"resources/{model}.fmu")
+            z.write(_fmu(model, fmi), f"resources/{model}.fmu")
     shutil.move(tmp, path)
     return path
 

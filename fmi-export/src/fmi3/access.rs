@@ -109,7 +109,12 @@ mod tests {
         let mut t = Table::new();
         t.real(real("u").input().start(0.0));
         for k in 1..=3 {
-            t.real(real(format!("Q[{k}]")).parameter().start(1.0));
+            t.real(
+                real(format!("Q[{k}]"))
+                    .parameter()
+                    .start(1.0)
+                    .element_of("Q"),
+            );
         }
         t.integer(enumeration("mode", "Mode").parameter().start(0));
         t.boolean(boolean("go").input());

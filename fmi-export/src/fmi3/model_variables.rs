@@ -5,9 +5,11 @@
 //!
 //! The table is the one source of truth; this view adds no name, unit or
 //! description. What it needs from the table is written down in
-//! [`ArrayGroup`]: until the table marks array groups itself, they are
-//! recognised as runs of `name[1]` ... `name[n]` that agree in everything
-//! but their start values.
+//! [`ArrayGroup`]: the runs of consecutive entries the table declares
+//! elements of one array ([`Variable::array`], set by the parameter
+//! tables' fixed-length arrays such as `Q_LQR`); elements must agree in
+//! everything but their start values. An entry named `name[k]` without
+//! that declaration stays a scalar of that name.
 
 use std::collections::HashMap;
 
@@ -107,13 +109,6 @@ pub struct ModelVariables {
 /// Value reference of the independent variable.
 pub const TIME_VR: u32 = 0;
 
-/// `name[k]` -> (`name`, k).
-fn element_of(name: &str) -> Option<(&str, usize)> {
-    let open = name.rfind('[')?;
-    let index = name[open + 1..].strip_suffix(']')?.parse().ok()?;
-    Some((&name[..open], index))
-}
-
 /// Everything but the start value, for comparing array elements.
 fn same_but_start(a: &Variable, b: &Variable) -> bool {
     let strip = |v: &Variable| {
@@ -135,38 +130,25 @@ fn same_but_start(a: &Variable, b: &Variable) -> bool {
         && a.initially_depends_on == b.initially_depends_on
 }
 
-/// The array groups of a table written in FMI 2.0's structured names:
-/// maximal runs `name[1]`, `name[2]`, ... of two or more like elements,
-/// and no other element of that name.
+/// The array groups the table declares: maximal runs of consecutive
+/// entries that name the same array.
 pub fn array_groups(vars: &[Variable]) -> Vec<ArrayGroup> {
     let mut groups = Vec::new();
     let mut i = 0;
     while i < vars.len() {
-        let Some((base, 1)) = element_of(&vars[i].name) else {
+        let Some(name) = &vars[i].array else {
             i += 1;
             continue;
         };
-        let mut len = 1;
-        while let Some(next) = vars.get(i + len) {
-            match element_of(&next.name) {
-                Some((b, k)) if b == base && k == len + 1 && same_but_start(&vars[i], next) => {
-                    len += 1
-                }
-                _ => break,
-            }
-        }
-        // A lone element, or a run with stray elements of the same name
-        // elsewhere, stays as FMI 2.0 named it.
-        let stray = vars.iter().enumerate().any(|(j, v)| {
-            !(i..i + len).contains(&j) && element_of(&v.name).is_some_and(|(b, _)| b == base)
+        let len = vars[i..]
+            .iter()
+            .take_while(|v| v.array.as_ref() == Some(name))
+            .count();
+        groups.push(ArrayGroup {
+            name: name.clone(),
+            first: i,
+            len,
         });
-        if len >= 2 && !stray {
-            groups.push(ArrayGroup {
-                name: base.to_owned(),
-                first: i,
-                len,
-            });
-        }
         i += len;
     }
     groups
@@ -276,11 +258,11 @@ mod tests {
                 real(format!("Q[{}]", k + 1))
                     .parameter()
                     .start(*q)
-                    .describe("weights"),
+                    .describe("weights")
+                    .element_of("Q"),
             );
         }
-        // Same base, but the second element differs in its description:
-        // not an array.
+        // Structured names without a declaration: scalars.
         t.real(real("w[1]").parameter().start(1.0).describe("a"));
         t.real(real("w[2]").parameter().start(1.0).describe("b"));
         t.integer(integer("n").parameter().start(2));
@@ -290,7 +272,7 @@ mod tests {
     }
 
     #[test]
-    fn arrays_from_structured_names() {
+    fn arrays_as_the_table_declares() {
         let vars = table();
         let groups = array_groups(&vars);
         assert_eq!(

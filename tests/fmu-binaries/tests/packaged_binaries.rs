@@ -3,16 +3,21 @@
 //! headers:
 //!
 //! * each archive holds `binaries/linux64/<id>.so`,
-//!   `binaries/win64/<id>.dll`, `binaries/darwin64/<id>.dylib` and the
-//!   committed modelDescription.xml, and no aarch64 library (FMI 2.0 has
-//!   no folder for one); the aarch64 libraries are read from
+//!   `binaries/win64/<id>.dll`, `binaries/darwin64/<id>.dylib` when the
+//!   macOS libraries were built (`cargo xtask fmu` without `--platform`;
+//!   the test command leaves them out for time), the committed
+//!   modelDescription.xml, and no aarch64 library (FMI 2.0 has no folder
+//!   for one); the aarch64 and arm64 libraries are read from
 //!   `target/fmu/binaries/<tuple>/`;
-//! * every library exports exactly the FMI 2.0 functions;
+//! * each FMI 3.0 archive (`target/fmu/fmi3/<id>.fmu`) holds the
+//!   committed `modelDescription/fmi3/<id>.xml` and every library built,
+//!   by its platform tuple, byte for byte the FMI 2.0 archive's;
+//! * every library exports exactly the FMI 2.0 and the FMI 3.0 functions;
 //! * the Linux libraries (x86_64, aarch64) bind no symbol to a glibc
 //!   version newer than 2.17 and need only glibc's libraries (and
 //!   libgcc_s), with no run path;
 //! * the win64 DLL imports only system DLLs of Windows 10 and later;
-//! * the macOS libraries (x86_64, arm64) load libSystem alone, are known
+//! * the macOS libraries (x86_64, arm64), where built, load libSystem alone, are known
 //!   as `@rpath/<id>.dylib`, say macOS 10.12 (x86_64) and 11.0 (arm64),
 //!   the oldest Rust supports, and the arm64 one carries the ad-hoc code
 //!   signature Apple silicon requires. They were not run on a Mac;
@@ -26,7 +31,7 @@ use std::collections::BTreeSet;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
-use fmi_export::FMI2_FUNCTIONS;
+use fmi_export::{FMI2_FUNCTIONS, FMI3_FUNCTIONS};
 use fmu_binary_checks::elf::ElfLibrary;
 use fmu_binary_checks::glibc;
 use fmu_binary_checks::macho::MachOLibrary;
@@ -157,7 +162,83 @@ fn win64(id: &str) -> PeLibrary {
 }
 
 fn fmi_functions() -> BTreeSet<String> {
-    FMI2_FUNCTIONS.iter().map(|s| (*s).to_owned()).collect()
+    FMI2_FUNCTIONS
+        .iter()
+        .chain(FMI3_FUNCTIONS.iter())
+        .map(|s| (*s).to_owned())
+        .collect()
+}
+
+/// Whether the macOS libraries of `id` were built (a release build by
+/// `cargo xtask fmu`; the test command builds the other platforms only).
+fn darwin_built(id: &str) -> bool {
+    let built = |tuple: &str| {
+        root()
+            .join("target/fmu/binaries")
+            .join(tuple)
+            .join(format!("{id}.dylib"))
+            .is_file()
+    };
+    let (x86, arm) = (built("x86_64-darwin"), built("aarch64-darwin"));
+    assert_eq!(x86, arm, "{id}: one macOS library without the other");
+    x86
+}
+
+fn fmi3_archive(id: &str) -> zip::ZipArchive<std::fs::File> {
+    let path = root().join("target/fmu/fmi3").join(format!("{id}.fmu"));
+    let file = std::fs::File::open(&path)
+        .unwrap_or_else(|e| panic!("{}: {e} (build it with `cargo xtask fmu`)", path.display()));
+    zip::ZipArchive::new(file).unwrap()
+}
+
+fn read_entry(z: &mut zip::ZipArchive<std::fs::File>, name: &str) -> Vec<u8> {
+    let mut f = z.by_name(name).unwrap_or_else(|e| panic!("no {name}: {e}"));
+    let mut data = Vec::new();
+    f.read_to_end(&mut data).unwrap();
+    data
+}
+
+#[test]
+fn fmi3_archives_carry_every_library_by_tuple_and_the_committed_xml() {
+    for id in identifiers() {
+        let mut z = fmi3_archive(&id);
+        let names: BTreeSet<String> = z.file_names().map(|n| n.unwrap().into_owned()).collect();
+        let mut expected: BTreeSet<String> = [
+            "modelDescription.xml".to_owned(),
+            "documentation/index.html".to_owned(),
+            format!("binaries/x86_64-linux/{id}.so"),
+            format!("binaries/aarch64-linux/{id}.so"),
+            format!("binaries/x86_64-windows/{id}.dll"),
+        ]
+        .into();
+        if darwin_built(&id) {
+            expected.insert(format!("binaries/x86_64-darwin/{id}.dylib"));
+            expected.insert(format!("binaries/aarch64-darwin/{id}.dylib"));
+        }
+        assert_eq!(names, expected, "fmi3/{id}.fmu");
+        let committed =
+            std::fs::read(root().join(format!("modelDescription/fmi3/{id}.xml"))).unwrap();
+        assert!(
+            read_entry(&mut z, "modelDescription.xml") == committed,
+            "fmi3/{id}.fmu: its modelDescription.xml is not the committed one"
+        );
+        // One library for both standards.
+        for (fmi2, fmi3) in [
+            (
+                format!("binaries/linux64/{id}.so"),
+                format!("binaries/x86_64-linux/{id}.so"),
+            ),
+            (
+                format!("binaries/win64/{id}.dll"),
+                format!("binaries/x86_64-windows/{id}.dll"),
+            ),
+        ] {
+            assert!(
+                entry(&id, &fmi2) == read_entry(&mut z, &fmi3),
+                "{id}: {fmi3} is not the FMI 2.0 archive's {fmi2}"
+            );
+        }
+    }
 }
 
 /// The exported names, each once, as a set.
@@ -183,9 +264,12 @@ fn archives_carry_linux64_win64_darwin64_and_the_committed_xml() {
             "documentation/index.html".to_owned(),
             format!("binaries/linux64/{id}.so"),
             format!("binaries/win64/{id}.dll"),
-            format!("binaries/darwin64/{id}.dylib"),
         ]
         .into();
+        let mut expected = expected;
+        if darwin_built(&id) {
+            expected.insert(format!("binaries/darwin64/{id}.dylib"));
+        }
         assert_eq!(names, expected, "{id}.fmu");
         let committed = std::fs::read(root().join(format!("modelDescription/{id}.xml"))).unwrap();
         assert!(
@@ -219,6 +303,12 @@ fn linux_libraries_export_exactly_the_fmi_functions() {
 fn darwin_libraries_export_the_fmi_functions_and_load_libsystem_alone() {
     let mut report = String::new();
     for id in identifiers() {
+        if !darwin_built(&id) {
+            report.push_str(&format!(
+                "{id}: macOS libraries not built (the test command leaves them out; `cargo xtask fmu` builds them)\n"
+            ));
+            continue;
+        }
         for (folder, source, cpu, minimum) in DARWIN {
             let lib = macho(&id, folder, source);
             assert_eq!(lib.cpu_type, cpu, "{id} {folder}: other CPU");
@@ -375,6 +465,9 @@ fn binaries_name_no_folder_of_the_build_machine() {
             ("aarch64-linux", Source::Built, "so"),
             ("aarch64-darwin", Source::Built, "dylib"),
         ] {
+            if ext == "dylib" && !darwin_built(&id) {
+                continue;
+            }
             let bytes = library(&id, platform, source, ext);
             for folder in &folders {
                 assert!(
