@@ -347,7 +347,13 @@ mod tests {
         let mut t = Table::new();
         t.real(real("u").input().start(0.0).unit("rad").display_unit("deg"));
         for (k, q) in [1.5, 2.0, 1e-300].iter().enumerate() {
-            t.real(real(format!("Q[{}]", k + 1)).parameter().start(*q).min(0.0));
+            t.real(
+                real(format!("Q[{}]", k + 1))
+                    .parameter()
+                    .start(*q)
+                    .min(0.0)
+                    .element_of("Q"),
+            );
         }
         t.real(real("y").output().depends_on(&["u"]));
         t.real(real("z").output());
@@ -402,7 +408,7 @@ mod tests {
         assert!(doc.contains(&format!("instantiationToken=\"{token}\"")));
         assert_eq!(doc, model_description(&info, &vars, &view), "deterministic");
         let mut changed = vars.clone();
-        changed[1].description = Some("other".into());
+        changed[0].description = Some("other".into());
         let view2 = ModelVariables::of_table(&changed).unwrap();
         assert_ne!(instantiation_token(&info, &changed, &view2), token);
     }
