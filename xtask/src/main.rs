@@ -1,12 +1,17 @@
 //! Project tasks (`cargo xtask <task>`):
 //!
-//! * `fmu [--demo] [--platform linux64,win64]`: build every FMU crate (the
-//!   packages with `[package.metadata.fmu]`) for each platform and package
-//!   `target/fmu/<modelIdentifier>.fmu` (`--demo`: the export layer's
-//!   reference FMU instead). Default platforms: linux64 (glibc 2.17) and
-//!   win64 on Linux, this machine's platform elsewhere.
-//! * `xml`: write `modelDescription/<modelIdentifier>.xml`, the committed
-//!   copies of the generated XML.
+//! * `fmu [--demo] [--platform x86_64-linux,x86_64-windows,...]`: build
+//!   every FMU crate (the packages with `[package.metadata.fmu]`) for each
+//!   platform and package `target/fmu/<modelIdentifier>.fmu` (`--demo`: the
+//!   export layer's reference FMU instead), with the platforms FMI 2.0 has
+//!   folders for; every library also goes to
+//!   `target/fmu/binaries/<tuple>/<modelIdentifier>.<ext>`. Default
+//!   platforms on x86_64 Linux: x86_64-linux and aarch64-linux (glibc
+//!   2.17), x86_64-windows, x86_64-darwin and aarch64-darwin; this
+//!   machine's platform elsewhere.
+//! * `xml`: write `modelDescription/<modelIdentifier>.xml` and
+//!   `modelDescription/fmi3/<modelIdentifier>.xml`, the committed copies of
+//!   the generated XML.
 //! * `check-xml`: fail if the committed copies differ from the generated XML.
 //! * `cross <platform> <cargo command> [args]`: run a cargo command (e.g.
 //!   `build --release -p x`) with the toolchain that builds the FMUs for that
@@ -15,6 +20,7 @@
 //! The XML and documentation come from each FMU's describe binary, built
 //! for this machine; this tool links no FMU crate.
 
+mod darwin;
 mod describe;
 mod exports;
 mod fmus;
@@ -34,7 +40,7 @@ use platform::Platform;
 use workspace::{run, Workspace};
 use xml_files::Generated;
 
-const USAGE: &str = "usage: cargo xtask <fmu [--demo] [--platform linux64,win64,darwin64] | xml | check-xml | cross <platform> <cargo command> [args]>";
+const USAGE: &str = "usage: cargo xtask <fmu [--demo] [--platform x86_64-linux,aarch64-linux,x86_64-windows,x86_64-darwin,aarch64-darwin] | xml | check-xml | cross <platform> <cargo command> [args]>";
 
 /// Where the export layer's reference FMU lives (its own workspace).
 const DEMO_MANIFEST: &str = "fmi-export/demo/Cargo.toml";
@@ -97,7 +103,11 @@ fn package_all(ws: &Workspace, opts: &FmuOptions) -> Result<Vec<PathBuf>, String
         let id = &fmu.model_identifier;
         let path = ws.target.join("fmu").join(format!("{id}.fmu"));
         package::write_fmu(&path, id, description, bins)?;
+        let path3 = ws.target.join("fmu/fmi3").join(format!("{id}.fmu"));
+        package::write_fmu3(&path3, id, description, bins)?;
+        package::copy_binaries(&ws.target.join("fmu/binaries"), id, bins)?;
         out.push(path);
+        out.push(path3);
     }
     Ok(out)
 }
@@ -109,9 +119,17 @@ fn generated_xml(ws: &Workspace) -> Result<Vec<Generated>, String> {
         .fmus
         .iter()
         .zip(descriptions)
-        .map(|(f, d)| Generated {
-            identifier: f.model_identifier.clone(),
-            xml: d.xml,
+        .flat_map(|(f, d)| {
+            [
+                Generated {
+                    identifier: f.model_identifier.clone(),
+                    xml: d.xml,
+                },
+                Generated {
+                    identifier: format!("fmi3/{}", f.model_identifier),
+                    xml: d.xml3,
+                },
+            ]
         })
         .collect())
 }
@@ -121,7 +139,7 @@ fn cross(ws: &Workspace, platform: &str, command: &str, args: &[&str]) -> Result
     let platform = Platform::parse(platform)?;
     let mut cmd = platform.toolchain()?.cargo(ws, command)?;
     cmd.args(args);
-    run(cmd, &format!("cargo {command} for {}", platform.folder()))
+    run(cmd, &format!("cargo {command} for {}", platform.tuple()))
 }
 
 fn run_task(args: &[String]) -> Result<ExitCode, String> {
@@ -176,9 +194,12 @@ mod tests {
 
     #[test]
     fn fmu_arguments() {
-        let o = fmu_options(&["--demo", "--platform", "win64"]).unwrap();
+        let o = fmu_options(&["--demo", "--platform", "win64,aarch64-linux"]).unwrap();
         assert!(o.demo);
-        assert_eq!(o.platforms, vec![Platform::Win64]);
+        assert_eq!(
+            o.platforms,
+            vec![Platform::X86_64Windows, Platform::Aarch64Linux]
+        );
         assert!(fmu_options(&["--platform"]).is_err());
         assert!(fmu_options(&["--release"]).is_err());
     }
