@@ -173,24 +173,8 @@ fn write_document(info: &ModelInfo, vars: &[Variable], guid: &str) -> String {
         o.push_str("  </UnitDefinitions>\n");
     }
 
-    if !info.type_definitions.is_empty() {
-        o.push_str("  <TypeDefinitions>\n");
-        for t in &info.type_definitions {
-            o.push_str("    <SimpleType");
-            attr(&mut o, "name", Some(&t.name));
-            attr(&mut o, "description", Some(&t.description));
-            o.push_str(">\n      <Enumeration>\n");
-            for it in &t.items {
-                o.push_str("        <Item");
-                attr(&mut o, "name", Some(&it.name));
-                attr(&mut o, "value", Some(&it.value.to_string()));
-                attr(&mut o, "description", Some(&it.description));
-                o.push_str("/>\n");
-            }
-            o.push_str("      </Enumeration>\n    </SimpleType>\n");
-        }
-        o.push_str("  </TypeDefinitions>\n");
-    }
+    // No TypeDefinitions: the model's enumeration types are its only type
+    // definitions, and FMI 2.0 gets their variables as Integers (below).
 
     if !info.log_categories.is_empty() {
         o.push_str("  <LogCategories>\n");
@@ -215,7 +199,7 @@ fn write_document(info: &ModelInfo, vars: &[Variable], guid: &str) -> String {
     o.push_str("  <ModelVariables>\n");
     for (i, v) in vars.iter().enumerate() {
         let _ = writeln!(o, "    <!-- index {} -->", i + 1);
-        write_variable(&mut o, v);
+        write_variable(&mut o, info, v);
     }
     o.push_str("  </ModelVariables>\n");
 
@@ -224,7 +208,7 @@ fn write_document(info: &ModelInfo, vars: &[Variable], guid: &str) -> String {
     o
 }
 
-fn write_variable(o: &mut String, v: &Variable) {
+fn write_variable(o: &mut String, info: &ModelInfo, v: &Variable) {
     o.push_str("    <ScalarVariable");
     attr(o, "name", Some(&v.name));
     attr(o, "valueReference", Some(&v.vr.to_string()));
@@ -256,12 +240,21 @@ fn write_variable(o: &mut String, v: &Variable) {
             attr(o, "max", max.map(|x| x.to_string()).as_deref());
             attr(o, "start", start.map(|x| x.to_string()).as_deref());
         }
+        // An enumeration as an Integer over its items' values: libcosim
+        // ignores FMI 2.0 Enumeration variables and Ecos cannot set them, so
+        // only the default item could be chosen there. The items' names are
+        // in the variable's description; FMI 3.0 keeps the Enumeration.
         VarType::Enumeration {
             declared_type,
             start,
         } => {
-            o.push_str("<Enumeration");
-            attr(o, "declaredType", Some(declared_type));
+            let values = info
+                .enum_type(declared_type)
+                .map(|t| t.items.iter().map(|i| i.value).collect::<Vec<_>>())
+                .unwrap_or_default();
+            o.push_str("<Integer");
+            attr(o, "min", values.iter().min().map(|x| x.to_string()).as_deref());
+            attr(o, "max", values.iter().max().map(|x| x.to_string()).as_deref());
             attr(o, "start", start.map(|x| x.to_string()).as_deref());
         }
         VarType::Boolean { start } => {
@@ -435,10 +428,12 @@ mod tests {
         assert!(x.contains("start=\"&lt;a&amp;b&gt;\""));
         assert!(x.contains("description=\"tab&#9;here\""));
         assert!(x.contains("<Integer min=\"0\" max=\"3\" start=\"1\"/>"));
-        // Enumeration type and variable; the type comes before the log categories.
-        assert!(x.contains("<SimpleType name=\"Mode\" description=\"How to run\">\n      <Enumeration>\n        <Item name=\"off\" value=\"0\" description=\"Switched off\"/>"));
-        assert!(x.contains("<Enumeration declaredType=\"Mode\" start=\"1\"/>"));
-        assert!(x.find("<TypeDefinitions>").unwrap() < x.find("<LogCategories>").unwrap());
+        // An enumeration variable as an Integer over its type's items, no
+        // type definitions (FMI 2.0 masters that ignore enumerations set it).
+        assert!(!x.contains("<TypeDefinitions>"));
+        assert!(!x.contains("<Enumeration"));
+        let mode = &x[x.find("name=\"how\"").expect("the enumeration variable")..];
+        assert!(mode[..mode.find("</ScalarVariable>").unwrap()].contains("<Integer min=\"0\" max=\"1\" start=\"1\"/>"), "{mode}");
         // Inputs carry no initial attribute; parameters are exact.
         assert!(x.contains(
             "name=\"u\" valueReference=\"0\" causality=\"input\" variability=\"continuous\">"

@@ -13,6 +13,7 @@ use fmi_export::{
     CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, StateReader, StateWriter, Store,
     Table,
 };
+use mbs_fmu::enumeration_types;
 
 use crate::conditions::{reference_events, Conditions};
 use crate::conditions::{LOG_DESIGN, LOG_LIMITS, LOG_OBSERVER, LOG_READINGS, LOG_TIMING};
@@ -39,7 +40,7 @@ impl CoSimModel for Controller {
     const STATE_LAYOUT: u32 = 4;
 
     fn info() -> ModelInfo {
-        mbs_fmu::model_info(
+        let info = mbs_fmu::model_info(
             "CableRobotController",
             "Two-degree-of-freedom controller of the planar cable robot: servo-constraint \
              feedforward, LQR on the Maggi/QR projection (LTI, LTV, or designed online at every sample), descriptor LQR after \
@@ -47,7 +48,10 @@ impl CoSimModel for Controller {
              filter that uses the cable-force measurements. Samples at t = k Ts, \
              zero-order hold, no direct feedthrough.",
             env!("CARGO_PKG_VERSION"),
-        )
+        );
+        enumeration_types::<ControllerConfig>()
+            .into_iter()
+            .fold(info, |info, e| info.enumeration_type(e))
         .log_category(LOG_READINGS, "Readings refused as implausible or surprising, or left out as outliers: when it starts and when it ends")
         .log_category(LOG_OBSERVER, "Observer start, restarts and losses, and while the estimate is not valid")
         .log_category(LOG_LIMITS, "Commands clipped to u_s_max or u_l_max: when it starts and when it ends")

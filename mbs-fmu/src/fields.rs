@@ -6,16 +6,17 @@
 //! about these fields are told with ([`Names`]).
 //!
 //! FMI 2.0 spells an array `Q_LQR` as `Q_LQR[1]` .. `Q_LQR[n]`. A choice is
-//! an `Integer` from 0 to its last item, not an `Enumeration`: libcosim
-//! ignores FMI 2.0 enumerations and Ecos cannot set them, so no item but
-//! the default could be chosen there. Its items are named in the
-//! descriptions (`{controller:maggi_ltv}` reads `2 (maggi_ltv)`); FMI 3.0
-//! keeps the enumeration types ([`enumeration_types`]).
+//! declared as an enumeration of its choice type ([`enumeration_types`]);
+//! the FMI 2.0 XML writes it as an `Integer` from 0 to its last item
+//! (libcosim ignores FMI 2.0 enumerations and Ecos cannot set them), FMI
+//! 3.0 as its `Enumeration`. Its items are named in the descriptions
+//! (`{controller:maggi_ltv}` reads `2 (maggi_ltv)`).
 
 use std::marker::PhantomData;
 
 use fmi_export::{
-    boolean, integer, real, Boolean, EnumType, Integer, Real, Reals, Store, Table, Variable,
+    boolean, enumeration, integer, real, Boolean, EnumType, Integer, Real, Reals, Store, Table,
+    Variable,
 };
 use mbs_numerics::params::{
     element_name, leaves, Explain, FieldId, Fields, Leaf, Names, Slot, Spec,
@@ -80,7 +81,7 @@ fn render(text: &str, table: &[Leaf]) -> String {
 /// The variable of a field with the start value `v`.
 fn parameter(leaf: &Leaf, name: String, text: String) -> Variable {
     let v = match leaf.meta.spec {
-        Spec::Choice(t) => integer(name).min(0).max(t.items.len() as i32 - 1),
+        Spec::Choice(t) => enumeration(name, t.name),
         Spec::Integer { .. } => integer(name),
         Spec::Boolean => boolean(name),
         _ => real(name),
@@ -284,16 +285,11 @@ mod tests {
             mode.description.as_deref(),
             Some("0 (off) off, 1 (on) on (note)")
         );
-        // An Integer over the items, not an Enumeration (FMI 2.0 masters
-        // that ignore enumerations can set it).
-        assert!(matches!(
-            mode.ty,
-            VarType::Integer {
-                start: Some(1),
-                min: Some(0),
-                max: Some(1)
-            }
-        ));
+        // An enumeration of its choice type in the table (the FMI 2.0 XML
+        // writes it as an Integer over the items).
+        assert!(
+            matches!(&mode.ty, VarType::Enumeration { declared_type, start: Some(1) } if declared_type == "Mode")
+        );
         assert!(matches!(
             t.variables()[3].ty,
             VarType::Integer {
