@@ -10,8 +10,14 @@
 //! # Safety
 //!
 //! The functions are `unsafe` because they dereference the host's pointers;
-//! the host must follow the FMI 2.0 calling conventions (a component from
-//! `fmi2Instantiate` of the same FMU, arrays of the given lengths).
+//! the host must follow the FMI 2.0 calling conventions: a component from
+//! `fmi2Instantiate` of the same FMU, not yet freed and not in another call
+//! at the same time; arrays of the given lengths; NUL-terminated strings;
+//! writable out-parameters. Each dereference is its own `unsafe` block
+//! saying which of these it relies on; everything else is safe Rust on the
+//! instance.
+//!
+//! [`export_fmu!`]: crate::export_fmu
 
 use std::any::Any;
 use std::ffi::{c_char, c_int, CStr};
@@ -34,12 +40,18 @@ fn panic_message(p: &(dyn Any + Send)) -> String {
 }
 
 /// The instance behind `c`, if `c` is non-NULL and carries the instance tag.
+///
+/// # Safety
+/// `c` is NULL or a component that `instantiate::<M>` returned and
+/// `free_instance::<M>` has not freed, and no other call on it is under way
+/// (FMI 2.0 forbids concurrent calls on one instance).
 unsafe fn instance_mut<'a, M: CoSimModel>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
     if c.is_null() {
         return None;
     }
-    // SAFETY: non-NULL components come from `instantiate::<M>` (host contract).
-    let inst = unsafe { &mut *(c as *mut Instance<M>) };
+    // SAFETY: non-NULL, so by the caller's contract a live `Instance<M>`
+    // boxed by `instantiate::<M>`, borrowed by nobody else.
+    let inst = unsafe { &mut *c.cast::<Instance<M>>() };
     (inst.magic == INSTANCE_MAGIC).then_some(inst)
 }
 
@@ -81,26 +93,26 @@ fn conclude<M: CoSimModel>(
     }
 }
 
-/// Runs `f` on the instance if `call` is allowed in its state.
-unsafe fn guarded<M: CoSimModel>(
-    c: fmi2Component,
+/// Runs `f` on the instance (`None`: not an instance, fmi2Error) if `call`
+/// is allowed in its state.
+fn guarded<M: CoSimModel>(
+    inst: Option<&mut Instance<M>>,
     func: &'static str,
     call: Option<Call>,
     f: impl FnOnce(&mut Instance<M>) -> Outcome,
 ) -> fmi2Status {
-    unsafe { guarded_traced(c, func, || func.to_owned(), call, f) }
+    guarded_traced(inst, func, || func.to_owned(), call, f)
 }
 
 /// [`guarded`] with the `logCalls` message (e.g. with the arguments).
-unsafe fn guarded_traced<M: CoSimModel>(
-    c: fmi2Component,
+fn guarded_traced<M: CoSimModel>(
+    inst: Option<&mut Instance<M>>,
     func: &'static str,
     trace: impl FnOnce() -> String,
     call: Option<Call>,
     f: impl FnOnce(&mut Instance<M>) -> Outcome,
 ) -> fmi2Status {
-    // SAFETY: forwarded host contract.
-    let Some(inst) = (unsafe { instance_mut::<M>(c) }) else {
+    let Some(inst) = inst else {
         return fmi2Status::fmi2Error;
     };
     let result = catch_unwind(AssertUnwindSafe(|| {
@@ -118,7 +130,19 @@ unsafe fn guarded_traced<M: CoSimModel>(
     conclude(inst, func, result)
 }
 
+/// Refuses a length no array of `T` can have.
+fn check_length<T>(n: usize, what: &str) -> Result<(), Failure> {
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(Failure::error(format!("{what}: length {n} is impossible")));
+    }
+    Ok(())
+}
+
 /// A host array of `n` elements as a slice (NULL is fine only for `n == 0`).
+///
+/// # Safety
+/// A non-NULL `p` points to `n` initialised elements that stay valid and
+/// unchanged for `'a` (the host's arrays during the call).
 unsafe fn slice_in<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
     if n == 0 {
         return Ok(&[]);
@@ -126,13 +150,16 @@ unsafe fn slice_in<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], 
     if p.is_null() {
         return Err(Failure::error(format!("{what} is NULL (length {n})")));
     }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err(Failure::error(format!("{what}: length {n} is impossible")));
-    }
-    // SAFETY: the host passes an array of n elements (FMI contract).
+    check_length::<T>(n, what)?;
+    // SAFETY: non-NULL, and by the caller's contract `n` valid elements.
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
 }
 
+/// A writable host array of `n` elements as a slice.
+///
+/// # Safety
+/// A non-NULL `p` points to `n` writable elements that nothing else
+/// accesses during `'a`.
 unsafe fn slice_out<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
     if n == 0 {
         return Ok(&mut []);
@@ -140,11 +167,34 @@ unsafe fn slice_out<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T
     if p.is_null() {
         return Err(Failure::error(format!("{what} is NULL (length {n})")));
     }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err(Failure::error(format!("{what}: length {n} is impossible")));
-    }
-    // SAFETY: as in slice_in, writable.
+    check_length::<T>(n, what)?;
+    // SAFETY: non-NULL, and by the caller's contract `n` writable elements
+    // nobody else touches.
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// A host string as UTF-8 (lossily; `None` for NULL).
+///
+/// # Safety
+/// A non-NULL `p` points to a NUL-terminated string.
+unsafe fn host_text(p: fmi2String) -> Option<String> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: non-NULL, and by the caller's contract NUL-terminated.
+    let s = unsafe { CStr::from_ptr(p) };
+    Some(s.to_string_lossy().into_owned())
+}
+
+/// `*p = v` for a host's out-parameter, refused when `p` is NULL.
+///
+/// # Safety
+/// A non-NULL `p` points to a writable `T`.
+unsafe fn write_out<T>(p: *mut T, v: T, what: &str) -> Result<(), Failure> {
+    non_null(p, what)?;
+    // SAFETY: non-NULL, and by the caller's contract writable.
+    unsafe { p.write(v) };
+    Ok(())
 }
 
 fn non_null<T>(p: *const T, what: &str) -> Result<(), Failure> {
@@ -182,15 +232,14 @@ pub unsafe fn instantiate<M: CoSimModel>(
     if functions.is_null() {
         return std::ptr::null_mut();
     }
-    // SAFETY: non-NULL, points to the host's callback struct.
+    // SAFETY: non-NULL, so the host's callback struct (FMI contract).
     let cb = unsafe { *functions };
-    // SAFETY: the strings are NUL-terminated when non-NULL (FMI contract).
-    let text = |p: fmi2String| {
-        (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
-    };
-    let name = text(instance_name);
-    let guid = text(fmu_guid);
-    let resources = text(resource_location);
+    // SAFETY: the strings are NULL or NUL-terminated (FMI contract).
+    let name = unsafe { host_text(instance_name) };
+    // SAFETY: as above.
+    let guid = unsafe { host_text(fmu_guid) };
+    // SAFETY: as above.
+    let resources = unsafe { host_text(resource_location) };
     let result = catch_unwind(AssertUnwindSafe(|| {
         let info = M::info();
         let categories = info.log_categories.iter().map(|c| c.name.clone()).collect();
@@ -284,7 +333,7 @@ pub unsafe fn instantiate<M: CoSimModel>(
 /// # Safety
 /// See the module documentation.
 pub unsafe fn free_instance<M: CoSimModel>(c: fmi2Component) {
-    // SAFETY: forwarded host contract.
+    // SAFETY: the host's component (module contract).
     let Some(inst) = (unsafe { instance_mut::<M>(c) }) else {
         return;
     };
@@ -292,11 +341,13 @@ pub unsafe fn free_instance<M: CoSimModel>(c: fmi2Component) {
         inst.log.trace(|| "fmi2FreeInstance".to_owned());
         inst.magic = 0;
         for p in inst.fmu_states.drain() {
-            // SAFETY: the registry only holds boxes this instance created.
+            // SAFETY: the registry only holds boxes this instance created
+            // and has not freed; each is removed from it as it is freed.
             drop(unsafe { Box::from_raw(p as *mut SavedState) });
         }
-        // SAFETY: created by Box::into_raw in `instantiate`.
-        drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
+        // SAFETY: `c` is the box `instantiate` made; `inst` is not used
+        // after this, and the host does not use `c` again (FMI contract).
+        drop(unsafe { Box::from_raw(c.cast::<Instance<M>>()) });
     }));
 }
 
@@ -308,25 +359,27 @@ pub unsafe fn set_debug_logging<M: CoSimModel>(
     n: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(
-            c,
-            "fmi2SetDebugLogging",
-            Some(Call::SetDebugLogging),
-            |inst| {
-                let cats = slice_in(categories, n, "categories")?;
-                let mut names = Vec::with_capacity(n);
-                for (i, &p) in cats.iter().enumerate() {
-                    non_null(p, &format!("categories[{i}]"))?;
-                    names.push(CStr::from_ptr(p).to_string_lossy().into_owned());
-                }
-                inst.log
-                    .set_debug_logging(logging_on != 0, &names)
-                    .map_err(Failure::error)?;
-                Ok(Status::Ok)
-            },
-        )
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(
+        inst,
+        "fmi2SetDebugLogging",
+        Some(Call::SetDebugLogging),
+        |inst| {
+            // SAFETY: `categories` holds `n` strings (FMI contract).
+            let cats = unsafe { slice_in(categories, n, "categories") }?;
+            let mut names = Vec::with_capacity(n);
+            for (i, &p) in cats.iter().enumerate() {
+                non_null(p, &format!("categories[{i}]"))?;
+                // SAFETY: non-NULL category names are NUL-terminated.
+                names.push(unsafe { host_text(p) }.unwrap_or_default());
+            }
+            inst.log
+                .set_debug_logging(logging_on != 0, &names)
+                .map_err(Failure::error)?;
+            Ok(Status::Ok)
+        },
+    )
 }
 
 /// # Safety
@@ -339,65 +392,67 @@ pub unsafe fn setup_experiment<M: CoSimModel>(
     stop_time_defined: fmi2Boolean,
     stop_time: fmi2Real,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(
-            c,
-            "fmi2SetupExperiment",
-            Some(Call::SetupExperiment),
-            |inst| {
-                inst.setup_experiment(
-                    (tolerance_defined != 0).then_some(tolerance),
-                    start_time,
-                    (stop_time_defined != 0).then_some(stop_time),
-                )
-            },
-        )
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(
+        inst,
+        "fmi2SetupExperiment",
+        Some(Call::SetupExperiment),
+        |inst| {
+            inst.setup_experiment(
+                (tolerance_defined != 0).then_some(tolerance),
+                start_time,
+                (stop_time_defined != 0).then_some(stop_time),
+            )
+        },
+    )
 }
 
 /// # Safety
 /// See the module documentation.
 pub unsafe fn enter_initialization_mode<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
-    unsafe {
-        guarded::<M>(
-            c,
-            "fmi2EnterInitializationMode",
-            Some(Call::EnterInitializationMode),
-            Instance::enter_initialization,
-        )
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(
+        inst,
+        "fmi2EnterInitializationMode",
+        Some(Call::EnterInitializationMode),
+        Instance::enter_initialization,
+    )
 }
 
 /// # Safety
 /// See the module documentation.
 pub unsafe fn exit_initialization_mode<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
-    unsafe {
-        guarded::<M>(
-            c,
-            "fmi2ExitInitializationMode",
-            Some(Call::ExitInitializationMode),
-            Instance::exit_initialization,
-        )
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(
+        inst,
+        "fmi2ExitInitializationMode",
+        Some(Call::ExitInitializationMode),
+        Instance::exit_initialization,
+    )
 }
 
 /// # Safety
 /// See the module documentation.
 pub unsafe fn terminate<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
-    unsafe {
-        guarded::<M>(
-            c,
-            "fmi2Terminate",
-            Some(Call::Terminate),
-            Instance::terminate,
-        )
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(
+        inst,
+        "fmi2Terminate",
+        Some(Call::Terminate),
+        Instance::terminate,
+    )
 }
 
 /// # Safety
 /// See the module documentation.
 pub unsafe fn reset<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
-    unsafe { guarded::<M>(c, "fmi2Reset", Some(Call::Reset), Instance::reset) }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi2Reset", Some(Call::Reset), Instance::reset)
 }
 
 // ---- get / set ------------------------------------------------------------------
@@ -410,11 +465,15 @@ pub unsafe fn get_real<M: CoSimModel>(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, "fmi2GetReal", Some(Call::Get), |inst| {
-            inst.get_real(slice_in(vr, nvr, "vr")?, slice_out(value, nvr, "value")?)
-        })
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi2GetReal", Some(Call::Get), |inst| {
+        // SAFETY: `vr` holds `nvr` value references (FMI contract).
+        let vrs = unsafe { slice_in(vr, nvr, "vr") }?;
+        // SAFETY: `value` has room for `nvr` values (FMI contract).
+        let out = unsafe { slice_out(value, nvr, "value") }?;
+        inst.get_real(vrs, out)
+    })
 }
 
 /// # Safety
@@ -425,11 +484,15 @@ pub unsafe fn get_integer<M: CoSimModel>(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, "fmi2GetInteger", Some(Call::Get), |inst| {
-            inst.get_integer(slice_in(vr, nvr, "vr")?, slice_out(value, nvr, "value")?)
-        })
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi2GetInteger", Some(Call::Get), |inst| {
+        // SAFETY: `vr` holds `nvr` value references (FMI contract).
+        let vrs = unsafe { slice_in(vr, nvr, "vr") }?;
+        // SAFETY: `value` has room for `nvr` values (FMI contract).
+        let out = unsafe { slice_out(value, nvr, "value") }?;
+        inst.get_integer(vrs, out)
+    })
 }
 
 /// # Safety
@@ -440,11 +503,15 @@ pub unsafe fn get_boolean<M: CoSimModel>(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, "fmi2GetBoolean", Some(Call::Get), |inst| {
-            inst.get_boolean(slice_in(vr, nvr, "vr")?, slice_out(value, nvr, "value")?)
-        })
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi2GetBoolean", Some(Call::Get), |inst| {
+        // SAFETY: `vr` holds `nvr` value references (FMI contract).
+        let vrs = unsafe { slice_in(vr, nvr, "vr") }?;
+        // SAFETY: `value` has room for `nvr` values (FMI contract).
+        let out = unsafe { slice_out(value, nvr, "value") }?;
+        inst.get_boolean(vrs, out)
+    })
 }
 
 /// The returned strings stay valid until the next `fmi2GetString` call on
@@ -458,17 +525,19 @@ pub unsafe fn get_string<M: CoSimModel>(
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, "fmi2GetString", Some(Call::Get), |inst| {
-            let vrs = slice_in(vr, nvr, "vr")?;
-            let out = slice_out(value, nvr, "value")?;
-            let status = inst.get_string(vrs)?;
-            for (o, s) in out.iter_mut().zip(&inst.string_buf) {
-                *o = s.as_ptr();
-            }
-            Ok(status)
-        })
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi2GetString", Some(Call::Get), |inst| {
+        // SAFETY: `vr` holds `nvr` value references (FMI contract).
+        let vrs = unsafe { slice_in(vr, nvr, "vr") }?;
+        // SAFETY: `value` has room for `nvr` string pointers (FMI contract).
+        let out = unsafe { slice_out(value, nvr, "value") }?;
+        let status = inst.get_string(vrs)?;
+        for (o, s) in out.iter_mut().zip(&inst.string_buf) {
+            *o = s.as_ptr();
+        }
+        Ok(status)
+    })
 }
 
 /// # Safety
@@ -479,11 +548,15 @@ pub unsafe fn set_real<M: CoSimModel>(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, "fmi2SetReal", Some(Call::Set), |inst| {
-            inst.set_real(slice_in(vr, nvr, "vr")?, slice_in(value, nvr, "value")?)
-        })
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi2SetReal", Some(Call::Set), |inst| {
+        // SAFETY: `vr` holds `nvr` value references (FMI contract).
+        let vrs = unsafe { slice_in(vr, nvr, "vr") }?;
+        // SAFETY: `value` holds `nvr` values (FMI contract).
+        let values = unsafe { slice_in(value, nvr, "value") }?;
+        inst.set_real(vrs, values)
+    })
 }
 
 /// # Safety
@@ -494,11 +567,15 @@ pub unsafe fn set_integer<M: CoSimModel>(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, "fmi2SetInteger", Some(Call::Set), |inst| {
-            inst.set_integer(slice_in(vr, nvr, "vr")?, slice_in(value, nvr, "value")?)
-        })
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi2SetInteger", Some(Call::Set), |inst| {
+        // SAFETY: `vr` holds `nvr` value references (FMI contract).
+        let vrs = unsafe { slice_in(vr, nvr, "vr") }?;
+        // SAFETY: `value` holds `nvr` values (FMI contract).
+        let values = unsafe { slice_in(value, nvr, "value") }?;
+        inst.set_integer(vrs, values)
+    })
 }
 
 /// # Safety
@@ -509,11 +586,15 @@ pub unsafe fn set_boolean<M: CoSimModel>(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, "fmi2SetBoolean", Some(Call::Set), |inst| {
-            inst.set_boolean(slice_in(vr, nvr, "vr")?, slice_in(value, nvr, "value")?)
-        })
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi2SetBoolean", Some(Call::Set), |inst| {
+        // SAFETY: `vr` holds `nvr` value references (FMI contract).
+        let vrs = unsafe { slice_in(vr, nvr, "vr") }?;
+        // SAFETY: `value` holds `nvr` values (FMI contract).
+        let values = unsafe { slice_in(value, nvr, "value") }?;
+        inst.set_boolean(vrs, values)
+    })
 }
 
 /// # Safety
@@ -524,30 +605,34 @@ pub unsafe fn set_string<M: CoSimModel>(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, "fmi2SetString", Some(Call::Set), |inst| {
-            let vrs = slice_in(vr, nvr, "vr")?;
-            let ptrs = slice_in(value, nvr, "value")?;
-            let mut values = Vec::with_capacity(nvr);
-            for (i, &p) in ptrs.iter().enumerate() {
-                non_null(p, &format!("value[{i}]"))?;
-                let s = CStr::from_ptr(p)
-                    .to_str()
-                    .map_err(|_| Failure::error(format!("value[{i}] is not UTF-8")))?;
-                values.push(s.to_owned());
-            }
-            inst.set_string(vrs, values)
-        })
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi2SetString", Some(Call::Set), |inst| {
+        // SAFETY: `vr` holds `nvr` value references (FMI contract).
+        let vrs = unsafe { slice_in(vr, nvr, "vr") }?;
+        // SAFETY: `value` holds `nvr` string pointers (FMI contract).
+        let ptrs = unsafe { slice_in(value, nvr, "value") }?;
+        let mut values = Vec::with_capacity(nvr);
+        for (i, &p) in ptrs.iter().enumerate() {
+            non_null(p, &format!("value[{i}]"))?;
+            // SAFETY: non-NULL strings are NUL-terminated (FMI contract).
+            let s = unsafe { CStr::from_ptr(p) }
+                .to_str()
+                .map_err(|_| Failure::error(format!("value[{i}] is not UTF-8")))?;
+            values.push(s.to_owned());
+        }
+        inst.set_string(vrs, values)
+    })
 }
 
 // ---- FMU state ------------------------------------------------------------------
 
-/// The boxed state behind `s`, if this instance created it.
-unsafe fn saved_state<'a, M: CoSimModel>(
-    inst: &Instance<M>,
+/// The boxed state behind `s`, if this instance created it and has not
+/// freed it (borrowed with the instance: the instance owns its states).
+fn saved_state<M: CoSimModel>(
+    inst: &mut Instance<M>,
     s: fmi2FMUstate,
-) -> Result<&'a mut SavedState, Failure> {
+) -> Result<&mut SavedState, Failure> {
     if s.is_null() {
         return Err(Failure::error("FMUstate is NULL"));
     }
@@ -556,8 +641,10 @@ unsafe fn saved_state<'a, M: CoSimModel>(
             "FMUstate {s:p} was not created by this instance (or was freed)"
         )));
     }
-    // SAFETY: registered pointers are live boxes created by this instance.
-    let saved = unsafe { &mut *(s as *mut SavedState) };
+    // SAFETY: the registry only holds live boxes this instance created
+    // (added in `register`, removed as they are freed); the `&mut` of the
+    // instance makes this the only reference to it.
+    let saved = unsafe { &mut *s.cast::<SavedState>() };
     if saved.magic != SAVED_STATE_MAGIC {
         return Err(Failure::error(format!("FMUstate {s:p} is damaged")));
     }
@@ -573,38 +660,52 @@ fn register<M: CoSimModel>(inst: &mut Instance<M>, bytes: Vec<u8>) -> fmi2FMUsta
     p.cast()
 }
 
+/// Frees a state this instance created (and forgets it).
+fn unregister<M: CoSimModel>(inst: &mut Instance<M>, s: fmi2FMUstate) -> Result<(), Failure> {
+    saved_state(inst, s)?;
+    inst.fmu_states.remove(&(s as usize));
+    // SAFETY: a live box this instance created (checked just above), out
+    // of the registry now, so freed exactly once.
+    drop(unsafe { Box::from_raw(s.cast::<SavedState>()) });
+    Ok(())
+}
+
 /// # Safety
 /// See the module documentation.
 pub unsafe fn get_fmu_state<M: CoSimModel>(
     c: fmi2Component,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, "fmi2GetFMUstate", Some(Call::FmuState), |inst| {
-            non_null(state, "FMUstate")?;
-            let bytes = inst.snapshot()?;
-            if (*state).is_null() {
-                *state = register(inst, bytes);
-            } else {
-                // FMI 2.0: a non-NULL *FMUstate is overwritten in place.
-                saved_state(inst, *state)?.bytes = bytes;
-            }
-            Ok(Status::Ok)
-        })
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi2GetFMUstate", Some(Call::FmuState), |inst| {
+        non_null(state, "FMUstate")?;
+        // SAFETY: non-NULL, so the host's fmi2FMUstate variable (FMI contract).
+        let current = unsafe { *state };
+        let bytes = inst.snapshot()?;
+        if current.is_null() {
+            let p = register(inst, bytes);
+            // SAFETY: as above, writable.
+            unsafe { *state = p };
+        } else {
+            // FMI 2.0: a non-NULL *FMUstate is overwritten in place.
+            saved_state(inst, current)?.bytes = bytes;
+        }
+        Ok(Status::Ok)
+    })
 }
 
 /// # Safety
 /// See the module documentation.
 pub unsafe fn set_fmu_state<M: CoSimModel>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, "fmi2SetFMUstate", Some(Call::FmuState), |inst| {
-            let bytes = std::mem::take(&mut saved_state(inst, state)?.bytes);
-            let result = inst.restore(&bytes);
-            saved_state(inst, state)?.bytes = bytes;
-            result
-        })
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi2SetFMUstate", Some(Call::FmuState), |inst| {
+        let bytes = std::mem::take(&mut saved_state(inst, state)?.bytes);
+        let result = inst.restore(&bytes);
+        saved_state(inst, state)?.bytes = bytes;
+        result
+    })
 }
 
 /// # Safety
@@ -613,19 +714,20 @@ pub unsafe fn free_fmu_state<M: CoSimModel>(
     c: fmi2Component,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, "fmi2FreeFMUstate", Some(Call::FmuState), |inst| {
-            non_null(state, "FMUstate")?;
-            if (*state).is_null() {
-                return Ok(Status::Ok); // FMI 2.0: freeing NULL is ignored
-            }
-            saved_state(inst, *state)?;
-            inst.fmu_states.remove(&(*state as usize));
-            drop(Box::from_raw((*state).cast::<SavedState>()));
-            *state = std::ptr::null_mut();
-            Ok(Status::Ok)
-        })
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi2FreeFMUstate", Some(Call::FmuState), |inst| {
+        non_null(state, "FMUstate")?;
+        // SAFETY: non-NULL, so the host's fmi2FMUstate variable (FMI contract).
+        let s = unsafe { *state };
+        if s.is_null() {
+            return Ok(Status::Ok); // FMI 2.0: freeing NULL is ignored
+        }
+        unregister(inst, s)?;
+        // SAFETY: as above, writable.
+        unsafe { *state = std::ptr::null_mut() };
+        Ok(Status::Ok)
+    })
 }
 
 /// # Safety
@@ -635,18 +737,20 @@ pub unsafe fn serialized_fmu_state_size<M: CoSimModel>(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(
-            c,
-            "fmi2SerializedFMUstateSize",
-            Some(Call::FmuState),
-            |inst| {
-                non_null(size, "size")?;
-                *size = saved_state(inst, state)?.bytes.len();
-                Ok(Status::Ok)
-            },
-        )
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(
+        inst,
+        "fmi2SerializedFMUstateSize",
+        Some(Call::FmuState),
+        |inst| {
+            non_null(size, "size")?;
+            let n = saved_state(inst, state)?.bytes.len();
+            // SAFETY: `size` is the host's writable size_t (FMI contract).
+            unsafe { write_out(size, n, "size") }?;
+            Ok(Status::Ok)
+        },
+    )
 }
 
 /// # Safety
@@ -657,8 +761,13 @@ pub unsafe fn serialize_fmu_state<M: CoSimModel>(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, "fmi2SerializeFMUstate", Some(Call::FmuState), |inst| {
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(
+        inst,
+        "fmi2SerializeFMUstate",
+        Some(Call::FmuState),
+        |inst| {
             let saved = saved_state(inst, state)?;
             let n = saved.bytes.len();
             if size < n {
@@ -666,11 +775,12 @@ pub unsafe fn serialize_fmu_state<M: CoSimModel>(
                     "buffer of {size} bytes is too small, {n} needed"
                 )));
             }
-            let out = slice_out(bytes.cast::<u8>(), n, "serializedState")?;
+            // SAFETY: `bytes` has room for `size` >= `n` bytes (FMI contract).
+            let out = unsafe { slice_out(bytes.cast::<u8>(), n, "serializedState") }?;
             out.copy_from_slice(&saved.bytes);
             Ok(Status::Ok)
-        })
-    }
+        },
+    )
 }
 
 /// # Safety
@@ -681,20 +791,29 @@ pub unsafe fn de_serialize_fmu_state<M: CoSimModel>(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, "fmi2DeSerializeFMUstate", Some(Call::FmuState), |inst| {
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(
+        inst,
+        "fmi2DeSerializeFMUstate",
+        Some(Call::FmuState),
+        |inst| {
             non_null(state, "FMUstate")?;
-            let data = slice_in(bytes.cast::<u8>(), size, "serializedState")?;
+            // SAFETY: `bytes` holds `size` bytes (FMI contract).
+            let data = unsafe { slice_in(bytes.cast::<u8>(), size, "serializedState") }?;
             inst.check_snapshot(data)?;
-            let current = *state;
+            // SAFETY: non-NULL, so the host's fmi2FMUstate variable (FMI contract).
+            let current = unsafe { *state };
             if !current.is_null() && inst.fmu_states.contains(&(current as usize)) {
                 saved_state(inst, current)?.bytes = data.to_vec();
             } else {
-                *state = register(inst, data.to_vec());
+                let p = register(inst, data.to_vec());
+                // SAFETY: as above, writable.
+                unsafe { *state = p };
             }
             Ok(Status::Ok)
-        })
-    }
+        },
+    )
 }
 
 // ---- stepping and status --------------------------------------------------------
@@ -707,19 +826,15 @@ pub unsafe fn do_step<M: CoSimModel>(
     communication_step_size: fmi2Real,
     _no_set_fmu_state_prior: fmi2Boolean,
 ) -> fmi2Status {
-    unsafe {
-        guarded_traced::<M>(
-            c,
-            "fmi2DoStep",
-            || {
-                format!(
-                    "fmi2DoStep(t = {current_communication_point}, h = {communication_step_size})"
-                )
-            },
-            Some(Call::DoStep),
-            |inst| inst.do_step(current_communication_point, communication_step_size),
-        )
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded_traced(
+        inst,
+        "fmi2DoStep",
+        || format!("fmi2DoStep(t = {current_communication_point}, h = {communication_step_size})"),
+        Some(Call::DoStep),
+        |inst| inst.do_step(current_communication_point, communication_step_size),
+    )
 }
 
 #[allow(non_upper_case_globals)] // the FMI names of the status kinds
@@ -749,12 +864,12 @@ pub unsafe fn get_status<M: CoSimModel>(
     kind: c_int,
     value: *mut c_int,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, "fmi2GetStatus", Some(Call::GetStatus), |_| {
-            non_null(value, "value")?;
-            no_such_status(kind)
-        })
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi2GetStatus", Some(Call::GetStatus), |_| {
+        non_null(value, "value")?;
+        no_such_status(kind)
+    })
 }
 
 /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` is the current time.
@@ -766,16 +881,17 @@ pub unsafe fn get_real_status<M: CoSimModel>(
     kind: c_int,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, "fmi2GetRealStatus", Some(Call::GetStatus), |inst| {
-            non_null(value, "value")?;
-            if kind == fmi2LastSuccessfulTime {
-                *value = inst.last_successful_time();
-                return Ok(Status::Ok);
-            }
-            no_such_status(kind)
-        })
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi2GetRealStatus", Some(Call::GetStatus), |inst| {
+        non_null(value, "value")?;
+        if kind == fmi2LastSuccessfulTime {
+            // SAFETY: `value` is the host's writable fmi2Real (FMI contract).
+            unsafe { write_out(value, inst.last_successful_time(), "value") }?;
+            return Ok(Status::Ok);
+        }
+        no_such_status(kind)
+    })
 }
 
 /// # Safety
@@ -785,12 +901,12 @@ pub unsafe fn get_integer_status<M: CoSimModel>(
     kind: c_int,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, "fmi2GetIntegerStatus", Some(Call::GetStatus), |_| {
-            non_null(value, "value")?;
-            no_such_status(kind)
-        })
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi2GetIntegerStatus", Some(Call::GetStatus), |_| {
+        non_null(value, "value")?;
+        no_such_status(kind)
+    })
 }
 
 /// `fmi2GetBooleanStatus`: `fmi2Terminated` is false (the slave never asks
@@ -803,16 +919,17 @@ pub unsafe fn get_boolean_status<M: CoSimModel>(
     kind: c_int,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, "fmi2GetBooleanStatus", Some(Call::GetStatus), |_| {
-            non_null(value, "value")?;
-            if kind == fmi2Terminated {
-                *value = fmi2False;
-                return Ok(Status::Ok);
-            }
-            no_such_status(kind)
-        })
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi2GetBooleanStatus", Some(Call::GetStatus), |_| {
+        non_null(value, "value")?;
+        if kind == fmi2Terminated {
+            // SAFETY: `value` is the host's writable fmi2Boolean (FMI contract).
+            unsafe { write_out(value, fmi2False, "value") }?;
+            return Ok(Status::Ok);
+        }
+        no_such_status(kind)
+    })
 }
 
 /// # Safety
@@ -822,12 +939,12 @@ pub unsafe fn get_string_status<M: CoSimModel>(
     kind: c_int,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, "fmi2GetStringStatus", Some(Call::GetStatus), |_| {
-            non_null(value, "value")?;
-            no_such_status(kind)
-        })
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi2GetStringStatus", Some(Call::GetStatus), |_| {
+        non_null(value, "value")?;
+        no_such_status(kind)
+    })
 }
 
 /// Functions this FMU does not provide: `fmi2Error` and a log message
@@ -840,11 +957,11 @@ pub unsafe fn unsupported<M: CoSimModel>(
     func: &'static str,
     reason: &'static str,
 ) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, func, None, |_| {
-            Err(Failure::error(format!("not supported ({reason})")))
-        })
-    }
+    // SAFETY: the host's component (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, func, None, |_| {
+        Err(Failure::error(format!("not supported ({reason})")))
+    })
 }
 
 /// Reason text for the Model-Exchange functions.

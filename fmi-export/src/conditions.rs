@@ -93,6 +93,27 @@ impl Condition {
         self.samples
     }
 
+    /// The shortest time between two lines (s).
+    pub fn min_interval(&self) -> f64 {
+        self.min_interval
+    }
+
+    /// Whether this is bookkeeping that updates can leave (a restored FMU
+    /// state is checked with it): a positive interval, finite times, counts
+    /// far from overflowing.
+    pub fn is_consistent(&self) -> bool {
+        const FAR: u64 = 1 << 53;
+        let finite = |t: f64| t.is_finite();
+        self.min_interval.is_finite()
+            && self.min_interval > 0.0
+            && finite(self.since)
+            && self.samples < FAR
+            && self.last_line.is_none_or(finite)
+            && self.pending.is_none_or(|p| {
+                (1..FAR).contains(&p.ended) && p.samples < FAR && finite(p.since) && finite(p.until)
+            })
+    }
+
     fn may_log(&self, t: f64) -> bool {
         self.last_line
             .is_none_or(|l| t - l >= self.min_interval * (1.0 - 1e-9))
@@ -213,6 +234,27 @@ impl Condition {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn consistency_of_restored_bookkeeping() {
+        let mut c = Condition::new(1.0);
+        assert!(c.is_consistent());
+        c.update(0.0, true);
+        c.update(0.5, false);
+        assert!(c.is_consistent() && c.pending.is_some());
+        let mut bad = c.clone();
+        bad.min_interval = 0.0;
+        assert!(!bad.is_consistent());
+        let mut bad = c.clone();
+        bad.last_line = Some(f64::NAN);
+        assert!(!bad.is_consistent());
+        let mut bad = c.clone();
+        bad.samples = u64::MAX;
+        assert!(!bad.is_consistent());
+        let mut bad = c;
+        bad.pending.as_mut().unwrap().ended = 0;
+        assert!(!bad.is_consistent());
+    }
 
     /// Lines of a condition driven by `present(k)` over `n` samples of 10 ms.
     fn run(n: usize, present: impl Fn(usize) -> bool) -> Vec<(f64, Report)> {

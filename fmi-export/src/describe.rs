@@ -4,10 +4,13 @@
 //! library exports nothing but the FMI functions.
 //!
 //! ```no_run
-//! // src/bin/<package>-describe.rs of an FMU crate that invokes `export_fmu!`:
-//! # mod fmu_demo { fmi_export::export_fmu!(fmi_export::demo::Oscillator); }
+//! // src/bin/<package>-describe.rs of an FMU crate that invokes `export_fmu!`
+//! // (here the reference FMU, `fmi-export-demo`):
 //! fn main() -> std::process::ExitCode {
-//!     fmi_export::describe::main(fmu_demo::model_description_xml, fmu_demo::documentation_html)
+//!     fmi_export::describe::main(
+//!         fmi_export_demo::model_description_xml,
+//!         fmi_export_demo::documentation_html,
+//!     )
 //! }
 //! ```
 
@@ -66,16 +69,21 @@ fn document(args: &[String], xml: fn() -> String, docs: fn() -> String) -> Resul
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::demo::Oscillator;
 
     fn args(a: &[&str]) -> Vec<String> {
         a.iter().map(|s| (*s).to_owned()).collect()
     }
 
+    fn xml() -> String {
+        "<fmiModelDescription/>".to_owned()
+    }
+
+    fn docs() -> String {
+        "<html></html>".to_owned()
+    }
+
     #[test]
     fn prints_the_requested_document() {
-        let xml = crate::model_description_xml::<Oscillator>;
-        let docs = crate::documentation_html::<Oscillator>;
         assert_eq!(document(&args(&[MODEL_DESCRIPTION]), xml, docs), Ok(xml()));
         assert_eq!(document(&args(&[DOCUMENTATION]), xml, docs), Ok(docs()));
         for bad in [&[][..], &["xml"], &[MODEL_DESCRIPTION, DOCUMENTATION]] {

@@ -6,9 +6,11 @@
 ///
 /// ```
 /// // In the FMU crate (`crate-type = ["cdylib", "rlib"]`), with a type
-/// // that implements `fmi_export::CoSimModel`:
-/// fmi_export::export_fmu!(fmi_export::demo::Oscillator);
-/// assert!(model_description_xml().contains("modelIdentifier=\"DemoOscillator\""));
+/// // that implements `fmi_export::CoSimModel`, as the reference FMU
+/// // `fmi-export-demo` does:
+/// //     fmi_export::export_fmu!(Oscillator);
+/// let xml = fmi_export_demo::model_description_xml();
+/// assert!(xml.contains("modelIdentifier=\"DemoOscillator\""));
 /// ```
 ///
 /// Invoke it once per shared library: the C symbols have fixed names.
@@ -50,6 +52,7 @@ macro_rules! export_fmu {
                 n: usize,
                 categories: *const fmi2String,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::set_debug_logging::<M>(c, logging_on, n, categories) }
             }
             #[unsafe(no_mangle)]
@@ -62,6 +65,7 @@ macro_rules! export_fmu {
                 visible: fmi2Boolean,
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe {
                     abi::instantiate::<M>(
                         instance_name,
@@ -76,6 +80,7 @@ macro_rules! export_fmu {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::free_instance::<M>(c) }
             }
             #[unsafe(no_mangle)]
@@ -87,6 +92,7 @@ macro_rules! export_fmu {
                 stop_time_defined: fmi2Boolean,
                 stop_time: fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe {
                     abi::setup_experiment::<M>(
                         c,
@@ -100,18 +106,22 @@ macro_rules! export_fmu {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::enter_initialization_mode::<M>(c) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::exit_initialization_mode::<M>(c) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::terminate::<M>(c) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::reset::<M>(c) }
             }
             #[unsafe(no_mangle)]
@@ -121,6 +131,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *mut fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::get_real::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
@@ -130,6 +141,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *mut fmi2Integer,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::get_integer::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
@@ -139,6 +151,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *mut fmi2Boolean,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::get_boolean::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
@@ -148,6 +161,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *mut fmi2String,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::get_string::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
@@ -157,6 +171,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *const fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::set_real::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
@@ -166,6 +181,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *const fmi2Integer,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::set_integer::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
@@ -175,6 +191,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *const fmi2Boolean,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::set_boolean::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
@@ -184,6 +201,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *const fmi2String,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::set_string::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
@@ -191,6 +209,7 @@ macro_rules! export_fmu {
                 c: fmi2Component,
                 state: *mut fmi2FMUstate,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::get_fmu_state::<M>(c, state) }
             }
             #[unsafe(no_mangle)]
@@ -198,6 +217,7 @@ macro_rules! export_fmu {
                 c: fmi2Component,
                 state: fmi2FMUstate,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::set_fmu_state::<M>(c, state) }
             }
             #[unsafe(no_mangle)]
@@ -205,6 +225,7 @@ macro_rules! export_fmu {
                 c: fmi2Component,
                 state: *mut fmi2FMUstate,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::free_fmu_state::<M>(c, state) }
             }
             #[unsafe(no_mangle)]
@@ -213,6 +234,7 @@ macro_rules! export_fmu {
                 state: fmi2FMUstate,
                 size: *mut usize,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::serialized_fmu_state_size::<M>(c, state, size) }
             }
             #[unsafe(no_mangle)]
@@ -222,6 +244,7 @@ macro_rules! export_fmu {
                 bytes: *mut fmi2Byte,
                 size: usize,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::serialize_fmu_state::<M>(c, state, bytes, size) }
             }
             #[unsafe(no_mangle)]
@@ -231,6 +254,7 @@ macro_rules! export_fmu {
                 size: usize,
                 state: *mut fmi2FMUstate,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::de_serialize_fmu_state::<M>(c, bytes, size, state) }
             }
             #[unsafe(no_mangle)]
@@ -243,6 +267,7 @@ macro_rules! export_fmu {
                 _dv_known: *const fmi2Real,
                 _dv_unknown: *mut fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -253,6 +278,7 @@ macro_rules! export_fmu {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::unsupported::<M>(c, "fmi2EnterEventMode", abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
@@ -260,10 +286,12 @@ macro_rules! export_fmu {
                 c: fmi2Component,
                 _info: *mut fmi2EventInfo,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::unsupported::<M>(c, "fmi2NewDiscreteStates", abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::unsupported::<M>(c, "fmi2EnterContinuousTimeMode", abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
@@ -273,10 +301,12 @@ macro_rules! export_fmu {
                 _enter_event_mode: *mut fmi2Boolean,
                 _terminate: *mut fmi2Boolean,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::unsupported::<M>(c, "fmi2CompletedIntegratorStep", abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, _time: fmi2Real) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::unsupported::<M>(c, "fmi2SetTime", abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
@@ -285,6 +315,7 @@ macro_rules! export_fmu {
                 _x: *const fmi2Real,
                 _nx: usize,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::unsupported::<M>(c, "fmi2SetContinuousStates", abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
@@ -293,6 +324,7 @@ macro_rules! export_fmu {
                 _dx: *mut fmi2Real,
                 _nx: usize,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::unsupported::<M>(c, "fmi2GetDerivatives", abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
@@ -301,6 +333,7 @@ macro_rules! export_fmu {
                 _z: *mut fmi2Real,
                 _nz: usize,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::unsupported::<M>(c, "fmi2GetEventIndicators", abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
@@ -309,6 +342,7 @@ macro_rules! export_fmu {
                 _x: *mut fmi2Real,
                 _nx: usize,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::unsupported::<M>(c, "fmi2GetContinuousStates", abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
@@ -317,6 +351,7 @@ macro_rules! export_fmu {
                 _x: *mut fmi2Real,
                 _nx: usize,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(c, "fmi2GetNominalsOfContinuousStates", abi::REASON_ME)
                 }
@@ -329,6 +364,7 @@ macro_rules! export_fmu {
                 _order: *const fmi2Integer,
                 _value: *const fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -345,6 +381,7 @@ macro_rules! export_fmu {
                 _order: *const fmi2Integer,
                 _value: *mut fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -360,10 +397,12 @@ macro_rules! export_fmu {
                 h: fmi2Real,
                 no_set_prior: fmi2Boolean,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::do_step::<M>(c, t, h, no_set_prior) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::unsupported::<M>(c, "fmi2CancelStep", abi::REASON_CANCEL) }
             }
             #[unsafe(no_mangle)]
@@ -372,6 +411,7 @@ macro_rules! export_fmu {
                 kind: c_int,
                 value: *mut c_int,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::get_status::<M>(c, kind, value) }
             }
             #[unsafe(no_mangle)]
@@ -380,6 +420,7 @@ macro_rules! export_fmu {
                 kind: c_int,
                 value: *mut fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::get_real_status::<M>(c, kind, value) }
             }
             #[unsafe(no_mangle)]
@@ -388,6 +429,7 @@ macro_rules! export_fmu {
                 kind: c_int,
                 value: *mut fmi2Integer,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::get_integer_status::<M>(c, kind, value) }
             }
             #[unsafe(no_mangle)]
@@ -396,6 +438,7 @@ macro_rules! export_fmu {
                 kind: c_int,
                 value: *mut fmi2Boolean,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::get_boolean_status::<M>(c, kind, value) }
             }
             #[unsafe(no_mangle)]
@@ -404,6 +447,7 @@ macro_rules! export_fmu {
                 kind: c_int,
                 value: *mut fmi2String,
             ) -> fmi2Status {
+                // SAFETY: the host's arguments, under the FMI 2.0 contract of `abi`.
                 unsafe { abi::get_string_status::<M>(c, kind, value) }
             }
         }

@@ -23,10 +23,26 @@
 //! [`CoSimModel::STATE_LAYOUT`](crate::CoSimModel::STATE_LAYOUT): a state
 //! saved by an older build, whose structs may differ, is refused with a
 //! message saying so instead of being misread.
+//!
+//! The payload, in postcard: the layer's time (`f64`), state-machine state
+//! (`u8`) and whether a value was set since the last computation (`bool`);
+//! the store (its Real, Integer, Boolean and String values, each a
+//! sequence indexed by value reference, then the experiment: start time,
+//! optional stop time, optional tolerance); the model's bytes (u64 length,
+//! then what [`CoSimModel::save_state`](crate::CoSimModel::save_state)
+//! wrote).
+//!
+//! The checksum catches accidents only, so the reader stands on its own
+//! against forged bytes: nothing is allocated from a length in the bytes
+//! (a sequence grows with the elements actually decoded), and everything a
+//! [`StateReader`] decodes is charged against its budget (elements of
+//! sequences, strings); a length beyond the data or the budget is refused
+//! with a message.
 
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 
+use crate::budget::{Budget, Budgeted};
 use crate::hash::fnv1a_64;
 use crate::model::ModelError;
 
@@ -68,24 +84,56 @@ impl StateWriter {
 }
 
 /// Reads what a [`StateWriter`] wrote; every getter fails cleanly (never
-/// panics) on truncated or malformed data.
+/// panics) on truncated or malformed data, and never allocates more than
+/// its budget.
 #[derive(Debug, Clone)]
 pub struct StateReader<'a> {
     buf: &'a [u8],
     pos: usize,
+    /// Heap bytes decoding may still take.
+    budget: usize,
 }
 
 impl<'a> StateReader<'a> {
+    /// A reader of `buf` with a budget as large as the data could ever
+    /// need: a state this build wrote itself.
     pub fn new(buf: &'a [u8]) -> Self {
-        StateReader { buf, pos: 0 }
+        Self::with_budget(buf, usize::MAX)
+    }
+    /// A reader of `buf` whose decoded values may take `budget` bytes of
+    /// heap in all (what their sequences hold and their strings).
+    pub fn with_budget(buf: &'a [u8], budget: usize) -> Self {
+        StateReader {
+            buf,
+            pos: 0,
+            budget,
+        }
+    }
+    /// The heap bytes decoding may still take.
+    pub fn budget(&self) -> usize {
+        self.budget
     }
     /// The next value, of the type that was put there.
     pub fn get<T: DeserializeOwned>(&mut self) -> Result<T, ModelError> {
         let rest = &self.buf[self.pos..];
-        let (v, left) = postcard::take_from_bytes::<T>(rest).map_err(|e| {
-            ModelError::new(format!("state data malformed at offset {}: {e}", self.pos))
+        let budget = Budget::new(self.budget);
+        let mut de = postcard::Deserializer::from_bytes(rest);
+        let decoded = T::deserialize(Budgeted {
+            inner: &mut de,
+            budget: &budget,
+        })
+        .and_then(|v| de.finalize().map(|left| (v, left.len())));
+        let (v, left) = decoded.map_err(|e| match budget.refused() {
+            Some(n) => ModelError::new(format!(
+                "state data at offset {} needs more memory than a state of this FMU can hold: {n} more bytes with {} of its budget of {} left",
+                self.pos,
+                budget.left(),
+                self.budget
+            )),
+            None => ModelError::new(format!("state data malformed at offset {}: {e}", self.pos)),
         })?;
-        self.pos += rest.len() - left.len();
+        self.pos += rest.len() - left;
+        self.budget = budget.left();
         Ok(v)
     }
     fn take(&mut self, n: usize) -> Result<&'a [u8], ModelError> {
@@ -278,6 +326,61 @@ mod tests {
         w.put(&u64::MAX).unwrap();
         let b = w.into_bytes();
         assert!(StateReader::new(&b).get::<Vec<f64>>().is_err());
+    }
+
+    #[test]
+    fn reader_charges_what_it_decodes_to_its_budget() {
+        let mut w = StateWriter::new();
+        w.put(&vec![1.0f64; 100]).unwrap();
+        w.put(&"abcdef".to_owned()).unwrap();
+        let b = w.into_bytes();
+        // 100 f64 and 6 string bytes: 806 bytes of heap.
+        let mut r = StateReader::with_budget(&b, 806);
+        assert_eq!(r.get::<Vec<f64>>().unwrap().len(), 100);
+        assert_eq!(r.budget(), 6);
+        assert_eq!(r.get::<String>().unwrap(), "abcdef");
+        assert_eq!(r.budget(), 0);
+        let e = StateReader::with_budget(&b, 799)
+            .get::<Vec<f64>>()
+            .unwrap_err()
+            .message;
+        assert!(
+            e.contains("needs more memory") && e.contains("budget of 799"),
+            "{e}"
+        );
+        // Fixed-size parts (arrays, structs, options) are not charged.
+        let mut w = StateWriter::new();
+        w.put(&([1.0f64; 12], Some(2u8))).unwrap();
+        let b = w.into_bytes();
+        let mut r = StateReader::with_budget(&b, 0);
+        assert_eq!(r.get::<([f64; 12], Option<u8>)>().unwrap().1, Some(2));
+    }
+
+    #[test]
+    fn reader_reserves_nothing_from_a_forged_length() {
+        let mut w = StateWriter::new();
+        w.put(&(1u64 << 40)).unwrap();
+        w.put(&[0u8; 16]).unwrap();
+        let b = w.into_bytes();
+        // Vec<u64> of 2^40 elements from 16 bytes: refused as truncated,
+        // after at most the two elements the data holds.
+        let e = StateReader::with_budget(&b, 1 << 20)
+            .get::<Vec<u64>>()
+            .unwrap_err()
+            .message;
+        assert!(e.contains("malformed"), "{e}");
+        // Elements whose encoding is empty (but that take memory) would fill
+        // the heap from those 16 bytes: the budget stops them.
+        #[derive(serde::Deserialize, Debug)]
+        struct Empty {
+            #[serde(skip)]
+            _pad: [u64; 4],
+        }
+        let e = StateReader::with_budget(&b, 4096)
+            .get::<Vec<Empty>>()
+            .unwrap_err()
+            .message;
+        assert!(e.contains("budget of 4096"), "{e}");
     }
 
     #[test]

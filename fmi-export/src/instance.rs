@@ -7,7 +7,7 @@ use std::ffi::CString;
 
 use crate::fmu_state::{self, StateReader, StateWriter};
 use crate::logger::{Logger, CAT_DISCARD, CAT_ERROR, CAT_FATAL, CAT_WARNING};
-use crate::model::{CoSimModel, InstanceContext, ModelError, Status};
+use crate::model::{CoSimModel, InstanceContext, ModelError, Restored, Status};
 use crate::model_info::EnumType;
 use crate::state_machine::State;
 use crate::store::{Experiment, Store};
@@ -97,6 +97,8 @@ pub(crate) struct Instance<M: CoSimModel> {
     pub guid: String,
     /// `<version>/<STATE_LAYOUT>` of the model, sealed into every state.
     state_layout: String,
+    /// What decoding a state's store may take (bytes): this FMU's values.
+    store_budget: usize,
     enum_types: Vec<EnumType>,
     pub log: Logger,
     pub state: State,
@@ -130,9 +132,11 @@ impl<M: CoSimModel> Instance<M> {
             stop_time: None,
             tolerance: None,
         };
+        let store_budget = store_budget(&store);
         Instance {
             magic: INSTANCE_MAGIC,
             model,
+            store_budget,
             start_store: store.clone(),
             store,
             index: index_by_vr(&vars),
@@ -178,30 +182,13 @@ impl<M: CoSimModel> Instance<M> {
         start: f64,
         stop: Option<f64>,
     ) -> Outcome {
-        if !start.is_finite() {
-            return Err(Failure::error(format!(
-                "startTime = {start} is not a finite number"
-            )));
-        }
-        if let Some(tol) = tolerance {
-            if !(tol.is_finite() && tol > 0.0) {
-                return Err(Failure::error(format!(
-                    "tolerance = {tol} must be positive and finite"
-                )));
-            }
-        }
-        if let Some(stop) = stop {
-            if !(stop.is_finite() && stop >= start) {
-                return Err(Failure::error(format!(
-                    "stopTime = {stop} must be finite and not before startTime = {start}"
-                )));
-            }
-        }
-        self.store.experiment = Experiment {
+        let experiment = Experiment {
             start_time: start,
             stop_time: stop,
             tolerance,
         };
+        check_experiment(&experiment)?;
+        self.store.experiment = experiment;
         self.time = start;
         Ok(Status::Ok)
     }
@@ -274,15 +261,9 @@ impl<M: CoSimModel> Instance<M> {
     /// Refuses a non-finite real the model left; `when` says when (built
     /// only then, so a step allocates nothing).
     fn check_finite(&self, when: impl FnOnce() -> String) -> Result<(), Failure> {
-        if let Some((vr, x)) = self
-            .store
-            .reals
-            .iter()
-            .enumerate()
-            .find(|(_, x)| !x.is_finite())
-        {
+        if let Some((vr, x)) = self.store.first_non_finite_real() {
             let name = self
-                .lookup(Kind::Real, vr as u32)
+                .lookup(Kind::Real, vr)
                 .map(|v| v.name.clone())
                 .unwrap_or_default();
             return Err(Failure::error(format!(
@@ -395,24 +376,7 @@ impl<M: CoSimModel> Instance<M> {
         for (&vr, &x) in vrs.iter().zip(values) {
             let v = self.lookup(Kind::Real, vr)?;
             self.check_settable(v)?;
-            let n = &v.name;
-            if !x.is_finite() {
-                return Err(Failure::error(format!(
-                    "'{n}' = {x} is not a finite number"
-                )));
-            }
-            if let VarType::Real { min, max, .. } = v.ty {
-                if let Some(lo) = min.filter(|&lo| x < lo) {
-                    return Err(Failure::error(format!(
-                        "'{n}' = {x} is below its minimum {lo}"
-                    )));
-                }
-                if let Some(hi) = max.filter(|&hi| x > hi) {
-                    return Err(Failure::error(format!(
-                        "'{n}' = {x} is above its maximum {hi}"
-                    )));
-                }
-            }
+            check_real(v, x)?;
         }
         for (&vr, &x) in vrs.iter().zip(values) {
             self.store.reals[vr as usize] = x;
@@ -425,37 +389,42 @@ impl<M: CoSimModel> Instance<M> {
         for (&vr, &x) in vrs.iter().zip(values) {
             let v = self.lookup(Kind::Integer, vr)?;
             self.check_settable(v)?;
-            match &v.ty {
-                VarType::Integer { min, max, .. }
-                    if min.is_some_and(|lo| x < lo) || max.is_some_and(|hi| x > hi) =>
-                {
-                    let range = |b: Option<i32>| b.map_or("-".to_owned(), |b| b.to_string());
-                    return Err(Failure::error(format!(
-                        "'{}' = {x} is outside its range [{}, {}]",
-                        v.name,
-                        range(*min),
-                        range(*max)
-                    )));
-                }
-                VarType::Enumeration { declared_type, .. } => {
-                    if let Some(t) = self.enum_types.iter().find(|t| &t.name == declared_type) {
-                        if t.item_name(x).is_none() {
-                            return Err(Failure::error(format!(
-                                "'{}' = {x} is not one of its choices ({})",
-                                v.name,
-                                t.describe_items()
-                            )));
-                        }
-                    }
-                }
-                _ => {}
-            }
+            self.check_integer(v, x)?;
         }
         for (&vr, &x) in vrs.iter().zip(values) {
             self.store.integers[vr as usize] = x;
         }
         self.mark_set();
         Ok(Status::Ok)
+    }
+
+    /// An Integer or Enumeration value within its variable's range or
+    /// among its items.
+    fn check_integer(&self, v: &Variable, x: i32) -> Result<(), Failure> {
+        match &v.ty {
+            VarType::Integer { min, max, .. }
+                if min.is_some_and(|lo| x < lo) || max.is_some_and(|hi| x > hi) =>
+            {
+                let range = |b: Option<i32>| b.map_or("-".to_owned(), |b| b.to_string());
+                Err(Failure::error(format!(
+                    "'{}' = {x} is outside its range [{}, {}]",
+                    v.name,
+                    range(*min),
+                    range(*max)
+                )))
+            }
+            VarType::Enumeration { declared_type, .. } => {
+                match self.enum_types.iter().find(|t| &t.name == declared_type) {
+                    Some(t) if t.item_name(x).is_none() => Err(Failure::error(format!(
+                        "'{}' = {x} is not one of its choices ({})",
+                        v.name,
+                        t.describe_items()
+                    ))),
+                    _ => Ok(()),
+                }
+            }
+            _ => Ok(()),
+        }
     }
 
     /// Any non-zero value is true.
@@ -550,17 +519,24 @@ impl<M: CoSimModel> Instance<M> {
         ))
     }
 
-    /// Parses and checks a sealed state without applying it.
+    /// Parses and checks a sealed state without applying it: the envelope,
+    /// the layer's data (decoded within this FMU's store sizes) and every
+    /// value as `fmi2SetupExperiment` and `fmi2SetXXX` would check it.
     fn parse<'a>(&self, bytes: &'a [u8]) -> Result<Snapshot<'a>, Failure> {
         let payload =
             fmu_state::open(&self.guid, &self.state_layout, bytes).map_err(Failure::error)?;
         let malformed =
             |e: ModelError| Failure::error(format!("serialized state is malformed: {}", e.message));
-        let mut r = StateReader::new(payload);
+        let mut r = StateReader::with_budget(payload, self.store_budget);
         let layer: LayerState = r.get().map_err(malformed)?;
-        let state = State::from_u8(layer.state).ok_or_else(|| {
-            Failure::error("serialized state is malformed: unknown state-machine state")
-        })?;
+        let state = State::from_u8(layer.state)
+            .filter(|&s| s != State::Fatal)
+            .ok_or_else(|| {
+                Failure::error(format!(
+                    "serialized state is malformed: state-machine state {} is not one a state can be saved in",
+                    layer.state
+                ))
+            })?;
         let store: Store = r.get().map_err(malformed)?;
         let own = &self.start_store;
         for (what, got, expected) in [
@@ -577,6 +553,12 @@ impl<M: CoSimModel> Instance<M> {
         }
         let model_bytes = r.get_bytes().map_err(malformed)?;
         r.finish().map_err(malformed)?;
+        let refused =
+            |f: Failure| Failure::error(format!("serialized state refused: {}", f.message));
+        check_experiment(&store.experiment).map_err(refused)?;
+        self.check_time(layer.time, &store.experiment)
+            .map_err(refused)?;
+        self.check_values(&store).map_err(refused)?;
         Ok(Snapshot {
             time: layer.time,
             state,
@@ -586,21 +568,74 @@ impl<M: CoSimModel> Instance<M> {
         })
     }
 
+    /// The time of a state within its experiment.
+    fn check_time(&self, t: f64, e: &Experiment) -> Result<(), Failure> {
+        let tol = |x: f64| 1e-9 * x.abs().max(t.abs()).max(1.0);
+        if !t.is_finite() || t < e.start_time - tol(e.start_time) {
+            return Err(Failure::error(format!(
+                "its time {t} is not a time of its experiment (startTime = {})",
+                e.start_time
+            )));
+        }
+        if let Some(stop) = e.stop_time.filter(|&stop| t > stop + tol(stop)) {
+            return Err(Failure::error(format!(
+                "its time {t} is after stopTime = {stop}"
+            )));
+        }
+        Ok(())
+    }
+
+    /// Every Real finite; parameters and inputs as `fmi2SetXXX` checks them.
+    fn check_values(&self, store: &Store) -> Result<(), Failure> {
+        for v in &self.vars {
+            let i = v.vr as usize;
+            let settable = matches!(v.causality, Causality::Parameter | Causality::Input);
+            match v.kind() {
+                Kind::Real => {
+                    let x = store.reals[i];
+                    if settable {
+                        check_real(v, x)?;
+                    } else if !x.is_finite() {
+                        return Err(Failure::error(format!(
+                            "'{}' = {x} is not a finite number",
+                            v.name
+                        )));
+                    }
+                }
+                Kind::Integer if settable => self.check_integer(v, store.integers[i])?,
+                _ => {}
+            }
+        }
+        Ok(())
+    }
+
     /// Checks a sealed state (for `fmi2DeSerializeFMUstate`).
     pub fn check_snapshot(&self, bytes: &[u8]) -> Result<(), Failure> {
         self.parse(bytes).map(|_| ())
     }
 
-    /// Applies a sealed state (for `fmi2SetFMUstate`).
+    /// Applies a sealed state (for `fmi2SetFMUstate`); a state the model
+    /// refuses leaves the instance as it was.
     pub fn restore(&mut self, bytes: &[u8]) -> Outcome {
         let s = self.parse(bytes)?;
-        let mut r = StateReader::new(s.model_bytes);
-        let refused = |e: ModelError| Failure {
-            status: e.status.max(Status::Error),
-            message: format!("the model refused the saved state: {}", e.message),
+        let restored = Restored {
+            store: &s.store,
+            time: s.time,
         };
-        self.model.load_state(&mut r).map_err(refused)?;
-        r.finish().map_err(refused)?;
+        let mut previous = StateWriter::new();
+        self.model.save_state(&mut previous)?;
+        let mut r = StateReader::with_budget(s.model_bytes, self.model.state_budget(&restored));
+        let loaded = self
+            .model
+            .load_state(&mut r, &restored)
+            .and_then(|()| r.finish());
+        if let Err(e) = loaded {
+            self.put_back(&previous.into_bytes());
+            return Err(Failure {
+                status: e.status.max(Status::Error),
+                message: format!("the model refused the saved state: {}", e.message),
+            });
+        }
         self.poisoned = false;
         self.time = s.time;
         self.state = s.state;
@@ -609,9 +644,283 @@ impl<M: CoSimModel> Instance<M> {
         Ok(Status::Ok)
     }
 
+    /// Reloads the model's own state after it refused another one half-way;
+    /// should even that fail, the model is rebuilt at the next reset.
+    fn put_back(&mut self, previous: &[u8]) {
+        let current = Restored {
+            store: &self.store,
+            time: self.time,
+        };
+        let mut r = StateReader::new(previous);
+        if self.model.load_state(&mut r, &current).is_err() {
+            self.poisoned = true;
+        }
+    }
+
     // ---- status -------------------------------------------------------------
 
     pub fn last_successful_time(&self) -> f64 {
         self.time
+    }
+}
+
+/// The rules of `fmi2SetupExperiment`.
+fn check_experiment(e: &Experiment) -> Result<(), Failure> {
+    let start = e.start_time;
+    if !start.is_finite() {
+        return Err(Failure::error(format!(
+            "startTime = {start} is not a finite number"
+        )));
+    }
+    if let Some(tol) = e.tolerance {
+        if !(tol.is_finite() && tol > 0.0) {
+            return Err(Failure::error(format!(
+                "tolerance = {tol} must be positive and finite"
+            )));
+        }
+    }
+    if let Some(stop) = e.stop_time {
+        if !(stop.is_finite() && stop >= start) {
+            return Err(Failure::error(format!(
+                "stopTime = {stop} must be finite and not before startTime = {start}"
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// A Real value as `fmi2SetReal` accepts it: finite, within its range.
+fn check_real(v: &Variable, x: f64) -> Result<(), Failure> {
+    let n = &v.name;
+    if !x.is_finite() {
+        return Err(Failure::error(format!(
+            "'{n}' = {x} is not a finite number"
+        )));
+    }
+    if let VarType::Real { min, max, .. } = v.ty {
+        if let Some(lo) = min.filter(|&lo| x < lo) {
+            return Err(Failure::error(format!(
+                "'{n}' = {x} is below its minimum {lo}"
+            )));
+        }
+        if let Some(hi) = max.filter(|&hi| x > hi) {
+            return Err(Failure::error(format!(
+                "'{n}' = {x} is above its maximum {hi}"
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// What decoding a store may take: its values, plus 1 MiB of text (String
+/// values the host set may be longer than their start values).
+fn store_budget(own: &Store) -> usize {
+    use std::mem::size_of;
+    own.reals.len() * size_of::<f64>()
+        + own.integers.len() * size_of::<i32>()
+        + own.booleans.len()
+        + own.strings.len() * size_of::<String>()
+        + (1 << 20)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model_info::ModelInfo;
+    use crate::table::{Real, Table};
+    use crate::variables::real;
+
+    /// Sums `gain * u` over the steps; its `load_state` writes what it
+    /// read before checking it, as a careless model might.
+    struct Sum {
+        vars: (Real, Real, Real),
+        steps: u64,
+        acc: f64,
+    }
+
+    impl CoSimModel for Sum {
+        type Vars = (Real, Real, Real);
+        fn info() -> ModelInfo {
+            ModelInfo::new("Sum", "Sum")
+        }
+        fn declare(t: &mut Table) -> Self::Vars {
+            (
+                t.real(real("gain").parameter().start(1.0).min(0.0)),
+                t.real(real("u").input().start(0.0)),
+                t.real(real("y").output()),
+            )
+        }
+        fn instantiate(_: &InstanceContext, vars: &Self::Vars) -> Self {
+            Sum {
+                vars: *vars,
+                steps: 0,
+                acc: 0.0,
+            }
+        }
+        fn exit_initialization(&mut self, _: &mut Store, _: &Logger) -> Result<(), ModelError> {
+            Ok(())
+        }
+        fn do_step(&mut self, s: &mut Store, _: f64, _: f64, _: &Logger) -> Result<(), ModelError> {
+            self.acc += s.real(self.vars.0) * s.real(self.vars.1);
+            self.steps += 1;
+            s.set_real(self.vars.2, self.acc);
+            Ok(())
+        }
+        fn reset(&mut self) {
+            (self.steps, self.acc) = (0, 0.0);
+        }
+        fn save_state(&self, w: &mut StateWriter) -> Result<(), ModelError> {
+            w.put(&(self.steps, self.acc))
+        }
+        fn load_state(&mut self, r: &mut StateReader, at: &Restored) -> Result<(), ModelError> {
+            (self.steps, self.acc) = r.get()?;
+            if !self.acc.is_finite() || self.steps as f64 * 0.1 - at.time > 1e-9 {
+                return Err(ModelError::new("not a state of these steps"));
+            }
+            Ok(())
+        }
+    }
+
+    fn instance() -> Instance<Sum> {
+        let info = Sum::info();
+        let (vars, handles) = crate::model::declared::<Sum>();
+        let guid = crate::xml::guid(&info, &vars);
+        let log = Logger::new(None, std::ptr::null_mut(), "t", Vec::new(), false);
+        let ctx = InstanceContext {
+            instance_name: "t".into(),
+            resource_location: None,
+            visible: false,
+        };
+        let model = Sum::instantiate(&ctx, &handles);
+        let mut inst = Instance::new(model, vars, handles, &info, guid, log, ctx, 0.0);
+        inst.enter_initialization().unwrap();
+        inst.exit_initialization().unwrap();
+        inst
+    }
+
+    fn run(inst: &mut Instance<Sum>, steps: usize) {
+        for _ in 0..steps {
+            let t = inst.time;
+            inst.set_real(&[1], &[t.sin()]).unwrap();
+            inst.do_step(t, 0.1).unwrap();
+        }
+    }
+
+    /// A state sealed as `snapshot` does, with the parts given.
+    fn forged(inst: &Instance<Sum>, time: f64, state: u8, store: &Store, model: &[u8]) -> Vec<u8> {
+        let mut w = StateWriter::new();
+        w.put(&LayerState {
+            time,
+            state,
+            dirty: false,
+        })
+        .unwrap();
+        w.put(store).unwrap();
+        w.put_bytes(model);
+        fmu_state::seal(&inst.guid, &inst.state_layout, &w.into_bytes())
+    }
+
+    fn model_bytes(steps: u64, acc: f64) -> Vec<u8> {
+        let mut w = StateWriter::new();
+        w.put(&(steps, acc)).unwrap();
+        w.into_bytes()
+    }
+
+    #[test]
+    fn a_refused_state_leaves_the_instance_as_it_was() {
+        let mut inst = instance();
+        run(&mut inst, 5);
+        let good = inst.snapshot().unwrap();
+        let (store, time) = (inst.store.clone(), inst.time);
+        let running = State::StepComplete as u8;
+        let store_with = |f: &dyn Fn(&mut Store)| {
+            let mut s = store.clone();
+            f(&mut s);
+            s
+        };
+        let cases: Vec<(Vec<u8>, &str)> = vec![
+            (
+                forged(&inst, time, running, &store, &model_bytes(5, f64::NAN)),
+                "the model refused the saved state: not a state of these steps",
+            ),
+            (
+                forged(&inst, time, running, &store, &model_bytes(9, 1.0)),
+                "not a state of these steps",
+            ),
+            (
+                forged(
+                    &inst,
+                    time,
+                    running,
+                    &store_with(&|s| s.reals[0] = -1.0),
+                    &model_bytes(5, 1.0),
+                ),
+                "serialized state refused: 'gain' = -1 is below its minimum 0",
+            ),
+            (
+                forged(
+                    &inst,
+                    time,
+                    running,
+                    &store_with(&|s| s.reals[2] = f64::INFINITY),
+                    &model_bytes(5, 1.0),
+                ),
+                "'y' = inf is not a finite number",
+            ),
+            (
+                forged(&inst, f64::NAN, running, &store, &model_bytes(5, 1.0)),
+                "its time NaN is not a time of its experiment",
+            ),
+            (
+                forged(
+                    &inst,
+                    time,
+                    running,
+                    &store_with(&|s| s.experiment.stop_time = Some(0.2)),
+                    &model_bytes(5, 1.0),
+                ),
+                "is after stopTime = 0.2",
+            ),
+            (
+                forged(
+                    &inst,
+                    time,
+                    running,
+                    &store_with(&|s| s.experiment.tolerance = Some(-1.0)),
+                    &model_bytes(5, 1.0),
+                ),
+                "tolerance = -1 must be positive",
+            ),
+            (
+                forged(
+                    &inst,
+                    time,
+                    State::Fatal as u8,
+                    &store,
+                    &model_bytes(5, 1.0),
+                ),
+                "state-machine state 7",
+            ),
+        ];
+        for (bytes, expected) in cases {
+            let e = inst.restore(&bytes).unwrap_err();
+            assert!(e.message.contains(expected), "{} / {expected}", e.message);
+            // Nothing changed: the model's own state, the store, the time.
+            assert_eq!(
+                (inst.model.steps, inst.model.acc.to_bits()),
+                (5, store.reals[2].to_bits())
+            );
+            assert_eq!((&inst.store, inst.time), (&store, time));
+            assert!(!inst.poisoned);
+        }
+        // The instance continues as if nothing had been tried.
+        let mut other = instance();
+        other.restore(&good).unwrap();
+        run(&mut inst, 3);
+        run(&mut other, 3);
+        assert_eq!(
+            inst.store.reals[2].to_bits(),
+            other.store.reals[2].to_bits()
+        );
     }
 }

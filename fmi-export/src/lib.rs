@@ -6,21 +6,30 @@
 //! machine ([`state_machine`]), the value [`Store`], logging ([`Logger`],
 //! with [`conditions`] for repeated conditions), FMU states
 //! ([`fmu_state`]), `modelDescription.xml` ([`xml`]), the HTML
-//! documentation ([`docs`]), the describe binaries' `main` ([`describe`]),
-//! the list of exported functions ([`FMI2_FUNCTIONS`]) and an in-process
-//! host for an FMU crate's own tests ([`host`]). It knows no physics.
+//! documentation ([`docs`]), the describe binaries' `main` ([`describe`])
+//! and the list of exported functions ([`FMI2_FUNCTIONS`]). It knows no
+//! physics.
+//!
+//! A restored FMU state is checked like a configuration: the layer checks
+//! its own part (time, experiment, every value against the variable table)
+//! and decodes within a budget ([`CoSimModel::state_budget`]); the model
+//! checks its part in [`CoSimModel::load_state`] ([`inspect`] helps); a
+//! refused state leaves the instance as it was.
+//!
+//! Test support lives outside: the reference model `DemoOscillator` in the
+//! `fmi-export-demo` crate, an in-process host in `fmi-test-host`.
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod abi;
+mod budget;
 pub mod conditions;
-pub mod demo;
 pub mod describe;
 pub mod docs;
 mod export;
 mod fmi2_functions;
 pub mod fmu_state;
 mod hash;
-pub mod host;
+pub mod inspect;
 mod instance;
 pub mod logger;
 pub mod model;
@@ -37,7 +46,9 @@ pub use fmi2_functions::FMI2_FUNCTIONS;
 pub use fmu_state::{StateReader, StateWriter};
 pub use hash::guid_of;
 pub use logger::Logger;
-pub use model::{declared, CoSimModel, InstanceContext, ModelError, Status};
+pub use model::{
+    declared, CoSimModel, InstanceContext, ModelError, Restored, Status, DEFAULT_STATE_BUDGET,
+};
 pub use model_info::{
     DefaultExperiment, DisplayUnit, EnumItem, EnumType, LogCategory, ModelInfo, Unit,
 };

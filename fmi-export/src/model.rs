@@ -90,6 +90,21 @@ impl From<&str> for ModelError {
     }
 }
 
+/// What a restored FMU state holds besides the model's own part, already
+/// checked by the layer: every value within its variable's range and
+/// finite, the experiment and the time as `fmi2SetupExperiment` and
+/// `fmi2DoStep` would accept them.
+#[derive(Clone, Copy, Debug)]
+pub struct Restored<'a> {
+    /// The values of the state, the parameters among them.
+    pub store: &'a Store,
+    /// The instance's time in the state.
+    pub time: f64,
+}
+
+/// What [`CoSimModel::state_budget`] allows by default (bytes).
+pub const DEFAULT_STATE_BUDGET: usize = 1 << 20;
+
 /// What the host told `fmi2Instantiate`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct InstanceContext {
@@ -205,8 +220,24 @@ pub trait CoSimModel: Send + Sized + 'static {
     /// layer), written with [`StateWriter::put`].
     fn save_state(&self, w: &mut StateWriter) -> Result<(), ModelError>;
 
-    /// Restores what `save_state` wrote.
-    fn load_state(&mut self, r: &mut StateReader) -> Result<(), ModelError>;
+    /// Restores what `save_state` wrote (`fmi2SetFMUstate`). The bytes may
+    /// be forged: check what was read as `exit_initialization` checks a
+    /// configuration (the parameters in `restored.store` with the same
+    /// checks, the configuration the model keeps equal to what they give)
+    /// and as a step leaves the numbers (finite, consistent, at
+    /// `restored.time`), and refuse with an error naming what is wrong.
+    /// [`inspect`](crate::inspect) finds non-finite numbers and differences
+    /// in any serde value. On an error the layer puts the model's previous
+    /// state back (with this same function).
+    fn load_state(&mut self, r: &mut StateReader, restored: &Restored) -> Result<(), ModelError>;
+
+    /// The most heap memory (bytes) the model's part of a saved state may
+    /// take when decoded, for the configuration `restored` holds: its
+    /// sequences' elements and strings (see [`StateReader::get`]). A state
+    /// needing more is refused before it is decoded further.
+    fn state_budget(&self, _restored: &Restored) -> usize {
+        DEFAULT_STATE_BUDGET
+    }
 }
 
 /// The variable table of a model type and its handles.

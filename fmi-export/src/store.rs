@@ -107,6 +107,12 @@ impl Store {
         self.strings[h.vr() as usize] = v.into();
     }
     /// Start time, stop time and tolerance from `fmi2SetupExperiment`.
+    /// The value reference and value of the first Real that is not finite
+    /// (what the layer refuses after initialisation and after a step).
+    pub fn first_non_finite_real(&self) -> Option<(u32, f64)> {
+        let i = self.reals.iter().position(|x| !x.is_finite())?;
+        Some((i as u32, self.reals[i]))
+    }
     pub fn experiment(&self) -> Experiment {
         self.experiment
     }

@@ -7,15 +7,16 @@ use serde::{Deserialize, Serialize};
 
 use cable_robot::controller::{
     CommandLimits, ControllerConfig, Mode, ReferenceSource, ReferenceSpec, RuntimeState,
-    SampleReport, TargetOutcome, TwoDofController,
+    SampleReport, TargetOutcome, TwoDofController, MAX_GRID_SAMPLES,
 };
 use cable_robot::observer::{ObserverSettings, Restart};
 use cable_robot::sensors::SensorReadings;
 use cable_robot::{CableRobotParams, SensorSigmas, StartPose, Variant};
 use fmi_export::conditions::{Condition, Report};
+use fmi_export::inspect::{first_difference, first_non_finite};
 use fmi_export::{
-    CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, StateReader, StateWriter, Status,
-    Store, Table,
+    CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, Restored, StateReader, StateWriter,
+    Status, Store, Table,
 };
 
 use crate::variables::{declare, enumeration_types, Vars};
@@ -320,6 +321,23 @@ impl Conditions {
         );
     }
 
+    /// Whether every condition is bookkeeping that samples can leave.
+    fn are_consistent(&self) -> bool {
+        let fresh = Conditions::default().implausible.min_interval();
+        [
+            &self.implausible,
+            &self.outliers,
+            &self.refused,
+            &self.restarted,
+            &self.lost,
+            &self.held,
+            &self.saturated,
+            &self.design_failed,
+        ]
+        .iter()
+        .all(|c| c.is_consistent() && c.min_interval() == fresh)
+    }
+
     /// At the end of the run: what is still going on.
     fn finish(&mut self, t: f64, log: &Logger) {
         for (c, cause) in [
@@ -509,25 +527,84 @@ impl CoSimModel for Controller {
         w.put(&saved)
     }
 
-    fn load_state(&mut self, r: &mut StateReader) -> Result<(), ModelError> {
+    fn load_state(&mut self, r: &mut StateReader, restored: &Restored) -> Result<(), ModelError> {
+        let refuse = |m: String| ModelError::new(format!("FMU state: {m}"));
         let saved: Saved = r.get()?;
+        if let Some(bad) = first_non_finite(&saved) {
+            return Err(refuse(format!(
+                "a non-finite number in the controller's state: {bad}"
+            )));
+        }
+        if !saved.conditions.are_consistent() {
+            return Err(refuse("its log bookkeeping is damaged".into()));
+        }
         let ctrl = match saved.controller {
             None => None,
-            Some((cfg, state)) => {
-                // The tables follow from the configuration: rebuild them
-                // only when this instance holds another one.
-                let mut ctrl = match self.ctrl.take() {
-                    Some(c) if *c.config() == cfg => c,
-                    _ => TwoDofController::new(cfg)
-                        .map_err(|e| ModelError::new(format!("FMU state: {e}")))?,
-                };
-                ctrl.restore_state(&state)
-                    .map_err(|e| ModelError::new(format!("FMU state: {e}")))?;
-                Some(ctrl)
-            }
+            Some((cfg, state)) => Some(self.restored(cfg, &state, restored).map_err(refuse)?),
         };
         self.ctrl = ctrl;
         self.conditions = saved.conditions;
         Ok(())
+    }
+
+    /// On the heap the state holds the observer's estimate and covariance
+    /// and, for moves to targets from the inputs with LTV gains, the gains
+    /// along a move: at most one per sample of the longest table the
+    /// configuration makes.
+    fn state_budget(&self, restored: &Restored) -> usize {
+        let gains = config(restored.store, &self.vars).map_or(0.0, |c| c.grid_samples().0);
+        let gains = gains.min(MAX_GRID_SAMPLES as f64) as usize;
+        4096 + gains * std::mem::size_of::<[f64; 3 * 12]>()
+    }
+}
+
+impl Controller {
+    /// The controller of a restored state: its configuration the one the
+    /// parameters of the state give at initialisation (with the checks made
+    /// there), its run-time state one its samples reach by the instance's
+    /// time. Refused, this instance's controller stays in place (restored
+    /// half-way: the layer restores it again).
+    fn restored(
+        &mut self,
+        cfg: ControllerConfig,
+        state: &RuntimeState,
+        restored: &Restored,
+    ) -> Result<TwoDofController, String> {
+        let from_parameters = config(restored.store, &self.vars)?;
+        if let Some(d) = first_difference(&from_parameters, &cfg) {
+            return Err(format!(
+                "the controller's configuration does not follow from the parameters it holds ({d})"
+            ));
+        }
+        // The tables follow from the configuration: rebuild them only when
+        // this instance holds another one.
+        let reuse = self.ctrl.as_ref().is_some_and(|c| *c.config() == cfg);
+        let mut ctrl = match self.ctrl.take() {
+            Some(c) if reuse => c,
+            other => {
+                self.ctrl = other;
+                TwoDofController::new(cfg).map_err(|e| e.to_string())?
+            }
+        };
+        let t = restored.time;
+        let result = ctrl.restore_state(state).and_then(|()| {
+            let (next, ts) = (ctrl.next_sample_time(), ctrl.config().ts);
+            if next >= t - 1e-6 * ts && next <= t + ts * (1.0 + 1e-6) {
+                Ok(())
+            } else {
+                Err(format!(
+                    "its next sample at t = {next} s does not follow the instance's time t = {t} s"
+                ))
+            }
+        });
+        match result {
+            Ok(()) => Ok(ctrl),
+            Err(e) => {
+                if reuse {
+                    self.ctrl = Some(ctrl);
+                }
+                Err(e)
+            }
+        }
     }
 }

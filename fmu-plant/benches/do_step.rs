@@ -2,9 +2,9 @@
 //! calls it (inputs set, step, every Real output read).
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use fmi_export::host::Host;
 use fmi_export::types::fmi2Status;
 use fmi_export::{Causality, Kind};
+use fmi_test_host::Host;
 
 fn do_step(c: &mut Criterion) {
     let fmu = Host::<fmu_plant::Model>::new("bench");

@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 use cable_robot::model::{COORDINATES, INPUTS, TENSIONS};
 use cable_robot::sensors::{self, SensorNoise, SensorSigmas, SENSORS};
 use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
+use fmi_export::inspect::first_difference;
 use fmi_export::{integer, real, Integer, ModelInfo, Real, Reals, Store, Table};
 use mbs_fmu::plant::{Coordinate, Plant, PlantView, Quantity, Start};
 use mbs_fmu::{model_info, quantity, FieldBlock};
@@ -134,5 +135,14 @@ impl Plant<6, 2, 3> for CableRobotPlant {
 
     fn next_point(extra: &mut Noise) {
         extra.now = extra.generator.sample();
+    }
+
+    fn check_extra(restored: &Noise, start: &Noise) -> Result<(), String> {
+        match first_difference(&start.generator.sigmas, &restored.generator.sigmas) {
+            Some(d) => Err(format!(
+                "the sensor noise it holds does not follow from its parameters ({d})"
+            )),
+            None => Ok(()),
+        }
     }
 }

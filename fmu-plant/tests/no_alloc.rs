@@ -3,9 +3,9 @@
 //! allocator that counts this thread's allocations.
 
 use alloc_count::{allocations, installed, CountingAllocator};
-use fmi_export::host::Host;
 use fmi_export::types::fmi2Status;
 use fmi_export::{Causality, Kind};
+use fmi_test_host::Host;
 
 #[global_allocator]
 static GLOBAL: CountingAllocator = CountingAllocator;

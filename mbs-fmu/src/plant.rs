@@ -27,9 +27,10 @@ use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
 use fmi_export::conditions::{Condition, Report};
+use fmi_export::inspect::{first_difference, first_non_finite};
 use fmi_export::{
     boolean, real, Boolean, CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, Real,
-    Reals, StateReader, StateWriter, Store, Table,
+    Reals, Restored, StateReader, StateWriter, Store, Table,
 };
 use mbs_numerics::integrate::Tolerances;
 use mbs_numerics::maggi::MaggiRhs;
@@ -96,6 +97,13 @@ pub trait Plant<const NY: usize, const NC: usize, const NU: usize>: Sized + Send
 
     /// A new communication point was reached (e.g. draw fresh noise).
     fn next_point(_extra: &mut Self::Extra) {}
+
+    /// A restored `extra` against the one the restored parameters start
+    /// with: refuse what the parameters fix but the state changed (e.g. a
+    /// noise level), naming it.
+    fn check_extra(_restored: &Self::Extra, _start: &Self::Extra) -> Result<(), String> {
+        Ok(())
+    }
 }
 
 /// The kit's variables.
@@ -144,6 +152,11 @@ pub struct MultibodyPlant<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize
 
 /// Category of the slack messages.
 pub const LOG_SLACK: &str = "logSlack";
+
+/// A restored state's constraint residuals on position and velocity level
+/// may be this much of its coordinates and velocities (the end-of-step
+/// projection leaves about 1e-15 of them).
+pub const RESTORED_RESIDUAL: f64 = 1e-9;
 
 fn declare_kit(
     t: &mut Table,
@@ -504,22 +517,99 @@ impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> Co
         w.put(&self.run)
     }
 
-    fn load_state(&mut self, r: &mut StateReader) -> Result<(), ModelError> {
+    fn load_state(&mut self, r: &mut StateReader, restored: &Restored) -> Result<(), ModelError> {
         // The sizes are fixed by the types; a state of another size does
         // not deserialise.
         let run: Option<Running<P, NY, NC, NU>> = r.get()?;
         if let Some(run) = &run {
-            let s = &run.sim;
-            let finite = s.y.iter().chain(s.yd.iter()).all(|v| v.is_finite())
-                && s.t.is_finite()
-                && s.work.is_finite();
-            if !finite {
-                return Err(ModelError::new(
-                    "FMU state: the simulator state is not a finite state of this model",
+            self.check_restored(run, restored)
+                .map_err(|e| ModelError::new(format!("FMU state: {e}")))?;
+        }
+        self.run = run;
+        Ok(())
+    }
+
+    /// On the heap a running plant holds one slack condition per reaction.
+    fn state_budget(&self, _restored: &Restored) -> usize {
+        NC * std::mem::size_of::<Condition>()
+    }
+}
+
+impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize>
+    MultibodyPlant<P, NY, NC, NU>
+{
+    /// A restored plant checked as initialisation checks the parameters and
+    /// as a step leaves the state.
+    fn check_restored(
+        &self,
+        run: &Running<P, NY, NC, NU>,
+        restored: &Restored,
+    ) -> Result<(), String> {
+        // The parameters it holds pass the checks of initialisation (the
+        // inputs at their start values, 0) and give what the plant keeps.
+        let mut params = restored.store.clone();
+        params.set_reals(self.vars.kit.inputs, &[0.0; NU]);
+        let fresh = self.start(&params)?;
+        self.write_outputs(&fresh, &mut params);
+        if let Some((vr, x)) = params.first_non_finite_real() {
+            return Err(format!(
+                "its parameters start the plant with a non-finite output (value reference {vr} = {x})"
+            ));
+        }
+        let (sim, start) = (&run.sim, &fresh.sim);
+        for (what, difference) in [
+            ("model", first_difference(&start.model, &sim.model)),
+            ("settings", first_difference(&start.settings, &sim.settings)),
+            (
+                "integrator tolerances",
+                first_difference(&start.integrator.tol, &sim.integrator.tol),
+            ),
+            (
+                "tension_min",
+                first_difference(&fresh.tension_min, &run.tension_min),
+            ),
+        ] {
+            if let Some(d) = difference {
+                return Err(format!(
+                    "the {what} it holds does not follow from its parameters ({d})"
                 ));
             }
         }
-        self.run = run;
+        P::check_extra(&run.extra, &fresh.extra)?;
+        // The numbers are finite and where a step leaves them.
+        let bad = first_non_finite(&run.sim)
+            .or_else(|| first_non_finite(&run.extra))
+            .or_else(|| first_non_finite(&run.slack));
+        if let Some(bad) = bad {
+            return Err(format!("a non-finite number in the plant's state: {bad}"));
+        }
+        let fresh_slack = Condition::new(1.0);
+        let slack_ok =
+            |c: &Condition| c.is_consistent() && c.min_interval() == fresh_slack.min_interval();
+        if run.slack.len() != NC || !run.slack.iter().all(slack_ok) {
+            return Err("its slack bookkeeping does not belong to this plant".into());
+        }
+        let t = restored.time;
+        if (sim.t - t).abs() > 1e-9 * t.abs().max(1.0) {
+            return Err(format!(
+                "the simulator is at t = {} s, the instance at t = {t} s",
+                sim.t
+            ));
+        }
+        let h = sim.integrator.h_next;
+        if !(0.0..=sim.settings.tol.h_max).contains(&h) {
+            return Err(format!(
+                "the integrator's next step {h} s is outside [0, max_step = {} s]",
+                sim.settings.tol.h_max
+            ));
+        }
+        let scale = |v: &SVector<f64, NY>| RESTORED_RESIDUAL * v.amax().max(1.0);
+        let (c, cv) = (sim.constraint_residual(), sim.velocity_residual());
+        if !(c <= scale(&sim.y) && cv <= scale(&sim.yd)) {
+            return Err(format!(
+                "the coordinates are off the constraints (residual {c:.3e} m, {cv:.3e} m/s on velocity level)"
+            ));
+        }
         Ok(())
     }
 }

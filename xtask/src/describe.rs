@@ -89,7 +89,7 @@ mod tests {
 
     #[test]
     fn identifier_from_the_xml() {
-        let xml = fmi_export::model_description_xml::<fmi_export::demo::Oscillator>();
+        let xml = fmi_export_demo::model_description_xml();
         assert_eq!(model_identifier(&xml).unwrap(), "DemoOscillator");
         assert!(model_identifier("<fmiModelDescription/>").is_err());
         assert!(model_identifier("not xml").is_err());

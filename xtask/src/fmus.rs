@@ -7,7 +7,9 @@
 //! describe = "fmu-plant-describe"   # bin target printing the XML and docs
 //! ```
 //!
-//! The package's `cdylib` is the FMU's shared library.
+//! The package's `cdylib` is the FMU's shared library. `demo = true` marks
+//! the export layer's reference FMU (`fmi-export-demo`): packaged only by
+//! `cargo xtask fmu --demo`, without committed XML.
 
 use std::path::{Path, PathBuf};
 
@@ -23,6 +25,8 @@ pub struct FmuCrate {
     pub lib_name: String,
     pub model_identifier: String,
     pub describe_bin: String,
+    /// The reference FMU of the export layer, not one of the project's.
+    pub demo: bool,
 }
 
 /// The FMU crates of one workspace and that workspace's manifest, which the
@@ -32,10 +36,12 @@ pub struct FmuSet {
     pub fmus: Vec<FmuCrate>,
 }
 
-/// The FMU crates of the workspace of `manifest` (`None`: the current one).
-pub fn discover(manifest: Option<&Path>) -> Result<FmuSet, String> {
+/// The FMU crates of the workspace of `manifest` (`None`: the current one):
+/// the project's, or (`demo`) the export layer's reference FMU.
+pub fn discover(manifest: Option<&Path>, demo: bool) -> Result<FmuSet, String> {
     let meta = metadata(manifest)?;
-    let fmus = from_metadata(&meta)?;
+    let mut fmus = from_metadata(&meta)?;
+    fmus.retain(|f| f.demo == demo);
     Ok(FmuSet {
         manifest: meta.workspace_root.join("Cargo.toml").into_std_path_buf(),
         fmus,
@@ -68,6 +74,12 @@ pub fn from_package(package: &Package) -> Result<Option<FmuCrate>, String> {
     };
     let model_identifier = field("model-identifier")?;
     let describe_bin = field("describe")?;
+    let demo = match table.get("demo") {
+        None => false,
+        Some(v) => v
+            .as_bool()
+            .ok_or_else(|| format!("{name}: [package.metadata.fmu] demo must be true or false"))?,
+    };
     let lib = package
         .targets
         .iter()
@@ -87,6 +99,7 @@ pub fn from_package(package: &Package) -> Result<Option<FmuCrate>, String> {
         lib_name: lib.name.replace('-', "_"),
         model_identifier,
         describe_bin,
+        demo,
     }))
 }
 
@@ -96,7 +109,7 @@ mod tests {
 
     #[test]
     fn this_workspace_declares_its_fmus() {
-        let set = discover(None).unwrap();
+        let set = discover(None, false).unwrap();
         let ids: Vec<&str> = set
             .fmus
             .iter()
@@ -104,6 +117,7 @@ mod tests {
             .collect();
         assert!(ids.contains(&"CableRobotPlant"), "{ids:?}");
         assert!(ids.contains(&"CableRobotController"), "{ids:?}");
+        assert!(!ids.contains(&"DemoOscillator"), "{ids:?}");
         let plant = set.fmus.iter().find(|f| f.package == "fmu-plant").unwrap();
         assert_eq!(plant.lib_name, "fmu_plant");
         assert_eq!(plant.describe_bin, "fmu-plant-describe");
@@ -111,12 +125,12 @@ mod tests {
     }
 
     #[test]
-    fn the_demo_workspace_declares_the_demo() {
-        let ws = crate::workspace::Workspace::locate().unwrap();
-        let set = discover(Some(&ws.path("fmi-export/demo/Cargo.toml"))).unwrap();
+    fn the_demo_is_apart_from_the_projects_fmus() {
+        let set = discover(None, true).unwrap();
         assert_eq!(set.fmus.len(), 1);
         assert_eq!(set.fmus[0].model_identifier, "DemoOscillator");
         assert_eq!(set.fmus[0].lib_name, "fmi_export_demo");
+        assert!(set.fmus[0].demo);
     }
 
     fn plant_package() -> Package {
@@ -150,6 +164,14 @@ mod tests {
             .retain(|t| !t.kind.contains(&TargetKind::Bin));
         let e = from_package(&no_bin).unwrap_err();
         assert!(e.contains("no bin target 'fmu-plant-describe'"), "{e}");
+
+        let mut bad_demo = plant_package();
+        bad_demo.metadata["fmu"]
+            .as_object_mut()
+            .unwrap()
+            .insert("demo".into(), "yes".into());
+        let e = from_package(&bad_demo).unwrap_err();
+        assert!(e.contains("demo must be true or false"), "{e}");
 
         let mut no_cdylib = plant_package();
         no_cdylib

@@ -36,9 +36,6 @@ use xml_files::Generated;
 
 const USAGE: &str = "usage: cargo xtask <fmu [--demo] [--platform linux64,win64,darwin64] | xml | check-xml | cross <platform> <cargo command> [args]>";
 
-/// Where the export layer's reference FMU lives (its own workspace).
-const DEMO_MANIFEST: &str = "fmi-export/demo/Cargo.toml";
-
 struct FmuOptions {
     demo: bool,
     platforms: Vec<Platform>,
@@ -79,8 +76,7 @@ fn package_all(ws: &Workspace, opts: &FmuOptions) -> Result<Vec<PathBuf>, String
     for p in &opts.platforms {
         p.toolchain()?;
     }
-    let manifest = opts.demo.then(|| ws.path(DEMO_MANIFEST));
-    let set = fmus::discover(manifest.as_deref())?;
+    let set = fmus::discover(None, opts.demo)?;
     if set.fmus.is_empty() {
         eprintln!("no package declares [package.metadata.fmu]");
     }
@@ -103,7 +99,7 @@ fn package_all(ws: &Workspace, opts: &FmuOptions) -> Result<Vec<PathBuf>, String
 }
 
 fn generated_xml(ws: &Workspace) -> Result<Vec<Generated>, String> {
-    let set = fmus::discover(Some(&ws.path("Cargo.toml")))?;
+    let set = fmus::discover(Some(&ws.path("Cargo.toml")), false)?;
     let descriptions = describe_all(ws, &set)?;
     Ok(set
         .fmus

@@ -183,6 +183,14 @@ pub struct ControllerConfig {
     pub limits: CommandLimits,
 }
 
+/// The most samples a table on the sample grid may hold: the feedforward
+/// along the parameters' move (with the inverse model's lead-in) and the
+/// LTV gains, made at initialisation or for a move at run time. 10^5
+/// samples are 1000 s at `Ts` = 10 ms and take at most a few hundred MB
+/// (the LTV design's tangent systems); a configuration needing more is
+/// refused rather than exhausting the memory of the host.
+pub const MAX_GRID_SAMPLES: usize = 100_000;
+
 /// A configuration that cannot work: the parameter and the reason.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ConfigError {
@@ -223,6 +231,41 @@ impl ControllerConfig {
         }
     }
 
+    /// The longest table on the sample grid this configuration makes, in
+    /// samples, and the parameter that makes it that long (for
+    /// [`MAX_GRID_SAMPLES`]); `f64`, so that absurd values stay comparable.
+    pub fn grid_samples(&self) -> (f64, &'static str) {
+        let (ts, t0, spec) = (self.ts, self.t0, &self.reference);
+        let tabulated = self.reference_source == ReferenceSource::Parameters && spec.duration > 0.0;
+        let mut longest = (0.0, "t_ref_duration");
+        let mut consider = |span: f64, name| {
+            if !(span / ts <= longest.0) {
+                longest = (span / ts, name);
+            }
+        };
+        if tabulated {
+            // The inverse model marches from the start of the move (or t0)
+            // to a sample past its end.
+            consider((t0 - spec.t_start).max(0.0), "t_ref_start");
+            consider(
+                (spec.t_start + spec.duration).max(t0) + ts - t0,
+                "t_ref_duration",
+            );
+        }
+        if self.mode == Mode::MaggiLtv {
+            let span = match self.reference_source {
+                ReferenceSource::Parameters if tabulated => {
+                    self.ltv_horizon.max(spec.t_start + spec.duration + ts) - t0
+                }
+                ReferenceSource::Parameters => 0.0,
+                // A move from the inputs at any t >= t0.
+                ReferenceSource::Inputs => (self.ltv_horizon - t0).max(spec.duration + ts),
+            };
+            consider(span, "ltv_horizon");
+        }
+        (longest.0 + 2.0, longest.1)
+    }
+
     /// Refuse what cannot work, naming the parameter.
     pub fn check(&self) -> Result<(), ConfigError> {
         self.params.validate().map_err(|e| err(e.name, e.reason))?;
@@ -242,6 +285,16 @@ impl ControllerConfig {
             return Err(err(
                 "t_ref_duration",
                 format!("must be >= 0, got {}", self.reference.duration),
+            ));
+        }
+        let (samples, name) = self.grid_samples();
+        if !(samples <= MAX_GRID_SAMPLES as f64) {
+            return Err(err(
+                name,
+                format!(
+                    "the reference needs a table of {samples:.3e} samples of Ts = {} s; at most {MAX_GRID_SAMPLES} are allowed (a longer Ts or a shorter reference)",
+                    self.ts
+                ),
             ));
         }
         let names = ["x_p_d", "z_p_d", "delta_p_d"];

@@ -619,6 +619,20 @@ where
         }
     }
 
+    /// Live reference: the time the inverse model has marched to, and the
+    /// number of gains of an LTV table along a move (for a restored state).
+    fn run_time_extent(&self) -> (Option<f64>, Option<(usize, f64)>) {
+        let marched = match &self.ff {
+            Feedforward::Live(live) => live.march.as_ref().map(|m| m.marcher.time()),
+            Feedforward::Table(_) => None,
+        };
+        let gains = match &self.gain {
+            Gain::Table(tab) => Some((tab.k.len(), tab.dt)),
+            _ => None,
+        };
+        (marched, gains)
+    }
+
     /// Whether the plan can command only once an estimate has given the
     /// live reference its start.
     fn waits_for_estimate(&self) -> bool {
@@ -643,10 +657,28 @@ where
         })
     }
 
-    /// Puts back what [`Plan::save`] returned.
+    /// Puts back what [`Plan::save`] returned; a live reference only if
+    /// what the configuration fixes of it is this plan's and its inverse
+    /// model is one that stepping leaves.
     fn restore(&mut self, s: &PlanState<NY, NC, NU, N, NT, NX>) -> Result<(), String> {
         match (&mut self.ff, &s.live) {
-            (Feedforward::Live(l), Some(saved)) => **l = saved.clone(),
+            (Feedforward::Live(l), Some(saved)) => {
+                let fixed = saved.settings == l.settings
+                    && saved.duration.to_bits() == l.duration.to_bits()
+                    && saved.ltv_horizon.to_bits() == l.ltv_horizon.to_bits()
+                    && saved.rest == l.rest
+                    && saved
+                        .march
+                        .as_ref()
+                        .is_none_or(|m| *m.marcher.settings() == l.settings);
+                if !fixed {
+                    return Err("the saved reference does not belong to this configuration".into());
+                }
+                if let Some(m) = &saved.march {
+                    m.marcher.check_consistent()?;
+                }
+                **l = saved.clone();
+            }
             (Feedforward::Table(_), None) => {}
             _ => return Err("the saved reference does not belong to this configuration".into()),
         }
@@ -900,6 +932,12 @@ impl Design {
             Design::Minimal(..) => true,
             _ => each_plan!(self, p => p.gain != Gain::None || p.waits_for_estimate()),
         }
+    }
+
+    /// The time the live reference has marched to and the size and step
+    /// of the LTV gain table, if there are such.
+    pub(crate) fn run_time_extent(&self) -> (Option<f64>, Option<(usize, f64)>) {
+        each_plan!(self, p => p.run_time_extent())
     }
 
     /// Reference from the inputs: it has not started yet (no estimate so

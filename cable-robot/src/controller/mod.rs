@@ -17,6 +17,7 @@ pub mod runtime;
 
 pub use config::{
     CommandLimits, ConfigError, ControllerConfig, Mode, ReferenceSource, ReferenceSpec,
+    MAX_GRID_SAMPLES,
 };
 pub use design::{DesignState, TargetOutcome};
 pub use runtime::{ControllerOutputs, RuntimeState, SampleReport, TwoDofController};

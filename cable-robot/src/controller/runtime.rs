@@ -363,7 +363,9 @@ impl TwoDofController {
     }
 
     /// Restore what [`TwoDofController::save_state`] wrote; the controller
-    /// then continues bit for bit.
+    /// then continues bit for bit. A state this configuration cannot reach
+    /// is refused (see [`TwoDofController::check_reachable`]); the
+    /// controller is then left half-restored, to be restored again.
     pub fn restore_state(&mut self, s: &RuntimeState) -> Result<(), String> {
         if s.latched != self.latched {
             self.design =
@@ -380,6 +382,31 @@ impl TwoDofController {
         self.rail_offset = s.rail_offset;
         self.out = s.out.clone();
         self.report = SampleReport::default();
+        self.check_reachable()
+    }
+
+    /// What samples of this configuration leave: a live reference marched
+    /// to the last sample, an LTV gain table along a move on the sample
+    /// grid and no longer than the configuration makes.
+    fn check_reachable(&self) -> Result<(), String> {
+        let ts = self.config.ts;
+        let last = self.next_sample_time() - ts;
+        let (marched, gains) = self.design.run_time_extent();
+        if let Some(t) = marched {
+            if !((t - last).abs() <= 1.5 * ts) {
+                return Err(format!(
+                    "the saved reference has marched to t = {t} s, but the last sample was at t = {last} s"
+                ));
+            }
+        }
+        if let Some((n, dt)) = gains {
+            let most = self.config.grid_samples().0;
+            if n == 0 || n as f64 > most || dt.to_bits() != ts.to_bits() {
+                return Err(format!(
+                    "the saved gain table ({n} gains {dt} s apart) is not one this configuration makes (at most {most:.0}, Ts = {ts} s apart)"
+                ));
+            }
+        }
         Ok(())
     }
 }

@@ -55,6 +55,7 @@ fn an_instance_may_move_between_threads() {
     let c = h.c as usize;
     std::thread::spawn(move || {
         let c = c as fmi2Component;
+        // SAFETY: an instance this thread owns for the call.
         assert_eq!(unsafe { fmi2DoStep(c, 0.0, 0.1, 0) }, fmi2OK);
     })
     .join()

@@ -18,8 +18,10 @@ fn run(h: &Host, t0: f64, n: usize, dt: f64) -> Vec<Vec<u64>> {
 fn noisy() -> Host {
     let h = Host::new();
     assert_eq!(h.setup(None), fmi2OK);
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2EnterInitializationMode(h.c) }, fmi2OK);
     assert_eq!(h.set_real(demo::NOISE, 0.01), fmi2OK);
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2ExitInitializationMode(h.c) }, fmi2OK);
     h
 }
@@ -30,16 +32,19 @@ fn rollback_reproduces_outputs_bit_for_bit() {
     run(&h, 0.0, 50, 0.01);
     let s = h.get_state();
     let a = run(&h, 0.5, 50, 0.01);
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2SetFMUstate(h.c, s) }, fmi2OK);
     assert_eq!(h.time(), 0.5);
     let b = run(&h, 0.5, 50, 0.01);
     assert_eq!(a, b);
     // The same state again, and a tunable parameter restored with it.
     assert_eq!(h.set_real(demo::C, 3.0), fmi2OK);
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2SetFMUstate(h.c, s) }, fmi2OK);
     assert_eq!(h.real(demo::C), 0.5);
     assert_eq!(run(&h, 0.5, 50, 0.01), a);
     let mut s = s;
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2FreeFMUstate(h.c, &mut s) }, fmi2OK);
     assert!(s.is_null());
 }
@@ -50,9 +55,11 @@ fn get_fmu_state_overwrites_a_given_state() {
     let mut s = h.get_state();
     let first = s;
     run(&h, 0.0, 10, 0.01);
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2GetFMUstate(h.c, &mut s) }, fmi2OK);
     assert_eq!(s, first, "the memory is reused");
     run(&h, 0.1, 10, 0.01);
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2SetFMUstate(h.c, s) }, fmi2OK);
     assert_eq!(
         h.time(),
@@ -74,6 +81,7 @@ fn serialized_state_continues_in_a_fresh_instance() {
     let (st, r) = q.deserialize(&bytes);
     assert_eq!(st, fmi2OK, "{}", q.log_text());
     assert_eq!(
+        // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
         unsafe { fmi2SetFMUstate(q.c, r) },
         fmi2OK,
         "{}",
@@ -166,6 +174,7 @@ fn bad_bytes_refused_saying_why() {
     let q = Host::new();
     let (st, s) = q.deserialize(&good);
     assert_eq!(st, fmi2OK);
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2SetFMUstate(q.c, s) }, fmi2OK);
     assert_eq!(q.step(0.05, 0.01), fmi2OK);
 }
@@ -176,6 +185,7 @@ fn foreign_and_freed_state_pointers_refused() {
     h.init();
     let mut junk = [0u64; 4];
     let foreign = junk.as_mut_ptr().cast::<c_void>();
+    // SAFETY: a live instance; the layer checks the state pointer against its own states before using it.
     assert_eq!(unsafe { fmi2SetFMUstate(h.c, foreign) }, fmi2Error);
     h.assert_error_logged("was not created by this instance");
 
@@ -185,12 +195,14 @@ fn foreign_and_freed_state_pointers_refused() {
     b.init();
     let sa = a.get_state();
     assert_eq!(
+        // SAFETY: a live instance; the layer checks the state pointer against its own states before using it.
         unsafe { fmi2SetFMUstate(b.c, sa) },
         fmi2Error,
         "a state of another instance"
     );
     let mut n = 0usize;
     assert_eq!(
+        // SAFETY: a live instance; the layer checks the state pointer against its own states before using it.
         unsafe { fmi2SerializedFMUstateSize(b.c, foreign, &mut n) },
         fmi2Error
     );
@@ -199,12 +211,15 @@ fn foreign_and_freed_state_pointers_refused() {
     c.init();
     let mut s = c.get_state();
     let copy = s;
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2FreeFMUstate(c.c, &mut s) }, fmi2OK);
     assert_eq!(
+        // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
         unsafe { fmi2FreeFMUstate(c.c, &mut s) },
         fmi2OK,
         "freeing NULL is ignored"
     );
+    // SAFETY: a live instance; the layer checks the state pointer against its own states before using it.
     assert_eq!(unsafe { fmi2SetFMUstate(c.c, copy) }, fmi2Error);
     c.assert_error_logged("was not created by this instance (or was freed)");
 
@@ -212,11 +227,13 @@ fn foreign_and_freed_state_pointers_refused() {
     d.init();
     let mut s = foreign;
     assert_eq!(
+        // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
         unsafe { fmi2GetFMUstate(d.c, &mut s) },
         fmi2Error,
         "a non-NULL *FMUstate must be ours"
     );
     assert_eq!(
+        // SAFETY: a live instance (or NULL, which the layer refuses); NULL arrays where the test wants them, refused unless empty.
         unsafe { fmi2SetFMUstate(Host::new().c, std::ptr::null_mut()) },
         fmi2Error
     );
@@ -229,11 +246,13 @@ fn serialize_checks_the_buffer() {
     let s = h.get_state();
     let mut n = 0usize;
     assert_eq!(
+        // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
         unsafe { fmi2SerializedFMUstateSize(h.c, s, &mut n) },
         fmi2OK
     );
     let mut buf = vec![0u8; n - 1];
     assert_eq!(
+        // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
         unsafe { fmi2SerializeFMUstate(h.c, s, buf.as_mut_ptr().cast(), n - 1) },
         fmi2Error
     );
@@ -249,9 +268,11 @@ fn set_fmu_state_recovers_from_the_error_state() {
     run(&h, 0.0, 10, 0.01);
     let s = h.get_state();
     let a = run(&h, 0.1, 10, 0.01);
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2SetFMUstate(h.c, s) }, fmi2OK);
     assert_eq!(h.set_real(demo::F, f64::NAN), fmi2Error);
     assert_eq!(h.step(0.1, 0.01), fmi2Error, "in the Error state");
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2SetFMUstate(h.c, s) }, fmi2OK);
     assert_eq!(run(&h, 0.1, 10, 0.01), a);
 }

@@ -1,5 +1,5 @@
-//! A minimal FMI 2.0 host: calls the exported `fmi2*` functions of this
-//! test binary exactly as an importing tool would, and records every log
+//! A minimal FMI 2.0 host: calls the exported `fmi2*` functions of the
+//! demo FMU exactly as an importing tool would, and records every log
 //! message.
 //!
 //! The host's logger is variadic in C. Stable Rust cannot define a variadic
@@ -13,7 +13,7 @@
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::sync::Mutex;
 
-pub use fmi_export::demo::Oscillator;
+pub use fmi_export_demo::Oscillator;
 
 /// The demo model's value references by name, as a host reads them from
 /// the XML; `value_references_match_the_table` checks them.
@@ -78,7 +78,7 @@ pub mod demo {
 }
 pub use fmi_export::types::*;
 
-pub use crate::__fmi2_exports::*;
+pub use fmi_export_demo::__fmi2_exports::*;
 
 pub use fmi2Status::*;
 
@@ -93,6 +93,7 @@ pub struct Rec {
 }
 
 fn text(p: *const c_char) -> Option<String> {
+    // SAFETY: `p` is non-NULL here and points to a NUL-terminated string of the layer.
     (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
 }
 
@@ -104,6 +105,7 @@ unsafe extern "C" fn record(
     format: fmi2String,
     arg: *const c_char,
 ) {
+    // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
     let log = unsafe { &*(env as *const Mutex<Vec<Rec>>) };
     let format = text(format).unwrap_or_default();
     // The recorder only understands "%s": anything else is recorded as is,
@@ -207,6 +209,8 @@ impl Host {
         };
         let name = CString::new(o.name.unwrap_or("")).unwrap();
         let res = o.resources.map(|r| CString::new(r).unwrap());
+        // SAFETY: NUL-terminated strings (NULL where the options say so) and
+        // a callback struct, alive during the call; the layer copies them.
         let c = unsafe {
             fmi2Instantiate(
                 if o.name.is_some() {
@@ -255,6 +259,7 @@ impl Host {
     }
 
     pub fn setup(&self, stop: Option<f64>) -> fmi2Status {
+        // SAFETY: this host's live instance; no pointers.
         unsafe {
             fmi2SetupExperiment(
                 self.c,
@@ -270,9 +275,11 @@ impl Host {
     /// Setup, initialization with noise off, ready to step at t = 0.
     pub fn init(&self) -> &Self {
         assert_eq!(self.setup(None), fmi2OK);
+        // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
         assert_eq!(unsafe { fmi2EnterInitializationMode(self.c) }, fmi2OK);
         assert_eq!(self.set_bool(demo::NOISE_ON, false), fmi2OK);
         assert_eq!(
+            // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
             unsafe { fmi2ExitInitializationMode(self.c) },
             fmi2OK,
             "{}",
@@ -282,23 +289,28 @@ impl Host {
     }
 
     pub fn set_real(&self, vr: u32, v: f64) -> fmi2Status {
+        // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
         unsafe { fmi2SetReal(self.c, &vr, 1, &v) }
     }
     pub fn set_int(&self, vr: u32, v: i32) -> fmi2Status {
+        // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
         unsafe { fmi2SetInteger(self.c, &vr, 1, &v) }
     }
     pub fn set_bool(&self, vr: u32, v: bool) -> fmi2Status {
         let b = i32::from(v);
+        // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
         unsafe { fmi2SetBoolean(self.c, &vr, 1, &b) }
     }
     pub fn set_string(&self, vr: u32, v: &str) -> fmi2Status {
         let s = CString::new(v).unwrap();
         let p = s.as_ptr();
+        // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
         unsafe { fmi2SetString(self.c, &vr, 1, &p) }
     }
     pub fn real(&self, vr: u32) -> f64 {
         let mut v = f64::NAN;
         assert_eq!(
+            // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
             unsafe { fmi2GetReal(self.c, &vr, 1, &mut v) },
             fmi2OK,
             "{}",
@@ -309,6 +321,7 @@ impl Host {
     pub fn reals(&self, vrs: &[u32]) -> Vec<f64> {
         let mut v = vec![f64::NAN; vrs.len()];
         assert_eq!(
+            // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
             unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) },
             fmi2OK
         );
@@ -317,6 +330,7 @@ impl Host {
     pub fn int(&self, vr: u32) -> i32 {
         let mut v = -1;
         assert_eq!(
+            // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
             unsafe { fmi2GetInteger(self.c, &vr, 1, &mut v) },
             fmi2OK,
             "{}",
@@ -327,6 +341,7 @@ impl Host {
     pub fn bool(&self, vr: u32) -> i32 {
         let mut v = -1;
         assert_eq!(
+            // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
             unsafe { fmi2GetBoolean(self.c, &vr, 1, &mut v) },
             fmi2OK,
             "{}",
@@ -337,6 +352,7 @@ impl Host {
     pub fn string(&self, vr: u32) -> String {
         let mut p: fmi2String = std::ptr::null();
         assert_eq!(
+            // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
             unsafe { fmi2GetString(self.c, &vr, 1, &mut p) },
             fmi2OK,
             "{}",
@@ -345,11 +361,13 @@ impl Host {
         text(p).expect("non-NULL string")
     }
     pub fn step(&self, t: f64, h: f64) -> fmi2Status {
+        // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
         unsafe { fmi2DoStep(self.c, t, h, fmi2True) }
     }
     pub fn time(&self) -> f64 {
         let mut t = f64::NAN;
         assert_eq!(
+            // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
             unsafe { fmi2GetRealStatus(self.c, fmi2LastSuccessfulTime, &mut t) },
             fmi2OK
         );
@@ -365,6 +383,7 @@ impl Host {
     pub fn get_state(&self) -> fmi2FMUstate {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
         assert_eq!(
+            // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
             unsafe { fmi2GetFMUstate(self.c, &mut s) },
             fmi2OK,
             "{}",
@@ -376,11 +395,13 @@ impl Host {
     pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
         let mut n = 0usize;
         assert_eq!(
+            // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
             unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut n) },
             fmi2OK
         );
         let mut buf = vec![0u8; n];
         assert_eq!(
+            // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
             unsafe { fmi2SerializeFMUstate(self.c, s, buf.as_mut_ptr().cast(), n) },
             fmi2OK
         );
@@ -389,6 +410,7 @@ impl Host {
     pub fn deserialize(&self, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
         let st =
+            // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
             unsafe { fmi2DeSerializeFMUstate(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s) };
         (st, s)
     }
@@ -396,6 +418,7 @@ impl Host {
 
 impl Drop for Host {
     fn drop(&mut self) {
+        // SAFETY: this host's live instance; the pointers are locals of the lengths passed.
         unsafe { fmi2FreeInstance(self.c) };
     }
 }

@@ -98,6 +98,7 @@ fn logging_on_enables_every_category() {
 fn set_debug(h: &Host, on: bool, cats: &[&str]) -> fmi2Status {
     let owned: Vec<CString> = cats.iter().map(|c| CString::new(*c).unwrap()).collect();
     let ptrs: Vec<fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     unsafe { fmi2SetDebugLogging(h.c, i32::from(on), ptrs.len(), ptrs.as_ptr()) }
 }
 
@@ -138,6 +139,7 @@ fn unknown_debug_category_refused() {
     h.assert_error_logged("fmi2SetDebugLogging: unknown log category 'logNonsense'");
     let h = Host::new();
     assert_eq!(
+        // SAFETY: a live instance (or NULL, which the layer refuses); NULL arrays where the test wants them, refused unless empty.
         unsafe { fmi2SetDebugLogging(h.c, 1, 2, std::ptr::null()) },
         fmi2Error
     );
@@ -164,6 +166,7 @@ fn warnings_of_a_category_switched_off_by_name_are_dropped() {
     let cat = CString::new("logStatusWarning").unwrap();
     let cats = [cat.as_ptr()];
     assert_eq!(
+        // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
         unsafe { fmi2SetDebugLogging(h.c, fmi2False, 1, cats.as_ptr()) },
         fmi2OK
     );
@@ -176,6 +179,7 @@ fn warnings_of_a_category_switched_off_by_name_are_dropped() {
     );
     // Switched on again by name, the warning comes back.
     assert_eq!(
+        // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
         unsafe { fmi2SetDebugLogging(h.c, fmi2True, 1, cats.as_ptr()) },
         fmi2OK
     );
@@ -183,6 +187,7 @@ fn warnings_of_a_category_switched_off_by_name_are_dropped() {
     assert!(h.log_text().contains("F = 111"), "{}", h.log_text());
     // Errors are never muted.
     assert_eq!(
+        // SAFETY: a live instance (or NULL, which the layer refuses); NULL arrays where the test wants them, refused unless empty.
         unsafe { fmi2SetDebugLogging(h.c, fmi2False, 0, std::ptr::null()) },
         fmi2OK
     );

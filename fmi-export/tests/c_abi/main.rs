@@ -1,10 +1,10 @@
-//! The demo FMU driven through its C ABI, as a host would.
+//! The demo FMU driven through its C ABI, as a host would: the `fmi2*`
+//! symbols the `fmi-export-demo` crate exports with `export_fmu!`, linked
+//! into this test binary.
 #![cfg(all(
     target_os = "linux",
     any(target_arch = "x86_64", target_arch = "aarch64")
 ))]
-
-fmi_export::export_fmu!(fmi_export::demo::Oscillator);
 
 mod host;
 

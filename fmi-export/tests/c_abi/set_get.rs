@@ -14,6 +14,7 @@ fn unknown_value_reference_refused() {
     let h = Host::new();
     h.init();
     let mut x = 0.0;
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2GetReal(h.c, &999, 1, &mut x) }, fmi2Error);
     h.assert_error_logged("fmi2GetReal: value reference 999 is not a Real variable");
     let h = Host::new();
@@ -46,6 +47,7 @@ fn a_refused_element_refuses_the_whole_call() {
     let vrs = [demo::F, demo::X];
     let vals = [5.0, 1.0];
     assert_eq!(
+        // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
         unsafe { fmi2SetReal(h.c, vrs.as_ptr(), 2, vals.as_ptr()) },
         fmi2Error
     );
@@ -79,8 +81,10 @@ fn fixed_parameters_only_before_initialisation_end() {
     let h = Host::new();
     assert_eq!(h.set_real(demo::M, 2.0), fmi2OK, "Instantiated");
     assert_eq!(h.setup(None), fmi2OK);
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2EnterInitializationMode(h.c) }, fmi2OK);
     assert_eq!(h.set_real(demo::M, 4.0), fmi2OK, "InitializationMode");
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2ExitInitializationMode(h.c) }, fmi2OK);
     assert_eq!(h.real(demo::OMEGA0), 1.0);
     assert_eq!(h.set_real(demo::M, 1.0), fmi2Error);
@@ -137,6 +141,7 @@ fn any_non_zero_boolean_is_true() {
     let h = Host::new();
     h.init();
     let v = 7;
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2SetBoolean(h.c, &demo::BRAKE, 1, &v) }, fmi2OK);
     assert_eq!(h.bool(demo::BRAKE), fmi2True);
     assert_eq!(h.set_bool(demo::BRAKE, false), fmi2OK);
@@ -155,12 +160,14 @@ fn strings_round_trip() {
     let vrs = [demo::LABEL, demo::SUMMARY];
     let mut out: [fmi2String; 2] = [std::ptr::null(); 2];
     assert_eq!(
+        // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
         unsafe { fmi2GetString(h.c, vrs.as_ptr(), 2, out.as_mut_ptr()) },
         fmi2OK
     );
     let s: Vec<String> = out
         .iter()
         .map(|p| {
+            // SAFETY: fmi2GetString returned NUL-terminated strings, valid until the next call.
             unsafe { std::ffi::CStr::from_ptr(*p) }
                 .to_str()
                 .unwrap()
@@ -171,6 +178,7 @@ fn strings_round_trip() {
     let p: fmi2String = std::ptr::null();
     let h = Host::new();
     assert_eq!(
+        // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
         unsafe { fmi2SetString(h.c, &demo::LABEL, 1, &p) },
         fmi2Error
     );
@@ -182,45 +190,46 @@ fn null_arrays() {
     let h = Host::new();
     h.init();
     let mut x = 0.0;
-    unsafe {
-        // nvr = 0: nothing to read, NULL is fine.
-        assert_eq!(
-            fmi2GetReal(h.c, std::ptr::null(), 0, std::ptr::null_mut()),
-            fmi2OK
-        );
-        assert_eq!(
-            fmi2SetReal(h.c, std::ptr::null(), 0, std::ptr::null()),
-            fmi2OK
-        );
-        assert_eq!(fmi2GetReal(h.c, std::ptr::null(), 1, &mut x), fmi2Error);
-    }
+    // nvr = 0: nothing to read, NULL is fine.
+    assert_eq!(
+        // SAFETY: a live instance; NULL arrays, refused unless empty.
+        unsafe { fmi2GetReal(h.c, std::ptr::null(), 0, std::ptr::null_mut()) },
+        fmi2OK
+    );
+    assert_eq!(
+        // SAFETY: a live instance; NULL arrays, refused unless empty.
+        unsafe { fmi2SetReal(h.c, std::ptr::null(), 0, std::ptr::null()) },
+        fmi2OK
+    );
+    assert_eq!(
+        // SAFETY: a live instance; NULL arrays, refused unless empty.
+        unsafe { fmi2GetReal(h.c, std::ptr::null(), 1, &mut x) },
+        fmi2Error
+    );
     h.assert_error_logged("fmi2GetReal: vr is NULL (length 1)");
     let h = Host::new();
     h.init();
-    unsafe {
-        assert_eq!(
-            fmi2GetReal(h.c, &demo::X, 1, std::ptr::null_mut()),
-            fmi2Error
-        );
-    }
+    assert_eq!(
+        // SAFETY: a live instance; NULL arrays, refused unless empty.
+        unsafe { fmi2GetReal(h.c, &demo::X, 1, std::ptr::null_mut()) },
+        fmi2Error
+    );
     h.assert_error_logged("fmi2GetReal: value is NULL");
     let h = Host::new();
     h.init();
-    unsafe {
-        assert_eq!(
-            fmi2SetInteger(h.c, &demo::MODE, 1, std::ptr::null()),
-            fmi2Error
-        );
-    }
+    assert_eq!(
+        // SAFETY: a live instance; NULL arrays, refused unless empty.
+        unsafe { fmi2SetInteger(h.c, &demo::MODE, 1, std::ptr::null()) },
+        fmi2Error
+    );
     h.assert_error_logged("fmi2SetInteger: value is NULL");
     let h = Host::new();
     h.init();
-    unsafe {
-        assert_eq!(
-            fmi2GetBoolean(h.c, std::ptr::null(), 2, std::ptr::null_mut()),
-            fmi2Error
-        );
-    }
+    assert_eq!(
+        // SAFETY: a live instance; NULL arrays, refused unless empty.
+        unsafe { fmi2GetBoolean(h.c, std::ptr::null(), 2, std::ptr::null_mut()) },
+        fmi2Error
+    );
 }
 
 #[test]
@@ -229,6 +238,7 @@ fn wrong_type_refused() {
     h.init();
     // SEED is Integer 1; Real 1 is 'x', an output; Boolean 5 does not exist.
     let v = 1;
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2SetBoolean(h.c, &5, 1, &v) }, fmi2Error);
     h.assert_error_logged(
         "fmi2SetBoolean: value reference 5 is not a Boolean variable of DemoOscillator",

@@ -53,7 +53,9 @@ fn variable_step_sizes() {
 fn stop_time_is_honoured() {
     let h = Host::new();
     assert_eq!(h.setup(Some(0.05)), fmi2OK);
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2EnterInitializationMode(h.c) }, fmi2OK);
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2ExitInitializationMode(h.c) }, fmi2OK);
     for k in 0..5 {
         assert_eq!(h.step(k as f64 * 0.01, 0.01), fmi2OK, "step {k}");
@@ -80,6 +82,7 @@ fn discard_leaves_the_instance_in_step_failed() {
     h.init();
     assert_eq!(h.set_real(demo::F, 777.0), fmi2OK);
     assert_eq!(h.step(0.0, 0.1), fmi2Discard);
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2Terminate(h.c) }, fmi2OK);
 }
 
@@ -132,6 +135,7 @@ fn panic_in_the_model_is_caught_and_reset_recovers() {
         fmi2Error,
         "the instance is in the Error state"
     );
+    // SAFETY: a live instance of this test; the pointers are locals of the lengths passed.
     assert_eq!(unsafe { fmi2Reset(h.c) }, fmi2OK);
     h.init();
     assert_eq!(h.step(0.0, 0.1), fmi2OK);

@@ -4,8 +4,8 @@
 
 use cable_robot::sensors::SENSORS;
 use cable_robot::{consistent_state, sensors, CableRobot, SensorNoise, StartPose};
-use fmi_export::host::Host;
 use fmi_export::types::fmi2Status;
+use fmi_test_host::Host;
 use mbs_numerics::simulate::{SimSettings, Simulator};
 use nalgebra::SVector;
 

@@ -205,6 +205,27 @@ impl<const NY: usize, const NC: usize, const NU: usize> InverseMarcher<NY, NC, N
         &self.settings
     }
 
+    /// Whether this is a marcher stepping leaves (for a restored state):
+    /// valid settings, the internal step `dt / substeps`, the last grid
+    /// point at `t_begin + n h` on a grid step, a finite start.
+    pub fn check_consistent(&self) -> Result<(), String> {
+        let s = &self.settings;
+        s.check().map_err(|e| e.to_string())?;
+        let t = self.t_begin + self.n as f64 * self.h;
+        let consistent = self.h.to_bits() == (s.dt / s.substeps as f64).to_bits()
+            && self.t_begin.is_finite()
+            && self.n.is_multiple_of(s.substeps)
+            && (t - self.sample.t).abs() <= 1e-9 * t.abs().max(1.0);
+        if consistent {
+            Ok(())
+        } else {
+            Err(format!(
+                "the inverse model's steps (h = {:e} s, {} of them from t = {:e} s) do not lead to its last point at t = {:e} s",
+                self.h, self.n, self.t_begin, self.sample.t
+            ))
+        }
+    }
+
     /// Work counters since creation.
     pub fn stats(&self) -> &InverseStats {
         &self.stats

@@ -146,6 +146,11 @@ where
     Ok(Weights { q, r: r_chol })
 }
 
+/// The most substeps [`dre_step_back`] takes: a step longer than this many
+/// times `2 / ||H||_1` is refused rather than taking a time proportional to
+/// its length.
+pub const MAX_DRE_SUBSTEPS: usize = 100_000;
+
 /// One backward interval of length `dt` with frozen `(A, B)` and weights
 /// `(Q, R)` (`r` is the Cholesky factor of `R`): `P(tau)` from
 /// `P(tau + dt) = p_next`, by `substeps` (or more, see module docs) exact
@@ -178,8 +183,15 @@ where
     h.generic_view_mut((n, n), (nd, nd))
         .copy_from(&(-a.transpose()));
     let hnorm = norm1(&h);
-    let auto = (dt.abs() * hnorm / 2.0).ceil() as usize;
-    let ns = substeps.max(auto).max(1);
+    let auto = (dt.abs() * hnorm / 2.0).ceil();
+    if !(auto <= MAX_DRE_SUBSTEPS as f64) {
+        return Err(RiccatiError::InvalidArgument {
+            detail: format!(
+                "a step of dt = {dt} over a Hamiltonian of norm {hnorm:.3e} needs {auto:.3e} substeps, at most {MAX_DRE_SUBSTEPS} are taken (a shorter step or smaller weights)"
+            ),
+        });
+    }
+    let ns = substeps.max(auto as usize).max(1);
     let hs = dt / ns as f64;
     let m = h * (-hs);
     let mut p = p_next.clone_owned();

@@ -26,6 +26,10 @@ use super::unscented::SigmaParams;
 use crate::maggi::{self, project_onto_manifold, QrProjection};
 use crate::model::{check_sizes, MultibodyModel};
 
+/// A restored mean may be off the constraints by this much of its
+/// coordinates and velocities (the projections leave about 1e-15 of them).
+pub const RESTORED_RESIDUAL: f64 = 1e-9;
+
 /// The process-noise model, in the tangent coordinates `[xi, eta]`.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ProcessNoise<const NT: usize> {
@@ -213,12 +217,21 @@ impl<
     }
 
     /// Replace mean and covariance (restoring a saved state; no projection,
-    /// so a saved state comes back bit for bit).
+    /// so a saved state comes back bit for bit). The mean must satisfy the
+    /// constraints as the filter leaves it: residuals on position and
+    /// velocity level within [`RESTORED_RESIDUAL`] of `|y|` and `|y'|`.
     pub fn set_state(
         &mut self,
         x: SVector<f64, NX>,
         p: SMatrix<f64, NT, NT>,
     ) -> Result<(), UkfError> {
+        let (y, yd) = maggi::split(&x);
+        let position = self.model.constraints(&y).amax();
+        let velocity = (self.model.constraint_jacobian(&y) * yd).amax();
+        let scale = |v: &SVector<f64, NY>| RESTORED_RESIDUAL * v.amax().max(1.0);
+        if !(position <= scale(&y) && velocity <= scale(&yd)) {
+            return Err(UkfError::OffConstraints { position, velocity });
+        }
         self.ukf.set_state(x, p)
     }
 

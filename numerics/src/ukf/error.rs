@@ -7,6 +7,11 @@ use crate::maggi::ProjectionError;
 pub enum UkfError {
     /// A covariance that must be positive definite is not (named by `what`).
     NotPositiveDefinite { what: &'static str },
+    /// A covariance that must be symmetric is not (named by `what`).
+    NotSymmetric { what: &'static str },
+    /// A state `[y, y']` off the constraints: the largest residuals on
+    /// position and velocity level.
+    OffConstraints { position: f64, velocity: f64 },
     /// A sigma point could not be brought back onto the constraints.
     Projection(ProjectionError),
     /// The model or measurement function returned NaN or infinity.
@@ -27,6 +32,11 @@ impl std::fmt::Display for UkfError {
             UkfError::NotPositiveDefinite { what } => {
                 write!(f, "the {what} is not positive definite")
             }
+            UkfError::NotSymmetric { what } => write!(f, "the {what} is not symmetric"),
+            UkfError::OffConstraints { position, velocity } => write!(
+                f,
+                "the estimate is off the constraints (residual {position:.3e} on position, {velocity:.3e} on velocity level)"
+            ),
             UkfError::Projection(e) => e.fmt(f),
             UkfError::NonFinite { what } => write!(f, "the {what} is not finite"),
             UkfError::Dimension {

@@ -133,6 +133,13 @@ impl<S: StateSpace<NP, NT>, const NP: usize, const NT: usize, const NS: usize> U
         if !x.iter().all(|v| v.is_finite()) {
             return Err(UkfError::NonFinite { what: "mean" });
         }
+        if !p.iter().all(|v| v.is_finite()) {
+            return Err(UkfError::NonFinite { what: "covariance" });
+        }
+        // Every covariance the filter forms is symmetrised.
+        if (p - p.transpose()).amax() > 1e-12 * p.amax() {
+            return Err(UkfError::NotSymmetric { what: "covariance" });
+        }
         cholesky_lower(&p).ok_or(UkfError::NotPositiveDefinite { what: "covariance" })?;
         self.x = x;
         self.p = p;

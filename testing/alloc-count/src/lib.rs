@@ -1,6 +1,7 @@
 //! Counts the heap allocations of one thread, for tests that assert a code
 //! path allocates nothing (a simulation or controller step after
-//! initialisation).
+//! initialisation), and measures how much a code path takes ([`usage`]:
+//! its largest allocation and its peak of live bytes).
 //!
 //! A test binary installs the allocator once and measures with
 //! [`allocations`]:
@@ -15,6 +16,12 @@
 //!     assert_eq!((sum, n), (8.0, 0));
 //!     let (v, n) = alloc_count::allocations(|| vec![0u8; 16]);
 //!     assert_eq!((v.len(), n), (16, 1));
+//!     let ((), u) = alloc_count::usage(|| {
+//!         let a = vec![0u8; 1000];
+//!         drop(a);
+//!         let _b = vec![0u8; 600];
+//!     });
+//!     assert_eq!((u.allocations, u.largest, u.peak), (2, 1000, 1000));
 //! }
 //! ```
 //! Only the calling thread is counted,
@@ -32,16 +39,30 @@ thread_local! {
     static COUNTING: Cell<bool> = const { Cell::new(false) };
     static TRACING: Cell<bool> = const { Cell::new(false) };
     static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+    /// The largest block asked for while counting.
+    static LARGEST: Cell<usize> = const { Cell::new(0) };
+    /// Bytes allocated minus bytes freed while counting, and its maximum.
+    static LIVE: Cell<isize> = const { Cell::new(0) };
+    static PEAK: Cell<isize> = const { Cell::new(0) };
     /// Backtraces of the allocations inside [`allocation_sites`].
     static SITES: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
 }
 
-/// Counts one allocation of this thread, with its backtrace when tracing.
-fn record() {
+/// Counts one allocation of this thread of `size` bytes (`freed` of them
+/// given back at once, as by a reallocation), with its backtrace when
+/// tracing.
+fn record(size: usize, freed: usize) {
     if !COUNTING.with(Cell::get) {
         return;
     }
     ALLOCATIONS.with(|n| n.set(n.get() + 1));
+    LARGEST.with(|l| l.set(l.get().max(size)));
+    let live = LIVE.with(|l| {
+        let v = l.get() + size as isize - freed as isize;
+        l.set(v);
+        v
+    });
+    PEAK.with(|p| p.set(p.get().max(live)));
     if TRACING.with(Cell::get) {
         // Capturing allocates: not counted.
         COUNTING.with(|c| c.set(false));
@@ -51,18 +72,28 @@ fn record() {
     }
 }
 
+// SAFETY: every call is passed on to the system allocator unchanged; the
+// counting touches only `const`-initialised thread-locals, never the heap
+// (except the backtraces, taken with counting switched off).
 unsafe impl GlobalAlloc for CountingAllocator {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        record();
+        record(layout.size(), 0);
+        // SAFETY: the caller's layout, as `GlobalAlloc::alloc` requires it.
         unsafe { System.alloc(layout) }
     }
 
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        if COUNTING.with(Cell::get) {
+            LIVE.with(|l| l.set(l.get() - layout.size() as isize));
+        }
+        // SAFETY: `ptr` came from `System` with this layout (every block
+        // this allocator hands out does).
         unsafe { System.dealloc(ptr, layout) }
     }
 
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        record();
+        record(new_size, layout.size());
+        // SAFETY: as in `dealloc`, with the caller's new size.
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -76,6 +107,32 @@ pub fn allocations<T>(f: impl FnOnce() -> T) -> (T, usize) {
     let out = f();
     COUNTING.with(|c| c.set(false));
     (out, ALLOCATIONS.with(Cell::get) - before)
+}
+
+/// What a code path took from the heap.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Usage {
+    /// Allocations and reallocations.
+    pub allocations: usize,
+    /// The largest block asked for (bytes).
+    pub largest: usize,
+    /// The most bytes it held at once beyond what it started with.
+    pub peak: usize,
+}
+
+/// Runs `f` and returns its result with what it took from the heap on
+/// this thread (all 0 unless [`CountingAllocator`] is installed).
+pub fn usage<T>(f: impl FnOnce() -> T) -> (T, Usage) {
+    LARGEST.with(|l| l.set(0));
+    LIVE.with(|l| l.set(0));
+    PEAK.with(|p| p.set(0));
+    let (out, allocations) = allocations(f);
+    let usage = Usage {
+        allocations,
+        largest: LARGEST.with(Cell::get),
+        peak: PEAK.with(Cell::get).max(0) as usize,
+    };
+    (out, usage)
 }
 
 /// Whether the counting allocator is installed: one deliberate allocation

@@ -169,18 +169,20 @@ impl Instance<'_> {
     }
 
     pub fn setup(&self) -> Result<(), String> {
-        // SAFETY (all calls below): `c` is a live instance of this library.
+        // SAFETY: `c` is a live instance of this library; no pointers.
         let s = unsafe { (self.f.setup_experiment)(self.c, 0, 0.0, 0.0, 0, 0.0) };
         self.check("fmi2SetupExperiment", s)
     }
 
     pub fn enter_initialization(&self) -> Result<(), String> {
+        // SAFETY: `c` is a live instance of this library.
         let s = unsafe { (self.f.enter_initialization_mode)(self.c) };
         self.check("fmi2EnterInitializationMode", s)
     }
 
     /// `fmi2ExitInitializationMode`, returning its status unchecked.
     pub fn exit_initialization_status(&self) -> Status {
+        // SAFETY: `c` is a live instance of this library.
         unsafe { (self.f.exit_initialization_mode)(self.c) }
     }
 
@@ -206,13 +208,16 @@ impl Instance<'_> {
         let v = self.fmu.md.variable(name)?;
         let vr = v.value_reference;
         Ok(match v.ty {
+            // SAFETY: a live instance; one value reference and one value.
             VarType::Real => unsafe { (self.f.set_real)(self.c, &vr, 1, &value) },
             VarType::Integer | VarType::Enumeration => {
                 let i = value as c_int;
+                // SAFETY: as above.
                 unsafe { (self.f.set_integer)(self.c, &vr, 1, &i) }
             }
             VarType::Boolean => {
                 let b = c_int::from(value != 0.0);
+                // SAFETY: as above.
                 unsafe { (self.f.set_boolean)(self.c, &vr, 1, &b) }
             }
             VarType::String => return Err(format!("{name}: String is not settable here")),
@@ -236,18 +241,21 @@ impl Instance<'_> {
 
     pub fn get_reals(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
         assert_eq!(vrs.len(), out.len());
+        // SAFETY: a live instance; both slices have `vrs.len()` elements.
         let s = unsafe { (self.f.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         self.check("fmi2GetReal", s)
     }
 
     pub fn set_reals(&self, vrs: &[u32], values: &[f64]) -> Result<(), String> {
         assert_eq!(vrs.len(), values.len());
+        // SAFETY: a live instance; both slices have `vrs.len()` elements.
         let s = unsafe { (self.f.set_real)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
         self.check("fmi2SetReal", s)
     }
 
     /// `fmi2DoStep`, returning its status unchecked.
     pub fn do_step_status(&self, t: f64, h: f64) -> Status {
+        // SAFETY: `c` is a live instance of this library.
         unsafe { (self.f.do_step)(self.c, t, h, 1) }
     }
 
@@ -260,10 +268,10 @@ impl Instance<'_> {
 impl Drop for Instance<'_> {
     fn drop(&mut self) {
         // Terminate is refused after an error; freeing is always allowed.
-        unsafe {
-            let _ = (self.f.terminate)(self.c);
-            (self.f.free_instance)(self.c);
-        }
+        // SAFETY: `c` is a live instance of this library.
+        let _ = unsafe { (self.f.terminate)(self.c) };
+        // SAFETY: as above; not used again.
+        unsafe { (self.f.free_instance)(self.c) };
     }
 }
 

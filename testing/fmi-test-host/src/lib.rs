@@ -1,21 +1,22 @@
-//! An in-process FMI 2.0 host for an FMU crate's own tests and benchmarks.
+//! An in-process FMI 2.0 host for an FMU crate's own tests and benchmarks
+//! (test support, not part of the export layer's API).
 //!
-//! [`Host`] drives a model through the functions of [`crate::abi`], which
+//! [`Host`] drives a model through the functions of [`fmi_export::abi`], which
 //! the exported `fmi2*` symbols forward to one to one (the C ABI without
 //! the dynamic loader): instantiate, parameters by name as a host reads them
 //! from the XML, initialisation, steps, values. It has no logger, so what
 //! it measures is the FMU's own work. A test that needs the log, or the
-//! packaged binary, uses the C-ABI tests of this crate or fmpy.
+//! packaged binary, uses the C-ABI tests of `fmi-export` or fmpy.
 
 use std::ffi::CString;
 use std::marker::PhantomData;
 use std::ptr;
 
-use crate::abi;
-use crate::types::{
+use fmi_export::abi;
+use fmi_export::types::{
     fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Status, fmi2ValueReference,
 };
-use crate::{variables, CoSimModel, Kind, Variable};
+use fmi_export::{variables, Causality, CoSimModel, Kind, Variable};
 
 /// An FMU state made by [`Host::get_state`], for the same host only.
 pub struct SavedState(fmi2FMUstate);
@@ -36,7 +37,7 @@ impl<M: CoSimModel> Host<M> {
     /// fails (this is a test host).
     pub fn new(name: &str) -> Self {
         let name = CString::new(name).expect("an instance name without NUL");
-        let guid = CString::new(crate::guid::<M>()).expect("a GUID without NUL");
+        let guid = CString::new(fmi_export::guid::<M>()).expect("a GUID without NUL");
         let callbacks = fmi2CallbackFunctions {
             logger: None,
             allocateMemory: None,
@@ -82,7 +83,7 @@ impl<M: CoSimModel> Host<M> {
 
     /// The value references of the variables of one kind and causality,
     /// in table order.
-    pub fn vrs(&self, kind: Kind, causality: crate::Causality) -> Vec<fmi2ValueReference> {
+    pub fn vrs(&self, kind: Kind, causality: Causality) -> Vec<fmi2ValueReference> {
         self.vars
             .iter()
             .filter(|v| v.kind() == kind && v.causality == causality)
@@ -134,18 +135,18 @@ impl<M: CoSimModel> Host<M> {
     /// `fmi2SetupExperiment` at `start`, then through initialisation mode
     /// (the parameters set so far are used).
     pub fn initialise(&self, start: f64) -> fmi2Status {
-        // SAFETY: a live instance.
-        unsafe {
-            let st = abi::setup_experiment::<M>(self.c, 0, 0.0, start, 0, 0.0);
-            if st != fmi2Status::fmi2OK {
-                return st;
-            }
-            let st = abi::enter_initialization_mode::<M>(self.c);
-            if st != fmi2Status::fmi2OK {
-                return st;
-            }
-            abi::exit_initialization_mode::<M>(self.c)
+        // SAFETY: a live instance of this host.
+        let st = unsafe { abi::setup_experiment::<M>(self.c, 0, 0.0, start, 0, 0.0) };
+        if st != fmi2Status::fmi2OK {
+            return st;
         }
+        // SAFETY: as above.
+        let st = unsafe { abi::enter_initialization_mode::<M>(self.c) };
+        if st != fmi2Status::fmi2OK {
+            return st;
+        }
+        // SAFETY: as above.
+        unsafe { abi::exit_initialization_mode::<M>(self.c) }
     }
 
     /// `fmi2GetFMUstate`: a new state of this instance (freed with the
@@ -170,6 +171,38 @@ impl<M: CoSimModel> Host<M> {
         let mut p = state.0;
         // SAFETY: a state this instance made, freed once (taken by value).
         unsafe { abi::free_fmu_state::<M>(self.c, &mut p) }
+    }
+
+    /// `fmi2SerializedFMUstateSize` and `fmi2SerializeFMUstate` of a state.
+    pub fn serialize(&self, state: &SavedState) -> Vec<u8> {
+        let mut n = 0usize;
+        // SAFETY: a state this instance made; `n` is a local.
+        ok("fmi2SerializedFMUstateSize", unsafe {
+            abi::serialized_fmu_state_size::<M>(self.c, state.0, &mut n)
+        });
+        let mut bytes = vec![0u8; n];
+        // SAFETY: as above; `bytes` has room for the `n` bytes.
+        ok("fmi2SerializeFMUstate", unsafe {
+            abi::serialize_fmu_state::<M>(self.c, state.0, bytes.as_mut_ptr().cast(), n)
+        });
+        bytes
+    }
+
+    /// `fmi2DeSerializeFMUstate` of `bytes`, then `fmi2SetFMUstate`: the
+    /// status of the first that refuses (the state is freed again).
+    pub fn restore(&self, bytes: &[u8]) -> fmi2Status {
+        let mut state: fmi2FMUstate = ptr::null_mut();
+        // SAFETY: a live instance; `bytes` has the length passed, `state` is a local.
+        let st = unsafe {
+            abi::de_serialize_fmu_state::<M>(self.c, bytes.as_ptr().cast(), bytes.len(), &mut state)
+        };
+        if st != fmi2Status::fmi2OK {
+            return st;
+        }
+        let state = SavedState(state);
+        let st = self.set_state(&state);
+        ok("fmi2FreeFMUstate", self.free_state(state));
+        st
     }
 
     /// `fmi2DoStep` from `t` over `h`.

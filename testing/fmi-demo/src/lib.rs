@@ -1,17 +1,21 @@
-//! A tiny reference model: a damped oscillator `m x'' + c x' + k x = F`
-//! with every kind of variable the layer handles (fixed, tunable and
-//! calculated parameters, Integer with range, Boolean, String, an output
-//! with direct feedthrough, model-private state with a noise generator).
-//! The layer's own tests and the packaging check use it.
+//! DemoOscillator, the reference model of `fmi-export` as an FMU: a damped
+//! oscillator `m x'' + c x' + k x = F` with every kind of variable the
+//! layer handles (fixed, tunable and calculated parameters, Integer with
+//! range, Boolean, String, an output with direct feedthrough,
+//! model-private state with a noise generator).
+//! The layer's own tests (`fmi-export/tests/c_abi`, through the C symbols
+//! this crate exports), the packaging check and the panic test under Wine
+//! (`cargo xtask fmu --demo` packages it as `DemoOscillator.fmu`) use it.
 //!
 //! Test hooks on the input `F`: 4242 panics, 777 discards the step,
 //! 555 fails with an error, 666 writes NaN into `a`, 111 warns; the
 //! instance name "panic in instantiate" panics in `instantiate`.
 
-use crate::model_info::{EnumType, ModelInfo, Unit};
-use crate::table::{Boolean, Integer, Real, Str, Table};
-use crate::variables::*;
-use crate::{CoSimModel, InstanceContext, Logger, ModelError, StateReader, StateWriter, Store};
+use fmi_export::{
+    boolean, enumeration, integer, real, string, Boolean, CoSimModel, EnumType, InstanceContext,
+    Integer, Logger, ModelError, ModelInfo, Real, Restored, StateReader, StateWriter, Store, Str,
+    Table, Unit,
+};
 
 /// The demo model's variables.
 #[derive(Debug, Clone, Copy)]
@@ -364,11 +368,13 @@ impl CoSimModel for Oscillator {
         w.put(&self.s)
     }
 
-    fn load_state(&mut self, r: &mut StateReader) -> Result<(), ModelError> {
+    fn load_state(&mut self, r: &mut StateReader, _restored: &Restored) -> Result<(), ModelError> {
         self.s = r.get()?;
         Ok(())
     }
 }
+
+fmi_export::export_fmu!(Oscillator);
 
 #[cfg(test)]
 mod tests {
@@ -376,6 +382,7 @@ mod tests {
 
     #[test]
     fn demo_table_is_valid() {
-        crate::validate_model(&Oscillator::info(), &crate::variables::<Oscillator>()).unwrap();
+        fmi_export::validate_model(&Oscillator::info(), &fmi_export::variables::<Oscillator>())
+            .unwrap();
     }
 }
