@@ -36,12 +36,26 @@ import json
 import math
 import os
 import random
+import resource
 import struct
 import subprocess
 import sys
+import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
+from ctypes import byref
 from pathlib import Path
+
+from fmpy import calloc, extract, free, read_model_description
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
+from fmpy.logging import addLoggerProxy
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 FMU_DIR = REPO_ROOT / "target" / "fmu"
@@ -55,10 +69,10 @@ STEPS_AFTER = 5  # steps after an accepted forged state
 
 # (name, FMU file, forged states, batches)
 CASES = [
-    ("plant", "CableRobotPlant", 3000, 2),
-    ("controller", "CableRobotController", 1500, 2),
-    ("controller_live", "CableRobotController", 1500, 2),
-    ("crane", "OverheadCrane", 3000, 2),
+    ("plant", "CableRobotPlant", 4000, 2),
+    ("controller", "CableRobotController", 2000, 2),
+    ("controller_live", "CableRobotController", 2000, 2),
+    ("crane", "OverheadCrane", 4000, 2),
 ]
 
 FMI2_OK, FMI2_WARNING, FMI2_DISCARD, FMI2_ERROR, FMI2_FATAL = range(5)
@@ -244,50 +258,41 @@ def forge(rng: random.Random, payload: bytes, layout: dict) -> tuple[str, bytes]
 # ---------------------------------------------------------------------------
 
 
-def _fmpy():
-    from fmpy import calloc, free
-    from fmpy.fmi2 import (
-        FMU2Slave,
-        fmi2CallbackAllocateMemoryTYPE,
-        fmi2CallbackFreeMemoryTYPE,
-        fmi2CallbackFunctions,
-        fmi2CallbackLoggerTYPE,
-    )
-    from fmpy.logging import addLoggerProxy
-    from ctypes import byref
+LOG: list[tuple[int, str]] = []  # (status, message) of this process's instances
 
-    return locals()
+
+def _log_target(env, instance, status, category, message):
+    LOG.append((int(status), (message or b"").decode("utf-8", "replace")))
+
+
+_LOG_TARGET = fmi2CallbackLoggerTYPE(_log_target)
+_ALLOCATE = fmi2CallbackAllocateMemoryTYPE(calloc)
+_FREE = fmi2CallbackFreeMemoryTYPE(free)
+
+
+def callbacks() -> fmi2CallbackFunctions:
+    cb = fmi2CallbackFunctions()
+    cb.logger = _LOG_TARGET
+    addLoggerProxy(byref(cb))  # fmpy's native proxy formats the variadic message
+    cb.allocateMemory = _ALLOCATE
+    cb.freeMemory = _FREE
+    return cb
 
 
 class Instance:
-    """One FMU instance through fmpy's low-level API, its log recorded."""
-
-    LOG: list = []
-    _callbacks = None
+    """One FMU instance through fmpy's low-level API."""
 
     def __init__(self, unzipdir: str, md, name: str):
-        f = _fmpy()
-        if Instance._callbacks is None:
-
-            def target(env, instance, status, category, message):
-                Instance.LOG.append((int(status), (message or b"").decode("utf-8", "replace")))
-
-            cb = f["fmi2CallbackFunctions"]()
-            cb.logger = f["fmi2CallbackLoggerTYPE"](target)
-            Instance._keep = cb.logger
-            f["addLoggerProxy"](f["byref"](cb))  # the native proxy formats the message
-            cb.allocateMemory = f["fmi2CallbackAllocateMemoryTYPE"](f["calloc"])
-            cb.freeMemory = f["fmi2CallbackFreeMemoryTYPE"](f["free"])
-            Instance._callbacks = cb
         self.md = md
         self.vars = {v.name: v for v in md.modelVariables}
-        self.fmu = f["FMU2Slave"](
+        self.fmu = FMU2Slave(
             guid=md.guid,
             unzipDirectory=unzipdir,
             modelIdentifier=md.coSimulation.modelIdentifier,
             instanceName=name,
         )
-        self.fmu.instantiate(callbacks=Instance._callbacks)
+        self.callbacks = callbacks()
+        self.fmu.instantiate(callbacks=self.callbacks)
         self.outputs = [v.valueReference for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
         self.params = [v for v in md.modelVariables if v.causality == "parameter"]
 
@@ -422,8 +427,6 @@ class Batch:
         key = json.dumps(sorted((k, repr(v)) for k, v in params.items()))
         if key in self.oracle_cache:
             return self.oracle_cache[key]
-        from fmpy.fmi1 import FMICallException
-
         if self.oracle_inst is None:
             self.oracle_inst = Instance(self.unzipdir, self.md, "oracle")
         o = self.oracle_inst
@@ -458,11 +461,9 @@ class Batch:
 
     def try_state(self, forged_payload: bytes, what: str) -> str:
         """'deserialize', 'set' (refused there) or 'accepted'."""
-        from fmpy.fmi1 import FMICallException
-
         fmu = self.inst.fmu
         data = seal(self.header, forged_payload)
-        Instance.LOG.clear()
+        LOG.clear()
         try:
             s = fmu.deSerializeFMUstate(data)
         except FMICallException as e:
@@ -486,12 +487,10 @@ class Batch:
     def check_refusal(self, e, function: str, what: str):
         if e.status != FMI2_ERROR:
             self.fail(f"{what}: {function} returned status {e.status}, not fmi2Error")
-        if not any(st == FMI2_ERROR and m.startswith(f"{function}: ") for st, m in Instance.LOG):
-            self.fail(f"{what}: {function} refused without an error message: {Instance.LOG[:3]}")
+        if not any(st == FMI2_ERROR and m.startswith(f"{function}: ") for st, m in LOG):
+            self.fail(f"{what}: {function} refused without an error message: {LOG[:3]}")
 
     def after_accepted(self, forged_payload: bytes, what: str):
-        from fmpy.fmi1 import FMICallException
-
         fmu = self.inst.fmu
         try:
             out = self.inst.output_values()
@@ -582,8 +581,6 @@ class Batch:
 
 
 def run_batch(job: dict) -> dict:
-    from fmpy import read_model_description
-
     started = time.monotonic()
     dirs = job["dirs"]
     mds = {name: read_model_description(d) for name, d in dirs.items()}
@@ -591,7 +588,6 @@ def run_batch(job: dict) -> dict:
     if job.get("configurations"):
         b.refused_configurations()
     b.random_states(job["seed"], job["count"])
-    import resource
 
     return {
         "case": job["case"],
@@ -605,8 +601,6 @@ def run_batch(job: dict) -> dict:
 
 
 def worker_main(job_json: str) -> int:
-    import resource
-
     job = json.loads(job_json)
     resource.setrlimit(resource.RLIMIT_AS, (job["limit"], job["limit"]))
     print(json.dumps(run_batch(job)))
@@ -619,8 +613,6 @@ def worker_main(job_json: str) -> int:
 
 
 def extracted(tmp_root: Path) -> dict:
-    from fmpy import extract
-
     dirs = {}
     for name in sorted({c[1] for c in CASES}):
         path = FMU_DIR / f"{name}.fmu"
@@ -631,15 +623,18 @@ def extracted(tmp_root: Path) -> dict:
 
 def run_child(job: dict) -> dict:
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1")
-    p = subprocess.run(
-        [sys.executable, __file__, "--worker", json.dumps(job)],
-        capture_output=True,
-        text=True,
-        timeout=BATCH_TIMEOUT,
-        env=env,
-    )
-    tail = p.stderr[-2000:]
-    assert p.returncode == 0, f"batch {job['case']} seed {job['seed']} died (exit {p.returncode}):\n{tail}"
+    what = f"batch {job['case']} seed {job['seed']}"
+    try:
+        p = subprocess.run(
+            [sys.executable, __file__, "--worker", json.dumps(job)],
+            capture_output=True,
+            text=True,
+            timeout=BATCH_TIMEOUT,
+            env=env,
+        )
+    except subprocess.TimeoutExpired as e:
+        raise AssertionError(f"{what} hung (no end after {BATCH_TIMEOUT} s)") from e
+    assert p.returncode == 0, f"{what} died (exit {p.returncode}):\n{p.stderr[-2000:]}"
     return json.loads(p.stdout.strip().splitlines()[-1])
 
 
@@ -687,6 +682,10 @@ def test_forged_states_never_abort_the_host(tmp_path_factory):
             f"largest resident set {t['rss']:.0f} MiB"
         )
         lines.append("    " + ", ".join(f"{k}: {r} refused / {a} accepted" for k, (r, a) in sorted(t["kinds"].items())))
+    for fmu in sorted({c[1] for c in CASES}):
+        counts = [totals[c[0]]["counts"] for c in CASES if c[1] == fmu]
+        forged, accepted = sum(c["forged"] for c in counts), sum(c["accepted"] for c in counts)
+        lines.append(f"{fmu}: {forged} forged, {forged - accepted} refused, {accepted} accepted")
     report = "\n".join(lines)
     REPORT.parent.mkdir(parents=True, exist_ok=True)
     REPORT.write_text(report + "\n")
@@ -705,8 +704,6 @@ if __name__ == "__main__":
     if len(sys.argv) == 3 and sys.argv[1] == "--worker":
         sys.exit(worker_main(sys.argv[2]))
     if len(sys.argv) == 3:
-        import tempfile
-
         case, count = sys.argv[1], int(sys.argv[2])
         with tempfile.TemporaryDirectory() as tmp:
             job = {"case": case, "seed": 1, "count": count, "configurations": True, "dirs": extracted(Path(tmp))}

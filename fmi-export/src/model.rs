@@ -227,8 +227,10 @@ pub trait CoSimModel: Send + Sized + 'static {
     /// and as a step leaves the numbers (finite, consistent, at
     /// `restored.time`), and refuse with an error naming what is wrong.
     /// [`inspect`](crate::inspect) finds non-finite numbers and differences
-    /// in any serde value. On an error the layer puts the model's previous
-    /// state back (with this same function).
+    /// in any serde value. Decode everything (and [`StateReader::finish`])
+    /// before changing `self`; should it be changed and then refused, the
+    /// layer puts the model's previous state back (with this same
+    /// function).
     fn load_state(&mut self, r: &mut StateReader, restored: &Restored) -> Result<(), ModelError>;
 
     /// The most heap memory (bytes) the model's part of a saved state may

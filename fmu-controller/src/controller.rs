@@ -530,6 +530,7 @@ impl CoSimModel for Controller {
     fn load_state(&mut self, r: &mut StateReader, restored: &Restored) -> Result<(), ModelError> {
         let refuse = |m: String| ModelError::new(format!("FMU state: {m}"));
         let saved: Saved = r.get()?;
+        r.finish()?;
         if let Some(bad) = first_non_finite(&saved) {
             return Err(refuse(format!(
                 "a non-finite number in the controller's state: {bad}"

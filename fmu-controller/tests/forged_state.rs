@@ -7,6 +7,7 @@
 //! configuration that initialisation accepts builds no larger tables than
 //! that initialisation does.
 
+#[allow(dead_code)] // the helpers of the other tests
 mod support;
 
 use alloc_count::{installed, usage, CountingAllocator, Usage};
@@ -141,11 +142,13 @@ fn forged_states_allocate_within_their_bounds() {
         largest.peak
     );
     assert!(accepted > 0 && accepted < forged);
-    // Decoding stays within the store's and the model's budgets (the store
-    // about 1 MiB of text at most, the model 4 KiB plus the gains of the
-    // longest table of the configuration), a growing sequence at most
-    // twice its elements.
-    assert!(largest.largest < 4 << 20, "{largest:?}");
+    // Decoding stays within the store's and the model's budgets (1 MiB of
+    // text at most, the model 4 KiB plus the gains of the longest table of
+    // this configuration, about 300 kB), a growing sequence at most twice
+    // its elements; the configuration being the instance's own, no table
+    // is rebuilt.
+    assert!(largest.largest <= 1 << 20, "{largest:?}");
+    assert!(largest.peak <= 2 << 20, "{largest:?}");
 }
 
 #[test]

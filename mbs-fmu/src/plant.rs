@@ -521,6 +521,7 @@ impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> Co
         // The sizes are fixed by the types; a state of another size does
         // not deserialise.
         let run: Option<Running<P, NY, NC, NU>> = r.get()?;
+        r.finish()?;
         if let Some(run) = &run {
             self.check_restored(run, restored)
                 .map_err(|e| ModelError::new(format!("FMU state: {e}")))?;
