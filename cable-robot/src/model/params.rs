@@ -1,12 +1,12 @@
 //! Physical parameters of the planar cable robot with their defaults (the
-//! project's model specification; `m_p` from the paper), declared once:
+//! project's model, docs/model.md; `m_p` from the paper), declared once:
 //! the names are those of the FMUs' parameters.
 
 use mbs_numerics::parameters;
-pub use mbs_numerics::params::{Fields, ParamError};
 
 parameters! {
     /// Parameters of the cable robot (units: m, s, kg, N, rad).
+    #[derive(Copy)]
     pub struct CableRobotParams {
         /// Platform mass (kg).
         m_p: "m_p", "kg", Positive, 18.9, "Platform mass";
