@@ -617,7 +617,7 @@ def extracted(tmp_root: Path) -> dict:
     for name in sorted({c[1] for c in CASES}):
         path = FMU_DIR / f"{name}.fmu"
         assert path.is_file(), f"{path} not found (build it with `cargo xtask fmu`)"
-        dirs[name] = extract(str(path), unzipdir=str(tmp_root / name))
+        dirs[name] = str(extract(str(path), unzipdir=str(tmp_root / name)))
     return dirs
 
 
