@@ -4,13 +4,13 @@
 //! library exports nothing but the FMI functions.
 //!
 //! ```no_run
-//! // src/bin/<package>-describe.rs of an FMU crate that invokes `export_fmu!`:
-//! # mod fmu_demo { fmi_export::export_fmu!(fmi_export::demo::Oscillator); }
+//! // src/bin/<package>-describe.rs of an FMU crate that invokes `export_fmu!`
+//! // (here the reference FMU, `fmi-export-demo`):
 //! fn main() -> std::process::ExitCode {
 //!     fmi_export::describe::main(
-//!         fmu_demo::model_description_xml,
-//!         fmu_demo::model_description_xml3,
-//!         fmu_demo::documentation_html,
+//!         fmi_export_demo::model_description_xml,
+//!         fmi_export_demo::model_description_xml3,
+//!         fmi_export_demo::documentation_html,
 //!     )
 //! }
 //! ```
@@ -75,21 +75,28 @@ fn document(args: &[String], [xml, xml3, docs]: [fn() -> String; 3]) -> Result<S
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::demo::Oscillator;
 
     fn args(a: &[&str]) -> Vec<String> {
         a.iter().map(|s| (*s).to_owned()).collect()
     }
 
+    fn xml() -> String {
+        "<fmiModelDescription/>".to_owned()
+    }
+
+    fn xml3() -> String {
+        "<fmiModelDescription fmiVersion=\"3.0\"/>".to_owned()
+    }
+
+    fn docs() -> String {
+        "<html></html>".to_owned()
+    }
+
     #[test]
     fn prints_the_requested_document() {
-        let xml = crate::model_description_xml::<Oscillator>;
-        let xml3 = || crate::fmi3::model_description_xml::<Oscillator>().unwrap();
-        let docs = crate::documentation_html::<Oscillator>;
         let all = [xml, xml3, docs];
         assert_eq!(document(&args(&[MODEL_DESCRIPTION]), all), Ok(xml()));
         assert_eq!(document(&args(&[MODEL_DESCRIPTION_FMI3]), all), Ok(xml3()));
-        assert!(xml3().contains("fmiVersion=\"3.0\""));
         assert_eq!(document(&args(&[DOCUMENTATION]), all), Ok(docs()));
         for bad in [&[][..], &["xml"], &[MODEL_DESCRIPTION, DOCUMENTATION]] {
             assert_eq!(document(&args(bad), all), Err(USAGE.to_owned()));

@@ -95,6 +95,12 @@ impl Conditions {
         }
     }
 
+    /// Whether this is bookkeeping that samples can leave (for a restored
+    /// state).
+    pub fn is_consistent(&self) -> bool {
+        self.findings.is_consistent(Finding::ALL.len())
+    }
+
     /// At the end of the run: what is still going on.
     pub fn finish(&mut self, t: f64, log: &Logger) {
         let causes = Finding::ALL.map(cause);

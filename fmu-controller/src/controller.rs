@@ -6,12 +6,13 @@
 use serde::{Deserialize, Serialize};
 
 use cable_robot::controller::{
-    ControllerConfig, ResumeError, RuntimeState, StepError, StepInputs, TwoDofController,
+    ControllerConfig, RuntimeState, StepError, StepInputs, TwoDofController, MAX_GRID_SAMPLES,
 };
 use cable_robot::sensors::SensorReadings;
+use fmi_export::inspect::{first_difference, first_non_finite};
 use fmi_export::{
-    CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, StateReader, StateWriter, Store,
-    Table,
+    CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, Restored, StateReader, StateWriter,
+    Store, Table,
 };
 use mbs_fmu::enumeration_types;
 
@@ -73,8 +74,7 @@ impl CoSimModel for Controller {
 
     fn exit_initialization(&mut self, store: &mut Store, _log: &Logger) -> Result<(), ModelError> {
         let v = &self.vars;
-        let mut cfg = v.config.read(store, ControllerConfig::default())?;
-        cfg.t0 = store.experiment().start_time;
+        let cfg = self.config(store)?;
         let mut ctrl =
             TwoDofController::new(cfg).map_err(|e| ModelError::new(v.config.message(&e)))?;
         // Before the first sample the manual command is what is applied.
@@ -156,23 +156,96 @@ impl CoSimModel for Controller {
         w.put(&saved)
     }
 
-    fn load_state(&mut self, r: &mut StateReader) -> Result<(), ModelError> {
+    fn load_state(&mut self, r: &mut StateReader, restored: &Restored) -> Result<(), ModelError> {
+        let refuse = |m: String| ModelError::new(format!("FMU state: {m}"));
         let saved: Saved = r.get()?;
-        let names = &self.vars.config;
+        r.finish()?;
+        if let Some(bad) = first_non_finite(&saved) {
+            return Err(refuse(format!(
+                "a non-finite number in the controller's state: {bad}"
+            )));
+        }
+        if !saved.conditions.is_consistent() {
+            return Err(refuse("its log bookkeeping is damaged".into()));
+        }
         let ctrl = match saved.controller {
             None => None,
-            Some((cfg, state)) => Some(
-                TwoDofController::resume(self.ctrl.take(), cfg, &state).map_err(|e| {
-                    let why = match e {
-                        ResumeError::Config(e) => names.message(&e),
-                        ResumeError::State(why) => why,
-                    };
-                    ModelError::new(format!("FMU state: {why}"))
-                })?,
-            ),
+            Some((cfg, state)) => Some(self.restored(cfg, &state, restored).map_err(refuse)?),
         };
         self.ctrl = ctrl;
         self.conditions = saved.conditions;
         Ok(())
+    }
+
+    /// On the heap the state holds the observer's estimate and covariance
+    /// and, for moves to targets from the inputs with LTV gains, the gains
+    /// along a move: at most one per sample of the longest table the
+    /// configuration makes.
+    fn state_budget(&self, restored: &Restored) -> usize {
+        let gains = self
+            .config(restored.store)
+            .map_or(0.0, |c| c.grid_samples().0);
+        let gains = gains.min(MAX_GRID_SAMPLES as f64) as usize;
+        4096 + gains * std::mem::size_of::<[f64; 3 * 12]>()
+    }
+}
+
+impl Controller {
+    /// The configuration the parameters in `store` give (the experiment's
+    /// start included), before the checks of [`TwoDofController::new`].
+    fn config(&self, store: &Store) -> Result<ControllerConfig, String> {
+        let mut cfg = self.vars.config.read(store, ControllerConfig::default())?;
+        cfg.t0 = store.experiment().start_time;
+        Ok(cfg)
+    }
+
+    /// The controller of a restored state: its configuration the one the
+    /// parameters of the state give at initialisation (with the checks made
+    /// there), its run-time state one its samples reach by the instance's
+    /// time. Refused, this instance's controller stays in place (restored
+    /// half-way: the layer restores it again).
+    fn restored(
+        &mut self,
+        cfg: ControllerConfig,
+        state: &RuntimeState,
+        restored: &Restored,
+    ) -> Result<TwoDofController, String> {
+        let names = &self.vars.config;
+        let from_parameters = self.config(restored.store)?;
+        if let Some(d) = first_difference(&from_parameters, &cfg) {
+            return Err(format!(
+                "the controller's configuration does not follow from the parameters it holds ({d})"
+            ));
+        }
+        // The tables follow from the configuration: rebuild them only when
+        // this instance holds another one.
+        let reuse = self.ctrl.as_ref().is_some_and(|c| *c.config() == cfg);
+        let mut ctrl = match self.ctrl.take() {
+            Some(c) if reuse => c,
+            other => {
+                self.ctrl = other;
+                TwoDofController::new(cfg).map_err(|e| names.message(&e))?
+            }
+        };
+        let t = restored.time;
+        let result = ctrl.restore_state(state).and_then(|()| {
+            let (next, ts) = (ctrl.next_sample_time(), ctrl.config().ts);
+            if next >= t - 1e-6 * ts && next <= t + ts * (1.0 + 1e-6) {
+                Ok(())
+            } else {
+                Err(format!(
+                    "its next sample at t = {next} s does not follow the instance's time t = {t} s"
+                ))
+            }
+        });
+        match result {
+            Ok(()) => Ok(ctrl),
+            Err(e) => {
+                if reuse {
+                    self.ctrl = Some(ctrl);
+                }
+                Err(e)
+            }
+        }
     }
 }

@@ -77,6 +77,17 @@ impl Findings {
         cause.log(log, format!("{call}: {text}"));
     }
 
+    /// Whether these are `n` kinds' bookkeeping that runs can leave (for a
+    /// restored state).
+    pub fn is_consistent(&self, n: usize) -> bool {
+        let fresh = Condition::new(1.0).min_interval();
+        self.conditions.len() == n
+            && self
+                .conditions
+                .iter()
+                .all(|c| c.is_consistent() && c.min_interval() == fresh)
+    }
+
     /// At the end of the run (`t`): what is still going on.
     pub fn finish(&mut self, causes: &[Cause], call: &str, t: f64, log: &Logger) {
         for (c, cause) in self.conditions.iter_mut().zip(causes) {

@@ -130,6 +130,14 @@ impl CommandLimits {
     }
 }
 
+/// The most samples a table on the sample grid may hold: the feedforward
+/// along the parameters' move (with the inverse model's lead-in) and the
+/// LTV gains, made at initialisation or for a move at run time. 10^5
+/// samples are 1000 s at `Ts` = 10 ms and take at most a few hundred MB
+/// (the LTV design's tangent systems); a configuration needing more is
+/// refused rather than exhausting the memory of the host.
+pub const MAX_GRID_SAMPLES: usize = 100_000;
+
 /// Scenario S3's state weights, the default.
 pub const Q_DEFAULT: [f64; 12] = [
     1.0, 1.0, 1.0, 10.0, 10.0, 10.0, 0.1, 0.1, 0.1, 1.0, 1.0, 1.0,
@@ -238,11 +246,57 @@ impl ControllerConfig {
         }
     }
 
+    /// The longest table on the sample grid this configuration makes, in
+    /// samples, and the field that makes it that long (for
+    /// [`MAX_GRID_SAMPLES`]); `f64`, so that absurd values stay comparable.
+    pub fn grid_samples(&self) -> (f64, FieldId) {
+        let (ts, t0, spec) = (self.ts, self.t0, &self.reference);
+        let tabulated = self.reference_source == ReferenceSource::Parameters && spec.duration > 0.0;
+        let duration = Self::reference.then(ReferenceSpec::duration);
+        let mut longest = (0.0, duration);
+        let mut consider = |span: f64, field| {
+            if !(span / ts <= longest.0) {
+                longest = (span / ts, field);
+            }
+        };
+        if tabulated {
+            // The inverse model marches from the start of the move (or t0)
+            // to a sample past its end.
+            consider(
+                (t0 - spec.t_start).max(0.0),
+                Self::reference.then(ReferenceSpec::t_start),
+            );
+            consider((spec.t_start + spec.duration).max(t0) + ts - t0, duration);
+        }
+        if self.mode == Mode::MaggiLtv {
+            let span = match self.reference_source {
+                ReferenceSource::Parameters if tabulated => {
+                    self.ltv_horizon.max(spec.t_start + spec.duration + ts) - t0
+                }
+                ReferenceSource::Parameters => 0.0,
+                // A move from the inputs at any t >= t0.
+                ReferenceSource::Inputs => (self.ltv_horizon - t0).max(spec.duration + ts),
+            };
+            consider(span, Self::ltv_horizon);
+        }
+        (longest.0 + 2.0, longest.1)
+    }
+
     /// Refuse what cannot work, naming the fields: first each field by its
     /// declaration, then the rules across fields.
     pub fn check(&self) -> Result<(), ConfigError> {
         self.validate()?;
         let refuse = |field, problem| Err(ConfigError::new([field], problem));
+        let (samples, field) = self.grid_samples();
+        if !(samples <= MAX_GRID_SAMPLES as f64) {
+            return refuse(
+                field,
+                Problem::GridTooLong {
+                    samples,
+                    ts: self.ts,
+                },
+            );
+        }
         if self.reference_source == ReferenceSource::Inputs {
             let duration = self.reference.duration;
             if !(duration > 0.0) {

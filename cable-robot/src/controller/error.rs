@@ -42,6 +42,9 @@ pub enum Problem {
     StateWeight(f64),
     /// An input weight in use is not positive.
     InputWeight(f64),
+    /// A table on the sample grid would hold more than
+    /// [`MAX_GRID_SAMPLES`](super::config::MAX_GRID_SAMPLES) samples.
+    GridTooLong { samples: f64, ts: f64 },
     /// The platform cannot be held at the pose of the fields.
     Unreachable(ReachError),
     /// With these weights the Riccati equation has no stabilising solution.
@@ -118,6 +121,12 @@ impl Explain for ConfigError {
             ),
             Problem::StateWeight(q) => format!("weights must be finite and >= 0, got {q}"),
             Problem::InputWeight(r) => format!("input weights must be positive, got {r}"),
+            Problem::GridTooLong { samples, ts } => format!(
+                "the reference needs a table of {samples:.3e} samples of {} = {ts} s; at most {} are allowed (a longer {} or a shorter reference)",
+                n.field(C::ts),
+                super::config::MAX_GRID_SAMPLES,
+                n.field(C::ts)
+            ),
             Problem::Unreachable(e) => e.to_string(),
             Problem::NoGain(e) => format!(
                 "with these weights ({}, {}) the Riccati equation has no stabilising solution: {e}",

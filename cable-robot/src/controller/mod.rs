@@ -27,7 +27,8 @@ pub mod runtime;
 pub mod stepping;
 
 pub use config::{
-    CommandLimits, ControllerConfig, Mode, ReferenceSource, ReferenceSpec, Q_DEFAULT, TARGETS,
+    CommandLimits, ControllerConfig, Mode, ReferenceSource, ReferenceSpec, MAX_GRID_SAMPLES,
+    Q_DEFAULT, TARGETS,
 };
 pub use design::{DesignState, TargetOutcome};
 pub use error::{ConfigError, Problem, ReachError, ReferenceNote, SampleError};

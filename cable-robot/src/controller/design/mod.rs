@@ -160,6 +160,12 @@ impl Design {
         }
     }
 
+    /// The time the live reference has marched to and the size and step
+    /// of the LTV gain table, if there are such.
+    pub(crate) fn run_time_extent(&self) -> (Option<f64>, Option<(usize, f64)>) {
+        each_plan!(self, p => p.run_time_extent())
+    }
+
     /// Reference from the inputs: it has not started yet (no estimate so
     /// far).
     pub(crate) fn waits_for_estimate(&self) -> bool {

@@ -230,6 +230,20 @@ impl_plan! {
         }
     }
 
+    /// Live reference: the time the inverse model has marched to, and the
+    /// number of gains of an LTV table along a move (for a restored state).
+    pub(super) fn run_time_extent(&self) -> (Option<f64>, Option<(usize, f64)>) {
+        let marched = match &self.ff {
+            Feedforward::Live(live) => live.march.as_ref().map(|m| m.marcher.time()),
+            Feedforward::Table(_) => None,
+        };
+        let gains = match &self.gain {
+            Gain::Table(tab) => Some((tab.k.len(), tab.dt)),
+            _ => None,
+        };
+        (marched, gains)
+    }
+
     /// Whether the plan can command only once an estimate has given the
     /// live reference its start.
     pub(super) fn waits_for_estimate(&self) -> bool {
@@ -255,13 +269,31 @@ impl_plan! {
         })
     }
 
-    /// Puts back what [`Plan::save`] returned.
+    /// Puts back what [`Plan::save`] returned; a live reference only if
+    /// what the configuration fixes of it is this plan's and its inverse
+    /// model is one that stepping leaves.
     pub(super) fn restore(
         &mut self,
         s: &PlanState<NY, NC, NU, N, NX, NT, NW>,
     ) -> Result<(), String> {
         match (&mut self.ff, &s.live) {
-            (Feedforward::Live(l), Some(saved)) => **l = saved.clone(),
+            (Feedforward::Live(l), Some(saved)) => {
+                let fixed = saved.settings == l.settings
+                    && saved.duration.to_bits() == l.duration.to_bits()
+                    && saved.ltv_horizon.to_bits() == l.ltv_horizon.to_bits()
+                    && saved.rest == l.rest
+                    && saved
+                        .march
+                        .as_ref()
+                        .is_none_or(|m| *m.marcher.settings() == l.settings);
+                if !fixed {
+                    return Err("the saved reference does not belong to this configuration".into());
+                }
+                if let Some(m) = &saved.march {
+                    m.marcher.check_consistent()?;
+                }
+                **l = saved.clone();
+            }
             (Feedforward::Table(_), None) => {}
             _ => return Err("the saved reference does not belong to this configuration".into()),
         }
