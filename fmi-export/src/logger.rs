@@ -219,9 +219,9 @@ impl Logger {
     fn emit(&self, status: Status, category: &str, message: &str) {
         let category = to_cstring(category);
         let message = to_cstring(message);
-        // SAFETY: the callback is the host's logger; every pointer passed is
-        // a valid NUL-terminated string that outlives the call.
         match self.callback {
+            // SAFETY: the callback is the host's logger; every pointer passed
+            // is a valid NUL-terminated string that outlives the call.
             Sink::Fmi2(Some(cb)) => unsafe {
                 cb(
                     self.env,
@@ -233,6 +233,7 @@ impl Logger {
                 );
             },
             // FMI 3.0's logger takes no format: the message is data already.
+            // SAFETY: as above.
             Sink::Fmi3(Some(cb)) => unsafe {
                 cb(
                     self.env,

@@ -134,8 +134,8 @@ pub unsafe fn instantiate_co_simulation<M: CoSimModel>(
     log_message: fmi3LogMessageCallback,
     _intermediate_update: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
-    // SAFETY: the strings are NUL-terminated when non-NULL (FMI contract).
     let text = |p: fmi3String| {
+        // SAFETY: non-NULL, and NUL-terminated by the FMI contract.
         (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
     };
     let name = text(instance_name);
@@ -248,6 +248,7 @@ pub unsafe fn instantiate_other<M: CoSimModel>(
 ) -> fmi3Instance {
     let _ = catch_unwind(AssertUnwindSafe(|| {
         let name = (!instance_name.is_null()).then(|| {
+            // SAFETY: non-NULL, and NUL-terminated by the FMI contract.
             unsafe { CStr::from_ptr(instance_name) }
                 .to_string_lossy()
                 .into_owned()
@@ -299,6 +300,9 @@ pub unsafe fn set_debug_logging<M: CoSimModel>(
     n: usize,
     categories: *const fmi3String,
 ) -> fmi3Status {
+    // SAFETY: `c` is this library's instance or NULL and the pointers the
+    // closure reads are the host's arrays of the lengths it passes (module
+    // contract); guarded checks NULL and catches panics.
     unsafe {
         guarded::<M>(
             c,
@@ -331,6 +335,9 @@ pub unsafe fn enter_initialization_mode<M: CoSimModel>(
     stop_time_defined: fmi3Boolean,
     stop_time: fmi3Float64,
 ) -> fmi3Status {
+    // SAFETY: `c` is this library's instance or NULL and the pointers the
+    // closure reads are the host's arrays of the lengths it passes (module
+    // contract); guarded checks NULL and catches panics.
     unsafe {
         guarded::<M>(
             c,
@@ -350,6 +357,9 @@ pub unsafe fn enter_initialization_mode<M: CoSimModel>(
 /// # Safety
 /// See the module documentation.
 pub unsafe fn exit_initialization_mode<M: CoSimModel>(c: fmi3Instance) -> fmi3Status {
+    // SAFETY: `c` is this library's instance or NULL and the pointers the
+    // closure reads are the host's arrays of the lengths it passes (module
+    // contract); guarded checks NULL and catches panics.
     unsafe {
         guarded::<M>(
             c,
@@ -363,6 +373,9 @@ pub unsafe fn exit_initialization_mode<M: CoSimModel>(c: fmi3Instance) -> fmi3St
 /// # Safety
 /// See the module documentation.
 pub unsafe fn terminate<M: CoSimModel>(c: fmi3Instance) -> fmi3Status {
+    // SAFETY: `c` is this library's instance or NULL and the pointers the
+    // closure reads are the host's arrays of the lengths it passes (module
+    // contract); guarded checks NULL and catches panics.
     unsafe {
         guarded::<M>(
             c,
@@ -376,6 +389,7 @@ pub unsafe fn terminate<M: CoSimModel>(c: fmi3Instance) -> fmi3Status {
 /// # Safety
 /// See the module documentation.
 pub unsafe fn reset<M: CoSimModel>(c: fmi3Instance) -> fmi3Status {
+    // SAFETY: `c` is this library's instance or NULL (module contract).
     unsafe { guarded::<M>(c, "fmi3Reset", Some(Call::Reset), Instance3::reset) }
 }
 
@@ -464,6 +478,9 @@ pub unsafe fn get<M: CoSimModel, T: Fmi3Value>(
     values: *mut T,
     n_values: usize,
 ) -> fmi3Status {
+    // SAFETY: `c` is this library's instance or NULL and the pointers the
+    // closure reads are the host's arrays of the lengths it passes (module
+    // contract); guarded checks NULL and catches panics.
     unsafe {
         guarded::<M>(c, func, Some(Call::Get), |inst| {
             let vrs = slice_in(vr, nvr, "valueReferences")?;
@@ -487,6 +504,9 @@ pub unsafe fn set<M: CoSimModel, T: Fmi3Value>(
     values: *const T,
     n_values: usize,
 ) -> fmi3Status {
+    // SAFETY: `c` is this library's instance or NULL and the pointers the
+    // closure reads are the host's arrays of the lengths it passes (module
+    // contract); guarded checks NULL and catches panics.
     unsafe {
         guarded::<M>(c, func, Some(Call::Set), |inst| {
             let vrs = slice_in(vr, nvr, "valueReferences")?;
@@ -513,6 +533,9 @@ pub unsafe fn get_set_none<M: CoSimModel>(
     n_values: usize,
 ) -> fmi3Status {
     let call = if set { Call::Set } else { Call::Get };
+    // SAFETY: `c` is this library's instance or NULL and the pointers the
+    // closure reads are the host's arrays of the lengths it passes (module
+    // contract); guarded checks NULL and catches panics.
     unsafe {
         guarded::<M>(c, func, Some(call), |inst| {
             let vrs = slice_in(vr, nvr, "valueReferences")?;
@@ -534,6 +557,9 @@ pub unsafe fn get_string<M: CoSimModel>(
     values: *mut fmi3String,
     n_values: usize,
 ) -> fmi3Status {
+    // SAFETY: `c` is this library's instance or NULL and the pointers the
+    // closure reads are the host's arrays of the lengths it passes (module
+    // contract); guarded checks NULL and catches panics.
     unsafe {
         guarded::<M>(c, "fmi3GetString", Some(Call::Get), |inst| {
             let vrs = slice_in(vr, nvr, "valueReferences")?;
@@ -565,6 +591,9 @@ pub unsafe fn set_string<M: CoSimModel>(
     values: *const fmi3String,
     n_values: usize,
 ) -> fmi3Status {
+    // SAFETY: `c` is this library's instance or NULL and the pointers the
+    // closure reads are the host's arrays of the lengths it passes (module
+    // contract); guarded checks NULL and catches panics.
     unsafe {
         guarded::<M>(c, "fmi3SetString", Some(Call::Set), |inst| {
             let vrs = slice_in(vr, nvr, "valueReferences")?;
@@ -627,6 +656,9 @@ pub unsafe fn get_fmu_state<M: CoSimModel>(
     c: fmi3Instance,
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
+    // SAFETY: `c` is this library's instance or NULL and the pointers the
+    // closure reads are the host's arrays of the lengths it passes (module
+    // contract); guarded checks NULL and catches panics.
     unsafe {
         guarded::<M>(c, "fmi3GetFMUState", Some(Call::FmuState), |inst| {
             non_null(state, "FMUState")?;
@@ -645,6 +677,9 @@ pub unsafe fn get_fmu_state<M: CoSimModel>(
 /// # Safety
 /// See the module documentation.
 pub unsafe fn set_fmu_state<M: CoSimModel>(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
+    // SAFETY: `c` is this library's instance or NULL and the pointers the
+    // closure reads are the host's arrays of the lengths it passes (module
+    // contract); guarded checks NULL and catches panics.
     unsafe {
         guarded::<M>(c, "fmi3SetFMUState", Some(Call::FmuState), |inst| {
             let bytes = std::mem::take(&mut saved_state(inst, state)?.bytes);
@@ -661,6 +696,9 @@ pub unsafe fn free_fmu_state<M: CoSimModel>(
     c: fmi3Instance,
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
+    // SAFETY: `c` is this library's instance or NULL and the pointers the
+    // closure reads are the host's arrays of the lengths it passes (module
+    // contract); guarded checks NULL and catches panics.
     unsafe {
         guarded::<M>(c, "fmi3FreeFMUState", Some(Call::FmuState), |inst| {
             non_null(state, "FMUState")?;
@@ -683,6 +721,9 @@ pub unsafe fn serialized_fmu_state_size<M: CoSimModel>(
     state: fmi3FMUState,
     size: *mut usize,
 ) -> fmi3Status {
+    // SAFETY: `c` is this library's instance or NULL and the pointers the
+    // closure reads are the host's arrays of the lengths it passes (module
+    // contract); guarded checks NULL and catches panics.
     unsafe {
         guarded::<M>(
             c,
@@ -705,6 +746,9 @@ pub unsafe fn serialize_fmu_state<M: CoSimModel>(
     bytes: *mut fmi3Byte,
     size: usize,
 ) -> fmi3Status {
+    // SAFETY: `c` is this library's instance or NULL and the pointers the
+    // closure reads are the host's arrays of the lengths it passes (module
+    // contract); guarded checks NULL and catches panics.
     unsafe {
         guarded::<M>(c, "fmi3SerializeFMUState", Some(Call::FmuState), |inst| {
             let saved = saved_state(inst, state)?;
@@ -729,6 +773,9 @@ pub unsafe fn deserialize_fmu_state<M: CoSimModel>(
     size: usize,
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
+    // SAFETY: `c` is this library's instance or NULL and the pointers the
+    // closure reads are the host's arrays of the lengths it passes (module
+    // contract); guarded checks NULL and catches panics.
     unsafe {
         guarded::<M>(c, "fmi3DeserializeFMUState", Some(Call::FmuState), |inst| {
             non_null(state, "FMUState")?;
@@ -763,6 +810,9 @@ pub unsafe fn do_step<M: CoSimModel>(
     early_return: *mut fmi3Boolean,
     last_successful_time: *mut fmi3Float64,
 ) -> fmi3Status {
+    // SAFETY: `c` is this library's instance or NULL and the pointers the
+    // closure reads are the host's arrays of the lengths it passes (module
+    // contract); guarded checks NULL and catches panics.
     unsafe {
         guarded::<M>(c, "fmi3DoStep", Some(Call::DoStep), |inst| {
             inst.inner
@@ -794,6 +844,9 @@ pub unsafe fn unsupported<M: CoSimModel>(
     call: Option<Call>,
     reason: &'static str,
 ) -> fmi3Status {
+    // SAFETY: `c` is this library's instance or NULL and the pointers the
+    // closure reads are the host's arrays of the lengths it passes (module
+    // contract); guarded checks NULL and catches panics.
     unsafe {
         guarded::<M>(c, func, call, |_| {
             Err(Failure::error(format!("not supported ({reason})")))
