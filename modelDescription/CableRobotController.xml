@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CableRobotController" guid="{3eefe5ef-6fe5-28dd-8c20-f13a82ff40f2}" description="Two-degree-of-freedom controller of the planar cable robot: servo-constraint feedforward, LQR on the Maggi/QR projection (LTI, LTV, or designed online at every sample), descriptor LQR after Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman filter that uses the cable-force measurements. Samples at t = k Ts, zero-order hold, no direct feedthrough." version="0.1.0" license="MIT OR Apache-2.0" generationTool="mbs-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CableRobotController" guid="{48a65590-0021-3e3a-884e-4e5dbddf170b}" description="Two-degree-of-freedom controller of the planar cable robot: servo-constraint feedforward, LQR on the Maggi/QR projection (LTI, LTV, or designed online at every sample), descriptor LQR after Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman filter that uses the cable-force measurements. Samples at t = k Ts, zero-order hold, no direct feedthrough." version="0.1.0" license="MIT OR Apache-2.0" generationTool="mbs-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CableRobotController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -278,239 +278,239 @@
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable name="Ts" valueReference="44" description="Sample time; samples at t = k Ts" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.01"/>
+      <Real unit="s" min="0.0001" max="1.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="t_on" valueReference="45" description="The controller is active when enable is true and t &gt;= t_on" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0"/>
+      <Real unit="s" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="x_p_d_start" valueReference="46" description="Reference start: platform x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="16.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="16.0"/>
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="z_p_d_start" valueReference="47" description="Reference start: platform z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="5.53"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="5.53"/>
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="delta_p_d_start" valueReference="48" description="Reference start: platform rotation" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.0"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="x_p_d_end" valueReference="49" description="Reference end: platform x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="16.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="16.0"/>
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="z_p_d_end" valueReference="50" description="Reference end: platform z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="5.53"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="5.53"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="delta_p_d_end" valueReference="51" description="Reference end: platform rotation" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable name="t_ref_start" valueReference="52" description="Start of the rest-to-rest motion" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0"/>
+      <Real unit="s" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable name="t_ref_duration" valueReference="53" description="Duration of the degree-9 rest-to-rest law; 0: constant reference at the end values" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0"/>
+      <Real unit="s" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
     <ScalarVariable name="ltv_horizon" valueReference="54" description="controller = 2: the differential Riccati equation is solved backwards from here (at least the end of the motion); the gain is held after it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="20.0"/>
+      <Real unit="s" min="0.0" max="10000.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="Q_LQR[1]" valueReference="55" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+      <Real min="0.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable name="Q_LQR[2]" valueReference="56" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+      <Real min="0.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 62 -->
     <ScalarVariable name="Q_LQR[3]" valueReference="57" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+      <Real min="0.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 63 -->
     <ScalarVariable name="Q_LQR[4]" valueReference="58" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
-      <Real start="10.0"/>
+      <Real min="0.0" max="1000000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="Q_LQR[5]" valueReference="59" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
-      <Real start="10.0"/>
+      <Real min="0.0" max="1000000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="Q_LQR[6]" valueReference="60" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
-      <Real start="10.0"/>
+      <Real min="0.0" max="1000000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 66 -->
     <ScalarVariable name="Q_LQR[7]" valueReference="61" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.1"/>
+      <Real min="0.0" max="1000000.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 67 -->
     <ScalarVariable name="Q_LQR[8]" valueReference="62" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.1"/>
+      <Real min="0.0" max="1000000.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="Q_LQR[9]" valueReference="63" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.1"/>
+      <Real min="0.0" max="1000000.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="Q_LQR[10]" valueReference="64" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+      <Real min="0.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 70 -->
     <ScalarVariable name="Q_LQR[11]" valueReference="65" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+      <Real min="0.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="Q_LQR[12]" valueReference="66" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+      <Real min="0.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 72 -->
     <ScalarVariable name="R_LQR[1]" valueReference="67" description="Diagonal input weight (the first len(u) are used)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+      <Real min="1e-6" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 73 -->
     <ScalarVariable name="R_LQR[2]" valueReference="68" description="Diagonal input weight (the first len(u) are used)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+      <Real min="1e-6" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 74 -->
     <ScalarVariable name="R_LQR[3]" valueReference="69" description="Diagonal input weight (the first len(u) are used)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+      <Real min="1e-6" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 75 -->
     <ScalarVariable name="process_noise" valueReference="70" description="UKF process noise: spectral density of white acceleration noise per tangent coordinate (m2/s3)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.001"/>
+      <Real min="1e-8" max="100.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 76 -->
     <ScalarVariable name="ukf_alpha" valueReference="71" description="Unscented transform: sigma-point spread alpha" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+      <Real min="0.01" max="2.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 77 -->
     <ScalarVariable name="ukf_beta" valueReference="72" description="Unscented transform: beta (2 for Gaussian)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.0"/>
+      <Real min="0.0" max="10.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 78 -->
     <ScalarVariable name="ukf_kappa" valueReference="73" description="Unscented transform: secondary scaling kappa" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0"/>
+      <Real min="0.0" max="10.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 79 -->
     <ScalarVariable name="init_sigma_position" valueReference="74" description="Initial standard deviation of the estimate, tangent positions" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.1"/>
+      <Real unit="m" min="1e-6" max="10.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 80 -->
     <ScalarVariable name="init_sigma_velocity" valueReference="75" description="Initial standard deviation of the estimate, tangent velocities (the observer starts at rest)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.1"/>
+      <Real unit="m/s" min="1e-6" max="10.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 81 -->
     <ScalarVariable name="u_s_max" valueReference="76" description="Largest trolley command; every command is clipped to it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="2.0"/>
+      <Real unit="m/s" min="0.001" max="100.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 82 -->
     <ScalarVariable name="u_l_max" valueReference="77" description="Largest winch command; every command is clipped to it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="1.0"/>
+      <Real unit="m/s" min="0.001" max="100.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 83 -->
     <ScalarVariable name="sigma_encoder" valueReference="78" description="Standard deviation of the trolley and winch encoders (measurement noise model of the observer)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0001"/>
+      <Real unit="m" min="0.0" max="1.0" start="0.0001"/>
     </ScalarVariable>
     <!-- index 84 -->
     <ScalarVariable name="sigma_force" valueReference="79" description="Standard deviation of the cable force sensors (measurement noise model of the observer)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="0.5"/>
+      <Real unit="N" min="0.0" max="10000.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 85 -->
     <ScalarVariable name="sigma_acc" valueReference="80" description="Standard deviation of the IMU specific force (measurement noise model of the observer)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="0.02"/>
+      <Real unit="m/s2" min="0.0" max="100.0" start="0.02"/>
     </ScalarVariable>
     <!-- index 86 -->
     <ScalarVariable name="sigma_gyro" valueReference="81" description="Standard deviation of the IMU rate (measurement noise model of the observer)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.002"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="0.0" max="10.0" start="0.002"/>
     </ScalarVariable>
     <!-- index 87 -->
     <ScalarVariable name="m_p" valueReference="82" description="Platform mass (the controller&apos;s model)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="18.9"/>
+      <Real unit="kg" min="0.1" max="10000.0" start="18.9"/>
     </ScalarVariable>
     <!-- index 88 -->
     <ScalarVariable name="I_p" valueReference="83" description="Platform inertia about its centre of gravity (the controller&apos;s model)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="2.5"/>
+      <Real unit="kg.m2" min="0.001" max="10000.0" start="2.5"/>
     </ScalarVariable>
     <!-- index 89 -->
     <ScalarVariable name="m_s" valueReference="84" description="Trolley equivalent mass (reflected inertia of motor and gearbox) (the controller&apos;s model)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1000.0"/>
+      <Real unit="kg" min="1.0" max="100000.0" start="1000.0"/>
     </ScalarVariable>
     <!-- index 90 -->
     <ScalarVariable name="m_w" valueReference="85" description="Equivalent mass of one winch at its cable (the controller&apos;s model)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1000.0"/>
+      <Real unit="kg" min="1.0" max="100000.0" start="1000.0"/>
     </ScalarVariable>
     <!-- index 91 -->
     <ScalarVariable name="k_s" valueReference="86" description="Trolley velocity-loop gain (the controller&apos;s model)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="20000.0"/>
+      <Real unit="N.s/m" min="1.0" max="1000000.0" start="20000.0"/>
     </ScalarVariable>
     <!-- index 92 -->
     <ScalarVariable name="k_w" valueReference="87" description="Winch velocity-loop gain (the controller&apos;s model)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="20000.0"/>
+      <Real unit="N.s/m" min="1.0" max="1000000.0" start="20000.0"/>
     </ScalarVariable>
     <!-- index 93 -->
     <ScalarVariable name="a" valueReference="88" description="Half spacing of the cable exits on the trolley (the controller&apos;s model)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.5"/>
+      <Real unit="m" min="0.01" max="10.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 94 -->
     <ScalarVariable name="b" valueReference="89" description="Half spacing of the attachment points on the platform (the controller&apos;s model)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.5"/>
+      <Real unit="m" min="0.01" max="10.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 95 -->
     <ScalarVariable name="h" valueReference="90" description="Height of the attachment points above the platform&apos;s centre of gravity (the controller&apos;s model)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.18"/>
+      <Real unit="m" min="0.0" max="10.0" start="0.18"/>
     </ScalarVariable>
     <!-- index 96 -->
     <ScalarVariable name="g" valueReference="91" description="Gravity (acts in +z, z points down) (the controller&apos;s model)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="9.81"/>
+      <Real unit="m/s2" min="1.0" max="100.0" start="9.81"/>
     </ScalarVariable>
     <!-- index 97 -->
     <ScalarVariable name="d_x" valueReference="92" description="Viscous damping of the platform in x (the controller&apos;s model)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 98 -->
     <ScalarVariable name="d_z" valueReference="93" description="Viscous damping of the platform in z (the controller&apos;s model)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 99 -->
     <ScalarVariable name="d_delta" valueReference="94" description="Viscous damping of the platform rotation (the controller&apos;s model)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 100 -->
     <ScalarVariable name="s_start" valueReference="95" description="Initial trolley position (used only when init_from_readings is false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="16.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="16.0"/>
     </ScalarVariable>
     <!-- index 101 -->
     <ScalarVariable name="x_p_start" valueReference="96" description="Initial platform x (centre of gravity) (used only when init_from_readings is false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="16.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="16.0"/>
     </ScalarVariable>
     <!-- index 102 -->
     <ScalarVariable name="z_p_start" valueReference="97" description="Initial platform z (centre of gravity, z down) (used only when init_from_readings is false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="5.53"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="5.53"/>
     </ScalarVariable>
     <!-- index 103 -->
     <ScalarVariable name="delta_p_start" valueReference="98" description="Initial platform rotation (used only when init_from_readings is false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.0"/>
     </ScalarVariable>
     <!-- index 104 -->
     <ScalarVariable name="v_s_start" valueReference="99" description="Initial trolley velocity (used only when init_from_readings is false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 105 -->
     <ScalarVariable name="v_x_p_start" valueReference="100" description="Initial platform velocity in x (used only when init_from_readings is false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 106 -->
     <ScalarVariable name="v_z_p_start" valueReference="101" description="Initial platform velocity in z (used only when init_from_readings is false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 107 -->
     <ScalarVariable name="omega_p_start" valueReference="102" description="Initial platform rotation rate (used only when init_from_readings is false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 108 -->
     <ScalarVariable name="controller" valueReference="0" description="The feedback: 0 feedforward only; 1 Maggi/QR LQR, LTI; 2 Maggi/QR LQR, LTV; 3 descriptor LQR (Bender and Laub), LTI; 4 ODE LQR in minimal coordinates (synchronous cables only); 5 Maggi/QR LQR designed online at every sample" causality="parameter" variability="fixed" initial="exact">

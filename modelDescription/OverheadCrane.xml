@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OverheadCrane" guid="{80d4a752-0954-c154-925c-c6a91b99bc25}" description="Overhead crane (Otto and Seifried 2018): trolley on a rail, point load on a cable of fixed length, in redundant coordinates [x_c, x_l, z_l] with one constraint; Maggi&apos;s formulation with a QR decomposition of the constraint Jacobian." version="0.1.0" license="MIT OR Apache-2.0" generationTool="mbs-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OverheadCrane" guid="{279497ce-d152-f618-67ff-301ab47a43b2}" description="Overhead crane (Otto and Seifried 2018): trolley on a rail, point load on a cable of fixed length, in redundant coordinates [x_c, x_l, z_l] with one constraint; Maggi&apos;s formulation with a QR decomposition of the constraint Jacobian." version="0.1.0" license="MIT OR Apache-2.0" generationTool="mbs-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="OverheadCrane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -65,39 +65,39 @@
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="m_c" valueReference="2" description="Trolley mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="0.1" max="10000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="m_l" valueReference="3" description="Load mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="5.0"/>
+      <Real unit="kg" min="0.01" max="10000.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="L" valueReference="4" description="Cable length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="2.0"/>
+      <Real unit="m" min="0.1" max="100.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="d_c" valueReference="5" description="Viscous friction of the trolley" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="g" valueReference="6" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="9.81"/>
+      <Real unit="m/s2" min="1.0" max="100.0" start="9.81"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="x_c_start" valueReference="7" description="Initial trolley position" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="v_c_start" valueReference="8" description="Initial trolley velocity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="phi_start" valueReference="9" description="Initial swing angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.05"/>
+      <Real unit="rad" displayUnit="deg" min="-1.5" max="1.5" start="0.05"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="phi_dot_start" valueReference="10" description="Initial swing rate" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-10.0" max="10.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="x_c" valueReference="11" description="Trolley position" causality="output" variability="continuous" initial="calculated">
@@ -145,7 +145,7 @@
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="tension_min" valueReference="22" description="Below this tension a cable counts as slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="1.0"/>
+      <Real unit="N" min="0.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="cable_slack" valueReference="0" description="A tension fell below tension_min: the model is no longer valid" causality="output" variability="discrete" initial="calculated">
@@ -153,19 +153,19 @@
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="rel_tol" valueReference="23" description="Relative tolerance of the Dormand-Prince 5(4) integrator" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1e-10"/>
+      <Real min="1e-12" max="0.1" start="1e-10"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="abs_tol" valueReference="24" description="Absolute tolerance of the integrator" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1e-12"/>
+      <Real min="1e-14" max="1.0" start="1e-12"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="max_step" valueReference="25" description="Largest internal integration step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.01"/>
+      <Real unit="s" min="0.0001" max="1.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="baumgarte_alpha" valueReference="26" description="Baumgarte stabilisation rate of the constraints (0: off; end-of-step projection is always on)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.0"/>
+      <Real unit="1/s" min="0.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

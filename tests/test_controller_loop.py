@@ -1,7 +1,8 @@
 """Plant and controller coupled (controller first, then the plant, 10 ms):
 the defaults hold the platform still; manual commands and `enable`; the
 reference law of the inverse model; communication steps that are multiples
-and divisors of the sample time Ts give the same trajectory, others are
+and divisors of the sample time Ts give the same trajectory (and, with the
+noise on, the same readings at the same instants), others are
 refused with a message or handled.
 """
 
@@ -154,6 +155,46 @@ def test_divisors_of_ts_give_the_same_trajectory(new_pair, quiet_baseline, h):
     dev = deviation(quiet_baseline, r)
     print(f"\nh = {h}: largest deviation from the 10 ms run {dev:.3e} m")
     assert dev < 1e-6, f"h = {h}: trajectory differs from the 10 ms run by {1000 * dev:.3f} mm"
+
+
+SENSORS = ["s_meas", "l1_meas", "l2_meas", "F1_meas", "F2_meas", "acc_x_meas", "acc_z_meas", "omega_meas"]
+T_NOISY = 3.0  # length of the runs with noise, s
+
+
+@pytest.fixture(scope="module")
+def noisy_runs(make_plant, make_controller):
+    """S3 (LTV) with the sensor noise on at h = 10, 5 and 2.5 ms."""
+    runs = {}
+    for h in [H, 0.005, 0.0025]:
+        p = make_plant(f"noisy_plant_{h}").initialize(S3_PLANT)
+        c = make_controller(f"noisy_controller_{h}").initialize(S3_CONTROLLER)
+        try:
+            runs[h] = cosimulate(p, c, T_NOISY, h, SENSORS + ["s"], ["u_s", "u_l1", "u_l2"])
+        finally:
+            p.free()
+            c.free()
+    return runs
+
+
+def at_samples(r):
+    """The rows at the sensors' samples, every 10 ms."""
+    k = np.round(np.arange(0, T_NOISY - 1e-9, H) / (r["t"][1] - r["t"][0])).astype(int)
+    return {n: v[k] for n, v in r.items()}
+
+
+@pytest.mark.parametrize("h", [0.005, 0.0025])
+def test_divisors_of_ts_give_the_same_readings_with_noise(noisy_runs, h):
+    """The noise of a sensor sample is a function of the seed and the
+    sample's index: at the same instants the readings, and so the commands,
+    agree to the plant's integration accuracy whatever the step."""
+    a, b = at_samples(noisy_runs[H]), at_samples(noisy_runs[h])
+    noise = np.std(a["s_meas"] - a["s"])
+    assert 0.5e-4 < noise < 2e-4, f"the trolley encoder's noise is {noise:.3g} m, not about 1e-4 m: is the noise on?"
+    for n in SENSORS + ["u_s", "u_l1", "u_l2"]:
+        dev = float(np.max(np.abs(a[n] - b[n])))
+        scale = max(1.0, float(np.max(np.abs(a[n]))))
+        print(f"h = {h}: {n} differs by {dev:.2e} at most")
+        assert dev <= 1e-6 * scale, f"h = {h}: {n} differs from the 10 ms run by {dev:.3g}"
 
 
 @pytest.mark.parametrize("h", [0.02, 0.05])

@@ -37,13 +37,13 @@ parameters! {
     #[derive(Copy)]
     pub struct SensorSigmas {
         /// Trolley and winch encoders (m).
-        encoder: "sigma_encoder", "m", NonNegative, 1e-4, "Standard deviation of the trolley and winch encoders";
+        encoder: "sigma_encoder", "m", NonNegative, 1e-4, "Standard deviation of the trolley and winch encoders", range(0.0, 1.0);
         /// Cable force sensors (N).
-        force: "sigma_force", "N", NonNegative, 0.5, "Standard deviation of the cable force sensors";
+        force: "sigma_force", "N", NonNegative, 0.5, "Standard deviation of the cable force sensors", range(0.0, 1e4);
         /// IMU specific force (m/s^2).
-        acc: "sigma_acc", "m/s2", NonNegative, 0.02, "Standard deviation of the IMU specific force";
+        acc: "sigma_acc", "m/s2", NonNegative, 0.02, "Standard deviation of the IMU specific force", range(0.0, 100.0);
         /// IMU rate (rad/s).
-        gyro: "sigma_gyro", "rad/s", NonNegative, 0.002, "Standard deviation of the IMU rate";
+        gyro: "sigma_gyro", "rad/s", NonNegative, 0.002, "Standard deviation of the IMU rate", range(0.0, 10.0);
     }
 }
 
@@ -186,42 +186,65 @@ pub fn noisy_readings(
     exact_readings(p, y, yd, ydd, lambda).with_noise(&noise.sample())
 }
 
-/// Seeded noise source: the same seed gives the same sequence; the
-/// generator's whole state (seed, stream, position) is serialisable, so a
-/// saved FMU state continues the sequence exactly.
+/// Seeded noise source: the noise of sample `k` is a function of the seed
+/// and `k` alone (its own ChaCha8 stream), so it does not depend on how
+/// many samples were drawn before or how the time was stepped; the
+/// sequential [`SensorNoise::sample`] draws `k = 0, 1, 2, ...`.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SensorNoise {
     pub sigmas: SensorSigmas,
-    rng: ChaCha8Rng,
+    seed: u64,
+    next: u64,
 }
 
 impl SensorNoise {
     pub fn new(sigmas: SensorSigmas, seed: u64) -> Self {
         Self {
             sigmas,
-            rng: ChaCha8Rng::seed_from_u64(seed),
+            seed,
+            next: 0,
         }
     }
 
-    /// One noise sample per sensor, in `SensorReadings` order. Draws even
-    /// for zero sigmas so the sequence does not depend on which are zero.
-    pub fn sample(&mut self) -> [f64; 8] {
+    /// The noise of sample `k`, one value per sensor in `SensorReadings`
+    /// order. Draws even for zero sigmas so the values do not depend on
+    /// which are zero.
+    pub fn at(&self, k: u64) -> [f64; 8] {
+        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        rng.set_stream(k);
         let s = &self.sigmas;
         let sig = [
             s.encoder, s.encoder, s.encoder, s.force, s.force, s.acc, s.acc, s.gyro,
         ];
-        let mut out = [0.0; 8];
-        for (o, sd) in out.iter_mut().zip(sig) {
-            let z: f64 = self.rng.sample(StandardNormal);
-            *o = sd * z;
-        }
-        out
+        sig.map(|sd| {
+            let z: f64 = rng.sample(StandardNormal);
+            sd * z
+        })
+    }
+
+    /// The next sample's noise.
+    pub fn sample(&mut self) -> [f64; 8] {
+        self.next += 1;
+        self.at(self.next - 1)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_noise_of_a_sample_is_its_index_s_alone() {
+        let a = SensorNoise::new(SensorSigmas::default(), 7);
+        let mut b = a.clone();
+        let drawn: Vec<_> = (0..5).map(|_| b.sample()).collect();
+        assert_eq!(drawn[3], a.at(3));
+        assert_ne!(a.at(3), a.at(4));
+        assert_ne!(a.at(3), SensorNoise::new(SensorSigmas::default(), 8).at(3));
+        // Roughly the declared spread: the encoder's of 1e-4 m over 2000 samples.
+        let var = (0..2000).map(|k| a.at(k)[0].powi(2)).sum::<f64>() / 2000.0;
+        assert!((var.sqrt() / 1e-4 - 1.0).abs() < 0.1, "{}", var.sqrt());
+    }
 
     #[test]
     fn a_restored_generator_continues_the_sequence() {

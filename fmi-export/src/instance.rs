@@ -5,9 +5,11 @@
 use std::collections::{HashMap, HashSet};
 use std::ffi::CString;
 
+use short_float::{short, Short};
+
 use crate::fmu_state::{self, StateReader, StateWriter};
 use crate::logger::{Logger, CAT_DISCARD, CAT_ERROR, CAT_FATAL, CAT_WARNING};
-use crate::model::{CoSimModel, InstanceContext, ModelError, Status};
+use crate::model::{time_tolerance, CoSimModel, InstanceContext, ModelError, Status};
 use crate::model_info::EnumType;
 use crate::state_machine::State;
 use crate::store::{Experiment, Store};
@@ -396,20 +398,19 @@ impl<M: CoSimModel> Instance<M> {
             let v = self.lookup(Kind::Real, vr)?;
             self.check_settable(v)?;
             let n = &v.name;
+            let x_ = Short(x);
             if !x.is_finite() {
                 return Err(Failure::error(format!(
-                    "'{n}' = {x} is not a finite number"
+                    "'{n}' = {x_} is not a finite number"
                 )));
             }
             if let VarType::Real { min, max, .. } = v.ty {
-                if let Some(lo) = min.filter(|&lo| x < lo) {
+                if min.is_some_and(|lo| x < lo) || max.is_some_and(|hi| x > hi) {
+                    let bound = |b: Option<f64>| b.map_or("-".to_owned(), short);
                     return Err(Failure::error(format!(
-                        "'{n}' = {x} is below its minimum {lo}"
-                    )));
-                }
-                if let Some(hi) = max.filter(|&hi| x > hi) {
-                    return Err(Failure::error(format!(
-                        "'{n}' = {x} is above its maximum {hi}"
+                        "'{n}' = {x_} is outside its range [{}, {}]",
+                        bound(min),
+                        bound(max)
                     )));
                 }
             }
@@ -492,21 +493,25 @@ impl<M: CoSimModel> Instance<M> {
     pub fn do_step(&mut self, t: f64, h: f64) -> Outcome {
         if !(h.is_finite() && h > 0.0) {
             return Err(Failure::error(format!(
-                "communicationStepSize = {h} must be positive and finite"
+                "communicationStepSize = {} must be positive and finite",
+                Short(h)
             )));
         }
-        let tol = 1e-9 * self.time.abs().max(t.abs()).max(1.0);
+        let tol = time_tolerance(self.time.abs().max(t.abs()));
         if !t.is_finite() || (t - self.time).abs() > tol {
             return Err(Failure::error(format!(
-                "currentCommunicationPoint = {t} does not match the current time {} of the FMU",
-                self.time
+                "currentCommunicationPoint = {} does not match the current time {} of the FMU (tolerance {})",
+                Short(t),
+                Short(self.time),
+                Short(tol)
             )));
         }
         if let Some(stop) = self.store.experiment.stop_time {
-            if t + h > stop + 1e-9 * stop.abs().max(1.0) {
+            if t + h > stop + time_tolerance(stop) {
                 return Err(Failure::error(format!(
-                    "a step to t = {} would pass stopTime = {stop}",
-                    t + h
+                    "a step to t = {} would pass stopTime = {}",
+                    Short(t + h),
+                    Short(stop)
                 )));
             }
         }

@@ -37,7 +37,7 @@ pub use fmi2_functions::FMI2_FUNCTIONS;
 pub use fmu_state::{StateReader, StateWriter};
 pub use hash::guid_of;
 pub use logger::Logger;
-pub use model::{declared, CoSimModel, InstanceContext, ModelError, Status};
+pub use model::{declared, time_tolerance, CoSimModel, InstanceContext, ModelError, Status};
 pub use model_info::{
     DefaultExperiment, DisplayUnit, EnumItem, EnumType, LogCategory, ModelInfo, Unit,
 };

@@ -247,3 +247,12 @@ mod tests {
         assert_eq!(ctx(None).resource_dir(), None);
     }
 }
+
+/// How far a communication point may lie from the instance's time (and a
+/// step's end from `stopTime`, or a sample from a step's start) and still
+/// count as the same instant: relative to the time's magnitude (from 1 s
+/// up), so that a master's `t += h` over a long run stays within it. Every
+/// FMU of this layer uses this one tolerance.
+pub fn time_tolerance(t: f64) -> f64 {
+    1e-9 * t.abs().max(1.0)
+}

@@ -10,8 +10,8 @@ use cable_robot::controller::{
 };
 use cable_robot::sensors::SensorReadings;
 use fmi_export::{
-    CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, StateReader, StateWriter, Store,
-    Table,
+    time_tolerance, CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, StateReader,
+    StateWriter, Store, Table,
 };
 use mbs_fmu::enumeration_types;
 
@@ -96,7 +96,7 @@ impl CoSimModel for Controller {
         let ctrl = self
             .ctrl
             .as_mut()
-            .ok_or_else(|| ModelError::new("fmi2DoStep: the controller is not initialised"))?;
+            .ok_or_else(|| ModelError::new("the controller is not initialised"))?;
         if !ctrl.fits(h) && !self.conditions.warned_step {
             self.conditions.warned_step = true;
             let ts = ctrl.config().ts;
@@ -116,18 +116,15 @@ impl CoSimModel for Controller {
         };
         let conditions = &mut self.conditions;
         let names = &v.config;
-        ctrl.step(t, h, &inputs, |tk, first, c| {
+        ctrl.step(t, h, time_tolerance(t + h), &inputs, |tk, first, c| {
             if first {
                 conditions.observe(tk, c.report(), c.config(), names, log);
             }
             reference_events(tk, c.report(), names, log);
         })
         .map_err(|e| match e {
-            // The layer names the call too.
-            StepError::Skipped { .. } => {
-                ModelError::new(format!("fmi2DoStep: {}", names.explain(&e)))
-            }
-            StepError::Sample(_) => ModelError::new(names.explain(&e)),
+            // The layer names the call.
+            StepError::Skipped { .. } | StepError::Sample(_) => ModelError::new(names.explain(&e)),
         })?;
         v.outputs.write(store, ctrl.outputs());
         Ok(())

@@ -7,9 +7,10 @@ use serde::{Deserialize, Serialize};
 use cable_robot::model::{COORDINATES, INPUTS, TENSIONS};
 use cable_robot::sensors::{self, SensorNoise, SensorSigmas, SENSORS};
 use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
-use fmi_export::{real, ModelInfo, Real, Reals, Store, Table};
+use fmi_export::{real, time_tolerance, ModelInfo, Real, Reals, Store, Table};
 use mbs_fmu::plant::{Coordinate, Plant, PlantView, Quantity, Start};
 use mbs_fmu::{model_info, quantity, FieldBlock};
+use mbs_numerics::params::{Fields, Names};
 
 /// The plant's own variables.
 #[derive(Clone, Debug)]
@@ -21,25 +22,39 @@ pub struct Vars {
     model: FieldBlock<CableRobotParams>,
     start: FieldBlock<StartPose>,
     sigmas: FieldBlock<SensorSigmas>,
-    noise: FieldBlock<NoiseSeed>,
+    noise: FieldBlock<SensorSampling>,
 }
 
 mbs_numerics::parameters! {
-    /// Where the sensor noise starts.
+    /// Where the sensor noise starts and how often the sensors sample.
     #[derive(Copy)]
-    pub struct NoiseSeed {
+    pub struct SensorSampling {
         /// Any value; the bits are the seed.
         seed: i32 = integer("noise_seed", 1, "Seed of the sensor noise: the same seed gives the same run");
+        /// The sensors' sample period (s).
+        period: "sensor_period", "s", Positive, 0.01, "Sample period of the sensors: the noise is drawn once per sample (from noise_seed and the sample's index) and held until the next, whatever the communication step", range(1e-4, 1.0);
     }
 }
 
-/// The sensor noise: the generator, and the noise of the current
-/// communication point (drawn once per point, so re-reading outputs gives
-/// the same values).
+/// The sensor noise: the source, the sample period and start time, and
+/// the noise of the current sample `k` (a function of the seed and `k`, so
+/// the readings at an instant do not depend on the communication steps
+/// that led there; re-reading outputs gives the same values).
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Noise {
-    generator: SensorNoise,
+    source: SensorNoise,
+    period: f64,
+    t0: f64,
+    k: u64,
     now: [f64; 8],
+}
+
+impl Noise {
+    /// The index of the sample that holds at `t`.
+    fn index(&self, t: f64) -> u64 {
+        let x = (t - self.t0) / self.period;
+        (x + time_tolerance(t) / self.period).floor().max(0.0) as u64
+    }
 }
 
 /// The cable robot as a [`Plant`].
@@ -54,6 +69,11 @@ impl Plant<6, 2, 3> for CableRobotPlant {
     const COORDINATES: [Coordinate; 6] = COORDINATES;
     const REACTIONS: [Quantity; 2] = TENSIONS;
     const CABLES: bool = true;
+    /// Well above the controller's command limits (2 and 1 m/s), as real
+    /// drives are.
+    const DRIVE_LIMITS: Option<[f64; 3]> = Some([10.0, 5.0, 5.0]);
+    /// 2: the noise is drawn per sensor sample.
+    const STATE_LAYOUT: u32 = 2;
 
     fn info() -> ModelInfo {
         model_info(
@@ -104,7 +124,7 @@ impl Plant<6, 2, 3> for CableRobotPlant {
             model: FieldBlock::declare(t, &CableRobotParams::default(), ""),
             start: FieldBlock::declare(t, &StartPose::default(), ""),
             sigmas: FieldBlock::declare(t, &SensorSigmas::default(), "plant sensor noise"),
-            noise: FieldBlock::declare(t, &NoiseSeed::default(), ""),
+            noise: FieldBlock::declare(t, &SensorSampling::default(), ""),
         }
     }
 
@@ -112,19 +132,34 @@ impl Plant<6, 2, 3> for CableRobotPlant {
         let params = vars.model.read(store, CableRobotParams::default())?;
         let pose = vars.start.read(store, StartPose::default())?;
         let sigmas = vars.sigmas.read(store, SensorSigmas::default())?;
+        params
+            .check_rates()
+            .map_err(|(field, why)| format!("parameter '{}' {why}", vars.model.field(field)))?;
         let model = CableRobot::new(params);
         let (y, yd) = consistent_state(&model, &pose).map_err(|e| {
             format!("start pose (s_start, x_p_start, z_p_start, delta_p_start): {e}")
         })?;
-        let seed = vars.noise.read(store, NoiseSeed::default())?.seed as u32 as u64;
-        let mut generator = SensorNoise::new(sigmas, seed);
-        let now = generator.sample();
+        let sampling = vars.noise.read(store, SensorSampling::default())?;
+        let source = SensorNoise::new(sigmas, sampling.seed as u32 as u64);
+        let now = source.at(0);
+        let extra = Noise {
+            source,
+            period: sampling.period,
+            t0: store.experiment().start_time,
+            k: 0,
+            now,
+        };
         Ok(Start {
             model,
             y,
             yd,
-            extra: Noise { generator, now },
+            extra,
         })
+    }
+
+    fn start_parameters() -> String {
+        let names: Vec<_> = StartPose::leaves().iter().map(|l| l.meta.name).collect();
+        names.join(", ")
     }
 
     fn write_outputs(store: &mut Store, vars: &Vars, v: &PlantView<Self, 6, 2, 3>) {
@@ -136,7 +171,11 @@ impl Plant<6, 2, 3> for CableRobotPlant {
         store.set_real(vars.acc_z, exact.acc_z);
     }
 
-    fn next_point(extra: &mut Noise) {
-        extra.now = extra.generator.sample();
+    fn next_point(extra: &mut Noise, t: f64) {
+        let k = extra.index(t);
+        if k != extra.k {
+            extra.k = k;
+            extra.now = extra.source.at(k);
+        }
     }
 }

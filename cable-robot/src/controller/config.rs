@@ -3,6 +3,8 @@
 //! rule and description, in the order tools show them; and the rules
 //! across settings that refuse a configuration that cannot work.
 
+use std::f64::consts::PI;
+
 use mbs_numerics::lqr::ModelSizes;
 use mbs_numerics::params::{FieldId, FieldProblem, Fields, Rule};
 use mbs_numerics::quantity::Quantity;
@@ -53,14 +55,14 @@ parameters! {
     /// constant at the end pose.
     #[derive(Copy)]
     pub struct ReferenceSpec {
-        x_p_start: "x_p_d_start", "m", Finite, HOME[0], "Reference start: platform x";
-        z_p_start: "z_p_d_start", "m", Finite, HOME[1], "Reference start: platform z";
-        delta_p_start: "delta_p_d_start", "rad", Finite, HOME[2], "Reference start: platform rotation";
-        x_p_end: "x_p_d_end", "m", Finite, HOME[0], "Reference end: platform x";
-        z_p_end: "z_p_d_end", "m", Finite, HOME[1], "Reference end: platform z";
-        delta_p_end: "delta_p_d_end", "rad", Finite, HOME[2], "Reference end: platform rotation";
-        t_start: "t_ref_start", "s", Finite, 0.0, "Start of the rest-to-rest motion";
-        duration: "t_ref_duration", "s", NonNegative, 0.0, "Duration of the degree-9 rest-to-rest law; 0: constant reference at the end values";
+        x_p_start: "x_p_d_start", "m", Finite, HOME[0], "Reference start: platform x", range(-1e3, 1e3);
+        z_p_start: "z_p_d_start", "m", Finite, HOME[1], "Reference start: platform z", range(-1e3, 1e3);
+        delta_p_start: "delta_p_d_start", "rad", Finite, HOME[2], "Reference start: platform rotation", range(-PI, PI);
+        x_p_end: "x_p_d_end", "m", Finite, HOME[0], "Reference end: platform x", range(-1e3, 1e3);
+        z_p_end: "z_p_d_end", "m", Finite, HOME[1], "Reference end: platform z", range(-1e3, 1e3);
+        delta_p_end: "delta_p_d_end", "rad", Finite, HOME[2], "Reference end: platform rotation", range(-PI, PI);
+        t_start: "t_ref_start", "s", Finite, 0.0, "Start of the rest-to-rest motion", range(-1e4, 1e4);
+        duration: "t_ref_duration", "s", NonNegative, 0.0, "Duration of the degree-9 rest-to-rest law; 0: constant reference at the end values", range(0.0, 1e4);
     }
 }
 
@@ -109,9 +111,9 @@ parameters! {
     #[derive(Copy)]
     pub struct CommandLimits {
         /// Trolley.
-        u_s_max: "u_s_max", "m/s", Positive, 2.0, "Largest trolley command; every command is clipped to it";
+        u_s_max: "u_s_max", "m/s", Positive, 2.0, "Largest trolley command; every command is clipped to it", range(1e-3, 100.0);
         /// Each winch.
-        u_l_max: "u_l_max", "m/s", Positive, 1.0, "Largest winch command; every command is clipped to it";
+        u_l_max: "u_l_max", "m/s", Positive, 1.0, "Largest winch command; every command is clipped to it", range(1e-3, 100.0);
     }
 }
 
@@ -130,6 +132,21 @@ impl CommandLimits {
     }
 }
 
+/// The most samples (one per `Ts`) a table of the design may hold: the
+/// feedforward along the configured move, the gains along the LTV horizon.
+/// With the LTV gains (about 1 kB a sample with the Riccati solution) this
+/// bounds the design's memory to some tens of MB and its time to a fraction
+/// of a second.
+pub const MAX_TABLE_SAMPLES: usize = 20_000;
+
+/// RK4's stability limit on the real axis (`rate * step`).
+const RK4_STABLE: f64 = 2.78;
+
+/// The smallest standard deviations the observer accepts for its sensors
+/// (encoder, acc, gyro, force; `1e-4` of the defaults): below them the
+/// filter's innovation covariance is numerically singular.
+const SIGMA_FLOOR: [f64; 4] = [1e-8, 2e-6, 2e-7, 5e-5];
+
 /// Scenario S3's state weights, the default.
 pub const Q_DEFAULT: [f64; 12] = [
     1.0, 1.0, 1.0, 10.0, 10.0, 10.0, 0.1, 0.1, 0.1, 1.0, 1.0, 1.0,
@@ -139,30 +156,30 @@ parameters! {
     /// Everything the controller is built from.
     pub struct ControllerConfig {
         /// Sample time (s).
-        ts: "Ts", "s", Positive, 0.01, "Sample time; samples at t = k Ts";
+        ts: "Ts", "s", Positive, 0.01, "Sample time; samples at t = k Ts", range(1e-4, 1.0);
         /// Activation time (s).
-        t_on: "t_on", "s", Finite, 0.0, "The controller is active when enable is true and t >= t_on";
+        t_on: "t_on", "s", Finite, 0.0, "The controller is active when enable is true and t >= t_on", range(-1e6, 1e6);
         /// The reference from the parameters; with the reference from the
         /// inputs, `reference.duration` is the duration of every move.
         reference: ReferenceSpec = group("");
         /// End of the LTV design horizon (s); the gain is held after it.
-        ltv_horizon: "ltv_horizon", "s", Finite, 20.0, "controller = {controller:maggi_ltv}: the differential Riccati equation is solved backwards from here (at least the end of the motion); the gain is held after it";
+        ltv_horizon: "ltv_horizon", "s", Finite, 20.0, "controller = {controller:maggi_ltv}: the differential Riccati equation is solved backwards from here (at least the end of the motion); the gain is held after it", range(0.0, 1e4);
         /// Diagonal of the state weight (the first `2 len(y)` entries are used).
-        q: [f64; 12] = reals("Q_LQR", "", Finite, Q_DEFAULT, "Diagonal state weight on [y, y'] of the chosen variant (the first 2 len(y) are used; controller {controller:ode_minimal_lti}: [s, l, phi, s', l', phi'])");
+        q: [f64; 12] = reals("Q_LQR", "", Finite, Q_DEFAULT, "Diagonal state weight on [y, y'] of the chosen variant (the first 2 len(y) are used; controller {controller:ode_minimal_lti}: [s, l, phi, s', l', phi'])", range(0.0, 1e6));
         /// Diagonal of the input weight (the first `len(u)` entries are used).
-        r: [f64; 3] = reals("R_LQR", "", Finite, [1.0; 3], "Diagonal input weight (the first len(u) are used)");
+        r: [f64; 3] = reals("R_LQR", "", Finite, [1.0; 3], "Diagonal input weight (the first len(u) are used)", range(1e-6, 1e6));
         /// Spectral density of the white acceleration noise of the observer (m^2/s^3).
-        process_noise: "process_noise", "", NonNegative, 1e-3, "UKF process noise: spectral density of white acceleration noise per tangent coordinate (m2/s3)";
+        process_noise: "process_noise", "", NonNegative, 1e-3, "UKF process noise: spectral density of white acceleration noise per tangent coordinate (m2/s3)", range(1e-8, 100.0);
         /// Sigma-point spread.
-        alpha: "ukf_alpha", "", Finite, SigmaParams::default().alpha, "Unscented transform: sigma-point spread alpha";
+        alpha: "ukf_alpha", "", Finite, SigmaParams::default().alpha, "Unscented transform: sigma-point spread alpha", range(1e-2, 2.0);
         /// Distribution parameter (2 for a Gaussian).
-        beta: "ukf_beta", "", Finite, SigmaParams::default().beta, "Unscented transform: beta (2 for Gaussian)";
+        beta: "ukf_beta", "", Finite, SigmaParams::default().beta, "Unscented transform: beta (2 for Gaussian)", range(0.0, 10.0);
         /// Secondary scaling.
-        kappa: "ukf_kappa", "", Finite, SigmaParams::default().kappa, "Unscented transform: secondary scaling kappa";
+        kappa: "ukf_kappa", "", Finite, SigmaParams::default().kappa, "Unscented transform: secondary scaling kappa", range(0.0, 10.0);
         /// Initial standard deviation of the tangent positions (m).
-        init_sigma_position: "init_sigma_position", "m", Positive, 0.1, "Initial standard deviation of the estimate, tangent positions";
+        init_sigma_position: "init_sigma_position", "m", Positive, 0.1, "Initial standard deviation of the estimate, tangent positions", range(1e-6, 10.0);
         /// Initial standard deviation of the tangent velocities (m/s).
-        init_sigma_velocity: "init_sigma_velocity", "m/s", Positive, 0.1, "Initial standard deviation of the estimate, tangent velocities (the observer starts at rest)";
+        init_sigma_velocity: "init_sigma_velocity", "m/s", Positive, 0.1, "Initial standard deviation of the estimate, tangent velocities (the observer starts at rest)", range(1e-6, 10.0);
         limits: CommandLimits = group("");
         /// The observer's model of the sensors' noise.
         sigmas: SensorSigmas = group("measurement noise model of the observer");
@@ -233,10 +250,28 @@ impl ControllerConfig {
     }
 
     /// Refuse what cannot work, naming the fields: first each field by its
-    /// declaration, then the rules across fields.
+    /// declaration, then the model, then the rules across fields.
     pub fn check(&self) -> Result<(), ConfigError> {
         self.validate()?;
         let refuse = |field, problem| Err(ConfigError::new([field], problem));
+        self.params
+            .check_rates()
+            .or_else(|(field, why)| refuse(Self::params.then(field), Problem::Model(why)))?;
+        // The observer's RK4 prediction is stable for rate * step < 2.78.
+        let (_, rate) = self.params.stiffest_rate();
+        let rk4_step = self.ts / self.ukf_substeps as f64;
+        if rate * rk4_step > RK4_STABLE {
+            let needed = (rate * self.ts / RK4_STABLE).ceil();
+            return refuse(
+                Self::ukf_substeps,
+                Problem::Prediction {
+                    rate,
+                    needed,
+                    ts: self.ts,
+                },
+            );
+        }
+        self.check_tables()?;
         if self.reference_source == ReferenceSource::Inputs {
             let duration = self.reference.duration;
             if !(duration > 0.0) {
@@ -290,13 +325,65 @@ impl ControllerConfig {
             (SensorSigmas::gyro, s.gyro, true),
             (SensorSigmas::force, s.force, self.use_force_sensors),
         ];
-        for (field, value, in_use) in used {
+        for ((field, value, in_use), floor) in used.into_iter().zip(SIGMA_FLOOR) {
             if in_use && !Rule::Positive.admits(value) {
                 let rule = Rule::Positive;
                 return refuse(
                     Self::sigmas.then(field),
                     Problem::Field(FieldProblem::Rule { rule, value }),
                 );
+            }
+            if in_use && value < floor {
+                return refuse(
+                    Self::sigmas.then(field),
+                    Problem::SensorFloor { floor, value },
+                );
+            }
+        }
+        Ok(())
+    }
+
+    /// Refuse a reference or a design horizon whose tables (one sample per
+    /// `Ts`) would not fit [`MAX_TABLE_SAMPLES`].
+    fn check_tables(&self) -> Result<(), ConfigError> {
+        let spec = &self.reference;
+        let samples = |span: f64| (span / self.ts).ceil() + 1.0;
+        let moving = spec.duration > 0.0;
+        let move_span = if self.reference_source == ReferenceSource::Inputs {
+            spec.duration
+        } else {
+            (spec.t_start + spec.duration).max(self.t0) - self.t0
+        };
+        let reference = [
+            Self::reference.then(ReferenceSpec::t_start),
+            Self::reference.then(ReferenceSpec::duration),
+        ];
+        let too_many = |fields: Vec<FieldId>, span| {
+            let n = samples(span);
+            (n > MAX_TABLE_SAMPLES as f64).then(|| {
+                ConfigError::new(
+                    fields,
+                    Problem::Tables {
+                        samples: n,
+                        ts: self.ts,
+                    },
+                )
+            })
+        };
+        if moving {
+            let fields = if self.reference_source == ReferenceSource::Inputs || spec.t_start <= 0.0
+            {
+                reference[1..].to_vec()
+            } else {
+                reference.to_vec()
+            };
+            if let Some(e) = too_many(fields, move_span) {
+                return Err(e);
+            }
+        }
+        if self.mode == Mode::MaggiLtv && moving {
+            if let Some(e) = too_many(vec![Self::ltv_horizon], self.ltv_horizon - self.t0) {
+                return Err(e);
             }
         }
         Ok(())

@@ -8,7 +8,9 @@ use mbs_numerics::params::{
 };
 use mbs_numerics::ukf::UkfError;
 
-use super::config::{ControllerConfig, Mode, ReferenceSource, ReferenceSpec};
+use short_float::Short;
+
+use super::config::{ControllerConfig, Mode, ReferenceSource, ReferenceSpec, MAX_TABLE_SAMPLES};
 use crate::model::Variant;
 
 /// Why the platform cannot be held at a pose.
@@ -52,6 +54,15 @@ pub enum Problem {
     StartState(String),
     /// The observer cannot start.
     Observer(UkfError),
+    /// The model of the field cannot work (why).
+    Model(String),
+    /// The observer's prediction is unstable at this rate (1/s); `needed`
+    /// substeps would make it stable.
+    Prediction { rate: f64, needed: f64, ts: f64 },
+    /// A sensor's standard deviation below what the observer can use.
+    SensorFloor { floor: f64, value: f64 },
+    /// The tables would hold more samples than the budget.
+    Tables { samples: f64, ts: f64 },
 }
 
 /// A configuration that cannot work: the fields at fault and why.
@@ -127,6 +138,26 @@ impl Explain for ConfigError {
             Problem::InverseModel(e) => format!("the inverse model failed: {e}"),
             Problem::StartState(e) => e.clone(),
             Problem::Observer(e) => format!("the observer cannot start: {e}"),
+            Problem::Model(why) => why.clone(),
+            Problem::Prediction { rate, needed, ts } => format!(
+                "the observer's RK4 prediction is unstable: the model's rate of {} 1/s needs at least {} steps per {} = {} s",
+                Short(*rate),
+                Short(*needed),
+                n.field(C::ts),
+                Short(*ts)
+            ),
+            Problem::SensorFloor { floor, value } => format!(
+                "the observer needs a standard deviation of at least {} (below it its gain is numerically singular), got {}",
+                Short(*floor),
+                Short(*value)
+            ),
+            Problem::Tables { samples, ts } => format!(
+                "with {} = {} s the tables would hold {} samples; at most {} fit the memory budget",
+                n.field(C::ts),
+                Short(*ts),
+                Short(*samples),
+                MAX_TABLE_SAMPLES
+            ),
         }
     }
 }

@@ -5,6 +5,7 @@
 //! held), and the controller continued from a saved state.
 
 use mbs_numerics::params::{Explain, FieldId, Names};
+use short_float::Short;
 
 use super::config::ControllerConfig;
 use super::error::{ConfigError, SampleError};
@@ -42,7 +43,9 @@ impl Explain for StepError {
     fn explain(&self, names: &dyn Names) -> String {
         match self {
             StepError::Skipped { sample, start } => format!(
-                "the sample at t = {sample} s was skipped (the step started at t = {start} s)"
+                "the sample at t = {} s was skipped (the step started at t = {} s)",
+                Short(*sample),
+                Short(*start)
             ),
             StepError::Sample(e) => e.explain(names),
         }
@@ -70,15 +73,17 @@ impl TwoDofController {
 
     /// Every sample instant `t_k` in `[t, t + h)` with the inputs read at
     /// `t`; `each(t_k, first, self)` after each sample, `first` for the one
-    /// that took the readings.
+    /// that took the readings. Instants closer than `tol` (the host's time
+    /// tolerance, at most a thousandth of `Ts`) count as the same.
     pub fn step(
         &mut self,
         t: f64,
         h: f64,
+        tol: f64,
         inputs: &StepInputs,
         mut each: impl FnMut(f64, bool, &Self),
     ) -> Result<(), StepError> {
-        let eps = 1e-9 * self.config().ts;
+        let eps = tol.min(1e-3 * self.config().ts);
         let mut first = true;
         while self.next_sample_time() < t + h - eps {
             let tk = self.next_sample_time();

@@ -1,6 +1,8 @@
 //! Consistent initial states from the independent coordinates
 //! `s, x_p, z_p, delta_p` and their velocities.
 
+use std::f64::consts::PI;
+
 use nalgebra::SVector;
 
 use super::full::{idx, CableRobot};
@@ -16,14 +18,14 @@ parameters! {
     /// pose, at rest).
     #[derive(Copy)]
     pub struct StartPose {
-        s: "s_start", "m", Finite, HOME[0], "Initial trolley position";
-        x_p: "x_p_start", "m", Finite, HOME[0], "Initial platform x (centre of gravity)";
-        z_p: "z_p_start", "m", Finite, HOME[1], "Initial platform z (centre of gravity, z down)";
-        delta_p: "delta_p_start", "rad", Finite, HOME[2], "Initial platform rotation";
-        v_s: "v_s_start", "m/s", Finite, 0.0, "Initial trolley velocity";
-        v_x_p: "v_x_p_start", "m/s", Finite, 0.0, "Initial platform velocity in x";
-        v_z_p: "v_z_p_start", "m/s", Finite, 0.0, "Initial platform velocity in z";
-        omega_p: "omega_p_start", "rad/s", Finite, 0.0, "Initial platform rotation rate";
+        s: "s_start", "m", Finite, HOME[0], "Initial trolley position", range(-1e3, 1e3);
+        x_p: "x_p_start", "m", Finite, HOME[0], "Initial platform x (centre of gravity)", range(-1e3, 1e3);
+        z_p: "z_p_start", "m", Finite, HOME[1], "Initial platform z (centre of gravity, z down)", range(-1e3, 1e3);
+        delta_p: "delta_p_start", "rad", Finite, HOME[2], "Initial platform rotation", range(-PI, PI);
+        v_s: "v_s_start", "m/s", Finite, 0.0, "Initial trolley velocity", range(-100.0, 100.0);
+        v_x_p: "v_x_p_start", "m/s", Finite, 0.0, "Initial platform velocity in x", range(-100.0, 100.0);
+        v_z_p: "v_z_p_start", "m/s", Finite, 0.0, "Initial platform velocity in z", range(-100.0, 100.0);
+        omega_p: "omega_p_start", "rad/s", Finite, 0.0, "Initial platform rotation rate", range(-100.0, 100.0);
     }
 }
 

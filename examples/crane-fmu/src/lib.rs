@@ -11,6 +11,7 @@ pub mod model;
 use fmi_export::{real, ModelInfo, Real, Store, Table};
 use mbs_fmu::plant::{Coordinate, Plant, PlantView, Quantity, Start};
 use mbs_fmu::{model_info, quantity, FieldBlock};
+use mbs_numerics::params::Fields;
 
 use model::{Crane, CraneParams, CraneStart, COORDINATES, INPUTS, TENSION};
 
@@ -69,6 +70,11 @@ impl Plant<3, 1, 1> for CranePlant {
             yd,
             extra: (),
         })
+    }
+
+    fn start_parameters() -> String {
+        let names: Vec<_> = CraneStart::leaves().iter().map(|l| l.meta.name).collect();
+        names.join(", ")
     }
 
     fn write_outputs(store: &mut Store, vars: &Vars, v: &PlantView<Self, 3, 1, 1>) {

@@ -14,11 +14,11 @@ parameters! {
     /// The crane's parameters.
     #[derive(Copy)]
     pub struct CraneParams {
-        m_c: "m_c", "kg", Positive, 10.0, "Trolley mass";
-        m_l: "m_l", "kg", Positive, 5.0, "Load mass";
-        length: "L", "m", Positive, 2.0, "Cable length";
-        d_c: "d_c", "N.s/m", NonNegative, 0.0, "Viscous friction of the trolley";
-        g: "g", "m/s2", NonNegative, 9.81, "Gravitational acceleration";
+        m_c: "m_c", "kg", Positive, 10.0, "Trolley mass", range(0.1, 1e4);
+        m_l: "m_l", "kg", Positive, 5.0, "Load mass", range(0.01, 1e4);
+        length: "L", "m", Positive, 2.0, "Cable length", range(0.1, 100.0);
+        d_c: "d_c", "N.s/m", NonNegative, 0.0, "Viscous friction of the trolley", range(0.0, 1e4);
+        g: "g", "m/s2", NonNegative, 9.81, "Gravitational acceleration", range(1.0, 100.0);
     }
 }
 
@@ -27,10 +27,10 @@ parameters! {
     /// (from the vertical, towards +x) and rate.
     #[derive(Copy)]
     pub struct CraneStart {
-        x_c: "x_c_start", "m", Finite, 0.0, "Initial trolley position";
-        v_c: "v_c_start", "m/s", Finite, 0.0, "Initial trolley velocity";
-        phi: "phi_start", "rad", Finite, 0.05, "Initial swing angle";
-        phi_dot: "phi_dot_start", "rad/s", Finite, 0.0, "Initial swing rate";
+        x_c: "x_c_start", "m", Finite, 0.0, "Initial trolley position", range(-1e3, 1e3);
+        v_c: "v_c_start", "m/s", Finite, 0.0, "Initial trolley velocity", range(-100.0, 100.0);
+        phi: "phi_start", "rad", Finite, 0.05, "Initial swing angle", range(-1.5, 1.5);
+        phi_dot: "phi_dot_start", "rad/s", Finite, 0.0, "Initial swing rate", range(-10.0, 10.0);
     }
 }
 

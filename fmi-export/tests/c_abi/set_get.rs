@@ -126,7 +126,7 @@ fn bounds_checked() {
     let h = Host::new();
     h.init();
     assert_eq!(h.set_real(demo::C, -0.5), fmi2Error);
-    h.assert_error_logged("'c' = -0.5 is below its minimum 0");
+    h.assert_error_logged("'c' = -0.5 is outside its range [0, -]");
     let h = Host::new();
     assert_eq!(h.set_int(demo::SUBSTEPS, 1001), fmi2Error);
     h.assert_error_logged("'substeps' = 1001 is outside its range [1, 1000]");

@@ -59,9 +59,7 @@ fn stop_time_is_honoured() {
         assert_eq!(h.step(k as f64 * 0.01, 0.01), fmi2OK, "step {k}");
     }
     assert_eq!(h.step(0.05, 0.01), fmi2Error);
-    h.assert_error_logged(
-        "fmi2DoStep: a step to t = 0.060000000000000005 would pass stopTime = 0.05",
-    );
+    h.assert_error_logged("fmi2DoStep: a step to t = 0.06 would pass stopTime = 0.05");
 }
 
 #[test]

@@ -19,10 +19,10 @@ parameters! {
     /// the end-of-step projection).
     #[derive(Copy)]
     pub struct Integrator {
-        rel_tol: "rel_tol", "", Positive, 1e-10, "Relative tolerance of the Dormand-Prince 5(4) integrator";
-        abs_tol: "abs_tol", "", Positive, 1e-12, "Absolute tolerance of the integrator";
-        max_step: "max_step", "s", Positive, 0.01, "Largest internal integration step";
-        baumgarte_alpha: "baumgarte_alpha", "1/s", NonNegative, 0.0, "Baumgarte stabilisation rate of the constraints (0: off; end-of-step projection is always on)";
+        rel_tol: "rel_tol", "", Positive, 1e-10, "Relative tolerance of the Dormand-Prince 5(4) integrator", range(1e-12, 0.1);
+        abs_tol: "abs_tol", "", Positive, 1e-12, "Absolute tolerance of the integrator", range(1e-14, 1.0);
+        max_step: "max_step", "s", Positive, 0.01, "Largest internal integration step", range(1e-4, 1.0);
+        baumgarte_alpha: "baumgarte_alpha", "1/s", NonNegative, 0.0, "Baumgarte stabilisation rate of the constraints (0: off; end-of-step projection is always on)", range(0.0, 1e3);
     }
 }
 
@@ -40,6 +40,8 @@ pub struct KitVars {
     pub tension_min: Option<Real>,
     pub cable_slack: Option<Boolean>,
     pub integrator: FieldBlock<Integrator>,
+    /// The drives' limits, where the plant has them.
+    pub drive_max: Option<Reals>,
 }
 
 /// Category of the slack messages.
@@ -98,6 +100,8 @@ pub(super) fn declare_kit(
                         real("tension_min")
                             .parameter()
                             .start(1.0)
+                            .min(0.0)
+                            .max(1e6)
                             .describe("Below this tension a cable counts as slack"),
                         "N",
                     )),
@@ -123,6 +127,7 @@ pub(super) fn declare_kit(
         tension_min,
         cable_slack,
         integrator: FieldBlock::declare(t, &Integrator::default(), ""),
+        drive_max: None,
     }
 }
 
@@ -147,6 +152,37 @@ pub(super) fn read_settings(store: &Store, k: &KitVars) -> Result<SimSettings, S
     })
 }
 
-pub(super) fn inputs<const NU: usize>(store: &Store, k: &KitVars) -> SVector<f64, NU> {
-    SVector::from_column_slice(store.reals(k.inputs))
+/// The inputs the drives follow: as set, each saturated to its drive's
+/// limit where the plant has drive limits; and whether any was.
+pub(super) fn inputs<const NU: usize>(store: &Store, k: &KitVars) -> (SVector<f64, NU>, bool) {
+    let mut u = SVector::<f64, NU>::from_column_slice(store.reals(k.inputs));
+    let mut saturated = false;
+    if let Some(limits) = k.drive_max {
+        for (x, &m) in u.iter_mut().zip(store.reals(limits)) {
+            let c = x.clamp(-m, m);
+            saturated |= c != *x;
+            *x = c;
+        }
+    }
+    (u, saturated)
+}
+
+/// Category of the drive saturation messages.
+pub const LOG_DRIVES: &str = "logDrives";
+
+/// The drive limits `<input>_drive_max`, one per input, with the defaults
+/// `limits`.
+pub(super) fn declare_drive_limits(t: &mut Table, inputs: &[Quantity], limits: &[f64]) -> Reals {
+    t.reals(inputs.iter().zip(limits).map(|(q, &m)| {
+        let v = real(format!("{}_drive_max", q.name))
+            .parameter()
+            .start(m)
+            .min(1e-3)
+            .max(1e3)
+            .describe(format!(
+                "Largest magnitude of {} the drive follows; a larger input is saturated to it",
+                q.name
+            ));
+        quantity(v, q.unit)
+    }))
 }

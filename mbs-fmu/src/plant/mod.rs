@@ -38,12 +38,17 @@ use mbs_numerics::maggi::MaggiRhs;
 use mbs_numerics::model::MultibodyModel;
 use mbs_numerics::simulate::Simulator;
 
-use crate::units::quantity;
-use kit::{declare_kit, inputs, read_settings};
+use short_float::Short;
 
-pub use kit::{Integrator, KitVars, LOG_SLACK};
+use crate::units::quantity;
+use kit::{declare_drive_limits, declare_kit, inputs, read_settings};
+
+pub use kit::{Integrator, KitVars, LOG_DRIVES, LOG_SLACK};
 
 pub use mbs_numerics::quantity::{Coordinate, Quantity};
+
+/// The step the plant tries at `fmi2ExitInitializationMode` (s).
+const TRIAL_STEP: f64 = 0.01;
 
 /// What a plant starts from at `fmi2ExitInitializationMode`.
 pub struct Start<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> {
@@ -83,6 +88,11 @@ pub trait Plant<const NY: usize, const NC: usize, const NU: usize>: Sized + Send
     const REACTIONS: [Quantity; NC];
     /// The reaction forces are cable tensions that must stay positive.
     const CABLES: bool;
+    /// The default limits of the drives, one per input (`None`: the inputs
+    /// are not limited): each becomes a parameter `<input>_drive_max`, a
+    /// larger input is saturated to it and the saturation logged
+    /// (`logDrives`).
+    const DRIVE_LIMITS: Option<[f64; NU]> = None;
     /// See [`CoSimModel::STATE_LAYOUT`]; the kit's own layout is added.
     const STATE_LAYOUT: u32 = 1;
 
@@ -96,11 +106,16 @@ pub trait Plant<const NY: usize, const NC: usize, const NU: usize>: Sized + Send
     /// names the parameter.
     fn start(store: &Store, vars: &Self::Vars) -> Result<Start<Self, NY, NC, NU>, String>;
 
+    /// The parameters the start state is set by, for messages
+    /// (`"s_start, x_p_start"`).
+    fn start_parameters() -> String;
+
     /// Writes the plant's own outputs.
     fn write_outputs(store: &mut Store, vars: &Self::Vars, view: &PlantView<Self, NY, NC, NU>);
 
-    /// A new communication point was reached (e.g. draw fresh noise).
-    fn next_point(_extra: &mut Self::Extra) {}
+    /// The communication point `t` was reached (e.g. the noise of the
+    /// sensors' sample at `t`).
+    fn next_point(_extra: &mut Self::Extra, _t: f64) {}
 }
 
 /// The handles of a [`MultibodyPlant`]: the kit's and the plant's.
@@ -120,6 +135,8 @@ struct Running<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU:
     /// Per cable: slack, reported when it starts and ends.
     slack: Vec<Condition>,
     slack_ever: bool,
+    /// A drive's input saturated, reported when it starts and ends.
+    saturation: Condition,
 }
 
 /// A co-simulation model for the multibody plant `P`.
@@ -139,7 +156,10 @@ impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize>
             Some(h) => {
                 let v = store.real(h);
                 if !v.is_finite() {
-                    return Err(format!("parameter 'tension_min' must be finite, got {v}"));
+                    return Err(format!(
+                        "parameter 'tension_min' must be finite, got {}",
+                        Short(v)
+                    ));
                 }
                 v
             }
@@ -149,12 +169,15 @@ impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize>
         let t0 = store.experiment().start_time;
         let sim = Simulator::new(s.model, settings, t0, s.y, s.yd);
         if P::CABLES {
-            let lambda = sim.evaluate(&inputs(store, k)).lambda;
+            let lambda = sim.evaluate(&inputs(store, k).0).lambda;
             for (i, &t) in lambda.iter().enumerate() {
                 if !(t >= tension_min) {
                     return Err(format!(
-                        "the start pose would leave {} slack: its tension {t:.3} N is below tension_min = {tension_min} N",
-                        P::REACTIONS.get(i).map_or("a cable", |q| q.name)
+                        "the start state ({}) would leave {} slack: its tension {} N is below tension_min = {} N",
+                        P::start_parameters(),
+                        P::REACTIONS.get(i).map_or("a cable", |q| q.name),
+                        Short(t),
+                        Short(tension_min)
                     ));
                 }
             }
@@ -165,6 +188,7 @@ impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize>
             tension_min,
             slack: vec![Condition::new(1.0); P::REACTIONS.len()],
             slack_ever: false,
+            saturation: Condition::new(1.0),
         })
     }
 
@@ -202,7 +226,7 @@ impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize>
     }
 
     fn write_outputs(&self, run: &Running<P, NY, NC, NU>, store: &mut Store) {
-        let u = inputs(store, &self.vars.kit);
+        let (u, _) = inputs(store, &self.vars.kit);
         let r = run.sim.evaluate(&u);
         self.write_with(run, store, &u, &r);
     }
@@ -245,15 +269,20 @@ impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> Co
     const STATE_LAYOUT: u32 = 1000 + P::STATE_LAYOUT;
 
     fn info() -> ModelInfo {
-        let info = P::info();
+        let mut info = P::info();
         if P::CABLES {
-            info.log_category(
+            info = info.log_category(
                 LOG_SLACK,
                 "A cable tension below tension_min: when it starts and when it ends",
-            )
-        } else {
-            info
+            );
         }
+        if P::DRIVE_LIMITS.is_some() {
+            info = info.log_category(
+                LOG_DRIVES,
+                "An input saturated to its drive's limit: when it starts and when it ends",
+            );
+        }
+        info
     }
 
     fn declare(t: &mut Table) -> Self::Vars {
@@ -265,7 +294,8 @@ impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> Co
             )
         }));
         let plant = P::declare(t, &names);
-        let kit = declare_kit(t, inputs, P::CABLES, &P::COORDINATES, &P::REACTIONS, &names);
+        let mut kit = declare_kit(t, inputs, P::CABLES, &P::COORDINATES, &P::REACTIONS, &names);
+        kit.drive_max = P::DRIVE_LIMITS.map(|l| declare_drive_limits(t, &P::INPUTS, &l));
         Handles { kit, plant }
     }
 
@@ -278,7 +308,16 @@ impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> Co
 
     fn exit_initialization(&mut self, store: &mut Store, log: &Logger) -> Result<(), ModelError> {
         let mut run = self.start(store).map_err(ModelError::new)?;
-        let u = inputs(store, &self.vars.kit);
+        let (u, _) = inputs(store, &self.vars.kit);
+        // A configuration that cannot take its first step is refused here,
+        // not at the first fmi2DoStep.
+        let mut trial = run.sim.clone();
+        if let Err(e) = trial.advance(&u, TRIAL_STEP) {
+            return Err(ModelError::new(format!(
+                "with these parameters the plant cannot take a first step of {} s ({e}); the model's parameters or the integrator's (rel_tol, abs_tol, max_step, baumgarte_alpha) cannot work",
+                Short(TRIAL_STEP)
+            )));
+        }
         let r = run.sim.evaluate(&u);
         check_slack(&mut run, &r.lambda, log);
         self.write_with(&run, store, &u, &r);
@@ -318,18 +357,32 @@ impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> Co
         let mut run = self
             .run
             .take()
-            .ok_or_else(|| ModelError::new("fmi2DoStep: the plant is not initialised"))?;
-        let u = inputs(store, &self.vars.kit);
+            .ok_or_else(|| ModelError::new("the plant is not initialised"))?;
+        let (u, saturated) = inputs(store, &self.vars.kit);
+        if let Some(rep) = run.saturation.update(t, saturated) {
+            let detail = match rep {
+                Report::Started { .. } => {
+                    "an input above its drive's limit (*_drive_max) is saturated to it"
+                }
+                _ => "",
+            };
+            log.warning(
+                LOG_DRIVES,
+                Condition::describe(&rep, "drive saturated", detail),
+            );
+        }
         // `advance` leaves the state untouched when it fails.
         if let Err(e) = run.sim.advance(&u, h) {
             self.run = Some(run);
             return Err(ModelError::new(format!(
-                "integration from t = {t} s over h = {h} s failed: {e}"
+                "integration from t = {} s over h = {} s failed: {e}",
+                Short(t),
+                Short(h)
             )));
         }
         // Exact time bookkeeping: the layer's time is the reference.
         run.sim.t = t + h;
-        P::next_point(&mut run.extra);
+        P::next_point(&mut run.extra, t + h);
         let r = run.sim.evaluate(&u);
         check_slack(&mut run, &r.lambda, log);
         self.write_with(&run, store, &u, &r);
@@ -347,6 +400,9 @@ impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize> Co
                     Condition::describe(&rep, &format!("cable {} slack", i + 1), ""),
                 );
             }
+        }
+        for rep in run.saturation.finish(t) {
+            log.warning(LOG_DRIVES, Condition::describe(&rep, "drive saturated", ""));
         }
     }
 

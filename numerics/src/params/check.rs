@@ -1,13 +1,15 @@
 //! The checks a field's declaration makes: its rule and its range.
 
+use short_float::Short;
+
 use super::{FieldId, Fields, Meta, Range, Rule, Spec, Value};
 
 /// Why a value is refused by its field's declaration.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum FieldProblem {
-    #[error("must be {}, got {value}", .rule.wording())]
+    #[error("must be {}, got {}", .rule.wording(), Short(*.value))]
     Rule { rule: Rule, value: f64 },
-    #[error("must be within [{min}, {max}], got {value}")]
+    #[error("must be within [{}, {}], got {}", Short(*.min), Short(*.max), Short(*.value))]
     Range { min: f64, max: f64, value: f64 },
 }
 

@@ -16,7 +16,8 @@ impl<const N: usize> RealArray for [f64; N] {
 /// (`Config::ts`), one declaration per field (`#[derive(Copy)]` among the
 /// struct's attributes makes it `Copy`):
 ///
-/// - `x: "name", "unit", Rule, default, "description";` a real (short form);
+/// - `x: "name", "unit", Rule, default, "description";` a real (short form),
+///   optionally with `, range(min, max)` after the description;
 /// - `x: f64 = real("name", "unit", Rule, default, "description");` the same,
 ///   optionally with `, range(min, max)` after the description;
 /// - `x: [f64; N] = reals("name", "unit", Rule, default, "description");`
@@ -49,6 +50,14 @@ macro_rules! parameters {
     ) => {
         $crate::parameters!(@munch $m $v $name
             [$($t)* {[$(#[$fm])*] $f (f64) real($pname, $unit, $rule, $default, $desc)}]
+            [$($i)*] $($rest)*);
+    };
+    (@munch $m:tt $v:tt $name:ident [$($t:tt)*] [$($i:tt)*]
+        $(#[$fm:meta])* $f:ident : $pname:literal, $unit:literal, $rule:ident, $default:expr, $desc:literal, range($lo:expr, $hi:expr);
+        $($rest:tt)*
+    ) => {
+        $crate::parameters!(@munch $m $v $name
+            [$($t)* {[$(#[$fm])*] $f (f64) real($pname, $unit, $rule, $default, $desc, range($lo, $hi))}]
             [$($i)*] $($rest)*);
     };
     (@munch $m:tt $v:tt $name:ident [$($t:tt)*] [$($i:tt)*]

@@ -60,3 +60,5 @@ pub type SetReal =
 pub type SetInteger =
     unsafe extern "C" fn(Component, *const ValueReference, usize, *const c_int) -> Status;
 pub type DoStep = unsafe extern "C" fn(Component, f64, f64, c_int) -> Status;
+pub type GetInteger =
+    unsafe extern "C" fn(Component, *const ValueReference, usize, *mut c_int) -> Status;

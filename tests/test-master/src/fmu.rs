@@ -31,6 +31,7 @@ struct Functions {
     exit_initialization_mode: ffi::ComponentCall,
     terminate: ffi::ComponentCall,
     get_real: ffi::GetReal,
+    get_boolean: ffi::GetInteger,
     set_real: ffi::SetReal,
     set_integer: ffi::SetInteger,
     set_boolean: ffi::SetInteger,
@@ -74,6 +75,7 @@ impl Fmu {
             exit_initialization_mode: self.symbol("fmi2ExitInitializationMode")?,
             terminate: self.symbol("fmi2Terminate")?,
             get_real: self.symbol("fmi2GetReal")?,
+            get_boolean: self.symbol("fmi2GetBoolean")?,
             set_real: self.symbol("fmi2SetReal")?,
             set_integer: self.symbol("fmi2SetInteger")?,
             set_boolean: self.symbol("fmi2SetBoolean")?,
@@ -238,6 +240,15 @@ impl Instance<'_> {
         assert_eq!(vrs.len(), out.len());
         let s = unsafe { (self.f.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         self.check("fmi2GetReal", s)
+    }
+
+    /// One Boolean variable by name.
+    pub fn get_bool(&self, name: &str) -> Result<bool, String> {
+        let v = self.fmu.md.variable(name)?;
+        let mut b: c_int = 0;
+        let s = unsafe { (self.f.get_boolean)(self.c, &v.value_reference, 1, &mut b) };
+        self.check("fmi2GetBoolean", s)?;
+        Ok(b != 0)
     }
 
     pub fn set_reals(&self, vrs: &[u32], values: &[f64]) -> Result<(), String> {

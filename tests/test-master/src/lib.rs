@@ -8,6 +8,7 @@
 
 pub mod ffi;
 pub mod fmu;
+pub mod fuzz;
 pub mod log;
 pub mod model_description;
 pub mod scenarios;

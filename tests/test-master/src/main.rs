@@ -5,17 +5,21 @@
 //! * `refuse <fmu dir> <parameter> <value>`: statuses and log lines;
 //! * `step <fmu dir> <input> <value>`: one step with that input, statuses
 //!   and log lines, then a step of a new instance;
-//! * `version <fmu dir>`: `fmi2GetVersion`.
+//! * `version <fmu dir>`: `fmi2GetVersion`;
+//! * `fuzz <fmu dir> <parameter> <value> [<plant dir>]`: one case of the
+//!   parameter fuzz (`fuzz` module), with the plant: the controller in
+//!   closed loop too.
 
 use std::io::Write;
 use std::path::Path;
 use std::process::ExitCode;
 
 use fmu_test_master::fmu::Fmu;
+use fmu_test_master::fuzz;
 use fmu_test_master::scenarios;
 use fmu_test_master::table::Table;
 
-const USAGE: &str = "usage: fmu-test-master <s1 <plant dir> <controller dir> <t_end> | accuracy <plant dir> <inputs.csv> | refuse <fmu dir> <parameter> <value> | step <fmu dir> <input> <value> | version <fmu dir>>";
+const USAGE: &str = "usage: fmu-test-master <s1 <plant dir> <controller dir> <t_end> | accuracy <plant dir> <inputs.csv> | refuse <fmu dir> <parameter> <value> | step <fmu dir> <input> <value> | version <fmu dir> | fuzz <fmu dir> <parameter> <value> [<plant dir>]>";
 
 fn number(s: &str) -> Result<f64, String> {
     s.parse().map_err(|e| format!("'{s}': {e}"))
@@ -50,6 +54,13 @@ fn run(args: &[String]) -> Result<String, String> {
         ["step", dir, name, value] => {
             let f = Fmu::load(Path::new(dir))?;
             for line in scenarios::step_with_input(&f, name, number(value)?)? {
+                writeln!(out, "{line}").map_err(|e| e.to_string())?;
+            }
+        }
+        ["fuzz", dir, name, value, plant @ ..] if plant.len() <= 1 => {
+            let f = Fmu::load(Path::new(dir))?;
+            let p = plant.first().map(|d| Fmu::load(Path::new(d))).transpose()?;
+            for line in fuzz::case(&f, name, number(value)?, p.as_ref())? {
                 writeln!(out, "{line}").map_err(|e| e.to_string())?;
             }
         }
