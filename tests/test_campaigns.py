@@ -147,7 +147,7 @@ def test_failed_task_is_recorded_with_the_fmu_message(client, files, digests, tm
     for r in outcome.rows:
         if r["input_scale"] == 0.0:
             assert r["status"] == "failed"
-            assert "R_LQR" in r["message"] and "fmi2ExitInitializationMode" in r["message"], r["message"]
+            assert "R_LQR" in r["message"] and "fmi2SetReal" in r["message"], r["message"]
         else:
             assert r["status"] == "ok" and np.isfinite(r["E_u"]) and r["E_u"] > 0
     assert all(r["input_scale"] != 0.0 for f in pareto.fronts(outcome.rows).values() for r in f)

@@ -13,8 +13,10 @@ import re
 
 import numpy as np
 import pytest
+from fmpy.fmi1 import FMICallException
 
 from cablerobot.testing import (
+    FMI2_ERROR,
     FMI2_WARNING,
     NO_NOISE,
     H,
@@ -88,9 +90,15 @@ def test_fixed_parameter_after_initialization_refused(new_plant, plant_alive, na
 
 
 def _init_refused(p, params, what):
+    """Refused at the set call (outside the parameter's declared range) or
+    at fmi2ExitInitializationMode."""
     p.slave.setupExperiment(startTime=0.0)
     p.slave.enterInitializationMode()
-    p.set(params)
+    try:
+        p.set(params)
+    except FMICallException as e:
+        assert e.status == FMI2_ERROR, f"{what}: expected fmi2Error, got status {e.status}"
+        return
     expect_fmi_error(p.slave.exitInitializationMode, what)
 
 
