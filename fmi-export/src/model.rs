@@ -216,6 +216,15 @@ pub fn declared<M: CoSimModel>() -> (Vec<Variable>, M::Vars) {
     (t.into_variables(), vars)
 }
 
+/// How far a communication point may lie from the instance's time (and a
+/// step's end from `stopTime`, or a sample from a step's start) and still
+/// count as the same instant: relative to the time's magnitude (from 1 s
+/// up), so that a master's `t += h` over a long run stays within it. Every
+/// FMU of this layer uses this one tolerance.
+pub fn time_tolerance(t: f64) -> f64 {
+    1e-9 * t.abs().max(1.0)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -246,13 +255,4 @@ mod tests {
         assert_eq!(ctx(Some("http://x/a")).resource_dir(), None);
         assert_eq!(ctx(None).resource_dir(), None);
     }
-}
-
-/// How far a communication point may lie from the instance's time (and a
-/// step's end from `stopTime`, or a sample from a step's start) and still
-/// count as the same instant: relative to the time's magnitude (from 1 s
-/// up), so that a master's `t += h` over a long run stays within it. Every
-/// FMU of this layer uses this one tolerance.
-pub fn time_tolerance(t: f64) -> f64 {
-    1e-9 * t.abs().max(1.0)
 }
