@@ -49,7 +49,8 @@ pub use fmu_state::{StateReader, StateWriter};
 pub use hash::guid_of;
 pub use logger::Logger;
 pub use model::{
-    declared, CoSimModel, InstanceContext, ModelError, Restored, Status, DEFAULT_STATE_BUDGET,
+    declared, time_tolerance, CoSimModel, InstanceContext, ModelError, Restored, Status,
+    DEFAULT_STATE_BUDGET,
 };
 pub use model_info::{
     DefaultExperiment, DisplayUnit, EnumItem, EnumType, LogCategory, ModelInfo, Unit,
