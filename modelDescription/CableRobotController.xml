@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CableRobotController" guid="{48a65590-0021-3e3a-884e-4e5dbddf170b}" description="Two-degree-of-freedom controller of the planar cable robot: servo-constraint feedforward, LQR on the Maggi/QR projection (LTI, LTV, or designed online at every sample), descriptor LQR after Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman filter that uses the cable-force measurements. Samples at t = k Ts, zero-order hold, no direct feedthrough." version="0.1.0" license="MIT OR Apache-2.0" generationTool="mbs-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CableRobotController" guid="{0ffd9d2f-73cc-a771-4130-2fa4fa28ee64}" description="Two-degree-of-freedom controller of the planar cable robot: servo-constraint feedforward, LQR on the Maggi/QR projection (LTI, LTV, or designed online at every sample), descriptor LQR after Bender and Laub, ODE LQR in minimal coordinates, and the DAE unscented Kalman filter that uses the cable-force measurements. Samples at t = k Ts, zero-order hold, no direct feedthrough." version="0.1.0" license="MIT OR Apache-2.0" generationTool="mbs-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CableRobotController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -44,31 +44,6 @@
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="Controller" description="The feedback of the two-degree-of-freedom controller">
-      <Enumeration>
-        <Item name="feedforward_only" value="0" description="Servo-constraint feedforward u_d alone"/>
-        <Item name="maggi_lti" value="1" description="Feedforward plus LQR on the Maggi/QR projection, LTI at the final reference point"/>
-        <Item name="maggi_ltv" value="2" description="Feedforward plus LQR on the Maggi/QR projection, LTV along the reference (differential Riccati)"/>
-        <Item name="descriptor_lti" value="3" description="Feedforward plus descriptor LQR (Bender and Laub 1987), LTI"/>
-        <Item name="ode_minimal_lti" value="4" description="Feedforward plus LQR on the minimal-coordinate ODE model (synchronous cables only), LTI"/>
-        <Item name="maggi_online" value="5" description="Feedforward plus LQR on the Maggi/QR projection, designed online at every sample&apos;s desired state (CARE warm-started from the previous sample)"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="ModelVariant" description="The model the controller is designed on">
-      <Enumeration>
-        <Item name="full" value="0" description="Full model y = [s, l1, l2, x_p, z_p, delta_p], inputs [u_s, u_l1, u_l2]"/>
-        <Item name="fixed_trolley" value="1" description="Trolley held (u_s = 0): y = [l1, l2, x_p, z_p, delta_p], inputs [u_l1, u_l2]"/>
-        <Item name="synchronous_cables" value="2" description="Both cables driven together: y = [s, l, x_p, z_p], inputs [u_s, u_l]"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="ReferenceSource" description="Where the controller&apos;s reference comes from">
-      <Enumeration>
-        <Item name="parameters" value="0" description="One move from *_d_start to *_d_end, fixed by the parameters"/>
-        <Item name="inputs" value="1" description="Targets from the inputs x_p_target, z_p_target, delta_p_target at run time; each new target starts a move of t_ref_duration from the current desired output"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
     <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
@@ -317,55 +292,55 @@
       <Real unit="s" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="ltv_horizon" valueReference="54" description="controller = 2: the differential Riccati equation is solved backwards from here (at least the end of the motion); the gain is held after it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ltv_horizon" valueReference="54" description="controller = 2 (maggi_ltv): the differential Riccati equation is solved backwards from here (at least the end of the motion); the gain is held after it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="10000.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="Q_LQR[1]" valueReference="55" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[1]" valueReference="55" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="Q_LQR[2]" valueReference="56" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[2]" valueReference="56" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="Q_LQR[3]" valueReference="57" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[3]" valueReference="57" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="Q_LQR[4]" valueReference="58" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[4]" valueReference="58" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="Q_LQR[5]" valueReference="59" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[5]" valueReference="59" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="Q_LQR[6]" valueReference="60" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[6]" valueReference="60" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="Q_LQR[7]" valueReference="61" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[7]" valueReference="61" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000000.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="Q_LQR[8]" valueReference="62" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[8]" valueReference="62" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000000.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="Q_LQR[9]" valueReference="63" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[9]" valueReference="63" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000000.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="Q_LQR[10]" valueReference="64" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[10]" valueReference="64" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="Q_LQR[11]" valueReference="65" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[11]" valueReference="65" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="Q_LQR[12]" valueReference="66" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4: [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_LQR[12]" valueReference="66" description="Diagonal state weight on [y, y&apos;] of the chosen variant (the first 2 len(y) are used; controller 4 (ode_minimal_lti): [s, l, phi, s&apos;, l&apos;, phi&apos;])" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 72 -->
@@ -513,12 +488,12 @@
       <Real unit="rad/s" displayUnit="deg/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="controller" valueReference="0" description="The feedback: 0 feedforward only; 1 Maggi/QR LQR, LTI; 2 Maggi/QR LQR, LTV; 3 descriptor LQR (Bender and Laub), LTI; 4 ODE LQR in minimal coordinates (synchronous cables only); 5 Maggi/QR LQR designed online at every sample" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Controller" start="1"/>
+    <ScalarVariable name="controller" valueReference="0" description="The feedback: 0 (feedforward_only) feedforward only; 1 (maggi_lti) Maggi/QR LQR, LTI; 2 (maggi_ltv) Maggi/QR LQR, LTV; 3 (descriptor_lti) descriptor LQR (Bender and Laub), LTI; 4 (ode_minimal_lti) ODE LQR in minimal coordinates (synchronous cables only); 5 (maggi_online) Maggi/QR LQR designed online at every sample" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="5" start="1"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="model_variant" valueReference="1" description="The design model: 0 full; 1 fixed trolley; 2 synchronous cables" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="ModelVariant" start="0"/>
+    <ScalarVariable name="model_variant" valueReference="1" description="The design model: 0 (full) full; 1 (fixed_trolley) fixed trolley; 2 (synchronous_cables) synchronous cables" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- index 110 -->
     <ScalarVariable name="ukf_substeps" valueReference="2" description="RK4 steps of the UKF prediction per sample" causality="parameter" variability="fixed" initial="exact">
@@ -537,22 +512,26 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="reference_source" valueReference="3" description="0 parameters: one move from *_d_start to *_d_end; 1 inputs: the reference starts where the first estimate puts the platform, and each new target (x_p_target, z_p_target, delta_p_target) starts a move of t_ref_duration from the current desired output" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="ReferenceSource" start="0"/>
+    <ScalarVariable name="reference_source" valueReference="3" description="0 (parameters) parameters: one move from *_d_start to *_d_end; 1 (inputs) inputs: the reference starts where the first estimate puts the platform, and each new target (x_p_target, z_p_target, delta_p_target) starts a move of t_ref_duration from the current desired output" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 115 -->
+    <ScalarVariable name="command_delay" valueReference="4" description="Communication steps until a command reaches the plant, for the observer&apos;s prediction: 0 the master passes each command on before the plant steps (controller first, then plant: Gauss-Seidel; the project&apos;s own master); 1 it steps both with the values of the last exchange (Jacobi: SSP readers, libcosim, Ecos, OMSimulator, FMU containers in parallel mode)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 116 -->
     <ScalarVariable name="x_p_target" valueReference="103" description="Target platform x (reference_source = 1): a new value starts a move to it; a target the robot cannot hold is refused with a warning" causality="input" variability="continuous">
       <Real unit="m" start="16.0"/>
     </ScalarVariable>
-    <!-- index 116 -->
+    <!-- index 117 -->
     <ScalarVariable name="z_p_target" valueReference="104" description="Target platform z (reference_source = 1): a new value starts a move to it; a target the robot cannot hold is refused with a warning" causality="input" variability="continuous">
       <Real unit="m" start="5.53"/>
     </ScalarVariable>
-    <!-- index 117 -->
+    <!-- index 118 -->
     <ScalarVariable name="delta_p_target" valueReference="105" description="Target platform rotation (reference_source = 1): a new value starts a move to it; a target the robot cannot hold is refused with a warning" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- index 118 -->
+    <!-- index 119 -->
     <ScalarVariable name="moving" valueReference="7" description="A move of the reference is under way" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
@@ -595,46 +574,46 @@
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
-      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="13" dependencies="9 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="14" dependencies="10 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="15" dependencies="11 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="16" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="17" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="18" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="19" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="20" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="21" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="22" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="23" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="24" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="25" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="26" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="27" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="28" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="29" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="30" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="31" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="32" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="33" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="34" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="35" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="36" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="37" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="38" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="39" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="40" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="41" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="42" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="43" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="44" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="45" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="46" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="47" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="48" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="118" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="13" dependencies="9 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="14" dependencies="10 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="15" dependencies="11 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="16" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="17" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="18" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="19" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="20" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="21" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="22" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="23" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="24" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="25" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="26" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="27" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="28" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="29" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="30" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="31" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="32" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="33" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="34" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="35" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="36" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="37" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="38" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="39" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="40" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="41" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="42" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="43" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="44" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="45" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="46" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="47" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="48" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="119" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

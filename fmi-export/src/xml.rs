@@ -253,8 +253,16 @@ fn write_variable(o: &mut String, info: &ModelInfo, v: &Variable) {
                 .map(|t| t.items.iter().map(|i| i.value).collect::<Vec<_>>())
                 .unwrap_or_default();
             o.push_str("<Integer");
-            attr(o, "min", values.iter().min().map(|x| x.to_string()).as_deref());
-            attr(o, "max", values.iter().max().map(|x| x.to_string()).as_deref());
+            attr(
+                o,
+                "min",
+                values.iter().min().map(|x| x.to_string()).as_deref(),
+            );
+            attr(
+                o,
+                "max",
+                values.iter().max().map(|x| x.to_string()).as_deref(),
+            );
             attr(o, "start", start.map(|x| x.to_string()).as_deref());
         }
         VarType::Boolean { start } => {
@@ -433,7 +441,11 @@ mod tests {
         assert!(!x.contains("<TypeDefinitions>"));
         assert!(!x.contains("<Enumeration"));
         let mode = &x[x.find("name=\"how\"").expect("the enumeration variable")..];
-        assert!(mode[..mode.find("</ScalarVariable>").unwrap()].contains("<Integer min=\"0\" max=\"1\" start=\"1\"/>"), "{mode}");
+        assert!(
+            mode[..mode.find("</ScalarVariable>").unwrap()]
+                .contains("<Integer min=\"0\" max=\"1\" start=\"1\"/>"),
+            "{mode}"
+        );
         // Inputs carry no initial attribute; parameters are exact.
         assert!(x.contains(
             "name=\"u\" valueReference=\"0\" causality=\"input\" variability=\"continuous\">"

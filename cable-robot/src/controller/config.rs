@@ -320,7 +320,13 @@ impl ControllerConfig {
         // which also bounds what a restored state may hold.
         let (samples, field) = self.grid_samples();
         if !(samples <= MAX_GRID_SAMPLES as f64) {
-            return refuse(field, Problem::GridTooLong { samples, ts: self.ts });
+            return refuse(
+                field,
+                Problem::GridTooLong {
+                    samples,
+                    ts: self.ts,
+                },
+            );
         }
         if self.reference_source == ReferenceSource::Inputs {
             let duration = self.reference.duration;

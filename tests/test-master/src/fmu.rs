@@ -256,6 +256,7 @@ impl Instance<'_> {
     pub fn get_bool(&self, name: &str) -> Result<bool, String> {
         let v = self.fmu.md.variable(name)?;
         let mut b: c_int = 0;
+        // SAFETY: a live instance; one value reference and room for one value.
         let s = unsafe { (self.f.get_boolean)(self.c, &v.value_reference, 1, &mut b) };
         self.check("fmi2GetBoolean", s)?;
         Ok(b != 0)
