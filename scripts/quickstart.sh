@@ -6,7 +6,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-cargo xtask fmu
+# Linux and Windows binaries in every .fmu (FMI 2.0 and 3.0); a release adds
+# aarch64 Linux and macOS with a plain `cargo xtask fmu` (README, Platforms).
+cargo xtask fmu --platform x86_64-linux,x86_64-windows
 mkdir -p out
 .venv/bin/python -m cablerobot.scenarios --out out
 .venv/bin/python -m cablerobot.campaign pareto --points 8 --out out/campaign-pareto
