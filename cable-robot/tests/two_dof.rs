@@ -140,6 +140,11 @@ enum Coupling {
 /// whose readings had outliers or were refused, and those taken with the
 /// command just passed on.
 fn s3_start(coupling: Coupling, command_delay: u32) -> (Vec<f64>, usize) {
+    s3_start_seeded(coupling, command_delay, 1)
+}
+
+/// [`s3_start`] with the sensor noise of `seed`.
+fn s3_start_seeded(coupling: Coupling, command_delay: u32, seed: u64) -> (Vec<f64>, usize) {
     let cfg = ControllerConfig {
         command_delay,
         ..s3_config(Mode::MaggiLtv)
@@ -152,7 +157,7 @@ fn s3_start(coupling: Coupling, command_delay: u32) -> (Vec<f64>, usize) {
     };
     let (y, yd) = consistent_state(&model, &pose).unwrap();
     let mut sim = Simulator::new(model, SimSettings::default(), 0.0, y, yd);
-    let mut noise = SensorNoise::new(SensorSigmas::default(), 1);
+    let mut noise = SensorNoise::new(SensorSigmas::default(), seed);
     // What the plant applies over the current step, and the controller's
     // last command.
     let (mut applied, mut sent) = (SVector::<f64, 3>::zeros(), SVector::<f64, 3>::zeros());
@@ -203,10 +208,23 @@ fn the_observer_predicts_with_the_command_the_plant_applies() {
     let (seq, _) = s3_start(Coupling::Sequential, 1);
     assert!(!seq.is_empty(), "a wrong setting shows");
     // Readings re-read after the new command is set: their feedthrough
-    // part fits the new command, and they are taken with it.
-    let (reread, next) = s3_start(Coupling::JacobiReread, 1);
-    assert!(reread.is_empty(), "re-read Jacobi, delay 1: {reread:?}");
-    assert!(next >= 1);
+    // part fits the new command, and they are taken with it. Whether a
+    // sample needs that depends on the noise, so several seeds: none gives
+    // a warning, and the re-read readings are taken with the new command
+    // in at least one of them.
+    let mut taken = 0;
+    for seed in 1..=6 {
+        let (reread, next) = s3_start_seeded(Coupling::JacobiReread, 1, seed);
+        assert!(
+            reread.is_empty(),
+            "re-read Jacobi, delay 1, seed {seed}: {reread:?}"
+        );
+        taken += next;
+    }
+    assert!(
+        taken >= 1,
+        "the re-read readings were never taken with the new command"
+    );
 }
 
 #[test]
