@@ -891,7 +891,7 @@ mod tests {
                     &store_with(&|s| s.reals[0] = -1.0),
                     &model_bytes(5, 1.0),
                 ),
-                "serialized state refused: 'gain' = -1 is below its minimum 0",
+                "serialized state refused: 'gain' = -1 is outside its range [0, -]",
             ),
             (
                 forged(
