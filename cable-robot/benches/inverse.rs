@@ -3,12 +3,15 @@
 //! one grid step of the marcher in mid-move, as a controller that retargets
 //! online advances it at each sample.
 
-use cable_robot::{s3, CableRobot, CableRobotParams};
+use cable_robot::{CableRobot, CableRobotParams};
 use criterion::{criterion_group, criterion_main, Criterion};
 use mbs_numerics::inverse::{solve_inverse, InverseMarcher, InverseSettings};
 use mbs_numerics::reference::{Move, RestToRest};
 use nalgebra::Vector3;
 use std::hint::black_box;
+
+#[path = "../tests/support/s3.rs"]
+mod s3;
 
 fn bench_inverse(c: &mut Criterion) {
     let model = CableRobot::new(CableRobotParams::default());

@@ -17,7 +17,6 @@
 pub mod controller;
 pub mod model;
 pub mod observer;
-pub mod s3;
 pub mod sensors;
 
 pub use model::{

@@ -3,7 +3,7 @@
 //! bit, and carries on consistently when the move is retargeted in
 //! mid-course.
 
-use cable_robot::{s3, CableRobot, CableRobotParams};
+use cable_robot::{CableRobot, CableRobotParams};
 use mbs_numerics::dual::jacobian;
 use mbs_numerics::equilibrium::static_equilibrium;
 use mbs_numerics::inverse::{solve_inverse, InverseMarcher, InverseSample, InverseSettings};
@@ -11,6 +11,9 @@ use mbs_numerics::model::{MultibodyModel, OutputModel};
 use mbs_numerics::reference::{Move, OutputTrajectory, RestToRest};
 use nalgebra::{SVector, Vector3};
 use num_dual::DualSVec64;
+
+#[path = "support/s3.rs"]
+mod s3;
 
 fn s3_reference() -> RestToRest<3> {
     s3::reference()

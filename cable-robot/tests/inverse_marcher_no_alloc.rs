@@ -4,10 +4,13 @@
 //! S3 move, with a retarget of the move in between.
 
 use alloc_count::{allocations, installed, CountingAllocator};
-use cable_robot::{s3, CableRobot, CableRobotParams};
+use cable_robot::{CableRobot, CableRobotParams};
 use mbs_numerics::inverse::{InverseMarcher, InverseSettings};
 use mbs_numerics::reference::Move;
 use nalgebra::Vector3;
+
+#[path = "support/s3.rs"]
+mod s3;
 
 #[global_allocator]
 static GLOBAL: CountingAllocator = CountingAllocator;

@@ -4,13 +4,16 @@
 //! model open loop with the feedforward.
 
 use cable_robot::sensors::sway_angle;
-use cable_robot::{s3, CableRobot, CableRobotParams};
+use cable_robot::{CableRobot, CableRobotParams};
 use mbs_numerics::equilibrium::static_equilibrium;
 use mbs_numerics::inverse::{solve_inverse_with_stats, InverseSettings, InverseTable};
 use mbs_numerics::model::MultibodyModel;
 use mbs_numerics::reference::{OutputTrajectory, RestToRest};
 use mbs_numerics::simulate::{SimSettings, Simulator};
 use nalgebra::SVector;
+
+#[path = "support/s3.rs"]
+mod s3;
 
 fn s3_reference() -> RestToRest<3> {
     s3::reference()

@@ -6,7 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use cable_robot::controller::{
-    ControllerConfig, RuntimeState, StepError, StepInputs, TwoDofController, MAX_GRID_SAMPLES,
+    ControllerConfig, RuntimeState, StepError, StepInputs, TwoDofController,
 };
 use cable_robot::sensors::SensorReadings;
 use fmi_export::inspect::{first_difference, first_non_finite};
@@ -165,25 +165,17 @@ impl CoSimModel for Controller {
         if !saved.conditions.is_consistent() {
             return Err(refuse("its log bookkeeping is damaged".into()));
         }
-        let ctrl = match saved.controller {
+        self.ctrl = match saved.controller {
             None => None,
-            Some((cfg, state)) => Some(self.restored(cfg, &state, restored).map_err(refuse)?),
+            Some((cfg, state)) => Some(self.resume(cfg, &state, restored).map_err(refuse)?),
         };
-        self.ctrl = ctrl;
         self.conditions = saved.conditions;
         Ok(())
     }
 
-    /// On the heap the state holds the observer's estimate and covariance
-    /// and, for moves to targets from the inputs with LTV gains, the gains
-    /// along a move: at most one per sample of the longest table the
-    /// configuration makes.
+    /// What [`RuntimeState::heap_bound`] says.
     fn state_budget(&self, restored: &Restored) -> usize {
-        let gains = self
-            .config(restored.store)
-            .map_or(0.0, |c| c.grid_samples().0);
-        let gains = gains.min(MAX_GRID_SAMPLES as f64) as usize;
-        4096 + gains * std::mem::size_of::<[f64; 3 * 12]>()
+        RuntimeState::heap_bound(self.config(restored.store).ok().as_ref())
     }
 }
 
@@ -199,50 +191,19 @@ impl Controller {
     /// The controller of a restored state: its configuration the one the
     /// parameters of the state give at initialisation (with the checks made
     /// there), its run-time state one its samples reach by the instance's
-    /// time. Refused, this instance's controller stays in place (restored
-    /// half-way: the layer restores it again).
-    fn restored(
+    /// time ([`TwoDofController::resume`]).
+    fn resume(
         &mut self,
         cfg: ControllerConfig,
         state: &RuntimeState,
         restored: &Restored,
     ) -> Result<TwoDofController, String> {
-        let names = &self.vars.config;
-        let from_parameters = self.config(restored.store)?;
-        if let Some(d) = first_difference(&from_parameters, &cfg) {
+        if let Some(d) = first_difference(&self.config(restored.store)?, &cfg) {
             return Err(format!(
                 "the controller's configuration does not follow from the parameters it holds ({d})"
             ));
         }
-        // The tables follow from the configuration: rebuild them only when
-        // this instance holds another one.
-        let reuse = self.ctrl.as_ref().is_some_and(|c| *c.config() == cfg);
-        let mut ctrl = match self.ctrl.take() {
-            Some(c) if reuse => c,
-            other => {
-                self.ctrl = other;
-                TwoDofController::new(cfg).map_err(|e| names.message(&e))?
-            }
-        };
-        let t = restored.time;
-        let result = ctrl.restore_state(state).and_then(|()| {
-            let (next, ts) = (ctrl.next_sample_time(), ctrl.config().ts);
-            if next >= t - 1e-6 * ts && next <= t + ts * (1.0 + 1e-6) {
-                Ok(())
-            } else {
-                Err(format!(
-                    "its next sample at t = {next} s does not follow the instance's time t = {t} s"
-                ))
-            }
-        });
-        match result {
-            Ok(()) => Ok(ctrl),
-            Err(e) => {
-                if reuse {
-                    self.ctrl = Some(ctrl);
-                }
-                Err(e)
-            }
-        }
+        TwoDofController::resume(&mut self.ctrl, cfg, state, restored.time)
+            .map_err(|e| self.vars.config.message(&e))
     }
 }

@@ -9,7 +9,7 @@
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
-use super::config::{ControllerConfig, ReferenceSource};
+use super::config::{ControllerConfig, ReferenceSource, MAX_GRID_SAMPLES};
 use super::design::{Design, DesignState, TargetOutcome};
 use super::error::{ConfigError, Problem, ReferenceNote, SampleError};
 use super::outputs::ControllerOutputs;
@@ -71,6 +71,18 @@ fn along_rail(y: &SVector<f64, 6>, ds: f64) -> SVector<f64, 6> {
     y[idx::S] += ds;
     y[idx::XP] += ds;
     y
+}
+
+impl RuntimeState {
+    /// A bound on what a state of `cfg` holds on the heap: the observer's
+    /// estimate and covariance and, for moves to targets from the inputs
+    /// with LTV gains, the gains along a move, at most one per sample of the
+    /// longest table the configuration makes (without `cfg`: no gains).
+    pub fn heap_bound(cfg: Option<&ControllerConfig>) -> usize {
+        let gains = cfg.map_or(0.0, |c| c.grid_samples().0);
+        let gains = gains.min(MAX_GRID_SAMPLES as f64) as usize;
+        4096 + gains * std::mem::size_of::<[f64; 3 * 12]>()
+    }
 }
 
 impl TwoDofController {

@@ -59,6 +59,28 @@ pub enum ResumeError {
     Config(ConfigError),
     /// The state does not belong to the configuration.
     State(String),
+    /// The state's next sample is not the one due at the time `t` (s) it
+    /// is resumed at.
+    NextSample { next: f64, t: f64 },
+}
+
+impl Explain for ResumeError {
+    fn fields(&self) -> Vec<FieldId> {
+        match self {
+            ResumeError::Config(e) => e.fields(),
+            _ => Vec::new(),
+        }
+    }
+
+    fn explain(&self, names: &dyn Names) -> String {
+        match self {
+            ResumeError::Config(e) => e.explain(names),
+            ResumeError::State(why) => why.clone(),
+            ResumeError::NextSample { next, t } => format!(
+                "its next sample at t = {next} s does not follow the instance's time t = {t} s"
+            ),
+        }
+    }
 }
 
 impl TwoDofController {
@@ -102,19 +124,36 @@ impl TwoDofController {
         Ok(())
     }
 
-    /// The controller of `cfg` continued from `state`; the tables follow
-    /// from the configuration, so `previous` is reused when it holds the
-    /// same one.
+    /// The controller of `cfg` continued from `state` at the time `t`,
+    /// its next sample due by then (within a millionth of `Ts`). The tables
+    /// follow from the configuration, so `held` is reused when it holds the
+    /// same one. Refused, `held` keeps what it held (a reused controller
+    /// half-restored, to be restored again).
     pub fn resume(
-        previous: Option<Self>,
+        held: &mut Option<Self>,
         cfg: ControllerConfig,
         state: &RuntimeState,
+        t: f64,
     ) -> Result<Self, ResumeError> {
-        let mut ctrl = match previous {
-            Some(c) if *c.config() == cfg => c,
-            _ => Self::new(cfg).map_err(ResumeError::Config)?,
+        let reuse = held.as_ref().is_some_and(|c| *c.config() == cfg);
+        let mut ctrl = match held.take() {
+            Some(c) if reuse => c,
+            other => {
+                *held = other;
+                Self::new(cfg).map_err(ResumeError::Config)?
+            }
         };
-        ctrl.restore_state(state).map_err(ResumeError::State)?;
-        Ok(ctrl)
+        let result = ctrl.restore_state(state).map_err(ResumeError::State);
+        let (next, ts) = (ctrl.next_sample_time(), ctrl.config().ts);
+        let due = next >= t - 1e-6 * ts && next <= t + ts * (1.0 + 1e-6);
+        match result.and_then(|()| due.then_some(()).ok_or(ResumeError::NextSample { next, t })) {
+            Ok(()) => Ok(ctrl),
+            Err(e) => {
+                if reuse {
+                    *held = Some(ctrl);
+                }
+                Err(e)
+            }
+        }
     }
 }

@@ -23,7 +23,12 @@ pub fn command_vrs(c: &Controller) -> [u32; 3] {
 
 /// The S3 start pose.
 pub fn s3_start() -> StartPose {
-    cable_robot::s3::start()
+    StartPose {
+        s: 4.0,
+        x_p: 4.0,
+        z_p: 4.0,
+        ..StartPose::default()
+    }
 }
 
 /// A controller initialised for the S3 move with `controller` and

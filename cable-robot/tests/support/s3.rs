@@ -1,12 +1,13 @@
 //! Scenario S3 of docs/scenarios.md (paper Fig. 7): where the robot
 //! starts and the move of the platform, for the tests and benchmarks that
-//! use them.
+//! use them (each as a `#[path]` module; not every one uses every item).
+#![allow(dead_code)]
 
 use nalgebra::{SVector, Vector3};
 
 use mbs_numerics::reference::RestToRest;
 
-use crate::model::{consistent_state, CableRobot, StartPose};
+use cable_robot::{consistent_state, CableRobot, StartPose};
 
 /// Trolley and platform at `(4, 4)` m, at rest.
 pub fn start() -> StartPose {
