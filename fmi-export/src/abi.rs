@@ -198,7 +198,7 @@ unsafe fn host_text(p: fmi2String) -> Option<String> {
 ///
 /// # Safety
 /// A non-NULL `p` points to a writable `T`.
-unsafe fn write_out<T>(p: *mut T, v: T, what: &str) -> Result<(), Failure> {
+pub(crate) unsafe fn write_out<T>(p: *mut T, v: T, what: &str) -> Result<(), Failure> {
     non_null(p, what)?;
     // SAFETY: non-NULL, and by the caller's contract writable.
     unsafe { p.write(v) };

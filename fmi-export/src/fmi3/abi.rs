@@ -23,7 +23,7 @@ use super::instance::{Instance3, INSTANCE3_MAGIC};
 use super::model_variables::ModelVariables;
 use super::state_machine::{allowed, Call};
 use super::types::*;
-use crate::abi::{non_null, panic_message, slice_in, slice_out};
+use crate::abi::{non_null, panic_message, slice_in, slice_out, write_out};
 use crate::instance::{category_for, Failure, Instance, Outcome, SavedState, SAVED_STATE_MAGIC};
 use crate::logger::{Logger, CAT_ERROR};
 use crate::model::{CoSimModel, InstanceContext, Status};
@@ -72,14 +72,13 @@ fn conclude<M: CoSimModel>(
     }
 }
 
-unsafe fn guarded<M: CoSimModel>(
-    c: fmi3Instance,
+fn guarded<M: CoSimModel>(
+    inst: Option<&mut Instance3<M>>,
     func: &'static str,
     call: Option<Call>,
     f: impl FnOnce(&mut Instance3<M>) -> Outcome,
 ) -> fmi3Status {
-    // SAFETY: forwarded host contract.
-    let Some(inst) = (unsafe { instance_mut::<M>(c) }) else {
+    let Some(inst) = inst else {
         return fmi3Status::fmi3Error;
     };
     let result = catch_unwind(AssertUnwindSafe(|| {
@@ -300,29 +299,28 @@ pub unsafe fn set_debug_logging<M: CoSimModel>(
     n: usize,
     categories: *const fmi3String,
 ) -> fmi3Status {
-    // SAFETY: `c` is this library's instance or NULL and the pointers the
-    // closure reads are the host's arrays of the lengths it passes (module
-    // contract); guarded checks NULL and catches panics.
-    unsafe {
-        guarded::<M>(
-            c,
-            "fmi3SetDebugLogging",
-            Some(Call::SetDebugLogging),
-            |inst| {
-                let cats = slice_in(categories, n, "categories")?;
-                let mut names = Vec::with_capacity(n);
-                for (i, &p) in cats.iter().enumerate() {
-                    non_null(p, &format!("categories[{i}]"))?;
-                    names.push(CStr::from_ptr(p).to_string_lossy().into_owned());
-                }
-                inst.inner
-                    .log
-                    .set_debug_logging(logging_on != 0, &names)
-                    .map_err(Failure::error)?;
-                Ok(Status::Ok)
-            },
-        )
-    }
+    // SAFETY: the host's instance (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(
+        inst,
+        "fmi3SetDebugLogging",
+        Some(Call::SetDebugLogging),
+        |inst| {
+            // SAFETY: `categories` holds `n` strings (FMI contract).
+            let cats = unsafe { slice_in(categories, n, "categories") }?;
+            let mut names = Vec::with_capacity(n);
+            for (i, &p) in cats.iter().enumerate() {
+                non_null(p, &format!("categories[{i}]"))?;
+                // SAFETY: non-NULL strings are NUL-terminated (FMI contract).
+                names.push(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned());
+            }
+            inst.inner
+                .log
+                .set_debug_logging(logging_on != 0, &names)
+                .map_err(Failure::error)?;
+            Ok(Status::Ok)
+        },
+    )
 }
 
 /// # Safety
@@ -335,62 +333,51 @@ pub unsafe fn enter_initialization_mode<M: CoSimModel>(
     stop_time_defined: fmi3Boolean,
     stop_time: fmi3Float64,
 ) -> fmi3Status {
-    // SAFETY: `c` is this library's instance or NULL and the pointers the
-    // closure reads are the host's arrays of the lengths it passes (module
-    // contract); guarded checks NULL and catches panics.
-    unsafe {
-        guarded::<M>(
-            c,
-            "fmi3EnterInitializationMode",
-            Some(Call::EnterInitializationMode),
-            |inst| {
-                inst.enter_initialization(
-                    (tolerance_defined != 0).then_some(tolerance),
-                    start_time,
-                    (stop_time_defined != 0).then_some(stop_time),
-                )
-            },
+    // SAFETY: the host's instance (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    let call = Some(Call::EnterInitializationMode);
+    guarded(inst, "fmi3EnterInitializationMode", call, |inst| {
+        inst.enter_initialization(
+            (tolerance_defined != 0).then_some(tolerance),
+            start_time,
+            (stop_time_defined != 0).then_some(stop_time),
         )
-    }
+    })
 }
 
 /// # Safety
 /// See the module documentation.
 pub unsafe fn exit_initialization_mode<M: CoSimModel>(c: fmi3Instance) -> fmi3Status {
-    // SAFETY: `c` is this library's instance or NULL and the pointers the
-    // closure reads are the host's arrays of the lengths it passes (module
-    // contract); guarded checks NULL and catches panics.
-    unsafe {
-        guarded::<M>(
-            c,
-            "fmi3ExitInitializationMode",
-            Some(Call::ExitInitializationMode),
-            Instance3::exit_initialization,
-        )
-    }
+    // SAFETY: the host's instance (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    let call = Some(Call::ExitInitializationMode);
+    guarded(
+        inst,
+        "fmi3ExitInitializationMode",
+        call,
+        Instance3::exit_initialization,
+    )
 }
 
 /// # Safety
 /// See the module documentation.
 pub unsafe fn terminate<M: CoSimModel>(c: fmi3Instance) -> fmi3Status {
-    // SAFETY: `c` is this library's instance or NULL and the pointers the
-    // closure reads are the host's arrays of the lengths it passes (module
-    // contract); guarded checks NULL and catches panics.
-    unsafe {
-        guarded::<M>(
-            c,
-            "fmi3Terminate",
-            Some(Call::Terminate),
-            Instance3::terminate,
-        )
-    }
+    // SAFETY: the host's instance (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(
+        inst,
+        "fmi3Terminate",
+        Some(Call::Terminate),
+        Instance3::terminate,
+    )
 }
 
 /// # Safety
 /// See the module documentation.
 pub unsafe fn reset<M: CoSimModel>(c: fmi3Instance) -> fmi3Status {
-    // SAFETY: `c` is this library's instance or NULL (module contract).
-    unsafe { guarded::<M>(c, "fmi3Reset", Some(Call::Reset), Instance3::reset) }
+    // SAFETY: the host's instance (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi3Reset", Some(Call::Reset), Instance3::reset)
 }
 
 // ---- get / set ------------------------------------------------------------------
@@ -478,17 +465,16 @@ pub unsafe fn get<M: CoSimModel, T: Fmi3Value>(
     values: *mut T,
     n_values: usize,
 ) -> fmi3Status {
-    // SAFETY: `c` is this library's instance or NULL and the pointers the
-    // closure reads are the host's arrays of the lengths it passes (module
-    // contract); guarded checks NULL and catches panics.
-    unsafe {
-        guarded::<M>(c, func, Some(Call::Get), |inst| {
-            let vrs = slice_in(vr, nvr, "valueReferences")?;
-            inst.check(func, T::ACCESS, vrs, n_values)?;
-            let out = slice_out(values, n_values, "values")?;
-            inst.get(vrs, |k, slot, i| out[k] = T::read(slot, i.time, &i.store))
-        })
-    }
+    // SAFETY: the host's instance (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, func, Some(Call::Get), |inst| {
+        // SAFETY: `vr` holds `nvr` value references (FMI contract).
+        let vrs = unsafe { slice_in(vr, nvr, "valueReferences") }?;
+        inst.check(func, T::ACCESS, vrs, n_values)?;
+        // SAFETY: `values` has room for `nValues` values (FMI contract).
+        let out = unsafe { slice_out(values, n_values, "values") }?;
+        inst.get(vrs, |k, slot, i| out[k] = T::read(slot, i.time, &i.store))
+    })
 }
 
 /// `fmi3Set{Float64, Int32, Int64, Boolean}`: all values checked (NaN,
@@ -504,17 +490,16 @@ pub unsafe fn set<M: CoSimModel, T: Fmi3Value>(
     values: *const T,
     n_values: usize,
 ) -> fmi3Status {
-    // SAFETY: `c` is this library's instance or NULL and the pointers the
-    // closure reads are the host's arrays of the lengths it passes (module
-    // contract); guarded checks NULL and catches panics.
-    unsafe {
-        guarded::<M>(c, func, Some(Call::Set), |inst| {
-            let vrs = slice_in(vr, nvr, "valueReferences")?;
-            inst.check(func, T::ACCESS, vrs, n_values)?;
-            let input = slice_in(values, n_values, "values")?;
-            inst.set(vrs, |k| input[k].incoming())
-        })
-    }
+    // SAFETY: the host's instance (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, func, Some(Call::Set), |inst| {
+        // SAFETY: `vr` holds `nvr` value references (FMI contract).
+        let vrs = unsafe { slice_in(vr, nvr, "valueReferences") }?;
+        inst.check(func, T::ACCESS, vrs, n_values)?;
+        // SAFETY: `values` holds `nValues` values (FMI contract).
+        let input = unsafe { slice_in(values, n_values, "values") }?;
+        inst.set(vrs, |k| input[k].incoming())
+    })
 }
 
 /// The get/set functions of types no variable here has (Float32, the
@@ -533,16 +518,14 @@ pub unsafe fn get_set_none<M: CoSimModel>(
     n_values: usize,
 ) -> fmi3Status {
     let call = if set { Call::Set } else { Call::Get };
-    // SAFETY: `c` is this library's instance or NULL and the pointers the
-    // closure reads are the host's arrays of the lengths it passes (module
-    // contract); guarded checks NULL and catches panics.
-    unsafe {
-        guarded::<M>(c, func, Some(call), |inst| {
-            let vrs = slice_in(vr, nvr, "valueReferences")?;
-            inst.check(func, access, vrs, n_values)?;
-            Ok(Status::Ok)
-        })
-    }
+    // SAFETY: the host's instance (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, func, Some(call), |inst| {
+        // SAFETY: `vr` holds `nvr` value references (FMI contract).
+        let vrs = unsafe { slice_in(vr, nvr, "valueReferences") }?;
+        inst.check(func, access, vrs, n_values)?;
+        Ok(Status::Ok)
+    })
 }
 
 /// `fmi3GetString`: the strings stay valid until the next `fmi3GetString`
@@ -557,29 +540,28 @@ pub unsafe fn get_string<M: CoSimModel>(
     values: *mut fmi3String,
     n_values: usize,
 ) -> fmi3Status {
-    // SAFETY: `c` is this library's instance or NULL and the pointers the
-    // closure reads are the host's arrays of the lengths it passes (module
-    // contract); guarded checks NULL and catches panics.
-    unsafe {
-        guarded::<M>(c, "fmi3GetString", Some(Call::Get), |inst| {
-            let vrs = slice_in(vr, nvr, "valueReferences")?;
-            inst.check("fmi3GetString", "String", vrs, n_values)?;
-            let out = slice_out(values, n_values, "values")?;
-            let mut buf = Vec::with_capacity(n_values);
-            inst.get(vrs, |_, slot, i| {
-                let s = match slot {
-                    Slot::Store { index, .. } => i.store.strings[index].replace('\0', "\u{fffd}"),
-                    Slot::Time => String::new(),
-                };
-                buf.push(CString::new(s).expect("NULs replaced"));
-            })?;
-            inst.string_buf = buf;
-            for (o, s) in out.iter_mut().zip(&inst.string_buf) {
-                *o = s.as_ptr();
-            }
-            Ok(Status::Ok)
-        })
-    }
+    // SAFETY: the host's instance (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi3GetString", Some(Call::Get), |inst| {
+        // SAFETY: `vr` holds `nvr` value references (FMI contract).
+        let vrs = unsafe { slice_in(vr, nvr, "valueReferences") }?;
+        inst.check("fmi3GetString", "String", vrs, n_values)?;
+        // SAFETY: `values` has room for `nValues` strings (FMI contract).
+        let out = unsafe { slice_out(values, n_values, "values") }?;
+        let mut buf = Vec::with_capacity(n_values);
+        inst.get(vrs, |_, slot, i| {
+            let s = match slot {
+                Slot::Store { index, .. } => i.store.strings[index].replace('\0', "\u{fffd}"),
+                Slot::Time => String::new(),
+            };
+            buf.push(CString::new(s).expect("NULs replaced"));
+        })?;
+        inst.string_buf = buf;
+        for (o, s) in out.iter_mut().zip(&inst.string_buf) {
+            *o = s.as_ptr();
+        }
+        Ok(Status::Ok)
+    })
 }
 
 /// # Safety
@@ -591,40 +573,42 @@ pub unsafe fn set_string<M: CoSimModel>(
     values: *const fmi3String,
     n_values: usize,
 ) -> fmi3Status {
-    // SAFETY: `c` is this library's instance or NULL and the pointers the
-    // closure reads are the host's arrays of the lengths it passes (module
-    // contract); guarded checks NULL and catches panics.
-    unsafe {
-        guarded::<M>(c, "fmi3SetString", Some(Call::Set), |inst| {
-            let vrs = slice_in(vr, nvr, "valueReferences")?;
-            inst.check("fmi3SetString", "String", vrs, n_values)?;
-            let ptrs = slice_in(values, n_values, "values")?;
-            let mut strings = Vec::with_capacity(n_values);
-            for (i, &p) in ptrs.iter().enumerate() {
-                non_null(p, &format!("values[{i}]"))?;
-                let s = CStr::from_ptr(p)
-                    .to_str()
-                    .map_err(|_| Failure::error(format!("values[{i}] is not UTF-8")))?;
-                strings.push(s.to_owned());
-            }
-            // Strings are scalars here: one table entry per value reference.
-            let mut store_vrs = Vec::with_capacity(nvr);
-            for &v in vrs {
-                let var = inst.view.get(v).expect("checked");
-                let t = var.elements.as_ref().map_or(0, |r| r.start);
-                store_vrs.push(inst.inner.vars[t].vr);
-            }
-            inst.inner.set_string(&store_vrs, strings)
-        })
-    }
+    // SAFETY: the host's instance (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi3SetString", Some(Call::Set), |inst| {
+        // SAFETY: `vr` holds `nvr` value references (FMI contract).
+        let vrs = unsafe { slice_in(vr, nvr, "valueReferences") }?;
+        inst.check("fmi3SetString", "String", vrs, n_values)?;
+        // SAFETY: `values` holds `nValues` strings (FMI contract).
+        let ptrs = unsafe { slice_in(values, n_values, "values") }?;
+        let mut strings = Vec::with_capacity(n_values);
+        for (i, &p) in ptrs.iter().enumerate() {
+            non_null(p, &format!("values[{i}]"))?;
+            // SAFETY: non-NULL strings are NUL-terminated (FMI contract).
+            let s = unsafe { CStr::from_ptr(p) }
+                .to_str()
+                .map_err(|_| Failure::error(format!("values[{i}] is not UTF-8")))?;
+            strings.push(s.to_owned());
+        }
+        // Strings are scalars here: one table entry per value reference.
+        let mut store_vrs = Vec::with_capacity(nvr);
+        for &v in vrs {
+            let var = inst.view.get(v).expect("checked");
+            let t = var.elements.as_ref().map_or(0, |r| r.start);
+            store_vrs.push(inst.inner.vars[t].vr);
+        }
+        inst.inner.set_string(&store_vrs, strings)
+    })
 }
 
 // ---- FMU state ------------------------------------------------------------------
 
-unsafe fn saved_state<'a, M: CoSimModel>(
-    inst: &Instance3<M>,
+/// The boxed state behind `s`, if this instance created it and has not
+/// freed it (borrowed with the instance: the instance owns its states).
+fn saved_state<M: CoSimModel>(
+    inst: &mut Instance3<M>,
     s: fmi3FMUState,
-) -> Result<&'a mut SavedState, Failure> {
+) -> Result<&mut SavedState, Failure> {
     if s.is_null() {
         return Err(Failure::error("FMUState is NULL"));
     }
@@ -633,7 +617,9 @@ unsafe fn saved_state<'a, M: CoSimModel>(
             "FMUState {s:p} was not created by this instance (or was freed)"
         )));
     }
-    // SAFETY: registered pointers are live boxes created by this instance.
+    // SAFETY: the registry only holds live boxes this instance created
+    // (added in `register`, removed as they are freed); the `&mut` of the
+    // instance makes this the only reference to it.
     let saved = unsafe { &mut *(s as *mut SavedState) };
     if saved.magic != SAVED_STATE_MAGIC {
         return Err(Failure::error(format!("FMUState {s:p} is damaged")));
@@ -656,38 +642,36 @@ pub unsafe fn get_fmu_state<M: CoSimModel>(
     c: fmi3Instance,
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
-    // SAFETY: `c` is this library's instance or NULL and the pointers the
-    // closure reads are the host's arrays of the lengths it passes (module
-    // contract); guarded checks NULL and catches panics.
-    unsafe {
-        guarded::<M>(c, "fmi3GetFMUState", Some(Call::FmuState), |inst| {
-            non_null(state, "FMUState")?;
-            let bytes = inst.inner.snapshot()?;
-            if (*state).is_null() {
-                *state = register(inst, bytes);
-            } else {
-                // As in FMI 2.0: a non-NULL *FMUState is overwritten in place.
-                saved_state(inst, *state)?.bytes = bytes;
-            }
-            Ok(Status::Ok)
-        })
-    }
+    // SAFETY: the host's instance (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi3GetFMUState", Some(Call::FmuState), |inst| {
+        non_null(state, "FMUState")?;
+        // SAFETY: non-NULL, so the host's fmi3FMUState variable (FMI contract).
+        let current = unsafe { *state };
+        let bytes = inst.inner.snapshot()?;
+        if current.is_null() {
+            let p = register(inst, bytes);
+            // SAFETY: as above, writable.
+            unsafe { *state = p };
+        } else {
+            // As in FMI 2.0: a non-NULL *FMUState is overwritten in place.
+            saved_state(inst, current)?.bytes = bytes;
+        }
+        Ok(Status::Ok)
+    })
 }
 
 /// # Safety
 /// See the module documentation.
 pub unsafe fn set_fmu_state<M: CoSimModel>(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
-    // SAFETY: `c` is this library's instance or NULL and the pointers the
-    // closure reads are the host's arrays of the lengths it passes (module
-    // contract); guarded checks NULL and catches panics.
-    unsafe {
-        guarded::<M>(c, "fmi3SetFMUState", Some(Call::FmuState), |inst| {
-            let bytes = std::mem::take(&mut saved_state(inst, state)?.bytes);
-            let result = inst.restore(&bytes);
-            saved_state(inst, state)?.bytes = bytes;
-            result
-        })
-    }
+    // SAFETY: the host's instance (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi3SetFMUState", Some(Call::FmuState), |inst| {
+        let bytes = std::mem::take(&mut saved_state(inst, state)?.bytes);
+        let result = inst.restore(&bytes);
+        saved_state(inst, state)?.bytes = bytes;
+        result
+    })
 }
 
 /// # Safety
@@ -696,22 +680,24 @@ pub unsafe fn free_fmu_state<M: CoSimModel>(
     c: fmi3Instance,
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
-    // SAFETY: `c` is this library's instance or NULL and the pointers the
-    // closure reads are the host's arrays of the lengths it passes (module
-    // contract); guarded checks NULL and catches panics.
-    unsafe {
-        guarded::<M>(c, "fmi3FreeFMUState", Some(Call::FmuState), |inst| {
-            non_null(state, "FMUState")?;
-            if (*state).is_null() {
-                return Ok(Status::Ok); // freeing NULL is ignored
-            }
-            saved_state(inst, *state)?;
-            inst.inner.fmu_states.remove(&(*state as usize));
-            drop(Box::from_raw((*state).cast::<SavedState>()));
-            *state = std::ptr::null_mut();
-            Ok(Status::Ok)
-        })
-    }
+    // SAFETY: the host's instance (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi3FreeFMUState", Some(Call::FmuState), |inst| {
+        non_null(state, "FMUState")?;
+        // SAFETY: non-NULL, so the host's fmi3FMUState variable (FMI contract).
+        let s = unsafe { *state };
+        if s.is_null() {
+            return Ok(Status::Ok); // freeing NULL is ignored
+        }
+        saved_state(inst, s)?;
+        inst.inner.fmu_states.remove(&(s as usize));
+        // SAFETY: a live box this instance created (checked just above), out
+        // of the registry now, so freed exactly once.
+        drop(unsafe { Box::from_raw(s.cast::<SavedState>()) });
+        // SAFETY: as above, writable.
+        unsafe { *state = std::ptr::null_mut() };
+        Ok(Status::Ok)
+    })
 }
 
 /// # Safety
@@ -721,21 +707,20 @@ pub unsafe fn serialized_fmu_state_size<M: CoSimModel>(
     state: fmi3FMUState,
     size: *mut usize,
 ) -> fmi3Status {
-    // SAFETY: `c` is this library's instance or NULL and the pointers the
-    // closure reads are the host's arrays of the lengths it passes (module
-    // contract); guarded checks NULL and catches panics.
-    unsafe {
-        guarded::<M>(
-            c,
-            "fmi3SerializedFMUStateSize",
-            Some(Call::FmuState),
-            |inst| {
-                non_null(size, "size")?;
-                *size = saved_state(inst, state)?.bytes.len();
-                Ok(Status::Ok)
-            },
-        )
-    }
+    // SAFETY: the host's instance (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(
+        inst,
+        "fmi3SerializedFMUStateSize",
+        Some(Call::FmuState),
+        |inst| {
+            non_null(size, "size")?;
+            let n = saved_state(inst, state)?.bytes.len();
+            // SAFETY: `size` is the host's writable size_t (FMI contract).
+            unsafe { write_out(size, n, "size") }?;
+            Ok(Status::Ok)
+        },
+    )
 }
 
 /// # Safety
@@ -746,11 +731,13 @@ pub unsafe fn serialize_fmu_state<M: CoSimModel>(
     bytes: *mut fmi3Byte,
     size: usize,
 ) -> fmi3Status {
-    // SAFETY: `c` is this library's instance or NULL and the pointers the
-    // closure reads are the host's arrays of the lengths it passes (module
-    // contract); guarded checks NULL and catches panics.
-    unsafe {
-        guarded::<M>(c, "fmi3SerializeFMUState", Some(Call::FmuState), |inst| {
+    // SAFETY: the host's instance (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(
+        inst,
+        "fmi3SerializeFMUState",
+        Some(Call::FmuState),
+        |inst| {
             let saved = saved_state(inst, state)?;
             let n = saved.bytes.len();
             if size < n {
@@ -758,11 +745,12 @@ pub unsafe fn serialize_fmu_state<M: CoSimModel>(
                     "buffer of {size} bytes is too small, {n} needed"
                 )));
             }
-            let out = slice_out(bytes, n, "serializedState")?;
+            // SAFETY: `serializedState` has room for `size` >= n bytes (FMI contract).
+            let out = unsafe { slice_out(bytes, n, "serializedState") }?;
             out.copy_from_slice(&saved.bytes);
             Ok(Status::Ok)
-        })
-    }
+        },
+    )
 }
 
 /// # Safety
@@ -773,23 +761,29 @@ pub unsafe fn deserialize_fmu_state<M: CoSimModel>(
     size: usize,
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
-    // SAFETY: `c` is this library's instance or NULL and the pointers the
-    // closure reads are the host's arrays of the lengths it passes (module
-    // contract); guarded checks NULL and catches panics.
-    unsafe {
-        guarded::<M>(c, "fmi3DeserializeFMUState", Some(Call::FmuState), |inst| {
+    // SAFETY: the host's instance (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(
+        inst,
+        "fmi3DeserializeFMUState",
+        Some(Call::FmuState),
+        |inst| {
             non_null(state, "FMUState")?;
-            let data = slice_in(bytes, size, "serializedState")?;
+            // SAFETY: `serializedState` holds `size` bytes (FMI contract).
+            let data = unsafe { slice_in(bytes, size, "serializedState") }?;
             inst.inner.check_snapshot(data)?;
-            let current = *state;
+            // SAFETY: non-NULL, so the host's fmi3FMUState variable (FMI contract).
+            let current = unsafe { *state };
             if !current.is_null() && inst.inner.fmu_states.contains(&(current as usize)) {
                 saved_state(inst, current)?.bytes = data.to_vec();
             } else {
-                *state = register(inst, data.to_vec());
+                let p = register(inst, data.to_vec());
+                // SAFETY: as above, writable.
+                unsafe { *state = p };
             }
             Ok(Status::Ok)
-        })
-    }
+        },
+    )
 }
 
 // ---- stepping -------------------------------------------------------------------
@@ -810,26 +804,28 @@ pub unsafe fn do_step<M: CoSimModel>(
     early_return: *mut fmi3Boolean,
     last_successful_time: *mut fmi3Float64,
 ) -> fmi3Status {
-    // SAFETY: `c` is this library's instance or NULL and the pointers the
-    // closure reads are the host's arrays of the lengths it passes (module
-    // contract); guarded checks NULL and catches panics.
-    unsafe {
-        guarded::<M>(c, "fmi3DoStep", Some(Call::DoStep), |inst| {
-            inst.inner
-                .log
-                .trace(|| format!("fmi3DoStep(t = {t}, h = {h})"));
-            non_null(event_handling_needed, "eventHandlingNeeded")?;
-            non_null(terminate_simulation, "terminateSimulation")?;
-            non_null(early_return, "earlyReturn")?;
-            non_null(last_successful_time, "lastSuccessfulTime")?;
-            *event_handling_needed = fmi3False;
-            *terminate_simulation = fmi3False;
-            *early_return = fmi3False;
-            let r = inst.do_step(t, h);
-            *last_successful_time = inst.inner.time;
-            r
-        })
-    }
+    // SAFETY: the host's instance (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, "fmi3DoStep", Some(Call::DoStep), |inst| {
+        inst.inner
+            .log
+            .trace(|| format!("fmi3DoStep(t = {t}, h = {h})"));
+        non_null(event_handling_needed, "eventHandlingNeeded")?;
+        non_null(terminate_simulation, "terminateSimulation")?;
+        non_null(early_return, "earlyReturn")?;
+        non_null(last_successful_time, "lastSuccessfulTime")?;
+        // SAFETY: each out-argument is the host's writable fmi3Boolean
+        // (FMI contract), non-NULL (checked above).
+        unsafe { *event_handling_needed = fmi3False };
+        // SAFETY: as above.
+        unsafe { *terminate_simulation = fmi3False };
+        // SAFETY: as above.
+        unsafe { *early_return = fmi3False };
+        let r = inst.do_step(t, h);
+        // SAFETY: the host's writable fmi3Float64, non-NULL (checked above).
+        unsafe { *last_successful_time = inst.inner.time };
+        r
+    })
 }
 
 /// Functions this FMU does not provide: `fmi3Error` and a message naming
@@ -844,14 +840,11 @@ pub unsafe fn unsupported<M: CoSimModel>(
     call: Option<Call>,
     reason: &'static str,
 ) -> fmi3Status {
-    // SAFETY: `c` is this library's instance or NULL and the pointers the
-    // closure reads are the host's arrays of the lengths it passes (module
-    // contract); guarded checks NULL and catches panics.
-    unsafe {
-        guarded::<M>(c, func, call, |_| {
-            Err(Failure::error(format!("not supported ({reason})")))
-        })
-    }
+    // SAFETY: the host's instance (module contract).
+    let inst = unsafe { instance_mut::<M>(c) };
+    guarded(inst, func, call, |_| {
+        Err(Failure::error(format!("not supported ({reason})")))
+    })
 }
 
 pub const REASON_ME: &str = "this FMU implements Co-Simulation only";
