@@ -6,7 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use cable_robot::controller::{ControllerConfig, Event, Finding, SampleReport, Topic};
-use fmi_export::{Logger, Status};
+use fmi_export::Logger;
 use mbs_fmu::{Cause, Findings};
 use mbs_numerics::params::Names;
 
@@ -39,14 +39,8 @@ fn cause(f: Finding) -> Cause {
 
 /// Logs `e` at `t` if someone listens.
 fn tell(e: Event, t: f64, names: &dyn Names, log: &Logger) {
-    let (category, warning) = (category(e.topic()), e.worrying());
-    if log.shown(if warning { Status::Warning } else { Status::Ok }, category) {
-        let text = format!("fmi2DoStep: {}", e.describe(t, names));
-        match warning {
-            true => log.warning(category, text),
-            false => log.info(category, text),
-        }
-    }
+    let text = || format!("fmi2DoStep: {}", e.describe(t, names));
+    mbs_fmu::tell(log, category(e.topic()), e.worrying(), text);
 }
 
 /// The findings' conditions, and whether the timing warning was given.
@@ -76,17 +70,12 @@ impl Conditions {
         names: &dyn Names,
         log: &Logger,
     ) {
-        if r.unset && r.assessment.implausible.is_some() {
-            let text = format!(
-                "fmi2DoStep: every sensor input is 0 at the first sample t = {t:.3} s (not set by the master yet); the observer waits for readings"
-            );
-            log.info(LOG_READINGS, text);
+        if r.readings_unset() {
+            tell(Event::ReadingsUnset, t, names, log);
         }
         for (i, f) in Finding::ALL.into_iter().enumerate() {
             if f == Finding::Held && r.observer_started() {
-                let text =
-                    format!("fmi2DoStep: observer started from the readings at t = {t:.3} s");
-                log.info(LOG_OBSERVER, text);
+                tell(Event::ObserverStarted, t, names, log);
             }
             let detail = || r.detail(f, cfg, names);
             let present = r.shows(f);

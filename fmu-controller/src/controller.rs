@@ -5,16 +5,13 @@
 
 use serde::{Deserialize, Serialize};
 
-use cable_robot::controller::{
-    ControllerConfig, RuntimeState, StepError, StepInputs, TwoDofController,
-};
+use cable_robot::controller::{ControllerConfig, RuntimeState, StepInputs, TwoDofController};
 use cable_robot::sensors::SensorReadings;
 use fmi_export::inspect::{first_difference, first_non_finite};
 use fmi_export::{
     time_tolerance, CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, Restored,
     StateReader, StateWriter, Store, Table,
 };
-use mbs_fmu::enumeration_types;
 
 use crate::conditions::{reference_events, Conditions};
 use crate::conditions::{LOG_DESIGN, LOG_LIMITS, LOG_OBSERVER, LOG_READINGS, LOG_TIMING};
@@ -50,9 +47,7 @@ impl CoSimModel for Controller {
              zero-order hold, no direct feedthrough.",
             env!("CARGO_PKG_VERSION"),
         );
-        enumeration_types::<ControllerConfig>()
-            .into_iter()
-            .fold(info, |info, e| info.enumeration_type(e))
+        mbs_fmu::with_enumerations::<ControllerConfig>(info)
         .log_category(LOG_READINGS, "Readings refused as implausible or surprising, or left out as outliers: when it starts and when it ends")
         .log_category(LOG_OBSERVER, "Observer start, restarts and losses, and while the estimate is not valid")
         .log_category(LOG_LIMITS, "Commands clipped to u_s_max or u_l_max: when it starts and when it ends")
@@ -93,10 +88,9 @@ impl CoSimModel for Controller {
         log: &Logger,
     ) -> Result<(), ModelError> {
         let v = &self.vars;
-        let ctrl = self
-            .ctrl
-            .as_mut()
-            .ok_or_else(|| ModelError::new("the controller is not initialised"))?;
+        let Some(ctrl) = self.ctrl.as_mut() else {
+            return Err(ModelError::new("the controller is not initialised"));
+        };
         if !ctrl.fits(h) && !self.conditions.warned_step {
             self.conditions.warned_step = true;
             let ts = ctrl.config().ts;
@@ -122,18 +116,14 @@ impl CoSimModel for Controller {
             }
             reference_events(tk, c.report(), names, log);
         })
-        .map_err(|e| match e {
-            // The layer names the call.
-            StepError::Skipped { .. } | StepError::Sample(_) => ModelError::new(names.explain(&e)),
-        })?;
+        .map_err(|e| ModelError::new(names.explain(&e)))?; // the layer names the call
         v.outputs.write(store, ctrl.outputs());
         Ok(())
     }
 
     fn terminate(&mut self, _store: &mut Store, log: &Logger) {
         if let Some(c) = &self.ctrl {
-            let t = c.next_sample_time() - c.config().ts;
-            self.conditions.finish(t, log);
+            self.conditions.finish(c.last_sample_time(), log);
         }
     }
 
@@ -145,10 +135,7 @@ impl CoSimModel for Controller {
     fn save_state(&self, w: &mut StateWriter) -> Result<(), ModelError> {
         let saved = Saved {
             conditions: self.conditions.clone(),
-            controller: self
-                .ctrl
-                .as_ref()
-                .map(|c| (c.config().clone(), c.save_state())),
+            controller: self.ctrl.as_ref().map(TwoDofController::save),
         };
         w.put(&saved)
     }
@@ -165,9 +152,21 @@ impl CoSimModel for Controller {
         if !saved.conditions.is_consistent() {
             return Err(refuse("its log bookkeeping is damaged".into()));
         }
+        // The configuration must be the one the state's parameters give at
+        // initialisation (with its checks), the run-time state one its
+        // samples reach by the instance's time.
         self.ctrl = match saved.controller {
             None => None,
-            Some((cfg, state)) => Some(self.resume(cfg, &state, restored).map_err(refuse)?),
+            Some((cfg, state)) => {
+                let held = self.config(restored.store).map_err(refuse)?;
+                if let Some(d) = first_difference(&held, &cfg) {
+                    return Err(refuse(format!(
+                        "the controller's configuration does not follow from the parameters it holds ({d})"
+                    )));
+                }
+                let ctrl = TwoDofController::resume(&mut self.ctrl, cfg, &state, restored.time);
+                Some(ctrl.map_err(|e| refuse(self.vars.config.message(&e)))?)
+            }
         };
         self.conditions = saved.conditions;
         Ok(())
@@ -186,24 +185,5 @@ impl Controller {
         let mut cfg = self.vars.config.read(store, ControllerConfig::default())?;
         cfg.t0 = store.experiment().start_time;
         Ok(cfg)
-    }
-
-    /// The controller of a restored state: its configuration the one the
-    /// parameters of the state give at initialisation (with the checks made
-    /// there), its run-time state one its samples reach by the instance's
-    /// time ([`TwoDofController::resume`]).
-    fn resume(
-        &mut self,
-        cfg: ControllerConfig,
-        state: &RuntimeState,
-        restored: &Restored,
-    ) -> Result<TwoDofController, String> {
-        if let Some(d) = first_difference(&self.config(restored.store)?, &cfg) {
-            return Err(format!(
-                "the controller's configuration does not follow from the parameters it holds ({d})"
-            ));
-        }
-        TwoDofController::resume(&mut self.ctrl, cfg, state, restored.time)
-            .map_err(|e| self.vars.config.message(&e))
     }
 }

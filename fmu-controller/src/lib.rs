@@ -5,9 +5,6 @@
 //! declares the variables ([`variables`]), maps them ([`controller`]) and
 //! logs what the samples meet ([`conditions`]).
 
-// `!(x >= y)` refuses NaN along with a value out of range.
-#![allow(clippy::neg_cmp_op_on_partial_ord)]
-
 pub mod conditions;
 pub mod controller;
 pub mod variables;

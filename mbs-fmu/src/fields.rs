@@ -15,8 +15,8 @@
 use std::marker::PhantomData;
 
 use fmi_export::{
-    boolean, enumeration, integer, real, Boolean, EnumType, Integer, Real, Reals, Store, Table,
-    Variable,
+    boolean, enumeration, integer, real, Boolean, EnumType, Integer, ModelInfo, Real, Reals, Store,
+    Table, Variable,
 };
 use mbs_numerics::params::{
     element_name, leaves, Explain, FieldId, Fields, Leaf, Names, Slot, Spec,
@@ -223,6 +223,14 @@ impl<S: Fields> Names for FieldBlock<S> {
             None => index.to_string(),
         }
     }
+}
+
+/// `info` with the enumeration types of `S`'s choice fields
+/// ([`enumeration_types`]).
+pub fn with_enumerations<S: Fields>(info: ModelInfo) -> ModelInfo {
+    enumeration_types::<S>()
+        .into_iter()
+        .fold(info, ModelInfo::enumeration_type)
 }
 
 /// The enumeration types of the choice fields of `S` (each once, in the

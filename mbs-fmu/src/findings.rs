@@ -8,6 +8,17 @@ use serde::{Deserialize, Serialize};
 use fmi_export::conditions::{Condition, Report};
 use fmi_export::{Logger, Status};
 
+/// Logs a single event (no condition: it is not repeated and does not
+/// end) in `category`, as a warning or as information; `text` is built
+/// only when someone listens.
+pub fn tell(log: &Logger, category: &str, warning: bool, text: impl FnOnce() -> String) {
+    if warning && log.shown(Status::Warning, category) {
+        log.warning(category, text());
+    } else if !warning && log.shown(Status::Ok, category) {
+        log.info(category, text());
+    }
+}
+
 /// How one kind of finding is logged.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Cause {

@@ -28,8 +28,8 @@ pub mod outputs;
 pub mod plant;
 pub mod units;
 
-pub use fields::{enumeration_types, FieldBlock};
-pub use findings::{Cause, Findings};
+pub use fields::{enumeration_types, with_enumerations, FieldBlock};
+pub use findings::{tell, Cause, Findings};
 pub use outputs::Outputs;
 pub use plant::{Coordinate, MultibodyPlant, Plant, PlantView, Quantity, Start};
 pub use units::{model_info, quantity, si_units};

@@ -139,6 +139,12 @@ impl SampleReport {
         }
     }
 
+    /// The readings are not set yet ([`SampleReport::unset`]) and were
+    /// therefore not taken.
+    pub fn readings_unset(&self) -> bool {
+        self.unset && self.assessment.implausible.is_some()
+    }
+
     /// The observer started from these readings.
     pub fn observer_started(&self) -> bool {
         matches!(self.assessment.restart, Some(Restart::FirstReadings))
@@ -191,6 +197,9 @@ impl SampleReport {
 /// Something a sample met that is told once, when it happens.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Event<'a> {
+    /// The first sample's readings are all 0, not set yet: the observer
+    /// waits for readings.
+    ReadingsUnset,
     /// The observer started from the readings.
     ObserverStarted,
     /// Reference from the inputs: it starts at rest at the estimated pose.
@@ -224,6 +233,7 @@ impl Event<'_> {
     /// What it is about.
     pub fn topic(&self) -> Topic {
         match self {
+            Event::ReadingsUnset => Topic::Readings,
             Event::ObserverStarted => Topic::Observer,
             _ => Topic::Design,
         }
@@ -237,6 +247,9 @@ impl Event<'_> {
     /// The event at `t`, fields named by `names`.
     pub fn describe(&self, t: f64, names: &dyn Names) -> String {
         match self {
+            Event::ReadingsUnset => format!(
+                "every sensor input is 0 at the first sample t = {t:.3} s (not set by the master yet); the observer waits for readings"
+            ),
             Event::ObserverStarted => format!("observer started from the readings at t = {t:.3} s"),
             Event::ReferenceStarted => {
                 format!("the reference starts at rest at the estimated pose at t = {t:.3} s")

@@ -143,6 +143,12 @@ impl TwoDofController {
         self.config.t0 + self.samples as f64 * self.config.ts
     }
 
+    /// Time of the last sample (one `Ts` before the next; before the first
+    /// sample, one `Ts` before `t0`).
+    pub fn last_sample_time(&self) -> f64 {
+        self.next_sample_time() - self.config.ts
+    }
+
     /// The command before the first sample: the manual one, clipped.
     pub fn initial_command(&self, manual: [f64; 3]) -> [f64; 3] {
         self.config.limits.clip(manual).0
@@ -360,6 +366,12 @@ impl TwoDofController {
     /// The estimated sway angle of a full state (rad).
     pub fn sway_of(&self, y: &SVector<f64, 6>) -> f64 {
         sensors::sway_angle(&self.config.params, y)
+    }
+
+    /// The configuration and what evolves between samples: what
+    /// [`TwoDofController::resume`] continues from.
+    pub fn save(&self) -> (ControllerConfig, RuntimeState) {
+        (self.config.clone(), self.save_state())
     }
 
     /// What evolves between samples.
