@@ -9,7 +9,7 @@
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
-use super::config::{ControllerConfig, ReferenceSource};
+use super::config::{ControllerConfig, ReferenceSource, MAX_GRID_SAMPLES};
 use super::design::{Design, DesignState, TargetOutcome};
 use super::error::{ConfigError, Problem, ReferenceNote, SampleError};
 use super::outputs::ControllerOutputs;
@@ -73,6 +73,18 @@ fn along_rail(y: &SVector<f64, 6>, ds: f64) -> SVector<f64, 6> {
     y
 }
 
+impl RuntimeState {
+    /// A bound on what a state of `cfg` holds on the heap: the observer's
+    /// estimate and covariance and, for moves to targets from the inputs
+    /// with LTV gains, the gains along a move, at most one per sample of the
+    /// longest table the configuration makes (without `cfg`: no gains).
+    pub fn heap_bound(cfg: Option<&ControllerConfig>) -> usize {
+        let gains = cfg.map_or(0.0, |c| c.grid_samples().0);
+        let gains = gains.min(MAX_GRID_SAMPLES as f64) as usize;
+        4096 + gains * std::mem::size_of::<[f64; 3 * 12]>()
+    }
+}
+
 impl TwoDofController {
     /// Check the configuration and compute the feedforward and gain tables.
     pub fn new(config: ControllerConfig) -> Result<Self, ConfigError> {
@@ -129,6 +141,12 @@ impl TwoDofController {
     /// Time of the next sample.
     pub fn next_sample_time(&self) -> f64 {
         self.config.t0 + self.samples as f64 * self.config.ts
+    }
+
+    /// Time of the last sample (one `Ts` before the next; before the first
+    /// sample, one `Ts` before `t0`).
+    pub fn last_sample_time(&self) -> f64 {
+        self.next_sample_time() - self.config.ts
     }
 
     /// The command before the first sample: the manual one, clipped.
@@ -348,6 +366,12 @@ impl TwoDofController {
     /// The estimated sway angle of a full state (rad).
     pub fn sway_of(&self, y: &SVector<f64, 6>) -> f64 {
         sensors::sway_angle(&self.config.params, y)
+    }
+
+    /// The configuration and what evolves between samples: what
+    /// [`TwoDofController::resume`] continues from.
+    pub fn save(&self) -> (ControllerConfig, RuntimeState) {
+        (self.config.clone(), self.save_state())
     }
 
     /// What evolves between samples.
