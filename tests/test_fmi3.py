@@ -160,12 +160,12 @@ def test_nan_and_out_of_range_values_name_the_variable(made):
     c.reset()
     # Nothing of the refused call was written.
     assert math.isfinite(c.values(["Q_LQR"])["Q_LQR"][4])
-    # A weight the design refuses: named as its element at initialisation.
+    # A weight outside its range: refused at the set call, named as its
+    # element of the array.
     c.enter()
-    c.set({"R_LQR[1]": -1.0})
     with pytest.raises(FMICallException):
-        c.exit()
-    assert any("R_LQR" in m for m in errors(c)), errors(c)
+        c.set({"R_LQR[1]": -1.0})
+    assert any("R_LQR" in m and "outside its range" in m for m in errors(c)), errors(c)
 
 
 def test_arrays_of_the_wrong_size_and_wrong_types(made):
@@ -346,7 +346,7 @@ def test_s3_ssp_with_the_fmi3_fmus_runs_in_ecos(tmp_path):
     with EcosSimulation(ssp_path=str(path), step_size=0.01) as sim:
         sim.init(parameter_set=make_ssp.PARAMETER_SET)
         assert sim.get_real("plant::x_p") == pytest.approx(4.0)
-        assert sim.get_real("controller::x_p_d_end") == pytest.approx(6.0)
+        assert sim.get_real(f"{make_ssp.CONTROLLER_COMPONENT}::x_p_d_end") == pytest.approx(6.0)
         sim.step_until(20.0)
         x, z = sim.get_real("plant::x_p"), sim.get_real("plant::z_p")
     print(f"\nEcos, FMI 3.0: x_p = {x:.4f} m, z_p = {z:.4f} m at 20 s")

@@ -177,10 +177,14 @@ fn a_forged_configuration_builds_no_more_than_initialisation_does() {
     println!("t_ref_duration = {d} s: restore {restored:?}, initialisation {init:?}");
     assert!(restored.largest <= init.largest, "{restored:?} vs {init:?}");
     // The duration of the allocation (57 344 s at Ts = 10 ms):
-    // refused like at initialisation, before any table is built.
+    // refused at restore before any table is built, as the set call refuses
+    // it (outside the parameter's range).
     let (ok, refused) = try_forged(&c, &with_duration(57_343.74), &good, 0.5);
     assert!(!ok);
     assert!(refused.largest < 1 << 20, "{refused:?}");
-    let fresh = controller(57_343.74);
-    assert_eq!(fresh.initialise(0.0), fmi2Status::fmi2Error);
+    let fresh = controller(DURATION);
+    assert_eq!(
+        fresh.set_real("t_ref_duration", 57_343.74),
+        fmi2Status::fmi2Error
+    );
 }

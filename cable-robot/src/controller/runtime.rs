@@ -76,12 +76,15 @@ fn along_rail(y: &SVector<f64, 6>, ds: f64) -> SVector<f64, 6> {
 impl RuntimeState {
     /// A bound on what a state of `cfg` holds on the heap: the observer's
     /// estimate and covariance and, for moves to targets from the inputs
-    /// with LTV gains, the gains along a move, at most one per sample of the
-    /// longest table the configuration makes (without `cfg`: no gains).
+    /// with LTV gains, per sample of the longest table the configuration
+    /// makes (without `cfg`: none) the table in progress (a tangent point:
+    /// its linearisation, about 2.2 kB at the full robot's sizes, and the
+    /// sweep's gain) and the finished and spare gains (288 B each).
     pub fn heap_bound(cfg: Option<&ControllerConfig>) -> usize {
-        let gains = cfg.map_or(0.0, |c| c.grid_samples().0);
-        let gains = gains.min(MAX_GRID_SAMPLES as f64) as usize;
-        4096 + gains * std::mem::size_of::<[f64; 3 * 12]>()
+        const PER_SAMPLE: usize = 4096 + 3 * std::mem::size_of::<[f64; 3 * 12]>();
+        let samples = cfg.map_or(0.0, |c| c.grid_samples().0);
+        let samples = samples.min(MAX_GRID_SAMPLES as f64) as usize;
+        4096 + samples * PER_SAMPLE
     }
 }
 
