@@ -31,6 +31,7 @@ macro_rules! export_fmi3 {
                 n: usize,
                 categories: *const fmi3String,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::set_debug_logging::<M>(c, logging_on, n, categories) }
             }
             #[unsafe(no_mangle)]
@@ -43,6 +44,7 @@ macro_rules! export_fmi3 {
                 env: fmi3InstanceEnvironment,
                 log: fmi3LogMessageCallback,
             ) -> fmi3Instance {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::instantiate_other::<M>("fmi3InstantiateModelExchange", name, env, log)
                 }
@@ -62,6 +64,7 @@ macro_rules! export_fmi3 {
                 log: fmi3LogMessageCallback,
                 update: fmi3IntermediateUpdateCallback,
             ) -> fmi3Instance {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::instantiate_co_simulation::<M>(
                         name,
@@ -92,12 +95,14 @@ macro_rules! export_fmi3 {
                 _lock: fmi3LockPreemptionCallback,
                 _unlock: fmi3UnlockPreemptionCallback,
             ) -> fmi3Instance {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::instantiate_other::<M>("fmi3InstantiateScheduledExecution", name, env, log)
                 }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::free_instance::<M>(c) }
             }
             #[unsafe(no_mangle)]
@@ -109,6 +114,7 @@ macro_rules! export_fmi3 {
                 stop_time_defined: fmi3Boolean,
                 stop_time: fmi3Float64,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::enter_initialization_mode::<M>(
                         c,
@@ -122,10 +128,12 @@ macro_rules! export_fmi3 {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3ExitInitializationMode(c: fmi3Instance) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::exit_initialization_mode::<M>(c) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -137,10 +145,12 @@ macro_rules! export_fmi3 {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3Terminate(c: fmi3Instance) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::terminate::<M>(c) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3Reset(c: fmi3Instance) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::reset::<M>(c) }
             }
             #[unsafe(no_mangle)]
@@ -151,6 +161,7 @@ macro_rules! export_fmi3 {
                 _values: *mut fmi3Float32,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::get_set_none::<M>(c, "fmi3GetFloat32", "Float32", false, vr, nvr, n_values)
                 }
@@ -163,6 +174,7 @@ macro_rules! export_fmi3 {
                 values: *mut f64,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::get::<M, f64>(c, "fmi3GetFloat64", vr, nvr, values, n_values) }
             }
             #[unsafe(no_mangle)]
@@ -173,6 +185,7 @@ macro_rules! export_fmi3 {
                 _values: *mut fmi3Int8,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::get_set_none::<M>(c, "fmi3GetInt8", "Int8", false, vr, nvr, n_values)
                 }
@@ -185,6 +198,7 @@ macro_rules! export_fmi3 {
                 _values: *mut fmi3UInt8,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::get_set_none::<M>(c, "fmi3GetUInt8", "UInt8", false, vr, nvr, n_values)
                 }
@@ -197,6 +211,7 @@ macro_rules! export_fmi3 {
                 _values: *mut fmi3Int16,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::get_set_none::<M>(c, "fmi3GetInt16", "Int16", false, vr, nvr, n_values)
                 }
@@ -209,6 +224,7 @@ macro_rules! export_fmi3 {
                 _values: *mut fmi3UInt16,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::get_set_none::<M>(c, "fmi3GetUInt16", "UInt16", false, vr, nvr, n_values)
                 }
@@ -221,6 +237,7 @@ macro_rules! export_fmi3 {
                 values: *mut i32,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::get::<M, i32>(c, "fmi3GetInt32", vr, nvr, values, n_values) }
             }
             #[unsafe(no_mangle)]
@@ -231,6 +248,7 @@ macro_rules! export_fmi3 {
                 _values: *mut fmi3UInt32,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::get_set_none::<M>(c, "fmi3GetUInt32", "UInt32", false, vr, nvr, n_values)
                 }
@@ -243,6 +261,7 @@ macro_rules! export_fmi3 {
                 values: *mut i64,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::get::<M, i64>(c, "fmi3GetInt64", vr, nvr, values, n_values) }
             }
             #[unsafe(no_mangle)]
@@ -253,6 +272,7 @@ macro_rules! export_fmi3 {
                 _values: *mut fmi3UInt64,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::get_set_none::<M>(c, "fmi3GetUInt64", "UInt64", false, vr, nvr, n_values)
                 }
@@ -265,6 +285,7 @@ macro_rules! export_fmi3 {
                 values: *mut fmi3Boolean,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::get::<M, fmi3Boolean>(c, "fmi3GetBoolean", vr, nvr, values, n_values)
                 }
@@ -277,6 +298,7 @@ macro_rules! export_fmi3 {
                 values: *mut fmi3String,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::get_string::<M>(c, vr, nvr, values, n_values) }
             }
             #[unsafe(no_mangle)]
@@ -288,6 +310,7 @@ macro_rules! export_fmi3 {
                 _values: *mut fmi3Binary,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::get_set_none::<M>(c, "fmi3GetBinary", "Binary", false, vr, nvr, n_values)
                 }
@@ -299,6 +322,7 @@ macro_rules! export_fmi3 {
                 nvr: usize,
                 _values: *mut fmi3Clock,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::get_set_none::<M>(c, "fmi3GetClock", "Clock", false, vr, nvr, nvr) }
             }
             #[unsafe(no_mangle)]
@@ -309,6 +333,7 @@ macro_rules! export_fmi3 {
                 _values: *const fmi3Float32,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::get_set_none::<M>(c, "fmi3SetFloat32", "Float32", true, vr, nvr, n_values)
                 }
@@ -321,6 +346,7 @@ macro_rules! export_fmi3 {
                 values: *const f64,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::set::<M, f64>(c, "fmi3SetFloat64", vr, nvr, values, n_values) }
             }
             #[unsafe(no_mangle)]
@@ -331,6 +357,7 @@ macro_rules! export_fmi3 {
                 _values: *const fmi3Int8,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::get_set_none::<M>(c, "fmi3SetInt8", "Int8", true, vr, nvr, n_values) }
             }
             #[unsafe(no_mangle)]
@@ -341,6 +368,7 @@ macro_rules! export_fmi3 {
                 _values: *const fmi3UInt8,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::get_set_none::<M>(c, "fmi3SetUInt8", "UInt8", true, vr, nvr, n_values)
                 }
@@ -353,6 +381,7 @@ macro_rules! export_fmi3 {
                 _values: *const fmi3Int16,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::get_set_none::<M>(c, "fmi3SetInt16", "Int16", true, vr, nvr, n_values)
                 }
@@ -365,6 +394,7 @@ macro_rules! export_fmi3 {
                 _values: *const fmi3UInt16,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::get_set_none::<M>(c, "fmi3SetUInt16", "UInt16", true, vr, nvr, n_values)
                 }
@@ -377,6 +407,7 @@ macro_rules! export_fmi3 {
                 values: *const i32,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::set::<M, i32>(c, "fmi3SetInt32", vr, nvr, values, n_values) }
             }
             #[unsafe(no_mangle)]
@@ -387,6 +418,7 @@ macro_rules! export_fmi3 {
                 _values: *const fmi3UInt32,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::get_set_none::<M>(c, "fmi3SetUInt32", "UInt32", true, vr, nvr, n_values)
                 }
@@ -399,6 +431,7 @@ macro_rules! export_fmi3 {
                 values: *const i64,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::set::<M, i64>(c, "fmi3SetInt64", vr, nvr, values, n_values) }
             }
             #[unsafe(no_mangle)]
@@ -409,6 +442,7 @@ macro_rules! export_fmi3 {
                 _values: *const fmi3UInt64,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::get_set_none::<M>(c, "fmi3SetUInt64", "UInt64", true, vr, nvr, n_values)
                 }
@@ -421,6 +455,7 @@ macro_rules! export_fmi3 {
                 values: *const fmi3Boolean,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::set::<M, fmi3Boolean>(c, "fmi3SetBoolean", vr, nvr, values, n_values)
                 }
@@ -433,6 +468,7 @@ macro_rules! export_fmi3 {
                 values: *const fmi3String,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::set_string::<M>(c, vr, nvr, values, n_values) }
             }
             #[unsafe(no_mangle)]
@@ -444,6 +480,7 @@ macro_rules! export_fmi3 {
                 _values: *const fmi3Binary,
                 n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::get_set_none::<M>(c, "fmi3SetBinary", "Binary", true, vr, nvr, n_values)
                 }
@@ -455,6 +492,7 @@ macro_rules! export_fmi3 {
                 nvr: usize,
                 _values: *const fmi3Clock,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::get_set_none::<M>(c, "fmi3SetClock", "Clock", true, vr, nvr, nvr) }
             }
             #[unsafe(no_mangle)]
@@ -463,6 +501,7 @@ macro_rules! export_fmi3 {
                 _vr: fmi3ValueReference,
                 _n: *mut usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -482,6 +521,7 @@ macro_rules! export_fmi3 {
                 _kinds: *mut fmi3DependencyKind,
                 _n: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -496,6 +536,7 @@ macro_rules! export_fmi3 {
                 c: fmi3Instance,
                 state: *mut fmi3FMUState,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::get_fmu_state::<M>(c, state) }
             }
             #[unsafe(no_mangle)]
@@ -503,6 +544,7 @@ macro_rules! export_fmi3 {
                 c: fmi3Instance,
                 state: fmi3FMUState,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::set_fmu_state::<M>(c, state) }
             }
             #[unsafe(no_mangle)]
@@ -510,6 +552,7 @@ macro_rules! export_fmi3 {
                 c: fmi3Instance,
                 state: *mut fmi3FMUState,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::free_fmu_state::<M>(c, state) }
             }
             #[unsafe(no_mangle)]
@@ -518,6 +561,7 @@ macro_rules! export_fmi3 {
                 state: fmi3FMUState,
                 size: *mut usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::serialized_fmu_state_size::<M>(c, state, size) }
             }
             #[unsafe(no_mangle)]
@@ -527,6 +571,7 @@ macro_rules! export_fmi3 {
                 bytes: *mut fmi3Byte,
                 size: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::serialize_fmu_state::<M>(c, state, bytes, size) }
             }
             #[unsafe(no_mangle)]
@@ -536,6 +581,7 @@ macro_rules! export_fmi3 {
                 size: usize,
                 state: *mut fmi3FMUState,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::deserialize_fmu_state::<M>(c, bytes, size, state) }
             }
             #[unsafe(no_mangle)]
@@ -550,6 +596,7 @@ macro_rules! export_fmi3 {
                 _sensitivity: *mut fmi3Float64,
                 _n_sensitivity: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -571,6 +618,7 @@ macro_rules! export_fmi3 {
                 _sensitivity: *mut fmi3Float64,
                 _n_sensitivity: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -582,6 +630,7 @@ macro_rules! export_fmi3 {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -593,6 +642,7 @@ macro_rules! export_fmi3 {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3ExitConfigurationMode(c: fmi3Instance) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -610,6 +660,7 @@ macro_rules! export_fmi3 {
                 _intervals: *mut fmi3Float64,
                 _qualifiers: *mut fmi3IntervalQualifier,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -628,6 +679,7 @@ macro_rules! export_fmi3 {
                 _resolutions: *mut fmi3UInt64,
                 _qualifiers: *mut fmi3IntervalQualifier,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -644,6 +696,7 @@ macro_rules! export_fmi3 {
                 _nvr: usize,
                 _shifts: *mut fmi3Float64,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -661,6 +714,7 @@ macro_rules! export_fmi3 {
                 _counters: *mut fmi3UInt64,
                 _resolutions: *mut fmi3UInt64,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -677,6 +731,7 @@ macro_rules! export_fmi3 {
                 _nvr: usize,
                 _intervals: *const fmi3Float64,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -694,6 +749,7 @@ macro_rules! export_fmi3 {
                 _counters: *const fmi3UInt64,
                 _resolutions: *const fmi3UInt64,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -710,6 +766,7 @@ macro_rules! export_fmi3 {
                 _nvr: usize,
                 _shifts: *const fmi3Float64,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -727,6 +784,7 @@ macro_rules! export_fmi3 {
                 _counters: *const fmi3UInt64,
                 _resolutions: *const fmi3UInt64,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -738,6 +796,7 @@ macro_rules! export_fmi3 {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(c: fmi3Instance) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -757,6 +816,7 @@ macro_rules! export_fmi3 {
                 _next_defined: *mut fmi3Boolean,
                 _next: *mut fmi3Float64,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -768,6 +828,7 @@ macro_rules! export_fmi3 {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: fmi3Instance) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(c, "fmi3EnterContinuousTimeMode", None, abi::REASON_ME)
                 }
@@ -779,6 +840,7 @@ macro_rules! export_fmi3 {
                 _enter_event_mode: *mut fmi3Boolean,
                 _terminate: *mut fmi3Boolean,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(c, "fmi3CompletedIntegratorStep", None, abi::REASON_ME)
                 }
@@ -788,6 +850,7 @@ macro_rules! export_fmi3 {
                 c: fmi3Instance,
                 _time: fmi3Float64,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::unsupported::<M>(c, "fmi3SetTime", None, abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
@@ -796,6 +859,7 @@ macro_rules! export_fmi3 {
                 _x: *const fmi3Float64,
                 _nx: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::unsupported::<M>(c, "fmi3SetContinuousStates", None, abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
@@ -804,6 +868,7 @@ macro_rules! export_fmi3 {
                 _dx: *mut fmi3Float64,
                 _nx: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -819,6 +884,7 @@ macro_rules! export_fmi3 {
                 _z: *mut fmi3Float64,
                 _nz: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::unsupported::<M>(c, "fmi3GetEventIndicators", None, abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
@@ -827,6 +893,7 @@ macro_rules! export_fmi3 {
                 _x: *mut fmi3Float64,
                 _nx: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe { abi::unsupported::<M>(c, "fmi3GetContinuousStates", None, abi::REASON_ME) }
             }
             #[unsafe(no_mangle)]
@@ -835,6 +902,7 @@ macro_rules! export_fmi3 {
                 _x: *mut fmi3Float64,
                 _nx: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -849,6 +917,7 @@ macro_rules! export_fmi3 {
                 c: fmi3Instance,
                 _n: *mut usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(c, "fmi3GetNumberOfEventIndicators", None, abi::REASON_ME)
                 }
@@ -858,6 +927,7 @@ macro_rules! export_fmi3 {
                 c: fmi3Instance,
                 _n: *mut usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -869,6 +939,7 @@ macro_rules! export_fmi3 {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3EnterStepMode(c: fmi3Instance) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -887,6 +958,7 @@ macro_rules! export_fmi3 {
                 _values: *mut fmi3Float64,
                 _n_values: usize,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(
                         c,
@@ -907,6 +979,7 @@ macro_rules! export_fmi3 {
                 early_return: *mut fmi3Boolean,
                 last_successful_time: *mut fmi3Float64,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::do_step::<M>(
                         c,
@@ -926,6 +999,7 @@ macro_rules! export_fmi3 {
                 _clock: fmi3ValueReference,
                 _time: fmi3Float64,
             ) -> fmi3Status {
+                // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
                 unsafe {
                     abi::unsupported::<M>(c, "fmi3ActivateModelPartition", None, abi::REASON_ME)
                 }
