@@ -3,12 +3,39 @@
 # scenarios through fmpy, writing the figures into out/; then a small Pareto
 # campaign on a local Dask cluster (the full campaigns take minutes: README,
 # "Campaigns").
+#
+# Ordered for the first figures soon on two cores: the Linux binaries build
+# while pip installs the scenarios' packages; the scenarios run on FMUs with
+# the Linux binaries while the Windows binaries build in the background; the
+# FMUs are then repacked with both (each .fmu is replaced whole, so a run
+# that loads it meanwhile sees the old archive or the new one).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+start=$SECONDS
+elapsed() { echo "quickstart: $1 after $((SECONDS - start)) s"; }
+
+mkdir -p target out
+bash scripts/setup.sh build
+bash scripts/setup.sh run > target/setup-run.log 2>&1 &
+setup_run=$!
+cargo xtask fmu --platform x86_64-linux
+if ! wait "$setup_run"; then
+    cat target/setup-run.log >&2
+    exit 1
+fi
+cat target/setup-run.log
+elapsed "FMUs with Linux binaries in target/fmu/"
+
 # Linux and Windows binaries in every .fmu (FMI 2.0 and 3.0); a release adds
 # aarch64 Linux and macOS with a plain `cargo xtask fmu` (README, Platforms).
-cargo xtask fmu --platform x86_64-linux,x86_64-windows
-mkdir -p out
+cargo xtask fmu --platform x86_64-linux,x86_64-windows > out/build-windows.log 2>&1 &
+windows=$!
 .venv/bin/python -m cablerobot.scenarios --out out
+elapsed "scenarios done"
 .venv/bin/python -m cablerobot.campaign pareto --points 8 --out out/campaign-pareto
+if ! wait "$windows"; then
+    cat out/build-windows.log >&2
+    echo "quickstart: the Windows build failed (out/build-windows.log)" >&2
+    exit 1
+fi
+elapsed "FMUs with Linux and Windows binaries in target/fmu/"

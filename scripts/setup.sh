@@ -1,17 +1,33 @@
 #!/usr/bin/env bash
-# Installs what the build and the tests need, idempotently:
-#  - libtbb12 (Ecos, the second SSP master of the tests),
-#  - libclang (bindgen of the `fmi` crate used by the second-master test),
-#  - the Rust targets x86_64-pc-windows-gnu, aarch64-unknown-linux-gnu,
-#    x86_64-apple-darwin and aarch64-apple-darwin (the FMUs' binaries),
-#  - Wine (runs the Windows build of tests/test-master),
-#  - qemu-user and Debian's aarch64 glibc (run the aarch64 build of
-#    tests/test-master),
-#  - a Python venv in .venv with the pinned packages of tests/requirements.txt,
-#    among them zig (`ziglang`) and `cargo-zigbuild` for the cross builds, and
-#    this repository's Python package `cablerobot` (editable).
+# Installs what the build, the scenarios and the tests need, idempotently.
+#
+#   scripts/setup.sh build   the Rust target x86_64-pc-windows-gnu and a Python
+#                            venv .venv with python/requirements-build.txt (zig
+#                            and cargo-zigbuild, which build the FMUs' binaries)
+#   scripts/setup.sh run     the package cablerobot (editable) with the pinned
+#                            packages of python/requirements.txt (fmpy, NumPy,
+#                            SciPy, Matplotlib, Dask)
+#   scripts/setup.sh         (or `test`) both, and what only the tests use:
+#                            the pinned packages of tests/requirements.txt;
+#                            Debian's libtbb12 (Ecos, a second SSP master),
+#                            libclang (bindgen of the `fmi` crate of the
+#                            second-master test), Wine (runs the Windows build
+#                            of tests/test-master), qemu-user and the aarch64
+#                            glibc (its aarch64 build); the Rust targets
+#                            aarch64-unknown-linux-gnu, x86_64-apple-darwin and
+#                            aarch64-apple-darwin.
+#
+# The quick start runs `build`, then `run` while the Linux binaries compile.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+stage=${1:-test}
+case "$stage" in
+    build | run | test) ;;
+    *)
+        echo "setup: unknown stage '$stage' (build, run or test)" >&2
+        exit 2
+        ;;
+esac
 
 if ! command -v cargo >/dev/null 2>&1; then
     echo "setup: cargo is required (install Rust with rustup)" >&2
@@ -34,59 +50,78 @@ apt_install() {
     fi
 }
 
-if ! ldconfig -p 2>/dev/null | grep -q 'libclang\(-[0-9.]*\)\?\.so'; then
-    apt_install libclang-dev "libclang"
-fi
-
-if ! command -v wine64 >/dev/null 2>&1 && ! command -v wine >/dev/null 2>&1 \
-    && [ ! -x /usr/lib/wine/wine64 ]; then
-    apt_install wine64 "Wine"
-fi
-
-if ! command -v qemu-aarch64 >/dev/null 2>&1 && ! command -v qemu-aarch64-static >/dev/null 2>&1; then
-    apt_install qemu-user "qemu-user (qemu-aarch64)"
-fi
-if [ ! -f /usr/aarch64-linux-gnu/lib/ld-linux-aarch64.so.1 ]; then
-    apt_install libc6-arm64-cross "the aarch64 glibc for qemu"
-fi
-
-sysroot=$(rustc --print sysroot)
-for rust_target in x86_64-pc-windows-gnu aarch64-unknown-linux-gnu x86_64-apple-darwin aarch64-apple-darwin; do
-    if [ ! -d "$sysroot/lib/rustlib/$rust_target/lib" ]; then
-        if command -v rustup >/dev/null 2>&1; then
-            echo "setup: adding the Rust target $rust_target"
-            rustup target add "$rust_target"
-        else
-            echo "setup: the Rust standard library for $rust_target is missing (rustup target add $rust_target)" >&2
-            exit 1
+# rust_targets <target>...: adds the Rust standard libraries that are missing.
+rust_targets() {
+    local sysroot
+    sysroot=$(rustc --print sysroot)
+    for rust_target in "$@"; do
+        if [ ! -d "$sysroot/lib/rustlib/$rust_target/lib" ]; then
+            if command -v rustup >/dev/null 2>&1; then
+                echo "setup: adding the Rust target $rust_target"
+                rustup target add "$rust_target"
+            else
+                echo "setup: the Rust standard library for $rust_target is missing (rustup target add $rust_target)" >&2
+                exit 1
+            fi
         fi
-    fi
-done
+    done
+}
 
-# Ecos (ecospy, a second SSP reader in the tests) links Debian's libtbb12.
-if ! ldconfig -p 2>/dev/null | grep -q 'libtbb\.so\.12'; then
-    if [ "$(id -u)" -eq 0 ] && command -v apt-get >/dev/null 2>&1; then
-        echo "setup: installing libtbb12"
-        apt-get update -qq
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libtbb12 >/dev/null
-    else
-        echo "setup: libtbb12 is missing; install it (needs root)" >&2
-        exit 1
+# pip_stage <name> <requirements file> [extra pip arguments]: installs the
+# pinned packages of a file into .venv unless the same file (and
+# pyproject.toml) was installed before.
+pip_stage() {
+    local name=$1 file=$2 stamp want
+    shift 2
+    stamp=.venv/.$name.sha256
+    want=$(cat "$file" python/requirements*.txt pyproject.toml | sha256sum | cut -d' ' -f1)
+    if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
+        echo "setup: installing $file into .venv"
+        .venv/bin/python -m pip install --quiet --disable-pip-version-check -r "$file" "$@"
+        echo "$want" > "$stamp"
     fi
-fi
+}
 
 PY=${PYTHON:-python3}
 if [ ! -x .venv/bin/python ]; then
     echo "setup: creating .venv"
     "$PY" -m venv .venv
 fi
-# The pinned packages, then this repository's package `cablerobot` (python/,
-# pyproject.toml) in editable mode: its sources are used where they are.
-stamp=.venv/.requirements.sha256
-want=$(cat tests/requirements.txt pyproject.toml | sha256sum | cut -d' ' -f1)
-if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
-    echo "setup: installing tests/requirements.txt and the package cablerobot into .venv"
-    .venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/requirements.txt
-    .venv/bin/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
-    echo "$want" > "$stamp"
+
+if [ "$stage" = build ] || [ "$stage" = test ]; then
+    rust_targets x86_64-pc-windows-gnu
+    pip_stage build python/requirements-build.txt
 fi
+
+if [ "$stage" = run ] || [ "$stage" = test ]; then
+    pip_stage run python/requirements.txt
+    # This repository's package, in editable mode: its sources are used where
+    # they are. Its dependencies are the pins above.
+    if [ ! -f .venv/.cablerobot.installed ] || [ pyproject.toml -nt .venv/.cablerobot.installed ]; then
+        echo "setup: installing the package cablerobot (editable)"
+        .venv/bin/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+        touch .venv/.cablerobot.installed
+    fi
+fi
+
+[ "$stage" = test ] || exit 0
+
+if ! ldconfig -p 2>/dev/null | grep -q 'libclang\(-[0-9.]*\)\?\.so'; then
+    apt_install libclang-dev "libclang"
+fi
+if ! command -v wine64 >/dev/null 2>&1 && ! command -v wine >/dev/null 2>&1 \
+    && [ ! -x /usr/lib/wine/wine64 ]; then
+    apt_install wine64 "Wine"
+fi
+if ! command -v qemu-aarch64 >/dev/null 2>&1 && ! command -v qemu-aarch64-static >/dev/null 2>&1; then
+    apt_install qemu-user "qemu-user (qemu-aarch64)"
+fi
+if [ ! -f /usr/aarch64-linux-gnu/lib/ld-linux-aarch64.so.1 ]; then
+    apt_install libc6-arm64-cross "the aarch64 glibc for qemu"
+fi
+# Ecos (ecospy, a second SSP reader in the tests) links Debian's libtbb12.
+if ! ldconfig -p 2>/dev/null | grep -q 'libtbb\.so\.12'; then
+    apt_install libtbb12 "libtbb12"
+fi
+rust_targets aarch64-unknown-linux-gnu x86_64-apple-darwin aarch64-apple-darwin
+pip_stage test tests/requirements.txt

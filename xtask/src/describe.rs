@@ -1,5 +1,11 @@
 //! The FMUs' modelDescription.xml and documentation, printed by their
 //! describe binaries (built for this machine).
+//!
+//! On a machine whose platform the FMUs ship for (x86_64 Linux), the
+//! describe binaries are built with that platform's FMU toolchain, into
+//! the same target folder as its libraries: one compilation of the
+//! dependencies serves both, where a plain `cargo build` would compile them
+//! a second time for the host triple.
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -7,7 +13,9 @@ use std::process::Command;
 use fmi_export::describe::{DOCUMENTATION, MODEL_DESCRIPTION, MODEL_DESCRIPTION_FMI3};
 
 use crate::fmus::{FmuCrate, FmuSet};
+use crate::platform::{Platform, Toolchain};
 use crate::workspace::{cargo, run, Workspace};
+use crate::zigbuild;
 
 /// What an FMU's describe binary prints.
 pub struct Description {
@@ -17,14 +25,29 @@ pub struct Description {
     pub docs: String,
 }
 
+/// The platform whose FMU toolchain builds the describe binaries: the
+/// host's when it is a Linux the FMUs ship for and zig is installed (its
+/// binaries run here); `None`, plain cargo for this machine, otherwise, so
+/// that a machine without zig can still write the XML.
+fn shared_platform(ws: &Workspace) -> Option<Platform> {
+    Platform::host()
+        .filter(|p| matches!(p.toolchain(), Ok(Toolchain::Zig(_))) && zigbuild::available(&ws.root))
+}
+
 /// Builds every describe binary of `set` (release, one cargo run).
 pub fn build(ws: &Workspace, set: &FmuSet) -> Result<(), String> {
     if set.fmus.is_empty() {
         return Ok(());
     }
-    let mut cmd = cargo();
-    cmd.current_dir(&ws.root)
-        .args(["build", "--release", "--manifest-path"])
+    let mut cmd = match shared_platform(ws) {
+        Some(p) => p.toolchain()?.cargo(ws, "build")?,
+        None => {
+            let mut c = cargo();
+            c.current_dir(&ws.root).arg("build");
+            c
+        }
+    };
+    cmd.args(["--release", "--manifest-path"])
         .arg(&set.manifest)
         .arg("--target-dir")
         .arg(&ws.target);
@@ -34,16 +57,20 @@ pub fn build(ws: &Workspace, set: &FmuSet) -> Result<(), String> {
     run(cmd, "building the describe binaries (release)")
 }
 
-fn binary(ws: &Workspace, fmu: &FmuCrate) -> PathBuf {
-    ws.target.join("release").join(format!(
+fn binary(ws: &Workspace, fmu: &FmuCrate) -> Result<PathBuf, String> {
+    let dir = match shared_platform(ws) {
+        Some(p) => p.release_dir(&ws.target)?,
+        None => ws.target.join("release"),
+    };
+    Ok(dir.join(format!(
         "{}{}",
         fmu.describe_bin,
         std::env::consts::EXE_SUFFIX
-    ))
+    )))
 }
 
 fn print(ws: &Workspace, fmu: &FmuCrate, what: &str) -> Result<String, String> {
-    let bin = binary(ws, fmu);
+    let bin = binary(ws, fmu)?;
     let out = Command::new(&bin)
         .arg(what)
         .output()

@@ -1,9 +1,12 @@
 //! The export lists handed to the linker, so that an FMU's shared library
 //! exports the FMI functions and nothing else (no Rust internals).
 //! rustc writes such a list itself, but cargo-zigbuild drops it for
-//! Windows, where the linker would then export every symbol; for ELF the
-//! version script also keeps the list in one place. macOS builds keep
-//! rustc's list (rust-lld takes it) and get their install name here.
+//! Windows, where the linker would then export every symbol. Linux builds
+//! keep rustc's version script (zig's linker takes it; the packaged-binary
+//! tests check that exactly the FMI functions are exported), so their
+//! libraries are built with the same rustc arguments as the describe
+//! binaries that share their target folder. macOS builds keep rustc's list
+//! too (rust-lld takes it) and get their install name here.
 
 use std::path::{Path, PathBuf};
 
@@ -16,16 +19,6 @@ use crate::workspace::write;
 /// ones (one library serves both standards).
 pub fn functions() -> impl Iterator<Item = &'static str> {
     FMI2_FUNCTIONS.iter().chain(FMI3_FUNCTIONS.iter()).copied()
-}
-
-/// GNU/LLVM version script for ELF: the FMI functions global, all else local.
-pub fn version_script() -> String {
-    let mut s = String::from("{\n  global:\n");
-    for f in functions() {
-        s.push_str(&format!("    {f};\n"));
-    }
-    s.push_str("  local:\n    *;\n};\n");
-    s
 }
 
 /// Module-definition file for a Windows DLL.
@@ -53,10 +46,7 @@ pub fn rustc_args(
     };
     let link_arg = |a: String| vec!["-C".to_owned(), format!("link-arg={a}")];
     Ok(match platform {
-        Platform::X86_64Linux | Platform::Aarch64Linux => {
-            let map = file("fmi-exports.map", version_script())?;
-            link_arg(format!("-Wl,--version-script={}", map.display()))
-        }
+        Platform::X86_64Linux | Platform::Aarch64Linux => Vec::new(),
         // A .def file among the inputs, as zig cc and MinGW's ld take it.
         Platform::X86_64Windows => {
             let def = file("fmi-exports.def", module_definition())?;
@@ -78,13 +68,10 @@ mod tests {
 
     #[test]
     fn lists_name_every_fmi_function_once() {
-        let map = version_script();
         let def = module_definition();
         for f in functions() {
-            assert_eq!(map.matches(&format!(" {f};\n")).count(), 1, "{f}");
             assert_eq!(def.matches(&format!(" {f}\n")).count(), 1, "{f}");
         }
-        assert!(map.trim_end().ends_with("local:\n    *;\n};"), "{map}");
         assert!(def.starts_with("EXPORTS\n"));
         assert_eq!(def.lines().count(), functions().count() + 1);
     }
@@ -102,8 +89,13 @@ mod tests {
                 "link-arg=@rpath/Plant.dylib"
             ]
         );
-        let l = rustc_args(&dir, Platform::Aarch64Linux, "Plant").unwrap();
-        assert!(l[1].starts_with("link-arg=-Wl,--version-script="), "{l:?}");
+        // Linux keeps rustc's own arguments: the describe binaries share
+        // the libraries' compilation.
+        assert!(rustc_args(&dir, Platform::Aarch64Linux, "Plant")
+            .unwrap()
+            .is_empty());
+        let w = rustc_args(&dir, Platform::X86_64Windows, "Plant").unwrap();
+        assert!(w[1].ends_with("fmi-exports.def"), "{w:?}");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

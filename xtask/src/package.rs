@@ -102,25 +102,20 @@ pub fn write_fmu3(
 }
 
 fn write_zip(out: &Path, entries: Vec<(String, Vec<u8>, u32)>) -> Result<(), String> {
-    if let Some(dir) = out.parent() {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    }
-    let file =
-        std::fs::File::create(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    let mut zip = ZipWriter::new(file);
-    let opts = SimpleFileOptions::default()
-        .compression_method(CompressionMethod::Deflated)
-        .last_modified_time(DateTime::default());
-    for (name, data, mode) in entries {
-        zip.start_file(name.as_str(), opts.unix_permissions(mode))
-            .map_err(|e| format!("zip {name}: {e}"))?;
-        zip.write_all(&data)
-            .map_err(|e| format!("zip {name}: {e}"))?;
-    }
-    zip.finish()
-        .map_err(|e| format!("zip {}: {e}", out.display()))?;
-    Ok(())
+    crate::workspace::write_with(out, |file| {
+        let mut zip = ZipWriter::new(file);
+        let opts = SimpleFileOptions::default()
+            .compression_method(CompressionMethod::Deflated)
+            .last_modified_time(DateTime::default());
+        for (name, data, mode) in entries {
+            zip.start_file(name.as_str(), opts.unix_permissions(mode))
+                .map_err(|e| format!("zip {name}: {e}"))?;
+            zip.write_all(&data)
+                .map_err(|e| format!("zip {name}: {e}"))?;
+        }
+        zip.finish().map_err(|e| format!("zip: {e}"))?;
+        Ok(())
+    })
 }
 
 /// Copies every library to `<dir>/<tuple>/<identifier><suffix>`, the

@@ -32,6 +32,11 @@ fn find(path: &OsString) -> Option<PathBuf> {
         .find(|p| p.is_file())
 }
 
+/// Whether cargo-zigbuild is installed (on PATH or in the venv).
+pub fn available(root: &Path) -> bool {
+    find(&search_path(root)).is_some()
+}
+
 /// `cargo-zigbuild <subcommand>` (e.g. `rustc`, `build`) ready to run.
 /// zig keeps the C runtimes it compiles for each target (glibc stubs,
 /// MinGW-w64) in `<target>/zig-cache`, next to cargo's own artifacts,
