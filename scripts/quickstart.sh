@@ -13,29 +13,41 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$SECONDS
 elapsed() { echo "quickstart: $1 after $((SECONDS - start)) s"; }
+await() { # await <pid> <log>: waits for a background step, shows its log
+    if ! wait "$1"; then
+        cat "$2" >&2
+        echo "quickstart: failed, see $2" >&2
+        exit 1
+    fi
+    cat "$2"
+}
 
+if ! command -v cargo >/dev/null 2>&1; then
+    echo "quickstart: cargo is required (install Rust with rustup)" >&2
+    exit 1
+fi
+
+# A failing step stops the background ones too.
+trap 'jobs -p | xargs -r kill 2>/dev/null' EXIT
 mkdir -p target out
-bash scripts/setup.sh build
+# zig and cargo-zigbuild install while cargo compiles the build tool.
+bash scripts/setup.sh build > target/setup-build.log 2>&1 &
+setup_build=$!
+cargo build --quiet --profile xtask --package xtask
+await "$setup_build" target/setup-build.log
+# The scenarios' packages install while the Linux binaries compile.
 bash scripts/setup.sh run > target/setup-run.log 2>&1 &
 setup_run=$!
 cargo xtask fmu --platform x86_64-linux
-if ! wait "$setup_run"; then
-    cat target/setup-run.log >&2
-    exit 1
-fi
-cat target/setup-run.log
+await "$setup_run" target/setup-run.log
 elapsed "FMUs with Linux binaries in target/fmu/"
 
 # Linux and Windows binaries in every .fmu (FMI 2.0 and 3.0); a release adds
 # aarch64 Linux and macOS with a plain `cargo xtask fmu` (README, Platforms).
-cargo xtask fmu --platform x86_64-linux,x86_64-windows > out/build-windows.log 2>&1 &
+cargo xtask fmu --platform x86_64-linux,x86_64-windows > target/build-windows.log 2>&1 &
 windows=$!
 .venv/bin/python -m cablerobot.scenarios --out out
 elapsed "scenarios done"
 .venv/bin/python -m cablerobot.campaign pareto --points 8 --out out/campaign-pareto
-if ! wait "$windows"; then
-    cat out/build-windows.log >&2
-    echo "quickstart: the Windows build failed (out/build-windows.log)" >&2
-    exit 1
-fi
+await "$windows" target/build-windows.log > /dev/null
 elapsed "FMUs with Linux and Windows binaries in target/fmu/"
