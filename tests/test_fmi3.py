@@ -287,6 +287,9 @@ def test_the_controller_alone_with_its_inputs_never_set(made):
     assert any("implausible" in w.message and "l1_meas = 0" in w.message for w in warnings), warnings
     assert all(w.status == FMI2_WARNING for w in warnings), "no error"
     assert all(w.category for w in c.logs()), "every message has a category"
+    # The model words its messages after FMI 2.0's calls; FMI 3.0 hosts read their own.
+    assert warnings[0].message.startswith("fmi3DoStep: "), warnings[0].message
+    assert not [w.message for w in c.logs() if "fmi2DoStep" in w.message or "fmi2Terminate" in w.message]
 
 
 @pytest.mark.parametrize("model", [paths.PLANT, paths.CONTROLLER])
@@ -305,6 +308,7 @@ def test_each_fmu_alone_runs_its_default_experiment_in_fmpy(model):
     else:
         assert len(warnings) == 2, warnings
         assert "implausible" in warnings[0][2] and "still present" in warnings[1][2]
+        assert warnings[0][2].startswith("fmi3DoStep: ") and warnings[1][2].startswith("fmi3Terminate: "), warnings
         assert np.all(result["u_s"] == 0.0)
 
 

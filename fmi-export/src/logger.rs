@@ -218,7 +218,10 @@ impl Logger {
 
     fn emit(&self, status: Status, category: &str, message: &str) {
         let category = to_cstring(category);
-        let message = to_cstring(message);
+        let message = match self.callback {
+            Sink::Fmi3(_) => to_cstring(&fmi3_wording(message)),
+            Sink::Fmi2(_) => to_cstring(message),
+        };
         match self.callback {
             // SAFETY: the callback is the host's logger; every pointer passed
             // is a valid NUL-terminated string that outlives the call.
@@ -245,6 +248,38 @@ impl Logger {
             _ => {}
         }
     }
+}
+
+/// FMI 2.0 names the models' messages use, and what FMI 3.0 calls them.
+const FMI3_NAMES: [(&str, &str); 14] = [
+    ("fmi2DoStep", "fmi3DoStep"),
+    ("fmi2Terminate", "fmi3Terminate"),
+    ("fmi2EnterInitializationMode", "fmi3EnterInitializationMode"),
+    ("fmi2ExitInitializationMode", "fmi3ExitInitializationMode"),
+    ("fmi2Reset", "fmi3Reset"),
+    ("fmi2GetReal", "fmi3GetFloat64"),
+    ("fmi2SetReal", "fmi3SetFloat64"),
+    ("fmi2GetInteger", "fmi3GetInt32"),
+    ("fmi2SetInteger", "fmi3SetInt32"),
+    ("fmi2GetBoolean", "fmi3GetBoolean"),
+    ("fmi2SetBoolean", "fmi3SetBoolean"),
+    ("fmi2Warning", "fmi3Warning"),
+    ("fmi2Error", "fmi3Error"),
+    ("fmi2Discard", "fmi3Discard"),
+];
+
+/// A model's message as an FMI 3.0 host reads it: the models word their
+/// messages once, after the FMI 2.0 calls ("fmi2DoStep: ..."); an FMI 3.0
+/// instance names its own calls.
+fn fmi3_wording(message: &str) -> std::borrow::Cow<'_, str> {
+    if !message.contains("fmi2") {
+        return message.into();
+    }
+    let mut m = message.to_owned();
+    for (two, three) in FMI3_NAMES {
+        m = m.replace(two, three);
+    }
+    m.into()
 }
 
 #[cfg(test)]
@@ -276,6 +311,15 @@ mod tests {
         assert!(l.warnings_shown("logCalls"), "switched on again");
         let e = l.set_debug_logging(true, &["nope".into()]).unwrap_err();
         assert!(e.contains("unknown log category 'nope'"));
+    }
+
+    #[test]
+    fn fmi3_messages_name_fmi3_calls() {
+        assert_eq!(
+            fmi3_wording("fmi2DoStep: readings refused; fmi2Terminate next, fmi2SetReal x"),
+            "fmi3DoStep: readings refused; fmi3Terminate next, fmi3SetFloat64 x"
+        );
+        assert_eq!(fmi3_wording("no call named"), "no call named");
     }
 
     #[test]

@@ -87,9 +87,14 @@ NS = {
 }
 
 
+def _unit(variable) -> str | None:
+    """The unit on the variable or (FMI 3.0 here) on its declared type."""
+    return variable.unit or (variable.declaredType.unit if variable.declaredType is not None else None)
+
+
 def _parameter_xml(name: str, value, variable) -> str:
     if _ssp_type(variable.type) == "Real":
-        unit = variable.unit or (variable.declaredType.unit if variable.declaredType is not None else None)
+        unit = _unit(variable)
         u = f" unit={quoteattr(unit)}" if unit else ""
         return f'<ssv:Parameter name={quoteattr(name)}><ssv:Real value="{float(value)!r}"{u}/></ssv:Parameter>'
     if _ssp_type(variable.type) == "Integer":
@@ -132,7 +137,7 @@ def _component_xml(name: str, model: str, connectors: list[tuple[str, str]], par
         # The type element is optional in SSP 1.0, but some masters (libcosim) need it.
         v = variables[c]
         t = _ssp_type(v.type)
-        unit = f" unit={quoteattr(v.unit)}" if t == "Real" and v.unit else ""
+        unit = f" unit={quoteattr(_unit(v))}" if t == "Real" and _unit(v) else ""
         return (f"        <ssd:Connector name={quoteattr(c)} kind={quoteattr(kind)}>"
                 f"<ssc:{t}{unit}/></ssd:Connector>")  # fmt: skip
 

@@ -3,6 +3,10 @@
 //! ([`ModelVariables`]): arrays with `<Dimension>`, enumerations as
 //! `<EnumerationType>` and `<Enumeration>` variables, the independent
 //! variable `time`, `<Output>`/`<InitialUnknown>` with value references.
+//! Units reach the variables through `declaredType`: one `<Float64Type>`
+//! per unit and display unit, which FMI 3.0 allows beside `unit` on the
+//! variable itself and which importers that read units only from types
+//! (the `fmi` crate) need.
 //! Deterministic like the FMI 2.0 document; the instantiation token is the
 //! FNV-1a 128 hash of the document written with an empty token, so it
 //! differs from the FMI 2.0 GUID and changes exactly when the FMI 3.0
@@ -84,8 +88,16 @@ fn write_document(
     o.push_str("/>\n");
 
     write_units(&mut o, info);
-    if !info.type_definitions.is_empty() {
+    let float_types = float_types(vars, view);
+    if !info.type_definitions.is_empty() || !float_types.is_empty() {
         o.push_str("  <TypeDefinitions>\n");
+        for t in &float_types {
+            o.push_str("    <Float64Type");
+            attr(&mut o, "name", Some(&t.name));
+            attr(&mut o, "unit", Some(&t.unit));
+            attr(&mut o, "displayUnit", t.display_unit.as_deref());
+            o.push_str("/>\n");
+        }
         for t in &info.type_definitions {
             o.push_str("    <EnumerationType");
             attr(&mut o, "name", Some(&t.name));
@@ -133,6 +145,49 @@ fn write_document(
     write_model_structure(&mut o, vars, view);
     o.push_str("</fmiModelDescription>\n");
     o
+}
+
+/// A `<Float64Type>`: a unit with its display unit.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FloatType {
+    pub name: String,
+    pub unit: String,
+    pub display_unit: Option<String>,
+}
+
+impl FloatType {
+    fn new(unit: &str, display_unit: Option<&str>) -> Self {
+        let name = match display_unit {
+            Some(d) => format!("{unit} ({d})"),
+            None => unit.to_owned(),
+        };
+        FloatType {
+            name,
+            unit: unit.to_owned(),
+            display_unit: display_unit.map(str::to_owned),
+        }
+    }
+}
+
+/// The unit of `time` first, then every other (unit, display unit) pair of
+/// a Float64 variable in the order of first use.
+pub fn float_types(vars: &[Variable], view: &ModelVariables) -> Vec<FloatType> {
+    let mut out = vec![FloatType::new("s", None)];
+    for v in &view.vars {
+        let Some(r) = v.elements.clone() else { continue };
+        if let VarType::Real {
+            unit: Some(u),
+            display_unit,
+            ..
+        } = &vars[r.start].ty
+        {
+            let t = FloatType::new(u, display_unit.as_deref());
+            if !out.contains(&t) {
+                out.push(t);
+            }
+        }
+    }
+    out
 }
 
 fn write_units(o: &mut String, info: &ModelInfo) {
@@ -207,7 +262,7 @@ fn write_variable(o: &mut String, vars: &[Variable], v: &Fmi3Variable) {
         attr(o, "description", Some("Simulation time"));
         attr(o, "causality", Some("independent"));
         attr(o, "variability", Some("continuous"));
-        attr(o, "unit", Some("s"));
+        attr(o, "declaredType", Some(&FloatType::new("s", None).name));
         o.push_str("/>\n");
         return;
     };
@@ -229,8 +284,10 @@ fn write_variable(o: &mut String, vars: &[Variable], v: &Fmi3Variable) {
             nominal,
             ..
         } => {
-            attr(o, "unit", unit.as_deref());
-            attr(o, "displayUnit", display_unit.as_deref());
+            if let Some(u) = unit {
+                let t = FloatType::new(u, display_unit.as_deref());
+                attr(o, "declaredType", Some(&t.name));
+            }
             attr(o, "min", min.map(fmt_f64).as_deref());
             attr(o, "max", max.map(fmt_f64).as_deref());
             attr(o, "nominal", nominal.map(fmt_f64).as_deref());
@@ -372,8 +429,12 @@ mod tests {
         let x = model_description(&info, &vars, &view);
         assert!(x.contains("fmiVersion=\"3.0\""));
         assert!(x.contains(
-            "<Float64 name=\"time\" valueReference=\"0\" description=\"Simulation time\" causality=\"independent\" variability=\"continuous\" unit=\"s\"/>"
+            "<Float64 name=\"time\" valueReference=\"0\" description=\"Simulation time\" causality=\"independent\" variability=\"continuous\" declaredType=\"s\"/>"
         ));
+        // Units through one type per (unit, display unit), none on variables.
+        assert!(x.contains("<TypeDefinitions>\n    <Float64Type name=\"s\" unit=\"s\"/>\n    <Float64Type name=\"rad (deg)\" unit=\"rad\" displayUnit=\"deg\"/>\n    <EnumerationType"), "{x}");
+        assert!(x.contains("<Float64 name=\"u\" valueReference=\"1\" causality=\"input\" variability=\"continuous\" declaredType=\"rad (deg)\" start=\"0.0\"/>"), "{x}");
+        assert!(!x.contains(" unit=\"rad\" start") && !x.contains("<Float64 name=\"u\" valueReference=\"1\" causality=\"input\" variability=\"continuous\" unit"));
         // One array variable for Q[1..3], start values in one list.
         assert!(
             x.contains("<Float64 name=\"Q\" valueReference=\"2\" causality=\"parameter\" variability=\"fixed\" initial=\"exact\" min=\"0.0\" start=\"1.5 2.0 1e-300\">\n      <Dimension start=\"3\"/>\n    </Float64>"),

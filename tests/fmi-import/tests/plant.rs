@@ -5,24 +5,15 @@
 //!
 //! Needs `target/fmu/CableRobotPlant.fmu` (`cargo xtask fmu`).
 
-use std::path::PathBuf;
+mod common;
 
+use common::{errors, fmu, reference, COMPARED, INPUTS, SIGMAS};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::{FmiImport, FmiStatus};
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
 fn import() -> Fmi2Import {
-    let path = root().join("target/fmu/CableRobotPlant.fmu");
-    assert!(
-        path.exists(),
-        "{} is missing: run `cargo xtask fmu` first",
-        path.display()
-    );
-    fmi::import::from_path(&path).expect("the fmi crate imports the FMU")
+    fmi::import::from_path(fmu("CableRobotPlant.fmu")).expect("the fmi crate imports the FMU")
 }
 
 fn real_vr(import: &Fmi2Import, name: &str) -> u32 {
@@ -36,23 +27,6 @@ fn real_vr(import: &Fmi2Import, name: &str) -> u32 {
         .value_reference
 }
 
-/// Rows of the reference CSV as (header, values).
-fn reference() -> (Vec<String>, Vec<Vec<f64>>) {
-    let text = std::fs::read_to_string(root().join("tests/reference/data/plant_accuracy.csv"))
-        .expect("reference data");
-    let mut lines = text.lines();
-    let header = lines
-        .next()
-        .unwrap()
-        .split(',')
-        .map(str::to_owned)
-        .collect();
-    let rows = lines
-        .map(|l| l.split(',').map(|x| x.parse::<f64>().unwrap()).collect())
-        .collect();
-    (header, rows)
-}
-
 #[test]
 fn reproduces_the_reference_solution() {
     let imp = import();
@@ -60,16 +34,9 @@ fn reproduces_the_reference_solution() {
     assert_eq!(md.fmi_version, "2.0");
     let (header, rows) = reference();
     let col = |n: &str| header.iter().position(|h| h == n).unwrap();
-    let inputs: Vec<u32> = ["u_s", "u_l1", "u_l2"]
-        .iter()
-        .map(|n| real_vr(&imp, n))
-        .collect();
-    let sigmas: Vec<u32> = ["sigma_encoder", "sigma_force", "sigma_acc", "sigma_gyro"]
-        .iter()
-        .map(|n| real_vr(&imp, n))
-        .collect();
-    let names = ["s", "l1", "l2", "x_p", "z_p", "delta_p", "F1", "F2"];
-    let outs: Vec<u32> = names.iter().map(|n| real_vr(&imp, n)).collect();
+    let inputs: Vec<u32> = INPUTS.iter().map(|n| real_vr(&imp, n)).collect();
+    let sigmas: Vec<u32> = SIGMAS.iter().map(|n| real_vr(&imp, n)).collect();
+    let outs: Vec<u32> = COMPARED.iter().map(|n| real_vr(&imp, n)).collect();
     let residual = real_vr(&imp, "constraint_residual");
 
     let mut inst = imp.instantiate_cs("plant", false, true).unwrap();
@@ -78,8 +45,7 @@ fn reproduces_the_reference_solution() {
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
 
-    let mut worst_pos: f64 = 0.0;
-    let mut worst_force: f64 = 0.0;
+    let mut worst = (0.0, 0.0);
     let mut values = vec![0.0; outs.len()];
     for (k, row) in rows.iter().enumerate() {
         let t = k as f64 * 0.01;
@@ -89,14 +55,7 @@ fn reproduces_the_reference_solution() {
         )
         .unwrap();
         inst.get_real(&outs, &mut values).unwrap();
-        for (i, n) in names.iter().enumerate() {
-            let err = (values[i] - row[col(n)]).abs();
-            if n.starts_with('F') {
-                worst_force = worst_force.max(err);
-            } else {
-                worst_pos = worst_pos.max(err);
-            }
-        }
+        errors(&header, row, &values, &mut worst);
         let mut res = [0.0];
         inst.get_real(&[residual], &mut res).unwrap();
         assert!(res[0] < 1e-9, "constraint residual {} at t = {t}", res[0]);
@@ -104,8 +63,9 @@ fn reproduces_the_reference_solution() {
             inst.do_step(t, 0.01, true).unwrap();
         }
     }
+    let (worst_pos, worst_force) = worst;
     println!(
-        "fmi crate master: worst position error {worst_pos:.3e} m, tension {worst_force:.3e} N"
+        "fmi crate master, FMI 2.0: worst position error {worst_pos:.3e} m, tension {worst_force:.3e} N"
     );
     assert!(worst_pos < 1e-6, "positions off by {worst_pos}");
     assert!(worst_force < 1e-3, "tensions off by {worst_force}");
