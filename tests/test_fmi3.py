@@ -10,6 +10,7 @@ from __future__ import annotations
 import io
 import math
 import shutil
+import xml.etree.ElementTree as ET
 import zipfile
 from ctypes import byref, c_bool, c_double, c_size_t, c_uint
 
@@ -355,3 +356,57 @@ def test_s3_ssp_with_the_fmi3_fmus_runs_in_ecos(tmp_path):
         x, z = sim.get_real("plant::x_p"), sim.get_real("plant::z_p")
     print(f"\nEcos, FMI 3.0: x_p = {x:.4f} m, z_p = {z:.4f} m at 20 s")
     assert abs(x - 6.0) < 0.02 and abs(z - 6.0) < 0.02
+
+
+# --- the noise seed: UInt64 in FMI 3.0, the same 32 bits as FMI 2.0's Integer ---
+
+
+def _readings(fmu, steps=20, k0=0):
+    rows = []
+    for k in range(k0, k0 + steps):
+        rows.append(fmu.get(["s_meas", "F1_meas", "acc_x_meas", "omega_meas"]))
+        fmu.step(k * H)
+    return np.array(rows)
+
+
+def test_the_seed_is_a_uint64_of_the_fmi2_integers_bits(made):
+    md = read_model_description(str(_path(paths.PLANT)))
+    assert next(v for v in md.modelVariables if v.name == "noise_seed").type == "UInt64"
+    # fmpy reads no bounds of a UInt64: the XML itself.
+    with zipfile.ZipFile(_path(paths.PLANT)) as z:
+        root = ET.fromstring(z.read("modelDescription.xml"))
+    seed = root.find("ModelVariables/UInt64[@name='noise_seed']")
+    assert (seed.get("min"), seed.get("max"), seed.get("start")) == ("0", "4294967295", "1")
+    p = made(paths.PLANT)
+    vr_seed = vr(p, "noise_seed")
+    p.slave.setUInt64([vr_seed], [2**32 - 1])
+    assert list(p.slave.getUInt64([vr_seed])) == [2**32 - 1]
+    # Past 32 bits: refused, named, nothing written.
+    with pytest.raises(FMICallException):
+        p.slave.setUInt64([vr_seed], [2**32])
+    assert any("'noise_seed' = 4294967296 is outside its range [0, 4294967295]" in m for m in errors(p)), errors(p)
+    p.reset()
+    p.slave.setUInt64([vr_seed], [2**32 - 1])
+    p.initialize({})
+    three = _readings(p)
+    # FMI 2.0's Integer -1 is the same bits: the same noise, bit for bit.
+    from cablerobot.fmu import Fmu
+
+    two = Fmu(paths.PLANT).initialize({"noise_seed": -1})
+    try:
+        assert np.array_equal(three, _readings(two))
+    finally:
+        two.free()
+    other = made(paths.PLANT).initialize({"noise_seed": 1})
+    assert not np.array_equal(three, _readings(other)), "the seed changes the noise"
+    # Through a serialized state the seed comes back with the run.
+    blob = p.slave.serializeFMUState(p.slave.getFMUState())
+    after = _readings(p, 5, k0=20)
+    q = made(paths.PLANT).initialize({})
+    q.slave.setFMUState(q.slave.deserializeFMUState(blob))
+    assert list(q.slave.getUInt64([vr_seed])) == [2**32 - 1]
+    assert np.array_equal(_readings(q, 5, k0=20), after)
+    # The wrong function for it is named.
+    with pytest.raises(FMICallException):
+        q.slave.getInt32([vr_seed])
+    assert any("'noise_seed'" in m and "fmi3GetUInt64" in m for m in errors(q)), errors(q)

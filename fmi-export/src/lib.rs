@@ -58,8 +58,8 @@ pub use model_info::{
 pub use store::{Experiment, Store};
 pub use table::{Boolean, Integer, Real, Reals, Str, Table};
 pub use variables::{
-    boolean, enumeration, integer, real, string, validate_table, Causality, Initial, Kind, Value,
-    VarType, Variability, Variable,
+    boolean, enumeration, integer, real, seed, string, validate_table, Causality, Initial, Kind,
+    Value, VarType, Variability, Variable,
 };
 
 /// The variable table of a model type.

@@ -150,6 +150,9 @@ pub struct Variable {
     /// declaring table says (`Q_LQR` for `Q_LQR[3]`): FMI 2.0 lists the
     /// elements, FMI 3.0 declares one array variable of that name.
     pub array: Option<String>,
+    /// An Integer that is a 32-bit pattern (a seed): FMI 2.0 shows it as
+    /// the Integer, FMI 3.0 as a `UInt64` in [0, 2^32 - 1] of the same bits.
+    pub seed: bool,
 }
 
 /// A Real variable (local, continuous until told otherwise).
@@ -195,6 +198,15 @@ pub fn string(name: impl Into<String>) -> Variable {
     Variable::new(name, VarType::String { start: None }, Variability::Discrete)
 }
 
+/// A seed: an Integer of any value, shown by FMI 3.0 as a `UInt64` of the
+/// same 32 bits (local, discrete until told otherwise).
+pub fn seed(name: impl Into<String>) -> Variable {
+    Variable {
+        seed: true,
+        ..integer(name)
+    }
+}
+
 /// An Enumeration variable of the type `declared_type` (local, discrete
 /// until told otherwise); read and written as an Integer.
 pub fn enumeration(name: impl Into<String>, declared_type: impl Into<String>) -> Variable {
@@ -221,6 +233,7 @@ impl Variable {
             depends_on: None,
             initially_depends_on: Vec::new(),
             array: None,
+            seed: false,
         }
     }
 

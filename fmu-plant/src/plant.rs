@@ -31,7 +31,7 @@ mbs_numerics::parameters! {
     #[derive(Copy)]
     pub struct SensorSampling {
         /// Any value; the bits are the seed.
-        seed: i32 = integer("noise_seed", 1, "Seed of the sensor noise: the same seed gives the same run");
+        seed: i32 = seed("noise_seed", 1, "Seed of the sensor noise: the same seed gives the same run");
         /// The sensors' sample period (s).
         period: "sensor_period", "s", Positive, 0.01, "Sample period of the sensors: the noise is drawn once per sample (from noise_seed and the sample's index) and held until the next, whatever the communication step", range(1e-4, 1.0);
     }

@@ -15,8 +15,8 @@
 use std::marker::PhantomData;
 
 use fmi_export::{
-    boolean, enumeration, integer, real, Boolean, EnumType, Integer, ModelInfo, Real, Reals, Store,
-    Table, Variable,
+    boolean, enumeration, integer, real, seed, Boolean, EnumType, Integer, ModelInfo, Real, Reals,
+    Store, Table, Variable,
 };
 use mbs_numerics::params::{
     element_name, leaves, Explain, FieldId, Fields, Leaf, Names, Slot, Spec,
@@ -83,6 +83,7 @@ fn parameter(leaf: &Leaf, name: String, text: String) -> Variable {
     let v = match leaf.meta.spec {
         Spec::Choice(t) => enumeration(name, t.name),
         Spec::Integer { .. } => integer(name),
+        Spec::Seed => seed(name),
         Spec::Boolean => boolean(name),
         _ => real(name),
     };
@@ -137,6 +138,9 @@ impl<S: Fields> FieldBlock<S> {
                             Some(r) => v.min(r.min).max(r.max),
                             None => v,
                         }))
+                    }
+                    (Spec::Seed, V::Integer(x)) => {
+                        Handle::Integer(t.integer(var(meta.name.to_owned()).start(x as i32)))
                     }
                     (Spec::Boolean, V::Boolean(b)) => {
                         Handle::Boolean(t.boolean(var(meta.name.to_owned()).start(b)))

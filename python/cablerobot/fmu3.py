@@ -175,6 +175,8 @@ class Fmu3:
             return list(self.slave.getFloat64(vr, n))
         if t == "Int32":
             return list(self.slave.getInt32(vr, n))
+        if t == "UInt64":
+            return list(self.slave.getUInt64(vr, n))
         if t == "Enumeration":
             return list(self.slave.getInt64(vr, n))
         if t == "Boolean":
@@ -187,6 +189,8 @@ class Fmu3:
             self.slave.setFloat64(vr, [float(x) for x in values])
         elif t == "Int32":
             self.slave.setInt32(vr, [int(x) for x in values])
+        elif t == "UInt64":
+            self.slave.setUInt64(vr, [int(x) for x in values])
         elif t == "Enumeration":
             self.slave.setInt64(vr, [int(x) for x in values])
         elif t == "Boolean":

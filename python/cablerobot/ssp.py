@@ -56,7 +56,7 @@ def _fmu(model: str, fmi: int) -> Path:
 
 def _ssp_type(t: str) -> str:
     """The SSP 1.0 type of an FMI 2.0 or FMI 3.0 variable type."""
-    return {"Float64": "Real", "Int32": "Integer", "Enumeration": "Integer"}.get(t, t)
+    return {"Float64": "Real", "Int32": "Integer", "UInt64": "Integer", "Enumeration": "Integer"}.get(t, t)
 T_END = s3_tracking.T_END
 # Component names that are no variable's name: OMSimulator's Python API
 # drops every part of a parameter's path that also names the component

@@ -387,6 +387,8 @@ pub unsafe fn reset<M: CoSimModel>(c: fmi3Instance) -> fmi3Status {
 pub enum Incoming {
     Real(f64),
     Integer(i64),
+    /// A seed's value: the 32 bits of its Integer, unsigned.
+    Seed(u64),
     Boolean(bool),
 }
 
@@ -439,6 +441,20 @@ impl Fmi3Value for i64 {
     }
 }
 
+/// Seeds: the Integer's 32 bits read as unsigned.
+impl Fmi3Value for u64 {
+    const ACCESS: &'static str = "UInt64";
+    fn read(slot: Slot, _: f64, store: &crate::store::Store) -> u64 {
+        match slot {
+            Slot::Time => 0,
+            Slot::Store { index, .. } => u64::from(store.integers[index] as u32),
+        }
+    }
+    fn incoming(self) -> Incoming {
+        Incoming::Seed(self)
+    }
+}
+
 /// `fmi3Boolean` (C `bool`, read as a byte: any non-zero is true).
 impl Fmi3Value for u8 {
     const ACCESS: &'static str = "Boolean";
@@ -453,7 +469,7 @@ impl Fmi3Value for u8 {
     }
 }
 
-/// `fmi3Get{Float64, Int32, Int64, Boolean}`.
+/// `fmi3Get{Float64, Int32, Int64, UInt64, Boolean}`.
 ///
 /// # Safety
 /// See the module documentation.
@@ -477,7 +493,7 @@ pub unsafe fn get<M: CoSimModel, T: Fmi3Value>(
     })
 }
 
-/// `fmi3Set{Float64, Int32, Int64, Boolean}`: all values checked (NaN,
+/// `fmi3Set{Float64, Int32, Int64, UInt64, Boolean}`: all values checked (NaN,
 /// bounds, enumeration items, settable now) before any is written.
 ///
 /// # Safety
@@ -503,7 +519,7 @@ pub unsafe fn set<M: CoSimModel, T: Fmi3Value>(
 }
 
 /// The get/set functions of types no variable here has (Float32, the
-/// 8-, 16- and unsigned integers, Binary, Clock): only empty calls pass;
+/// 8-, 16- and other unsigned integers, Binary, Clock): only empty calls pass;
 /// any value reference is named as not of that type.
 ///
 /// # Safety

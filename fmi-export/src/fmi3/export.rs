@@ -269,13 +269,11 @@ macro_rules! export_fmi3 {
                 c: fmi3Instance,
                 vr: *const fmi3ValueReference,
                 nvr: usize,
-                _values: *mut fmi3UInt64,
+                values: *mut fmi3UInt64,
                 n_values: usize,
             ) -> fmi3Status {
                 // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
-                unsafe {
-                    abi::get_set_none::<M>(c, "fmi3GetUInt64", "UInt64", false, vr, nvr, n_values)
-                }
+                unsafe { abi::get::<M, u64>(c, "fmi3GetUInt64", vr, nvr, values, n_values) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetBoolean(
@@ -439,13 +437,11 @@ macro_rules! export_fmi3 {
                 c: fmi3Instance,
                 vr: *const fmi3ValueReference,
                 nvr: usize,
-                _values: *const fmi3UInt64,
+                values: *const fmi3UInt64,
                 n_values: usize,
             ) -> fmi3Status {
                 // SAFETY: the host's arguments, under the FMI 3.0 contract of `abi`.
-                unsafe {
-                    abi::get_set_none::<M>(c, "fmi3SetUInt64", "UInt64", true, vr, nvr, n_values)
-                }
+                unsafe { abi::set::<M, u64>(c, "fmi3SetUInt64", vr, nvr, values, n_values) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3SetBoolean(

@@ -152,6 +152,14 @@ impl<M: CoSimModel> Instance3<M> {
             let r = match value(k) {
                 Incoming::Real(x) => self.inner.check_real(vr, x),
                 Incoming::Integer(x) => self.inner.check_integer(vr, x),
+                Incoming::Seed(x) => match u32::try_from(x) {
+                    Ok(bits) => self.inner.check_integer(vr, i64::from(bits as i32)),
+                    Err(_) => Err(Failure::error(format!(
+                        "'{}' = {x} is outside its range [0, {}]: the seed has 32 bits",
+                        self.inner.vars[table].name,
+                        u32::MAX
+                    ))),
+                },
                 Incoming::Boolean(_) => self.inner.check_other(kind, vr),
             };
             // Name the array element, as FMI 3.0 has no name for it.
@@ -177,6 +185,8 @@ impl<M: CoSimModel> Instance3<M> {
                 (Kind::Real, Incoming::Real(x)) => store.reals[index] = x,
                 // In range: checked above.
                 (Kind::Integer, Incoming::Integer(x)) => store.integers[index] = x as i32,
+                // The same bits (checked above to fit in 32).
+                (Kind::Integer, Incoming::Seed(x)) => store.integers[index] = x as u32 as i32,
                 (Kind::Boolean, Incoming::Boolean(b)) => store.booleans[index] = b,
                 _ => {}
             }

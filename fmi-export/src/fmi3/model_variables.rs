@@ -20,6 +20,8 @@ use crate::variables::{VarType, Variable};
 pub enum Fmi3Type {
     Float64,
     Int32,
+    /// A seed ([`Variable::seed`]): the Integer's 32 bits, unsigned.
+    UInt64,
     /// Read and written with `fmi3GetInt64`/`fmi3SetInt64`.
     Enumeration,
     Boolean,
@@ -32,6 +34,7 @@ impl Fmi3Type {
         match self {
             Fmi3Type::Float64 => "Float64",
             Fmi3Type::Int32 => "Int32",
+            Fmi3Type::UInt64 => "UInt64",
             Fmi3Type::Enumeration => "Enumeration",
             Fmi3Type::Boolean => "Boolean",
             Fmi3Type::String => "String",
@@ -43,6 +46,7 @@ impl Fmi3Type {
         match self {
             Fmi3Type::Float64 => "Float64",
             Fmi3Type::Int32 => "Int32",
+            Fmi3Type::UInt64 => "UInt64",
             Fmi3Type::Enumeration => "Int64",
             Fmi3Type::Boolean => "Boolean",
             Fmi3Type::String => "String",
@@ -52,6 +56,7 @@ impl Fmi3Type {
     fn of(v: &Variable) -> Fmi3Type {
         match v.ty {
             VarType::Real { .. } => Fmi3Type::Float64,
+            VarType::Integer { .. } if v.seed => Fmi3Type::UInt64,
             VarType::Integer { .. } => Fmi3Type::Int32,
             VarType::Enumeration { .. } => Fmi3Type::Enumeration,
             VarType::Boolean { .. } => Fmi3Type::Boolean,

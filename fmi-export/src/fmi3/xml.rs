@@ -174,7 +174,9 @@ impl FloatType {
 pub fn float_types(vars: &[Variable], view: &ModelVariables) -> Vec<FloatType> {
     let mut out = vec![FloatType::new("s", None)];
     for v in &view.vars {
-        let Some(r) = v.elements.clone() else { continue };
+        let Some(r) = v.elements.clone() else {
+            continue;
+        };
         if let VarType::Real {
             unit: Some(u),
             display_unit,
@@ -241,6 +243,8 @@ fn write_units(o: &mut String, info: &ModelInfo) {
 fn starts(elements: &[Variable]) -> Option<String> {
     let one = |v: &Variable| -> Option<String> {
         match &v.ty {
+            // The same bits, unsigned.
+            VarType::Integer { start, .. } if v.seed => start.map(|x| (x as u32).to_string()),
             VarType::Real { start, .. } => start.map(fmt_f64),
             VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => {
                 start.map(|x| x.to_string())
@@ -291,6 +295,10 @@ fn write_variable(o: &mut String, vars: &[Variable], v: &Fmi3Variable) {
             attr(o, "min", min.map(fmt_f64).as_deref());
             attr(o, "max", max.map(fmt_f64).as_deref());
             attr(o, "nominal", nominal.map(fmt_f64).as_deref());
+        }
+        VarType::Integer { .. } if first.seed => {
+            attr(o, "min", Some("0"));
+            attr(o, "max", Some(&u32::MAX.to_string()));
         }
         VarType::Integer { min, max, .. } => {
             attr(o, "min", min.map(|x| x.to_string()).as_deref());
@@ -419,6 +427,7 @@ mod tests {
         t.boolean(boolean("go").input().start(false));
         t.string(string("s").parameter().start("<a&b>"));
         t.real(real("cmd").output().initially_depends_on(&["go"]));
+        t.integer(seed("seed").parameter().start(-1));
         (info, t.into_variables())
     }
 
@@ -452,7 +461,12 @@ mod tests {
         // u (1); cmd starts from go (7) and every parameter (Q, n, how, s).
         assert!(x.contains("<Output valueReference=\"3\" dependencies=\"1\"/>"));
         assert!(x.contains("<Output valueReference=\"4\" dependencies=\"\"/>"));
-        assert!(x.contains("<InitialUnknown valueReference=\"9\" dependencies=\"2 5 6 7 8\"/>"));
+        assert!(
+            x.contains("<InitialUnknown valueReference=\"9\" dependencies=\"2 5 6 7 8 10\"/>"),
+            "{x}"
+        );
+        // A seed: the Integer's 32 bits as an unsigned 64-bit variable.
+        assert!(x.contains("<UInt64 name=\"seed\" valueReference=\"10\" causality=\"parameter\" variability=\"fixed\" initial=\"exact\" min=\"0\" max=\"4294967295\" start=\"4294967295\"/>"), "{x}");
         let outputs = x.find("<Output").unwrap();
         assert!(x.rfind("<Output").unwrap() < x.find("<InitialUnknown").unwrap());
         assert!(x.find("<ModelVariables>").unwrap() < outputs);

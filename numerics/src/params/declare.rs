@@ -24,6 +24,8 @@ impl<const N: usize> RealArray for [f64; N] {
 ///   an array (rule and optional range per element);
 /// - `x: usize = integer("name", default, "description");` any integer
 ///   type, optionally with `, range(min, max)`;
+/// - `x: i32 = seed("name", default, "description");` a seed: any bit
+///   pattern;
 /// - `x: bool = boolean("name", default, "description");`
 /// - `x: Kind = choice("name", default, "description");` a
 ///   [`Choice`](crate::params::Choice) declared with [`choice!`](crate::choice);
@@ -123,6 +125,9 @@ macro_rules! __param_default {
     (integer($n:literal, $d:expr, $desc:literal $(, range($lo:expr, $hi:expr))?)) => {
         $d
     };
+    (seed($n:literal, $d:expr, $desc:literal)) => {
+        $d
+    };
     (boolean($n:literal, $d:expr, $desc:literal)) => {
         $d
     };
@@ -178,6 +183,9 @@ macro_rules! __param_meta {
             spec: $crate::params::Spec::Integer { range: $crate::__param_range!($($lo, $hi)?) },
         }
     };
+    (($ty:ty) seed($n:literal, $d:expr, $desc:literal)) => {
+        $crate::params::Meta { name: $n, description: $desc, spec: $crate::params::Spec::Seed }
+    };
     (($ty:ty) boolean($n:literal, $d:expr, $desc:literal)) => {
         $crate::params::Meta { name: $n, description: $desc, spec: $crate::params::Spec::Boolean }
     };
@@ -220,6 +228,9 @@ macro_rules! __param_access {
             value: |s| $crate::params::Value::Integer($crate::params::IntegerSlot::get(&s.$f)),
             slot: |s| $crate::params::Slot::Integer(&mut s.$f),
         }
+    };
+    (seed $f:ident) => {
+        $crate::__param_access!(integer $f)
     };
     (boolean $f:ident) => {
         $crate::params::Access {

@@ -134,6 +134,9 @@ pub enum Spec {
     Integer {
         range: Option<Range<i32>>,
     },
+    /// A seed: any 32-bit pattern (an `i32` whose bits are the seed), so a
+    /// standard with unsigned types can show it unsigned.
+    Seed,
     Boolean,
     /// One of the items of a choice type.
     Choice(&'static ChoiceType),
