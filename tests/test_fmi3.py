@@ -410,3 +410,51 @@ def test_the_seed_is_a_uint64_of_the_fmi2_integers_bits(made):
     with pytest.raises(FMICallException):
         q.slave.getInt32([vr_seed])
     assert any("'noise_seed'" in m and "fmi3GetUInt64" in m for m in errors(q)), errors(q)
+
+
+# --- terminalsAndIcons ------------------------------------------------------------
+
+
+def _terminals_schema():
+    from pathlib import Path
+
+    import fmpy
+    from lxml import etree
+
+    xsd = Path(fmpy.__file__).parent / "schema" / "fmi3" / "fmi3TerminalsAndIcons.xsd"
+    return etree.XMLSchema(etree.parse(str(xsd)))
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_terminals_are_packed_valid_and_name_existing_variables(model):
+    """The FMI 3.0 standard's schema (as fmpy ships it) accepts the file;
+    every member is a variable of the FMU with a causality a signal
+    allows; the FMI 2.0 archive carries none; the crane declares none."""
+    from lxml import etree
+
+    name = "terminalsAndIcons/terminalsAndIcons.xml"
+    with zipfile.ZipFile(_path(model)) as z:
+        names = z.namelist()
+        text = z.read(name) if name in names else None
+    with zipfile.ZipFile(paths.fmu_path(model)) as z2:
+        assert not any(n.startswith("terminalsAndIcons") for n in z2.namelist())
+    if model == paths.CRANE:
+        assert text is None
+        return
+    assert text is not None, names
+    doc = etree.fromstring(text)
+    schema = _terminals_schema()
+    assert schema.validate(doc), schema.error_log
+    md = read_model_description(str(_path(model)))
+    causality = {v.name: v.causality for v in md.modelVariables}
+    members = doc.findall("Terminals/Terminal/TerminalMemberVariable")
+    assert len(members) == 11
+    for m in members:
+        assert causality.get(m.get("variableName")) in ("input", "output"), m.get("variableName")
+        assert m.get("memberName") == m.get("variableName") and m.get("variableKind") == "signal"
+    kinds = {t.get("name"): t.get("terminalKind") for t in doc.findall("Terminals/Terminal")}
+    expected = {
+        paths.PLANT: {"drives": "_CableRobot.Drives", "sensors": "_CableRobot.Sensors"},
+        paths.CONTROLLER: {"commands": "_CableRobot.Drives", "measurements": "_CableRobot.Sensors"},
+    }[model]
+    assert kinds == expected

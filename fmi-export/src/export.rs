@@ -3,8 +3,10 @@
 /// Exports every FMI 2.0 and every FMI 3.0 function for the model type
 /// (one library for both standards), plus
 /// `pub fn model_description_xml() -> String`, its FMI 3.0 twin
-/// `pub fn model_description_xml3() -> String` and
-/// `pub fn documentation_html() -> String` for the packaging tool.
+/// `pub fn model_description_xml3() -> String`,
+/// `pub fn terminals_and_icons_xml() -> String` (FMI 3.0, empty without
+/// terminals) and `pub fn documentation_html() -> String` for the
+/// packaging tool.
 ///
 /// ```
 /// // In the FMU crate (`crate-type = ["cdylib", "rlib"]`), with a type
@@ -28,6 +30,13 @@ macro_rules! export_fmu {
         pub fn model_description_xml3() -> ::std::string::String {
             $crate::fmi3::model_description_xml::<$model>()
                 .unwrap_or_else(|e| panic!("no FMI 3.0 view of the table: {e}"))
+        }
+
+        /// The FMI 3.0 `terminalsAndIcons.xml` of this FMU (empty: none).
+        pub fn terminals_and_icons_xml() -> ::std::string::String {
+            $crate::fmi3::terminals_and_icons_xml::<$model>()
+                .unwrap_or_else(|e| panic!("the terminals do not fit the table: {e}"))
+                .unwrap_or_default()
         }
 
         $crate::export_fmi3!($model);

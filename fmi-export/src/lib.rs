@@ -53,7 +53,7 @@ pub use model::{
     DEFAULT_STATE_BUDGET,
 };
 pub use model_info::{
-    DefaultExperiment, DisplayUnit, EnumItem, EnumType, LogCategory, ModelInfo, Unit,
+    DefaultExperiment, DisplayUnit, EnumItem, EnumType, LogCategory, ModelInfo, Terminal, Unit,
 };
 pub use store::{Experiment, Store};
 pub use table::{Boolean, Integer, Real, Reals, Str, Table};

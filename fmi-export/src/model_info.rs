@@ -207,6 +207,38 @@ impl EnumType {
     }
 }
 
+/// A group of variables a system tool connects in one go (FMI 3.0's
+/// `terminalsAndIcons.xml`; FMI 2.0 has none): terminals of the same
+/// `kind` on two FMUs plug together member by member name.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Terminal {
+    pub name: String,
+    /// `terminalKind`: what plugs into what (`_CableRobot.Sensors`).
+    pub kind: String,
+    pub description: String,
+    /// Variable names (also the member names).
+    pub members: Vec<String>,
+}
+
+impl Terminal {
+    pub fn new(
+        name: impl Into<String>,
+        kind: impl Into<String>,
+        description: impl Into<String>,
+    ) -> Self {
+        Terminal {
+            name: name.into(),
+            kind: kind.into(),
+            description: description.into(),
+            members: Vec::new(),
+        }
+    }
+    pub fn members<S: Into<String>>(mut self, names: impl IntoIterator<Item = S>) -> Self {
+        self.members.extend(names.into_iter().map(Into::into));
+        self
+    }
+}
+
 /// Everything about the model that is not a variable.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModelInfo {
@@ -223,6 +255,8 @@ pub struct ModelInfo {
     pub log_categories: Vec<LogCategory>,
     pub unit_definitions: Vec<Unit>,
     pub type_definitions: Vec<EnumType>,
+    /// FMI 3.0 only.
+    pub terminals: Vec<Terminal>,
 }
 
 impl ModelInfo {
@@ -247,6 +281,7 @@ impl ModelInfo {
                 .collect(),
             unit_definitions: Vec::new(),
             type_definitions: Vec::new(),
+            terminals: Vec::new(),
         }
     }
     pub fn describe(mut self, text: impl Into<String>) -> Self {
@@ -308,6 +343,11 @@ impl ModelInfo {
     /// Adds an enumeration type for [`crate::variables::enumeration`] variables.
     pub fn enumeration_type(mut self, t: EnumType) -> Self {
         self.type_definitions.push(t);
+        self
+    }
+    /// Adds a terminal (FMI 3.0's `terminalsAndIcons.xml`).
+    pub fn terminal(mut self, t: Terminal) -> Self {
+        self.terminals.push(t);
         self
     }
     /// The enumeration type named `name`.

@@ -6,11 +6,12 @@
 use serde::{Deserialize, Serialize};
 
 use cable_robot::controller::{ControllerConfig, RuntimeState, StepInputs, TwoDofController};
-use cable_robot::sensors::SensorReadings;
+use cable_robot::model::INPUTS;
+use cable_robot::sensors::{SensorReadings, SENSORS};
 use fmi_export::inspect::{first_difference, first_non_finite};
 use fmi_export::{
     time_tolerance, CoSimModel, InstanceContext, Logger, ModelError, ModelInfo, Restored,
-    StateReader, StateWriter, Store, Table,
+    StateReader, StateWriter, Store, Table, Terminal,
 };
 
 use crate::conditions::{reference_events, Conditions};
@@ -52,6 +53,15 @@ impl CoSimModel for Controller {
         .log_category(LOG_OBSERVER, "Observer start, restarts and losses, and while the estimate is not valid")
         .log_category(LOG_LIMITS, "Commands clipped to u_s_max or u_l_max: when it starts and when it ends")
         .log_category(LOG_TIMING, "Communication steps that are neither multiples nor divisors of Ts")
+        // FMI 3.0 terminals, which plug into the plant's.
+        .terminal(
+            Terminal::new("commands", "_CableRobot.Drives", "The drive commands to the plant")
+                .members(INPUTS.iter().map(|q| q.name)),
+        )
+        .terminal(
+            Terminal::new("measurements", "_CableRobot.Sensors", "The plant's sensor signals")
+                .members(SENSORS.iter().map(|s| s.name)),
+        )
         .log_category(LOG_DESIGN, "The design at run time: the online design (controller = 5) failing at a sample (when it starts and when it ends); with reference_source = 1 the reference's start, each move to a new target, refused targets and what the inverse model meets on a move")
     }
 

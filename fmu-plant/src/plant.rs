@@ -8,7 +8,7 @@ use cable_robot::model::{COORDINATES, INPUTS, TENSIONS};
 use cable_robot::sensors::{self, SensorNoise, SensorSigmas, SENSORS};
 use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
 use fmi_export::inspect::first_difference;
-use fmi_export::{real, time_tolerance, ModelInfo, Real, Reals, Store, Table};
+use fmi_export::{real, time_tolerance, ModelInfo, Real, Reals, Store, Table, Terminal};
 use mbs_fmu::plant::{Coordinate, Plant, PlantView, Quantity, Start};
 use mbs_fmu::{model_info, quantity, FieldBlock};
 use mbs_numerics::params::{Fields, Names};
@@ -84,6 +84,23 @@ impl Plant<6, 2, 3> for CableRobotPlant {
              constraint Jacobian; cable tensions from the reaction forces; noisy encoders, force \
              sensors and IMU.",
             env!("CARGO_PKG_VERSION"),
+        )
+        // FMI 3.0 terminals, which plug into the controller's.
+        .terminal(
+            Terminal::new(
+                "drives",
+                "_CableRobot.Drives",
+                "The drive commands: setpoint velocities of trolley and winches",
+            )
+            .members(INPUTS.iter().map(|q| q.name)),
+        )
+        .terminal(
+            Terminal::new(
+                "sensors",
+                "_CableRobot.Sensors",
+                "The sensor signals: encoders, cable forces, IMU",
+            )
+            .members(SENSORS.iter().map(|s| s.name)),
         )
     }
 

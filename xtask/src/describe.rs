@@ -4,7 +4,9 @@
 use std::path::PathBuf;
 use std::process::Command;
 
-use fmi_export::describe::{DOCUMENTATION, MODEL_DESCRIPTION, MODEL_DESCRIPTION_FMI3};
+use fmi_export::describe::{
+    DOCUMENTATION, MODEL_DESCRIPTION, MODEL_DESCRIPTION_FMI3, TERMINALS_AND_ICONS,
+};
 
 use crate::fmus::{FmuCrate, FmuSet};
 use crate::workspace::{cargo, run, Workspace};
@@ -14,6 +16,8 @@ pub struct Description {
     pub xml: String,
     /// The FMI 3.0 modelDescription.xml.
     pub xml3: String,
+    /// The FMI 3.0 terminalsAndIcons.xml (empty: the FMU has no terminals).
+    pub terminals: String,
     pub docs: String,
 }
 
@@ -78,8 +82,14 @@ pub fn describe(ws: &Workspace, fmu: &FmuCrate) -> Result<Description, String> {
             fmu.package, fmu.model_identifier
         ));
     }
+    let terminals = print(ws, fmu, TERMINALS_AND_ICONS)?;
     let docs = print(ws, fmu, DOCUMENTATION)?;
-    Ok(Description { xml, xml3, docs })
+    Ok(Description {
+        xml,
+        xml3,
+        terminals,
+        docs,
+    })
 }
 
 /// `CoSimulation/@modelIdentifier` of a modelDescription.xml.

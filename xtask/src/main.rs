@@ -10,8 +10,9 @@
 //!   2.17), x86_64-windows, x86_64-darwin and aarch64-darwin; this
 //!   machine's platform elsewhere.
 //! * `xml`: write `modelDescription/<modelIdentifier>.xml` and
-//!   `modelDescription/fmi3/<modelIdentifier>.xml`, the committed copies of
-//!   the generated XML.
+//!   `modelDescription/fmi3/<modelIdentifier>.xml` (and, for an FMU with
+//!   terminals, `modelDescription/fmi3/<modelIdentifier>.terminalsAndIcons.xml`),
+//!   the committed copies of the generated XML.
 //! * `check-xml`: fail if the committed copies differ from the generated XML.
 //! * `cross <platform> <cargo command> [args]`: run a cargo command (e.g.
 //!   `build --release -p x`) with the toolchain that builds the FMUs for that
@@ -125,8 +126,13 @@ fn generated_xml(ws: &Workspace) -> Result<Vec<Generated>, String> {
                     identifier: format!("fmi3/{}", f.model_identifier),
                     xml: d.xml3,
                 },
+                Generated {
+                    identifier: format!("fmi3/{}.terminalsAndIcons", f.model_identifier),
+                    xml: d.terminals,
+                },
             ]
         })
+        .filter(|g| !g.xml.is_empty())
         .collect())
 }
 

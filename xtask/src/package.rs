@@ -49,8 +49,9 @@ fn entries(
     Ok(out)
 }
 
-/// The FMI 3.0 archive's entries: its modelDescription.xml and every
-/// library under `binaries/<tuple>/`.
+/// The FMI 3.0 archive's entries: its modelDescription.xml, its
+/// `terminalsAndIcons/terminalsAndIcons.xml` if it has terminals, and
+/// every library under `binaries/<tuple>/`.
 fn entries3(
     identifier: &str,
     description: &Description,
@@ -61,6 +62,13 @@ fn entries3(
         description.xml3.as_bytes().to_vec(),
         0o644,
     )];
+    if !description.terminals.is_empty() {
+        out.push((
+            "terminalsAndIcons/terminalsAndIcons.xml".to_owned(),
+            description.terminals.as_bytes().to_vec(),
+            0o644,
+        ));
+    }
     for b in binaries {
         let data =
             std::fs::read(&b.path).map_err(|e| format!("cannot read {}: {e}", b.path.display()))?;
@@ -157,6 +165,7 @@ mod tests {
         let description = Description {
             xml: "<xml/>".into(),
             xml3: "<xml3/>".into(),
+            terminals: "<terminals/>".into(),
             docs: "<html/>".into(),
         };
         let binaries = [
@@ -214,7 +223,8 @@ mod tests {
                 "binaries/x86_64-linux/X.so",
                 "binaries/x86_64-windows/X.dll",
                 "documentation/index.html",
-                "modelDescription.xml"
+                "modelDescription.xml",
+                "terminalsAndIcons/terminalsAndIcons.xml"
             ]
         );
         let mut s3 = String::new();
@@ -223,6 +233,18 @@ mod tests {
             .read_to_string(&mut s3)
             .unwrap();
         assert_eq!(s3, "<xml3/>");
+        // Without terminals: no terminalsAndIcons folder.
+        let none = Description {
+            xml: description.xml.clone(),
+            xml3: description.xml3.clone(),
+            terminals: String::new(),
+            docs: description.docs.clone(),
+        };
+        write_fmu3(&out3, "X", &none, &binaries).unwrap();
+        let z3 = zip::ZipArchive::new(std::fs::File::open(&out3).unwrap()).unwrap();
+        assert!(!z3
+            .file_names()
+            .any(|n| n.unwrap().starts_with("terminalsAndIcons")));
         // Every library by its tuple.
         let all = dir.join("binaries");
         copy_binaries(&all, "X", &binaries).unwrap();

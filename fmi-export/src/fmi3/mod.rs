@@ -5,7 +5,8 @@
 //! ([`FMI3_FUNCTIONS`]), the state machine ([`state_machine`]), the FMI 3.0
 //! view of the table (arrays, `time`, value references unique over all
 //! types: [`model_variables`]), what a get or set touches with its
-//! `nValues` check ([`access`]) and `modelDescription.xml` ([`xml`]).
+//! `nValues` check ([`access`]), `modelDescription.xml` ([`xml`]) and
+//! `terminalsAndIcons.xml` ([`terminals`]).
 //! On top of these: the instance ([`instance`]), the C functions
 //! ([`abi`]) and their export ([`export_fmi3!`](crate::export_fmi3)).
 
@@ -16,6 +17,7 @@ pub mod functions;
 pub(crate) mod instance;
 pub mod model_variables;
 pub mod state_machine;
+pub mod terminals;
 pub mod types;
 pub mod xml;
 
@@ -34,6 +36,14 @@ pub fn model_description_xml<M: CoSimModel>() -> Result<String, String> {
     let vars = crate::variables::<M>();
     let view = ModelVariables::of_table(&vars)?;
     Ok(xml::model_description(&M::info(), &vars, &view))
+}
+
+/// The `terminalsAndIcons/terminalsAndIcons.xml` of a model type (`None`
+/// without terminals).
+pub fn terminals_and_icons_xml<M: CoSimModel>() -> Result<Option<String>, String> {
+    let vars = crate::variables::<M>();
+    let view = ModelVariables::of_table(&vars)?;
+    terminals::terminals_and_icons(&M::info(), &vars, &view)
 }
 
 /// The instantiation token of a model type (as written into its FMI 3.0

@@ -3,6 +3,7 @@ fn main() -> std::process::ExitCode {
     fmi_export::describe::main(
         fmu_plant::model_description_xml,
         fmu_plant::model_description_xml3,
+        fmu_plant::terminals_and_icons_xml,
         fmu_plant::documentation_html,
     )
 }

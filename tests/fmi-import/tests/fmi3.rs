@@ -2,7 +2,8 @@
 //! archive loads and its units resolve through the crate's schema; the
 //! plant reproduces the SciPy reference of `tests/reference/` as the FMI
 //! 2.0 plant does; plant and controller coupled as in docs/scenarios.md
-//! give bit for bit the run of the FMI 2.0 pair.
+//! give bit for bit the run of the FMI 2.0 pair; their terminals
+//! (`terminalsAndIcons.xml`) resolve to their variables and plug together.
 //!
 //! The crate's FMI 3.0 API has no FMU-state calls (fmi 0.8), so rollback
 //! through FMI 3.0 states is tested through fmpy (tests/test_fmi3.py).
@@ -14,7 +15,7 @@ mod common;
 use common::{errors, fmu, reference, COMPARED, INPUTS, SENSORS, SIGMAS};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi3::import::Fmi3Import;
-use fmi::fmi3::schema::TypeDefinition;
+use fmi::fmi3::schema::{resolve_terminals, Causality, Fmi3TerminalsAndIcons, TypeDefinition};
 use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet};
 use fmi::traits::FmiImport;
 
@@ -281,4 +282,64 @@ fn closed_loop_is_bit_identical_to_fmi2() {
     );
     assert!(three.iter().flatten().all(|x| x.is_finite()));
     assert!(commanded > 0.0, "the controller commanded nothing");
+}
+
+/// (terminalKind, member names, the members' causalities) of each terminal.
+type TerminalSummary = Vec<(String, Vec<String>, Vec<Causality>)>;
+
+fn terminals(model: &str) -> TerminalSummary {
+    let imp = import3(model);
+    let path = imp
+        .archive_path()
+        .join("terminalsAndIcons/terminalsAndIcons.xml");
+    let text = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("{model}: no {}: {e}", path.display()));
+    let doc: Fmi3TerminalsAndIcons =
+        fmi::schema::deserialize(&text).unwrap_or_else(|e| panic!("{model}: {e}"));
+    assert_eq!(doc.fmi_version, "3.0");
+    let resolved = resolve_terminals(&doc, imp.model_description())
+        .unwrap_or_else(|e| panic!("{model}: a member names no variable: {e:?}"));
+    resolved
+        .terminals
+        .iter()
+        .map(|t| {
+            t.terminal.validate_matching_rule().unwrap();
+            (
+                t.terminal.terminal_kind.clone().expect("a terminalKind"),
+                t.members
+                    .iter()
+                    .map(|m| m.member.member_name.clone().expect("a memberName"))
+                    .collect(),
+                t.members.iter().map(|m| m.variable.causality()).collect(),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn plant_and_controller_terminals_plug_together() {
+    let (plant, ctrl) = (
+        terminals("CableRobotPlant"),
+        terminals("CableRobotController"),
+    );
+    assert_eq!(plant.len(), 2);
+    assert_eq!(ctrl.len(), 2);
+    for (kind, members, causalities) in &plant {
+        let (_, theirs, their_causalities) = ctrl
+            .iter()
+            .find(|t| &t.0 == kind)
+            .unwrap_or_else(|| panic!("the controller has no {kind} terminal"));
+        assert_eq!(members, theirs, "{kind}: the same members");
+        // What one side puts out, the other takes in.
+        for (a, b) in causalities.iter().zip(their_causalities) {
+            assert!(
+                matches!(
+                    (a, b),
+                    (Causality::Output, Causality::Input) | (Causality::Input, Causality::Output)
+                ),
+                "{kind}: {a:?} against {b:?}"
+            );
+        }
+    }
+    assert_eq!(plant[1].1, SENSORS, "the plant's sensors in their order");
 }

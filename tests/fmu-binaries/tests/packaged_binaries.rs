@@ -215,7 +215,19 @@ fn fmi3_archives_carry_every_library_by_tuple_and_the_committed_xml() {
             expected.insert(format!("binaries/x86_64-darwin/{id}.dylib"));
             expected.insert(format!("binaries/aarch64-darwin/{id}.dylib"));
         }
+        // Terminals where the FMU declares them, as committed.
+        let terminals = root().join(format!("modelDescription/fmi3/{id}.terminalsAndIcons.xml"));
+        if terminals.exists() {
+            expected.insert("terminalsAndIcons/terminalsAndIcons.xml".to_owned());
+        }
         assert_eq!(names, expected, "fmi3/{id}.fmu");
+        if terminals.exists() {
+            assert!(
+                read_entry(&mut z, "terminalsAndIcons/terminalsAndIcons.xml")
+                    == std::fs::read(&terminals).unwrap(),
+                "fmi3/{id}.fmu: its terminalsAndIcons.xml is not the committed one"
+            );
+        }
         let committed =
             std::fs::read(root().join(format!("modelDescription/fmi3/{id}.xml"))).unwrap();
         assert!(
