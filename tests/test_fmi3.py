@@ -333,13 +333,20 @@ def test_half_wired_controller_holds_its_drives(made):
 # --- S3 as an SSP file with the FMI 3.0 FMUs ------------------------------------
 
 
-def test_s3_ssp_with_the_fmi3_fmus_runs_in_ecos(tmp_path):
+def test_s3_ssp_with_the_fmi3_fmus_runs_in_ecos(tmp_path, capfd):
     """fmpy 0.3.32's SSP master instantiates FMI 2.0 FMUs only; Ecos
     (libcosim) reads FMI 3.0. The file validates against the SSP 1.0
-    schema and Ecos brings the platform to S3's target."""
+    schema and Ecos brings the platform to S3's target. Ecos 0.7 has no
+    FMI 3.0 Enumeration: it skips the selectors, saying so, and leaves the
+    file's `controller = 2` unapplied (it says that too): the controller
+    runs with its start values (controller = 1, the LTI LQR; model_variant
+    = 0, as the file asks). The Int32 `command_delay` is applied and read
+    back. README, "FMI 2.0 or FMI 3.0"."""
     from ecospy import EcosSimulation
+    from ecospy.lib import EcosLib
 
     from cablerobot import ssp as make_ssp
+    from cablerobot.interop import EXPECTED
 
     for model in (paths.PLANT, paths.CONTROLLER):
         _path(model)
@@ -347,14 +354,27 @@ def test_s3_ssp_with_the_fmi3_fmus_runs_in_ecos(tmp_path):
     with zipfile.ZipFile(path) as z:
         md = read_model_description(io.BytesIO(z.read(f"resources/{paths.PLANT}.fmu")))
         assert md.fmiVersion == "3.0"
+        ssd = z.read("SystemStructure.ssd").decode()
+    assert '<ssv:Parameter name="controller"><ssv:Integer value="2"/>' in ssd
     make_ssp.bound_parameters(path)  # parses and validates against the SSP 1.0 schema
+    EcosLib.set_log_level("warning")
+    c = make_ssp.CONTROLLER_COMPONENT
     with EcosSimulation(ssp_path=str(path), step_size=0.01) as sim:
         sim.init(parameter_set=make_ssp.PARAMETER_SET)
+        assert sim.get_integer(f"{c}::command_delay") == EXPECTED["command_delay"]
+        for selector in ("controller", "model_variant", "reference_source"):
+            with pytest.raises(Exception, match="No int property"):
+                sim.get_integer(f"{c}::{selector}")
         assert sim.get_real("plant::x_p") == pytest.approx(4.0)
-        assert sim.get_real(f"{make_ssp.CONTROLLER_COMPONENT}::x_p_d_end") == pytest.approx(6.0)
+        assert sim.get_real(f"{c}::x_p_d_end") == pytest.approx(6.0)
         sim.step_until(20.0)
         x, z = sim.get_real("plant::x_p"), sim.get_real("plant::z_p")
-    print(f"\nEcos, FMI 3.0: x_p = {x:.4f} m, z_p = {z:.4f} m at 20 s")
+    said = capfd.readouterr()
+    said = said.out + said.err
+    for selector in ("controller", "model_variant", "reference_source"):
+        assert f"Variable named '{selector}' is of unsupported type, skipping" in said, said
+    assert "No variable named 'controller' of type int registered for instance 'control'" in said, said
+    print(f"\nEcos, FMI 3.0 (controller at its start value 1): x_p = {x:.4f} m, z_p = {z:.4f} m at 20 s")
     assert abs(x - 6.0) < 0.02 and abs(z - 6.0) < 0.02
 
 
