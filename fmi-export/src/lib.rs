@@ -53,13 +53,13 @@ pub use model::{
     DEFAULT_STATE_BUDGET,
 };
 pub use model_info::{
-    DefaultExperiment, DisplayUnit, EnumItem, EnumType, LogCategory, ModelInfo, Unit,
+    DefaultExperiment, DisplayUnit, EnumItem, EnumType, LogCategory, ModelInfo, Terminal, Unit,
 };
 pub use store::{Experiment, Store};
 pub use table::{Boolean, Integer, Real, Reals, Str, Table};
 pub use variables::{
-    boolean, enumeration, integer, real, string, validate_table, Causality, Initial, Kind, Value,
-    VarType, Variability, Variable,
+    boolean, enumeration, integer, real, seed, string, validate_table, Causality, Initial, Kind,
+    Value, VarType, Variability, Variable,
 };
 
 /// The variable table of a model type.
