@@ -133,9 +133,10 @@ impl Plant<6, 2, 3> for CableRobotPlant {
         let params = vars.model.read(store, CableRobotParams::default())?;
         let pose = vars.start.read(store, StartPose::default())?;
         let sigmas = vars.sigmas.read(store, SensorSigmas::default())?;
-        params
-            .check_rates()
-            .map_err(|(field, why)| format!("parameter '{}' {why}", vars.model.field(field)))?;
+        params.check_rates().map_err(|(fields, why)| {
+            let [gain, mass] = fields.map(|f| vars.model.field(f));
+            format!("parameter '{gain}, {mass}': {why}")
+        })?;
         let model = CableRobot::new(params);
         let (y, yd) = consistent_state(&model, &pose).map_err(|e| {
             format!("start pose (s_start, x_p_start, z_p_start, delta_p_start): {e}")

@@ -141,6 +141,16 @@ impl CommandLimits {
 /// restored state is bounded by the same number.
 pub const MAX_GRID_SAMPLES: usize = 20_000;
 
+/// The longest table on the sample grid a configuration makes
+/// ([`ControllerConfig::grid_samples`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct GridLength {
+    /// Samples (`f64`: absurd spans stay comparable).
+    pub samples: f64,
+    /// The fields that make it that long.
+    pub fields: Vec<FieldId>,
+}
+
 /// RK4's stability limit on the real axis (`rate * step`).
 const RK4_STABLE: f64 = 2.78;
 
@@ -257,40 +267,61 @@ impl ControllerConfig {
         }
     }
 
-    /// The longest table on the sample grid this configuration makes, in
-    /// samples, and the field that makes it that long (for
-    /// [`MAX_GRID_SAMPLES`]); `f64`, so that absurd values stay comparable.
-    pub fn grid_samples(&self) -> (f64, FieldId) {
+    /// The longest table on the sample grid this configuration makes
+    /// (one sample per `Ts`, the inverse model's lead-in included), in
+    /// samples, and the fields that make it that long: what initialisation
+    /// refuses beyond [`MAX_GRID_SAMPLES`] and what a restored state may
+    /// hold at most. `f64`, so that absurd values stay comparable.
+    pub fn grid_samples(&self) -> GridLength {
         let (ts, t0, spec) = (self.ts, self.t0, &self.reference);
-        let tabulated = self.reference_source == ReferenceSource::Parameters && spec.duration > 0.0;
+        let t_start = Self::reference.then(ReferenceSpec::t_start);
         let duration = Self::reference.then(ReferenceSpec::duration);
-        let mut longest = (0.0, duration);
-        let mut consider = |span: f64, field| {
-            if !(span / ts <= longest.0) {
-                longest = (span / ts, field);
+        let t_end = spec.t_start + spec.duration;
+        let mut longest = GridLength {
+            samples: 0.0,
+            fields: vec![duration],
+        };
+        let mut consider = |span: f64, fields: Vec<FieldId>| {
+            let samples = (span / ts).ceil() + 1.0;
+            if !(samples <= longest.samples) {
+                longest = GridLength { samples, fields };
             }
         };
-        if tabulated {
-            // The inverse model marches from the start of the move (or t0)
-            // to a sample past its end.
-            consider(
-                (t0 - spec.t_start).max(0.0),
-                Self::reference.then(ReferenceSpec::t_start),
-            );
-            consider((spec.t_start + spec.duration).max(t0) + ts - t0, duration);
-        }
-        if self.mode == Mode::MaggiLtv {
-            let span = match self.reference_source {
-                ReferenceSource::Parameters if tabulated => {
-                    self.ltv_horizon.max(spec.t_start + spec.duration + ts) - t0
-                }
-                ReferenceSource::Parameters => 0.0,
-                // A move from the inputs at any t >= t0.
-                ReferenceSource::Inputs => (self.ltv_horizon - t0).max(spec.duration + ts),
+        let moving = spec.duration > 0.0;
+        let from_parameters = self.reference_source == ReferenceSource::Parameters;
+        // The march of the inverse model: for the parameters' move from its
+        // start (a lead-in when that is before t0) or t0 to a sample past
+        // its end; for a target from the inputs, one move.
+        let march = if from_parameters {
+            let fields = match () {
+                _ if t_end < t0 => vec![t_start],
+                _ if spec.t_start > t0 => vec![t_start, duration],
+                _ => vec![duration],
             };
-            consider(span, Self::ltv_horizon);
+            (t_end.max(t0) + ts - spec.t_start.min(t0), fields)
+        } else {
+            (spec.duration + ts, vec![duration])
+        };
+        if moving {
+            consider(march.0, march.1.clone());
         }
-        (longest.0 + 2.0, longest.1)
+        // The LTV gains from the start of the table to the horizon or a
+        // sample past the move's end; a move from the inputs may start at
+        // any t >= t0.
+        if self.mode == Mode::MaggiLtv && (moving || !from_parameters) {
+            let horizon = self.ltv_horizon - t0;
+            let reference_end = if from_parameters {
+                t_end + ts - t0
+            } else {
+                spec.duration + ts
+            };
+            if horizon >= reference_end {
+                consider(horizon, vec![Self::ltv_horizon]);
+            } else {
+                consider(reference_end, march.1);
+            }
+        }
+        longest
     }
 
     /// Refuse what cannot work, naming the fields: first each field by its
@@ -298,35 +329,32 @@ impl ControllerConfig {
     pub fn check(&self) -> Result<(), ConfigError> {
         self.validate()?;
         let refuse = |field, problem| Err(ConfigError::new([field], problem));
+        let model = |fields: [FieldId; 2]| fields.map(|f| Self::params.then(f));
         self.params
             .check_rates()
-            .or_else(|(field, why)| refuse(Self::params.then(field), Problem::Model(why)))?;
-        // The observer's RK4 prediction is stable for rate * step < 2.78.
-        let (_, rate) = self.params.stiffest_rate();
+            .or_else(|(fields, why)| Err(ConfigError::new(model(fields), Problem::Model(why))))?;
+        // The observer's RK4 prediction is stable for rate * step < 2.78:
+        // the substeps, or the model's gain and mass that set the rate.
+        let (fields, rate) = self.params.stiffest_rate();
         let rk4_step = self.ts / self.ukf_substeps as f64;
         if rate * rk4_step > RK4_STABLE {
             let needed = (rate * self.ts / RK4_STABLE).ceil();
-            return refuse(
-                Self::ukf_substeps,
+            let [gain, mass] = model(fields);
+            return Err(ConfigError::new(
+                [Self::ukf_substeps, gain, mass],
                 Problem::Prediction {
                     rate,
                     needed,
                     ts: self.ts,
                 },
-            );
+            ));
         }
-        self.check_tables()?;
-        // The tables' exact lengths (lead-in included) within the same bound,
-        // which also bounds what a restored state may hold.
-        let (samples, field) = self.grid_samples();
+        // The tables within their budget, which also bounds what a
+        // restored state may hold.
+        let GridLength { samples, fields } = self.grid_samples();
         if !(samples <= MAX_GRID_SAMPLES as f64) {
-            return refuse(
-                field,
-                Problem::GridTooLong {
-                    samples,
-                    ts: self.ts,
-                },
-            );
+            let ts = self.ts;
+            return Err(ConfigError::new(fields, Problem::Tables { samples, ts }));
         }
         if self.reference_source == ReferenceSource::Inputs {
             let duration = self.reference.duration;
@@ -398,50 +426,84 @@ impl ControllerConfig {
         }
         Ok(())
     }
+}
 
-    /// Refuse a reference or a design horizon whose tables (one sample per
-    /// `Ts`) would not fit [`MAX_GRID_SAMPLES`].
-    fn check_tables(&self) -> Result<(), ConfigError> {
-        let spec = &self.reference;
-        let samples = |span: f64| (span / self.ts).ceil() + 1.0;
-        let moving = spec.duration > 0.0;
-        let move_span = if self.reference_source == ReferenceSource::Inputs {
-            spec.duration
-        } else {
-            (spec.t_start + spec.duration).max(self.t0) - self.t0
-        };
-        let reference = [
-            Self::reference.then(ReferenceSpec::t_start),
-            Self::reference.then(ReferenceSpec::duration),
-        ];
-        let too_many = |fields: Vec<FieldId>, span| {
-            let n = samples(span);
-            (n > MAX_GRID_SAMPLES as f64).then(|| {
-                ConfigError::new(
-                    fields,
-                    Problem::Tables {
-                        samples: n,
-                        ts: self.ts,
-                    },
-                )
-            })
-        };
-        if moving {
-            let fields = if self.reference_source == ReferenceSource::Inputs || spec.t_start <= 0.0
-            {
-                reference[1..].to_vec()
-            } else {
-                reference.to_vec()
-            };
-            if let Some(e) = too_many(fields, move_span) {
-                return Err(e);
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    type C = ControllerConfig;
+    const T_START: FieldId = C::reference.then(ReferenceSpec::t_start);
+    const DURATION: FieldId = C::reference.then(ReferenceSpec::duration);
+
+    fn moving(t_start: f64, duration: f64) -> ControllerConfig {
+        let mut c = C::default();
+        (c.reference.t_start, c.reference.duration) = (t_start, duration);
+        c
+    }
+
+    #[test]
+    fn a_constant_reference_makes_no_table() {
+        assert_eq!(C::default().grid_samples().samples, 0.0);
+    }
+
+    #[test]
+    fn the_march_of_the_move_names_what_makes_it_long() {
+        // From t0 to a sample past the end: 10 s + Ts at Ts = 10 ms.
+        let g = moving(0.0, 10.0).grid_samples();
+        assert_eq!((g.samples, g.fields), (1002.0, vec![DURATION]));
+        // A later start lengthens it.
+        let g = moving(5.0, 10.0).grid_samples();
+        assert_eq!((g.samples, g.fields), (1502.0, vec![T_START, DURATION]));
+        // A move that started before t0 is marched from its start (the
+        // lead-in): its duration alone sets the length ...
+        let g = moving(-5.0, 10.0).grid_samples();
+        assert_eq!((g.samples, g.fields), (1002.0, vec![DURATION]));
+        // ... and one that ended before t0 its start alone.
+        let g = moving(-50.0, 10.0).grid_samples();
+        assert_eq!((g.samples, g.fields), (5002.0, vec![T_START]));
+    }
+
+    #[test]
+    fn the_ltv_horizon_names_itself_when_it_is_the_longest() {
+        let mut c = moving(0.0, 10.0);
+        c.mode = Mode::MaggiLtv;
+        c.ltv_horizon = 150.0;
+        let g = c.grid_samples();
+        assert_eq!((g.samples, g.fields), (15001.0, vec![C::ltv_horizon]));
+        c.ltv_horizon = 1.0;
+        assert_eq!(c.grid_samples().fields, vec![DURATION]);
+        // From the inputs a move may start at any time: one move's length.
+        c.reference_source = ReferenceSource::Inputs;
+        let g = c.grid_samples();
+        assert_eq!((g.samples, g.fields), (1002.0, vec![DURATION]));
+    }
+
+    #[test]
+    fn initialisation_refuses_what_the_table_length_names() {
+        let c = moving(50.0, 200.0);
+        let g = c.grid_samples();
+        assert!(g.samples > MAX_GRID_SAMPLES as f64);
+        let e = c.check().unwrap_err();
+        assert_eq!(e.name, "t_ref_start, t_ref_duration");
+        assert_eq!(
+            e.problem,
+            Problem::Tables {
+                samples: g.samples,
+                ts: c.ts
             }
-        }
-        if self.mode == Mode::MaggiLtv && moving {
-            if let Some(e) = too_many(vec![Self::ltv_horizon], self.ltv_horizon - self.t0) {
-                return Err(e);
-            }
-        }
-        Ok(())
+        );
+        assert!(e.to_string().contains("25002 samples"), "{e}");
+        assert!(moving(0.0, 150.0).check().is_ok());
+    }
+
+    #[test]
+    fn a_stiff_drive_names_the_substeps_and_the_drive() {
+        let mut c = C::default();
+        c.params.m_s = 10.0;
+        let e = c.check().unwrap_err();
+        assert_eq!(e.name, "ukf_substeps, k_s, m_s", "{e}");
+        c.ukf_substeps = 8;
+        assert!(c.check().is_ok());
     }
 }

@@ -16,16 +16,80 @@ use crate::model::Variant;
 /// Why the platform cannot be held at a pose.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ReachError {
-    #[error("a platform rotation of {:.1} deg is outside the reachable range (|delta_p| < 90 deg; beyond it the platform would hang upside down)", .0.to_degrees())]
+    #[error("a platform rotation of {} deg is outside the reachable range (|delta_p| < 90 deg; beyond it the platform would hang upside down)", Short(.0.to_degrees()))]
     Rotation(f64),
-    #[error("the model variant cannot hold the platform at {pose:?}: {why}")]
+    #[error("the model variant cannot hold the platform at {}: {why}", short_pose(.pose))]
     NoEquilibrium { pose: [f64; 3], why: String },
-    #[error("the platform at {pose:?} would need a cable length of {length:.3} m")]
+    #[error("the platform at {} would need a cable length of {} m", short_pose(.pose), Short(*.length))]
     CableLength { pose: [f64; 3], length: f64 },
-    #[error("holding the platform at {pose:?} needs a cable tension of {tension:.3} N; cables can only pull")]
+    #[error("holding the platform at {} needs a cable tension of {} N; cables can only pull", short_pose(.pose), Short(*.tension))]
     Pushing { pose: [f64; 3], tension: f64 },
-    #[error("the minimal model cannot hold the platform at {pose:?}: {why}")]
+    #[error("the minimal model cannot hold the platform at {}: {why}", short_pose(.pose))]
     Minimal { pose: [f64; 3], why: String },
+}
+
+/// `[x_p, z_p, delta_p]` in short form.
+pub fn short_pose(z: &[f64; 3]) -> String {
+    format!("[{}, {}, {}]", Short(z[0]), Short(z[1]), Short(z[2]))
+}
+
+/// How the controller's model fails at a pose.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ModelFault {
+    /// No static equilibrium with the cables in tension.
+    Hold(ReachError),
+    /// The linearisation there cannot be stabilised.
+    Stabilise(LqrError),
+}
+
+/// A check of the controller's own model that failed at a pose of the
+/// design, made before the weights and the reference are used.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelCheck {
+    pub fault: ModelFault,
+    pub pose: [f64; 3],
+    /// Which pose (`"reference's end pose"`).
+    pub what: &'static str,
+    /// The model is at fault (the paper's model passes at the pose),
+    /// otherwise the pose.
+    pub model_at_fault: bool,
+}
+
+impl ModelCheck {
+    pub fn new(
+        fault: ModelFault,
+        pose: [f64; 3],
+        what: &'static str,
+        model_at_fault: bool,
+    ) -> Self {
+        Self {
+            fault,
+            pose,
+            what,
+            model_at_fault,
+        }
+    }
+}
+
+impl std::fmt::Display for ModelCheck {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let (what, at) = (self.what, short_pose(&self.pose));
+        let test = "the weight-independent test Q = I, R = I has no stabilising Riccati solution";
+        match (&self.fault, self.model_at_fault) {
+            (ModelFault::Hold(e), _) => write!(
+                f,
+                "the controller's model cannot hold the platform at the {what} with the cables in tension ({e}); with these parameters' defaults it can"
+            ),
+            (ModelFault::Stabilise(e), true) => write!(
+                f,
+                "the controller's model cannot be stabilised at the {what} {at} ({test}: {e}); with these parameters' defaults it can"
+            ),
+            (ModelFault::Stabilise(e), false) => write!(
+                f,
+                "the controller's model cannot be stabilised at the {what} {at} ({test}: {e})"
+            ),
+        }
+    }
 }
 
 /// What is wrong with a configuration.
@@ -44,9 +108,6 @@ pub enum Problem {
     StateWeight(f64),
     /// An input weight in use is not positive.
     InputWeight(f64),
-    /// A table on the sample grid would hold more than
-    /// [`MAX_GRID_SAMPLES`](super::config::MAX_GRID_SAMPLES) samples.
-    GridTooLong { samples: f64, ts: f64 },
     /// The platform cannot be held at the pose of the fields.
     Unreachable(ReachError),
     /// With these weights the Riccati equation has no stabilising solution.
@@ -59,12 +120,15 @@ pub enum Problem {
     Observer(UkfError),
     /// The model of the field cannot work (why).
     Model(String),
+    /// A check of the controller's model at a pose failed.
+    ModelCheck(ModelCheck),
     /// The observer's prediction is unstable at this rate (1/s); `needed`
     /// substeps would make it stable.
     Prediction { rate: f64, needed: f64, ts: f64 },
     /// A sensor's standard deviation below what the observer can use.
     SensorFloor { floor: f64, value: f64 },
-    /// The tables would hold more samples than the budget.
+    /// A table on the sample grid would hold more than
+    /// [`MAX_GRID_SAMPLES`] samples.
     Tables { samples: f64, ts: f64 },
 }
 
@@ -132,12 +196,6 @@ impl Explain for ConfigError {
             ),
             Problem::StateWeight(q) => format!("weights must be finite and >= 0, got {q}"),
             Problem::InputWeight(r) => format!("input weights must be positive, got {r}"),
-            Problem::GridTooLong { samples, ts } => format!(
-                "the reference needs a table of {samples:.3e} samples of {} = {ts} s; at most {} are allowed (a longer {} or a shorter reference)",
-                n.field(C::ts),
-                super::config::MAX_GRID_SAMPLES,
-                n.field(C::ts)
-            ),
             Problem::Unreachable(e) => e.to_string(),
             Problem::NoGain(e) => format!(
                 "with these weights ({}, {}) the Riccati equation has no stabilising solution: {e}",
@@ -148,6 +206,7 @@ impl Explain for ConfigError {
             Problem::StartState(e) => e.clone(),
             Problem::Observer(e) => format!("the observer cannot start: {e}"),
             Problem::Model(why) => why.clone(),
+            Problem::ModelCheck(c) => c.to_string(),
             Problem::Prediction { rate, needed, ts } => format!(
                 "the observer's RK4 prediction is unstable: the model's rate of {} 1/s needs at least {} steps per {} = {} s",
                 Short(*rate),

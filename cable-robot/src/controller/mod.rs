@@ -27,11 +27,13 @@ pub mod runtime;
 pub mod stepping;
 
 pub use config::{
-    CommandLimits, ControllerConfig, Mode, ReferenceSource, ReferenceSpec, MAX_GRID_SAMPLES,
-    Q_DEFAULT, TARGETS,
+    CommandLimits, ControllerConfig, GridLength, Mode, ReferenceSource, ReferenceSpec,
+    MAX_GRID_SAMPLES, Q_DEFAULT, TARGETS,
 };
 pub use design::{DesignState, TargetOutcome};
-pub use error::{ConfigError, Problem, ReachError, ReferenceNote, SampleError};
+pub use error::{
+    ConfigError, ModelCheck, ModelFault, Problem, ReachError, ReferenceNote, SampleError,
+};
 pub use outputs::{ControllerOutputs, OUTPUTS, REFERENCE_OUTPUTS};
 pub use report::{Event, Finding, SampleReport, Topic};
 pub use runtime::{RuntimeState, TwoDofController};

@@ -82,7 +82,7 @@ impl RuntimeState {
     /// sweep's gain) and the finished and spare gains (288 B each).
     pub fn heap_bound(cfg: Option<&ControllerConfig>) -> usize {
         const PER_SAMPLE: usize = 4096 + 3 * std::mem::size_of::<[f64; 3 * 12]>();
-        let samples = cfg.map_or(0.0, |c| c.grid_samples().0);
+        let samples = cfg.map_or(0.0, |c| c.grid_samples().samples);
         let samples = samples.min(MAX_GRID_SAMPLES as f64) as usize;
         4096 + samples * PER_SAMPLE
     }
@@ -429,7 +429,7 @@ impl TwoDofController {
             }
         }
         if let Some((n, dt)) = gains {
-            let most = self.config.grid_samples().0;
+            let most = self.config.grid_samples().samples;
             if n == 0 || n as f64 > most || dt.to_bits() != ts.to_bits() {
                 return Err(format!(
                     "the saved gain table ({n} gains {dt} s apart) is not one this configuration makes (at most {most:.0}, Ts = {ts} s apart)"

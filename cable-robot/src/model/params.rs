@@ -46,32 +46,74 @@ pub const MAX_RATE: f64 = 1e4;
 
 impl CableRobotParams {
     /// The stiffest rate of the model (1/s) and the gain or damping that
-    /// sets it.
-    pub fn stiffest_rate(&self) -> (FieldId, f64) {
+    /// sets it with its mass or inertia.
+    pub fn stiffest_rate(&self) -> ([FieldId; 2], f64) {
         [
-            (Self::k_s, self.k_s / self.m_s),
-            (Self::k_w, self.k_w / self.m_w),
-            (Self::d_x, self.d_x / self.m_p),
-            (Self::d_z, self.d_z / self.m_p),
-            (Self::d_delta, self.d_delta / self.i_p),
+            ([Self::k_s, Self::m_s], self.k_s / self.m_s),
+            ([Self::k_w, Self::m_w], self.k_w / self.m_w),
+            ([Self::d_x, Self::m_p], self.d_x / self.m_p),
+            ([Self::d_z, Self::m_p], self.d_z / self.m_p),
+            ([Self::d_delta, Self::i_p], self.d_delta / self.i_p),
         ]
         .into_iter()
-        .fold((Self::k_s, 0.0), |a, b| if b.1 > a.1 { b } else { a })
+        .fold(
+            ([Self::k_s, Self::m_s], 0.0),
+            |a, b| if b.1 > a.1 { b } else { a },
+        )
     }
 
     /// Refuse a model stiffer than [`MAX_RATE`], naming the gain or
     /// damping at fault and its mass.
-    pub fn check_rates(&self) -> Result<(), (FieldId, String)> {
-        let (field, rate) = self.stiffest_rate();
+    pub fn check_rates(&self) -> Result<(), ([FieldId; 2], String)> {
+        let (fields, rate) = self.stiffest_rate();
         if rate > MAX_RATE {
             return Err((
-                field,
+                fields,
                 format!(
                     "gives the model a rate of {} 1/s (gain or damping over its mass); at most {} 1/s keeps the integration's work bounded",
                     Short(rate),
                     Short(MAX_RATE)
                 ),
             ));
+        }
+        Ok(())
+    }
+
+    /// Refuse a model whose derived quantities are not finite and positive
+    /// (the platform's weight `m_p g`, its radius of gyration
+    /// `sqrt(I_p / m_p)`, the drives' rates), naming the parameters they
+    /// derive from. The ranges keep every one finite; values set past the
+    /// ranges (a program, not an FMU) meet this check.
+    pub fn check_derived(&self) -> Result<(), (Vec<FieldId>, String)> {
+        let derived = [
+            (
+                "the platform's weight m_p g",
+                self.m_p * self.g,
+                vec![Self::m_p, Self::g],
+            ),
+            (
+                "the platform's radius of gyration sqrt(I_p / m_p)",
+                (self.i_p / self.m_p).sqrt(),
+                vec![Self::i_p, Self::m_p],
+            ),
+            (
+                "the trolley's rate k_s / m_s",
+                self.k_s / self.m_s,
+                vec![Self::k_s, Self::m_s],
+            ),
+            (
+                "a winch's rate k_w / m_w",
+                self.k_w / self.m_w,
+                vec![Self::k_w, Self::m_w],
+            ),
+        ];
+        for (what, value, fields) in derived {
+            if !(value.is_finite() && value > 0.0) {
+                return Err((
+                    fields,
+                    format!("{what} must be finite and positive, got {}", Short(value)),
+                ));
+            }
         }
         Ok(())
     }
@@ -84,12 +126,38 @@ mod tests {
     #[test]
     fn the_stiffest_rate_names_its_gain() {
         let mut p = CableRobotParams::default();
-        assert_eq!(p.stiffest_rate(), (CableRobotParams::k_s, 20.0));
+        type P = CableRobotParams;
+        assert_eq!(p.stiffest_rate(), ([P::k_s, P::m_s], 20.0));
         assert!(p.check_rates().is_ok());
         p.d_delta = 1e5;
         p.i_p = 2.0;
-        let (field, why) = p.check_rates().unwrap_err();
-        assert_eq!(field, CableRobotParams::d_delta);
+        let (fields, why) = p.check_rates().unwrap_err();
+        assert_eq!(fields, [P::d_delta, P::i_p]);
         assert!(why.contains("50000 1/s"), "{why}");
+    }
+
+    #[test]
+    fn derived_quantities_must_be_finite_and_positive() {
+        type P = CableRobotParams;
+        assert!(P::default().check_derived().is_ok());
+        // Each in range alone, their product overflows.
+        let p = P {
+            m_p: 1e300,
+            g: 1e300,
+            ..P::default()
+        };
+        let (fields, why) = p.check_derived().unwrap_err();
+        assert_eq!(fields, [P::m_p, P::g]);
+        assert!(why.contains("m_p g") && why.contains("got inf"), "{why}");
+        let p = P {
+            i_p: 0.0,
+            ..P::default()
+        };
+        assert_eq!(p.check_derived().unwrap_err().0, [P::i_p, P::m_p]);
+        let p = P {
+            m_w: f64::INFINITY,
+            ..P::default()
+        };
+        assert_eq!(p.check_derived().unwrap_err().0, [P::k_w, P::m_w]);
     }
 }

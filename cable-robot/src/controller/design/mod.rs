@@ -32,6 +32,7 @@ pub mod feedforward;
 pub mod gain;
 pub mod ltv_job;
 pub mod minimal;
+pub mod model_check;
 pub mod plan;
 pub mod reach;
 pub mod targets;
@@ -65,8 +66,8 @@ pub enum PerVariant<F, X, S, M> {
     Minimal(S, M),
 }
 
-type FullPlan = sized!(Plan<CableRobot>);
-type FixedPlan = sized!(Plan<FixedTrolley>);
+pub(crate) type FullPlan = sized!(Plan<CableRobot>);
+pub(crate) type FixedPlan = sized!(Plan<FixedTrolley>);
 pub(crate) type SyncPlan = sized!(Plan<SynchronousCables>);
 
 /// The plan of the configured variant.
@@ -103,6 +104,8 @@ impl Design {
         cfg: &ControllerConfig,
         reference: Option<&[f64; 3]>,
     ) -> Result<Self, ConfigError> {
+        // The model first, so that what fails later is the weights'.
+        model_check::check_model(cfg, reference)?;
         let p = cfg.params;
         Ok(match (cfg.variant, cfg.mode) {
             (_, Mode::OdeMinimal) => {

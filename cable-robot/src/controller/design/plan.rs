@@ -34,9 +34,10 @@ fn reference_pose(fields: [FieldId; 3]) -> [FieldId; 3] {
     fields.map(|f| C::reference.then(f))
 }
 
-/// A design without a stabilising gain blames the weights.
+/// A design without a stabilising gain on a checked model
+/// ([`check_model`](super::model_check::check_model)) blames the weights.
 pub(super) fn no_gain(e: LqrError) -> ConfigError {
-    ConfigError::new([C::q], Problem::NoGain(e))
+    ConfigError::new([C::q, C::r], Problem::NoGain(e))
 }
 
 /// Feedforward and gain of one variant model with `NY` coordinates, `NC`

@@ -1,0 +1,284 @@
+//! The controller's own model checked before the weights and the
+//! reference are used, so that a refusal names the parameter at fault:
+//! finite derived quantities, a static equilibrium with the cables in
+//! tension at every pose the design uses, and a linearisation there that
+//! can be stabilised at all (the CARE of the Maggi/QR projection, paper
+//! Eqs. 11-12, with the weight-independent `Q = I`, `R = I`: it has a
+//! stabilising solution exactly when `(A, B)` is stabilisable).
+//!
+//! A failing check is blamed on the model when the paper's model (the
+//! defaults) passes it at the same pose, naming the model parameters whose
+//! default alone makes it pass (all that differ when none does alone); on
+//! the pose otherwise.
+
+use nalgebra::{SMatrix, SVector};
+
+use mbs_numerics::lqr::maggi_lti;
+use mbs_numerics::params::{FieldId, Fields, Slot, Value};
+
+use super::reach::reach;
+use super::{FixedPlan, FullPlan, SyncPlan};
+use crate::controller::config::{ControllerConfig, Mode, ReferenceSource, ReferenceSpec};
+use crate::controller::error::{ConfigError, ModelCheck, ModelFault, Problem};
+use crate::model::{
+    CableRobot, CableRobotParams, FixedTrolley, StartPose, SynchronousCables, Variant,
+};
+
+type C = ControllerConfig;
+
+impl_plan! {
+    /// The equilibrium of `model` at the pose `z` and, with `feedback`, the
+    /// weight-independent CARE of its linearisation there.
+    pub(super) fn model_fault(model: &M, z: &[f64; 3], feedback: bool) -> Result<(), ModelFault> {
+        let eq = reach(model, z).map_err(ModelFault::Hold)?;
+        if feedback {
+            let rest = SVector::<f64, NY>::zeros();
+            let (q, r) = (SMatrix::<f64, NX, NX>::identity(), SMatrix::<f64, NU, NU>::identity());
+            maggi_lti::<M, NY, NC, NU, N, NX, NT, NW>(model, &eq.y, &rest, &eq.u, &q, &r)
+                .map_err(ModelFault::Stabilise)?;
+        }
+        Ok(())
+    }
+}
+
+/// The check at `z` of the design variant of `cfg` built on `params` (the
+/// minimal-coordinate design parametrises the synchronous model, whose
+/// test it shares).
+fn fault(
+    cfg: &ControllerConfig,
+    params: CableRobotParams,
+    z: &[f64; 3],
+    feedback: bool,
+) -> Result<(), ModelFault> {
+    match (cfg.variant, cfg.mode) {
+        (_, Mode::OdeMinimal) | (Variant::Synchronous, _) => {
+            SyncPlan::model_fault(&SynchronousCables::new(params), z, feedback)
+        }
+        (Variant::Full, _) => FullPlan::model_fault(&CableRobot::new(params), z, feedback),
+        (Variant::FixedTrolley, _) => {
+            FixedPlan::model_fault(&FixedTrolley::new(params, cfg.start.s), z, feedback)
+        }
+    }
+}
+
+/// The model parameters to blame for a check that `params` fails, when
+/// the defaults pass it (`None`: they fail too, the model is not the cause).
+fn culprits(
+    params: &CableRobotParams,
+    passes: impl Fn(CableRobotParams) -> bool,
+) -> Option<Vec<FieldId>> {
+    let default = CableRobotParams::default();
+    if !passes(default) {
+        return None;
+    }
+    let real = |p: &CableRobotParams, id| match p.get(id) {
+        Some(Value::Real(x)) => x,
+        _ => f64::NAN,
+    };
+    let differing: Vec<FieldId> = CableRobotParams::leaves()
+        .into_iter()
+        .map(|l| l.id)
+        .filter(|&id| real(params, id).to_bits() != real(&default, id).to_bits())
+        .collect();
+    let alone: Vec<FieldId> = differing
+        .iter()
+        .copied()
+        .filter(|&id| {
+            let mut p = *params;
+            if let Some(Slot::Real(x)) = p.slot(id) {
+                *x = real(&default, id);
+            }
+            passes(p)
+        })
+        .collect();
+    let fields = if alone.is_empty() { differing } else { alone };
+    Some(fields.into_iter().map(|f| C::params.then(f)).collect())
+}
+
+/// The poses the design of `cfg` uses, with the fields that set them and
+/// what they are; the first is where the gain is designed.
+fn poses(
+    cfg: &ControllerConfig,
+    reference: Option<&[f64; 3]>,
+) -> Vec<([f64; 3], Vec<FieldId>, &'static str)> {
+    let of = |fields: [FieldId; 3]| fields.map(|f| C::reference.then(f)).to_vec();
+    let spec = &cfg.reference;
+    match (reference, cfg.reference_source) {
+        (Some(z), _) => vec![(*z, of(ReferenceSpec::END), "held reference")],
+        (None, ReferenceSource::Inputs) => {
+            let s = &cfg.start;
+            let fields = [StartPose::x_p, StartPose::z_p, StartPose::delta_p];
+            vec![(
+                [s.x_p, s.z_p, s.delta_p],
+                fields.map(|f| C::start.then(f)).to_vec(),
+                "start pose",
+            )]
+        }
+        (None, ReferenceSource::Parameters) => {
+            let mut out = vec![(spec.end(), of(ReferenceSpec::END), "reference's end pose")];
+            if spec.duration > 0.0 {
+                out.push((
+                    spec.start(),
+                    of(ReferenceSpec::START),
+                    "reference's start pose",
+                ));
+            }
+            out
+        }
+    }
+}
+
+/// Refuse a model of `cfg` that cannot work at the poses its design uses
+/// (`reference`: a constant reference there), naming the model parameters
+/// at fault, or the pose when the paper's model cannot work there either.
+pub(crate) fn check_model(
+    cfg: &ControllerConfig,
+    reference: Option<&[f64; 3]>,
+) -> Result<(), ConfigError> {
+    let p = cfg.params;
+    p.check_derived().map_err(|(fields, why)| {
+        ConfigError::new(
+            fields.into_iter().map(|f| C::params.then(f)),
+            Problem::Model(why),
+        )
+    })?;
+    let feedback = cfg.mode != Mode::FeedforwardOnly;
+    for (k, (z, pose_fields, what)) in poses(cfg, reference).into_iter().enumerate() {
+        // The gain is designed at the first pose only.
+        let feedback = feedback && k == 0;
+        let Err(f) = fault(cfg, p, &z, feedback) else {
+            continue;
+        };
+        let at = |p: CableRobotParams| match &f {
+            ModelFault::Hold(_) => fault(cfg, p, &z, false).is_ok(),
+            ModelFault::Stabilise(_) => fault(cfg, p, &z, true).is_ok(),
+        };
+        let (check, model) = match (culprits(&p, at), f) {
+            (Some(fields), f) => (ModelCheck::new(f, z, what, true), fields),
+            (None, ModelFault::Hold(e)) => {
+                return Err(ConfigError::new(pose_fields, Problem::Unreachable(e)))
+            }
+            (None, f) => (ModelCheck::new(f, z, what, false), pose_fields),
+        };
+        return Err(ConfigError::new(model, Problem::ModelCheck(check)));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::controller::TwoDofController;
+
+    type P = CableRobotParams;
+
+    fn refusal(cfg: ControllerConfig) -> ConfigError {
+        TwoDofController::new(cfg).expect_err("refused")
+    }
+
+    fn with(f: impl FnOnce(&mut ControllerConfig)) -> ControllerConfig {
+        let mut cfg = ControllerConfig::default();
+        f(&mut cfg);
+        cfg
+    }
+
+    #[test]
+    fn the_default_model_passes_at_every_mode_and_variant() {
+        for (mode, variant) in [
+            (Mode::MaggiLti, Variant::Full),
+            (Mode::Descriptor, Variant::Full),
+            (Mode::MaggiLti, Variant::FixedTrolley),
+            (Mode::OdeMinimal, Variant::Synchronous),
+        ] {
+            let cfg = with(|c| (c.mode, c.variant) = (mode, variant));
+            assert_eq!(check_model(&cfg, None), Ok(()), "{mode:?} {variant:?}");
+        }
+    }
+
+    #[test]
+    fn a_model_that_cannot_hold_the_pose_names_its_parameter_not_the_pose() {
+        // Attachment points 10 m above the centre of gravity: at the
+        // default pose a cable would have to push.
+        let e = refusal(with(|c| c.params.h = 10.0));
+        assert_eq!(e.name, "h");
+        let Problem::ModelCheck(c) = &e.problem else {
+            panic!("{e}")
+        };
+        assert!(
+            c.model_at_fault && matches!(c.fault, ModelFault::Hold(_)),
+            "{e}"
+        );
+        assert!(e.to_string().contains("reference's end pose"), "{e}");
+        // Beside a harmless change, only the parameter at fault is named.
+        let e = refusal(with(|c| (c.params.h, c.params.m_p) = (10.0, 20.0)));
+        assert_eq!(e.name, "h", "{e}");
+    }
+
+    #[test]
+    fn a_model_that_cannot_be_stabilised_names_its_parameter_not_the_weights() {
+        // With the attachment points at the centre of gravity the fixed
+        // trolley cannot act on the platform's rotation.
+        let e = refusal(with(|c| {
+            (c.variant, c.params.h) = (Variant::FixedTrolley, 0.0)
+        }));
+        assert_eq!(e.name, "h", "{e}");
+        let Problem::ModelCheck(c) = &e.problem else {
+            panic!("{e}")
+        };
+        assert!(
+            c.model_at_fault && matches!(c.fault, ModelFault::Stabilise(_)),
+            "{e}"
+        );
+        assert!(e.to_string().contains("Q = I, R = I"), "{e}");
+        // The same model without feedback needs no stabilisable linearisation.
+        let cfg = with(|c| {
+            (c.variant, c.params.h, c.mode) = (Variant::FixedTrolley, 0.0, Mode::FeedforwardOnly)
+        });
+        assert_eq!(check_model(&cfg, None), Ok(()));
+    }
+
+    #[test]
+    fn a_pose_the_paper_model_cannot_hold_names_the_pose() {
+        // The platform above the trolley's rail: no model holds it there.
+        let e = refusal(with(|c| c.reference.z_p_end = -1.0));
+        assert_eq!(e.name, "x_p_d_end, z_p_d_end, delta_p_d_end", "{e}");
+        assert!(matches!(e.problem, Problem::Unreachable(_)), "{e}");
+        // And with a changed model as well, the pose is still to blame.
+        let e = refusal(with(|c| (c.reference.z_p_end, c.params.m_p) = (-1.0, 20.0)));
+        assert_eq!(e.name, "x_p_d_end, z_p_d_end, delta_p_d_end", "{e}");
+    }
+
+    #[test]
+    fn derived_quantities_name_what_they_derive_from() {
+        let cfg = with(|c| (c.params.m_p, c.params.g) = (1e300, 1e300));
+        let e = check_model(&cfg, None).unwrap_err();
+        assert_eq!(e.name, "m_p, g", "{e}");
+    }
+
+    #[test]
+    fn on_a_verified_model_a_riccati_failure_names_the_weights() {
+        // No state weight: the undamped sway stays on the imaginary axis.
+        let cfg = with(|c| c.q = [0.0; 12]);
+        assert_eq!(check_model(&cfg, None), Ok(()));
+        let e = refusal(cfg);
+        assert_eq!(e.name, "Q_LQR, R_LQR", "{e}");
+        assert!(matches!(e.problem, Problem::NoGain(_)), "{e}");
+    }
+
+    #[test]
+    fn culprits_are_the_parameters_whose_default_alone_passes() {
+        let bad = |p: P| p.h <= 1.0 && p.a <= 1.0;
+        let p = P {
+            h: 5.0,
+            a: 5.0,
+            b: 0.7,
+            ..P::default()
+        };
+        // Neither alone passes: every differing one is named.
+        let all = culprits(&p, |q| bad(q)).unwrap();
+        assert_eq!(all, [P::a, P::b, P::h].map(|f| C::params.then(f)));
+        let p = P { a: 0.7, ..p };
+        assert_eq!(culprits(&p, |q| bad(q)), Some(vec![C::params.then(P::h)]));
+        assert_eq!(culprits(&p, |_| false), None);
+    }
+}
