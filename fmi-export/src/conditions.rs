@@ -18,6 +18,8 @@
 //! );
 //! ```
 
+use short_float::Short;
+
 /// What to log about a condition now.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Report {
@@ -206,14 +208,14 @@ impl Condition {
             format!(": {detail}")
         };
         match *report {
-            Report::Started { t } => format!("{what} at t = {t:.3} s{detail}"),
+            Report::Started { t } => format!("{what} at t = {} s{detail}", Short(t)),
             Report::Ended {
                 since,
                 until,
                 samples,
             } => format!(
-                "{what} ended at t = {until:.3} s after {samples} sample(s) (since t = {since:.3} s)"
-            ),
+                "{what} ended at t = {} s after {samples} sample(s) (since t = {} s)",
+            Short(until), Short(since)),
             Report::Repeated {
                 episodes,
                 samples,
@@ -221,12 +223,13 @@ impl Condition {
                 until,
                 active,
             } => format!(
-                "{what} {episodes} time(s) between t = {since:.3} s and t = {until:.3} s, {samples} sample(s) in all{}{detail}",
+                "{what} {episodes} time(s) between t = {} s and t = {} s, {samples} sample(s) in all{}{detail}",
+                Short(since), Short(until),
                 if active { "; present now" } else { "; over now" }
             ),
             Report::StillActive { since, samples } => format!(
-                "{what} still present at the end of the run, since t = {since:.3} s ({samples} sample(s))"
-            ),
+                "{what} still present at the end of the run, since t = {} s ({samples} sample(s))",
+            Short(since)),
         }
     }
 }

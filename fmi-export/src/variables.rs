@@ -17,6 +17,7 @@
 //! checks that and the FMI 2.0 rules of section 2.2.7 (legal
 //! causality/variability/initial combinations, start values where required).
 
+use short_float::Short;
 use std::collections::{HashMap, HashSet};
 
 /// FMI 2.0 `causality`.
@@ -552,7 +553,8 @@ pub fn validate_table(vars: &[Variable]) -> Result<(), Vec<String>> {
                 if let Some(x) = nominal {
                     if !(x.is_finite() && *x > 0.0) {
                         problems.push(format!(
-                            "variable '{n}': nominal {x} must be positive and finite"
+                            "variable '{n}': nominal {} must be positive and finite",
+                            Short(*x)
                         ));
                     }
                 }

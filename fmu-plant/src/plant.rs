@@ -3,6 +3,7 @@
 //! and the IMU outputs, and its parameters.
 
 use serde::{Deserialize, Serialize};
+use short_float::Short;
 
 use cable_robot::model::{COORDINATES, INPUTS, TENSIONS};
 use cable_robot::sensors::{self, SensorNoise, SensorSigmas, SENSORS};
@@ -131,32 +132,33 @@ impl Plant<6, 2, 3> for CableRobotPlant {
 
     fn start(store: &Store, vars: &Vars) -> Result<Start<Self, 6, 2, 3>, String> {
         let params = vars.model.read(store, CableRobotParams::default())?;
-        let pose = vars.start.read(store, StartPose::default())?;
-        let sigmas = vars.sigmas.read(store, SensorSigmas::default())?;
         params.check_rates().map_err(|(fields, why)| {
             let [gain, mass] = fields.map(|f| vars.model.field(f));
             format!("parameter '{gain}, {mass}': {why}")
         })?;
-        let model = CableRobot::new(params);
-        let (y, yd) = consistent_state(&model, &pose).map_err(|e| {
-            format!("start pose (s_start, x_p_start, z_p_start, delta_p_start): {e}")
-        })?;
-        let sampling = vars.noise.read(store, SensorSampling::default())?;
-        let source = SensorNoise::new(sigmas, sampling.seed as u32 as u64);
-        let now = source.at(0);
-        let extra = Noise {
-            source,
-            period: sampling.period,
-            t0: store.experiment().start_time,
-            k: 0,
-            now,
-        };
-        Ok(Start {
-            model,
-            y,
-            yd,
-            extra,
+        // A start pose that the paper's robot can take blames the model.
+        start_with(store, vars, params).map_err(|why| {
+            match params.culprits(|p| start_with(store, vars, p).is_ok()) {
+                Some(fields) => {
+                    let names: Vec<_> = fields.into_iter().map(|f| vars.model.field(f)).collect();
+                    format!(
+                        "parameter '{}': {why}; with these parameters' defaults the start pose is fine",
+                        names.join(", ")
+                    )
+                }
+                None => why,
+            }
         })
+    }
+
+    fn blame_model(
+        store: &Store,
+        vars: &Vars,
+        passes: &dyn Fn(Start<Self, 6, 2, 3>) -> bool,
+    ) -> Option<Vec<String>> {
+        let params = vars.model.read(store, CableRobotParams::default()).ok()?;
+        let fields = params.culprits(|p| start_with(store, vars, p).is_ok_and(passes))?;
+        Some(fields.into_iter().map(|f| vars.model.field(f)).collect())
     }
 
     fn start_parameters() -> String {
@@ -190,9 +192,40 @@ impl Plant<6, 2, 3> for CableRobotPlant {
         if restored.period.to_bits() != start.period.to_bits() {
             return Err(format!(
                 "its sensor sample period {} s is not the parameter sensor_period = {} s",
-                restored.period, start.period
+                Short(restored.period),
+                Short(start.period)
             ));
         }
         Ok(())
     }
+}
+
+/// The plant's start with the model `params`, the other parameters from
+/// the store.
+fn start_with(
+    store: &Store,
+    vars: &Vars,
+    params: CableRobotParams,
+) -> Result<Start<CableRobotPlant, 6, 2, 3>, String> {
+    let pose = vars.start.read(store, StartPose::default())?;
+    let sigmas = vars.sigmas.read(store, SensorSigmas::default())?;
+    let model = CableRobot::new(params);
+    let (y, yd) = consistent_state(&model, &pose)
+        .map_err(|e| format!("start pose (s_start, x_p_start, z_p_start, delta_p_start): {e}"))?;
+    let sampling = vars.noise.read(store, SensorSampling::default())?;
+    let source = SensorNoise::new(sigmas, sampling.seed as u32 as u64);
+    let now = source.at(0);
+    let extra = Noise {
+        source,
+        period: sampling.period,
+        t0: store.experiment().start_time,
+        k: 0,
+        now,
+    };
+    Ok(Start {
+        model,
+        y,
+        yd,
+        extra,
+    })
 }

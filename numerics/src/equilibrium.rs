@@ -6,6 +6,7 @@
 
 use nalgebra::{SMatrix, SVector};
 use num_dual::DualSVec64;
+use short_float::Short;
 
 use crate::inverse::newton::{flat, flat_mut, flat_square_mut, NewtonMatrix, Square, Vector};
 use crate::inverse::output_jets::{eps, seed};
@@ -32,7 +33,8 @@ impl std::fmt::Display for EquilibriumError {
         match self {
             EquilibriumError::NotConverged { residual } => write!(
                 f,
-                "no static equilibrium reaches the reference (residual {residual:e})"
+                "no static equilibrium reaches the reference (residual {})",
+                Short(*residual)
             ),
         }
     }

@@ -11,6 +11,7 @@
 //! appears in a type here.
 
 use nalgebra::{SMatrix, SVector};
+use short_float::Short;
 
 use crate::model::{cst, MultibodyModel, Scalar};
 
@@ -628,7 +629,8 @@ impl std::fmt::Display for ProjectionError {
         match self {
             ProjectionError::NotConverged { residual } => write!(
                 f,
-                "projection onto the constraints did not converge (|c| = {residual:e} m)"
+                "projection onto the constraints did not converge (|c| = {} m)",
+                Short(*residual)
             ),
         }
     }

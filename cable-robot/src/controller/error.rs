@@ -40,6 +40,13 @@ pub enum ModelFault {
     Hold(ReachError),
     /// The linearisation there cannot be stabilised.
     Stabilise(LqrError),
+    /// Holding the platform there needs a command of a drive (0 trolley,
+    /// 1 and 2 winches) beyond its limit.
+    Drive {
+        input: usize,
+        command: f64,
+        limit: f64,
+    },
 }
 
 /// A check of the controller's own model that failed at a pose of the
@@ -79,6 +86,13 @@ impl std::fmt::Display for ModelCheck {
             (ModelFault::Hold(e), _) => write!(
                 f,
                 "the controller's model cannot hold the platform at the {what} with the cables in tension ({e}); with these parameters' defaults it can"
+            ),
+            (ModelFault::Drive { input, command, limit }, _) => write!(
+                f,
+                "holding the platform at the {what} {at} needs a {} command of {} m/s, beyond its limit of {} m/s (the drive's force k u cannot carry the load); with these parameters' defaults it is within",
+                if *input == 0 { "trolley" } else { "winch" },
+                Short(*command),
+                Short(*limit)
             ),
             (ModelFault::Stabilise(e), true) => write!(
                 f,
@@ -179,9 +193,9 @@ impl Explain for ConfigError {
         match &self.problem {
             Problem::Field(p) => p.to_string(),
             Problem::MoveNeedsDuration { duration } => format!(
-                "with {} each new target starts a move of this duration; it must be > 0, got {duration}",
-                inputs()
-            ),
+                "with {} each new target starts a move of this duration; it must be > 0, got {}",
+                inputs(),
+            Short(*duration)),
             Problem::LatchWithTargets => format!(
                 "latches a constant reference at {}; with {} the reference comes from the targets: set {} = false",
                 n.field(C::t_on),
@@ -194,8 +208,8 @@ impl Explain for ConfigError {
                 n.field(C::variant),
                 n.choice(C::variant, variant.index())
             ),
-            Problem::StateWeight(q) => format!("weights must be finite and >= 0, got {q}"),
-            Problem::InputWeight(r) => format!("input weights must be positive, got {r}"),
+            Problem::StateWeight(q) => format!("weights must be finite and >= 0, got {}", Short(*q)),
+            Problem::InputWeight(r) => format!("input weights must be positive, got {}", Short(*r)),
             Problem::Unreachable(e) => e.to_string(),
             Problem::NoGain(e) => format!(
                 "with these weights ({}, {}) the Riccati equation has no stabilising solution: {e}",
@@ -264,11 +278,13 @@ impl Explain for ReferenceNote {
         let duration = || n.field(ControllerConfig::reference.then(ReferenceSpec::duration));
         match self {
             ReferenceNote::Slackens { tension, t } => format!(
-                "the move to the target needs a cable tension of {tension:.1} N at t = {t:.3} s: cables can only pull, the cable will slacken (a longer {} avoids it)",
+                "the move to the target needs a cable tension of {} N at t = {} s: cables can only pull, the cable will slacken (a longer {} avoids it)",
+                Short(*tension), Short(*t),
                 duration()
             ),
             ReferenceNote::Pushes { tension, t } => format!(
-                "on the move a cable would have to push ({tension:.1} N at t = {t:.3} s); cables can only pull (a longer {} may help)",
+                "on the move a cable would have to push ({} N at t = {} s); cables can only pull (a longer {} may help)",
+                Short(*tension), Short(*t),
                 duration()
             ),
             ReferenceNote::Design(e) => e.explain(n),
@@ -301,7 +317,7 @@ impl Explain for SampleError {
     fn explain(&self, n: &dyn Names) -> String {
         format!(
             "latching the reference at t = {} s: {}",
-            self.t,
+            Short(self.t),
             self.latch.message(n)
         )
     }

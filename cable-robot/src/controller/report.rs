@@ -4,6 +4,7 @@
 //! are told once.
 
 use mbs_numerics::params::{Explain, Names};
+use short_float::Short;
 
 use super::config::{CommandLimits, ControllerConfig, TARGETS};
 use super::design::TargetOutcome;
@@ -184,9 +185,9 @@ impl SampleReport {
                 format!(
                     "clipped to {} = {} m/s, {} = {} m/s",
                     limit(CommandLimits::u_s_max),
-                    cfg.limits.u_s_max,
+                    Short(cfg.limits.u_s_max),
                     limit(CommandLimits::u_l_max),
-                    cfg.limits.u_l_max
+                    Short(cfg.limits.u_l_max)
                 )
             }
             Finding::DesignFailed => self.design_failed.clone().unwrap_or_default(),
@@ -248,19 +249,18 @@ impl Event<'_> {
     pub fn describe(&self, t: f64, names: &dyn Names) -> String {
         match self {
             Event::ReadingsUnset => format!(
-                "every sensor input is 0 at the first sample t = {t:.3} s (not set by the master yet); the observer waits for readings"
-            ),
-            Event::ObserverStarted => format!("observer started from the readings at t = {t:.3} s"),
+                "every sensor input is 0 at the first sample t = {} s (not set by the master yet); the observer waits for readings",
+            Short(t)),
+            Event::ObserverStarted => format!("observer started from the readings at t = {} s", Short(t)),
             Event::ReferenceStarted => {
-                format!("the reference starts at rest at the estimated pose at t = {t:.3} s")
+                format!("the reference starts at rest at the estimated pose at t = {} s", Short(t))
             }
             Event::TargetStarted { design_seconds } => format!(
-                "a move to the new target starts at t = {t:.3} s (designed in {:.3} ms)",
-                design_seconds * 1e3
-            ),
+                "a move to the new target starts at t = {} s (designed in {} ms)",
+                Short(t), Short(design_seconds * 1e3)),
             Event::TargetRefused(why) => format!(
-                "target ({}) refused at t = {t:.3} s: {}; the current target is kept",
-                TARGETS.map(|q| q.name).join(", "),
+                "target ({}) refused at t = {} s: {}; the current target is kept",
+                TARGETS.map(|q| q.name).join(", "), Short(t),
                 why.explain(names)
             ),
             Event::Note(note) => note.explain(names),

@@ -8,6 +8,7 @@
 
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
+use short_float::Short;
 
 use super::config::{ControllerConfig, ReferenceSource, MAX_GRID_SAMPLES};
 use super::design::{Design, DesignState, TargetOutcome};
@@ -424,16 +425,16 @@ impl TwoDofController {
         if let Some(t) = marched {
             if !((t - last).abs() <= 1.5 * ts) {
                 return Err(format!(
-                    "the saved reference has marched to t = {t} s, but the last sample was at t = {last} s"
-                ));
+                    "the saved reference has marched to t = {} s, but the last sample was at t = {} s",
+                Short(t), Short(last)));
             }
         }
         if let Some((n, dt)) = gains {
             let most = self.config.grid_samples().samples;
             if n == 0 || n as f64 > most || dt.to_bits() != ts.to_bits() {
                 return Err(format!(
-                    "the saved gain table ({n} gains {dt} s apart) is not one this configuration makes (at most {most:.0}, Ts = {ts} s apart)"
-                ));
+                    "the saved gain table ({n} gains {} s apart) is not one this configuration makes (at most {}, Ts = {} s apart)",
+                Short(dt), Short(most), Short(ts)));
             }
         }
         Ok(())

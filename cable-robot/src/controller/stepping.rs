@@ -77,7 +77,9 @@ impl Explain for ResumeError {
             ResumeError::Config(e) => e.explain(names),
             ResumeError::State(why) => why.clone(),
             ResumeError::NextSample { next, t } => format!(
-                "its next sample at t = {next} s does not follow the instance's time t = {t} s"
+                "its next sample at t = {} s does not follow the instance's time t = {} s",
+                Short(*next),
+                Short(*t)
             ),
         }
     }

@@ -1,6 +1,7 @@
 //! Consistent initial states from the independent coordinates
 //! `s, x_p, z_p, delta_p` and their velocities.
 
+use short_float::Short;
 use std::f64::consts::PI;
 
 use nalgebra::SVector;
@@ -39,16 +40,14 @@ pub fn consistent_state(
     for (i, k) in cab.iter().enumerate() {
         if !(k.len > 1e-6) || !k.len.is_finite() {
             return Err(format!(
-                "cable {} would have length {:.6} m; the start pose must leave both cables a positive length",
-                i + 1,
-                k.len
-            ));
+                "cable {} would have length {} m; the start pose must leave both cables a positive length",
+                i + 1, Short(k.len)));
         }
         if k.d[1] <= 0.0 {
             return Err(format!(
-                "the attachment point of cable {} is not below the trolley (z = {:.4} m)",
+                "the attachment point of cable {} is not below the trolley (z = {} m)",
                 i + 1,
-                k.d[1]
+                Short(k.d[1])
             ));
         }
     }

@@ -3,7 +3,7 @@
 //! the names are those of the FMUs' parameters.
 
 use mbs_numerics::parameters;
-use mbs_numerics::params::FieldId;
+use mbs_numerics::params::{FieldId, Fields, Slot, Value};
 use short_float::Short;
 
 parameters! {
@@ -77,6 +77,39 @@ impl CableRobotParams {
             ));
         }
         Ok(())
+    }
+
+    /// The parameters to blame for a check these parameters fail
+    /// (`passes` false) when the defaults (the paper's robot) pass it:
+    /// those whose default alone makes it pass, or every one that differs
+    /// when none does alone. `None`: the defaults fail too, the model is not
+    /// the cause.
+    pub fn culprits(&self, passes: impl Fn(CableRobotParams) -> bool) -> Option<Vec<FieldId>> {
+        let default = Self::default();
+        if !passes(default) {
+            return None;
+        }
+        let real = |p: &Self, id| match p.get(id) {
+            Some(Value::Real(x)) => x,
+            _ => f64::NAN,
+        };
+        let differing: Vec<FieldId> = Self::leaves()
+            .into_iter()
+            .map(|l| l.id)
+            .filter(|&id| real(self, id).to_bits() != real(&default, id).to_bits())
+            .collect();
+        let alone: Vec<FieldId> = differing
+            .iter()
+            .copied()
+            .filter(|&id| {
+                let mut p = *self;
+                if let Some(Slot::Real(x)) = p.slot(id) {
+                    *x = real(&default, id);
+                }
+                passes(p)
+            })
+            .collect();
+        Some(if alone.is_empty() { differing } else { alone })
     }
 
     /// Refuse a model whose derived quantities are not finite and positive
@@ -159,5 +192,23 @@ mod tests {
             ..P::default()
         };
         assert_eq!(p.check_derived().unwrap_err().0, [P::k_w, P::m_w]);
+    }
+
+    #[test]
+    fn culprits_are_the_parameters_whose_default_alone_passes() {
+        type P = CableRobotParams;
+        let bad = |p: P| p.h <= 1.0 && p.a <= 1.0;
+        let p = P {
+            h: 5.0,
+            a: 5.0,
+            b: 0.7,
+            ..P::default()
+        };
+        // Neither alone passes: every differing one is named.
+        let all = p.culprits(bad).unwrap();
+        assert_eq!(all, [P::a, P::b, P::h]);
+        let p = P { a: 0.7, ..p };
+        assert_eq!(p.culprits(bad), Some(vec![P::h]));
+        assert_eq!(p.culprits(|_| false), None);
     }
 }

@@ -15,6 +15,7 @@
 //! are computed with the input held over the step that ends there).
 
 use nalgebra::{SMatrix, SVector};
+use short_float::Short;
 
 use crate::model::CableRobot;
 use crate::sensors::{self, SensorReadings, SensorSigmas};
@@ -116,7 +117,7 @@ impl ObserverSettings {
             if !(v.is_finite() && v > 0.0) {
                 return Err(UkfError::InvalidSetting {
                     name,
-                    reason: format!("must be a positive finite number, got {v}"),
+                    reason: format!("must be a positive finite number, got {}", Short(v)),
                 });
             }
         }

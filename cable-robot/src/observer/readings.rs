@@ -18,6 +18,7 @@
 //! with the encoder values as the prescribed outputs), at rest.
 
 use nalgebra::{SMatrix, SVector};
+use short_float::Short;
 
 use mbs_numerics::equilibrium::static_equilibrium;
 use mbs_numerics::model::{MultibodyModel, OutputModel, Scalar};
@@ -63,14 +64,14 @@ pub fn implausibility(
     if let Some(longest) = sides.iter().copied().reduce(f64::max) {
         if longest > total - longest + margin {
             return Some(format!(
-                "{} = {:.4} m and {} = {:.4} m cannot both reach the platform from the trolley \
-                 (cable exits {:.3} m apart, attachment points {:.3} m apart)",
+                "{} = {} m and {} = {} m cannot both reach the platform from the trolley \
+                 (cable exits {} m apart, attachment points {} m apart)",
                 name(1),
-                z.l1,
+                Short(z.l1),
                 name(2),
-                z.l2,
-                2.0 * p.a,
-                2.0 * p.b
+                Short(z.l2),
+                Short(2.0 * p.a),
+                Short(2.0 * p.b)
             ));
         }
     }
@@ -80,7 +81,9 @@ pub fn implausibility(
             let name = name(i);
             if f < floor {
                 return Some(format!(
-                    "{name} = {f:.3} N: a cable cannot push (below {floor:.3} N)"
+                    "{name} = {} N: a cable cannot push (below {} N)",
+                    Short(f),
+                    Short(floor)
                 ));
             }
         }
@@ -89,10 +92,11 @@ pub fn implausibility(
     let band = (ACC_BAND * p.g).max(1.0);
     if (acc - p.g).abs() > band {
         return Some(format!(
-            "|({}, {})| = {acc:.3} m/s2 is far from g = {} m/s2",
+            "|({}, {})| = {} m/s2 is far from g = {} m/s2",
             name(5),
             name(6),
-            p.g
+            Short(acc),
+            Short(p.g)
         ));
     }
     None
@@ -150,23 +154,24 @@ pub fn hanging_state(
     let target = SVector::<f64, 3>::new(z.s, z.l1, z.l2);
     let eq = static_equilibrium(&AtDrives(*model), &target, &guess).map_err(|e| {
         format!(
-            "no pose of the platform hangs below s = {:.4} m with l1 = {:.4} m, l2 = {:.4} m: {e}",
-            z.s, z.l1, z.l2
+            "no pose of the platform hangs below s = {} m with l1 = {} m, l2 = {} m: {e}",
+            Short(z.s),
+            Short(z.l1),
+            Short(z.l2)
         )
     })?;
     if let Some((i, t)) = eq.lambda.iter().enumerate().find(|(_, t)| !(**t > 0.0)) {
         return Err(format!(
-            "the platform cannot hang below s = {:.4} m with l1 = {:.4} m, l2 = {:.4} m: cable {} would push ({t:.3} N)",
-            z.s,
-            z.l1,
-            z.l2,
-            i + 1
-        ));
+            "the platform cannot hang below s = {} m with l1 = {} m, l2 = {} m: cable {} would push ({} N)",
+            Short(z.s), Short(z.l1), Short(z.l2),
+            i + 1,
+        Short(*t)));
     }
     if eq.y[idx::ZP] <= 0.0 {
         return Err(format!(
-            "the equilibrium for l1 = {:.4} m, l2 = {:.4} m is not below the trolley",
-            z.l1, z.l2
+            "the equilibrium for l1 = {} m, l2 = {} m is not below the trolley",
+            Short(z.l1),
+            Short(z.l2)
         ));
     }
     Ok((eq.y, SVector::zeros()))

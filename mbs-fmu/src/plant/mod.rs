@@ -111,6 +111,20 @@ pub trait Plant<const NY: usize, const NC: usize, const NU: usize>: Sized + Send
     /// (`"s_start, x_p_start"`).
     fn start_parameters() -> String;
 
+    /// A start that fails the kit's check of it (`passes` false: a cable
+    /// slack at the start) may be the model's fault: when the start with the
+    /// model's default parameters passes, the names of the model parameters
+    /// to blame (those whose default alone makes it pass, all that differ
+    /// when none does alone). `None`: the model is not the cause, or the
+    /// plant cannot tell.
+    fn blame_model(
+        _store: &Store,
+        _vars: &Self::Vars,
+        _passes: &dyn Fn(Start<Self, NY, NC, NU>) -> bool,
+    ) -> Option<Vec<String>> {
+        None
+    }
+
     /// Writes the plant's own outputs.
     fn write_outputs(store: &mut Store, vars: &Self::Vars, view: &PlantView<Self, NY, NC, NU>);
 
@@ -178,26 +192,42 @@ impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize>
             }
             None => f64::NEG_INFINITY,
         };
-        let s = P::start(store, &self.vars.plant)?;
         let t0 = store.experiment().start_time;
-        let sim = Simulator::new(s.model, settings, t0, s.y, s.yd);
-        if P::CABLES {
-            let lambda = sim.evaluate(&inputs(store, k).0).lambda;
-            for (i, &t) in lambda.iter().enumerate() {
-                if !(t >= tension_min) {
-                    return Err(format!(
-                        "the start state ({}) would leave {} slack: its tension {} N is below tension_min = {} N",
-                        P::start_parameters(),
-                        P::REACTIONS.get(i).map_or("a cable", |q| q.name),
-                        Short(t),
-                        Short(tension_min)
-                    ));
-                }
+        let u0 = inputs(store, k).0;
+        // The cables pull at the start state.
+        let slack = |sim: &Simulator<P::Model, NY, NC, NU>| -> Result<(), String> {
+            if !P::CABLES {
+                return Ok(());
             }
-        }
+            let lambda = sim.evaluate(&u0).lambda;
+            match lambda.iter().position(|t| !(*t >= tension_min)) {
+                None => Ok(()),
+                Some(i) => Err(format!(
+                    "the start state ({}) would leave {} slack: its tension {} N is below tension_min = {} N",
+                    P::start_parameters(),
+                    P::REACTIONS.get(i).map_or("a cable", |q| q.name),
+                    Short(lambda[i]),
+                    Short(tension_min)
+                )),
+            }
+        };
+        let simulate = |s: Start<P, NY, NC, NU>| {
+            let sim = Simulator::new(s.model, settings, t0, s.y, s.yd);
+            slack(&sim).map(|()| (sim, s.extra))
+        };
+        let (sim, extra) = simulate(P::start(store, &self.vars.plant)?).map_err(|why| {
+            let passes = |s: Start<P, NY, NC, NU>| simulate(s).is_ok();
+            match P::blame_model(store, &self.vars.plant, &passes) {
+                Some(names) => format!(
+                    "parameter '{}': {why}; with these parameters' defaults the start state is fine",
+                    names.join(", ")
+                ),
+                None => why,
+            }
+        })?;
         Ok(Running {
             sim,
-            extra: s.extra,
+            extra,
             tension_min,
             slack: vec![Condition::new(1.0); P::REACTIONS.len()],
             slack_ever: false,
@@ -262,7 +292,8 @@ fn check_slack<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU:
         if let Some(rep) = run.slack[i].update(t_now, slack) {
             let detail = match rep {
                 Report::Started { .. } => format!(
-                    "tension {name} = {t:.3} N below tension_min = {} N; the model is no longer valid (cable_slack stays true)",
+                    "tension {name} = {} N below tension_min = {} N; the model is no longer valid (cable_slack stays true)",
+                    Short(t),
                     run.tension_min
                 ),
                 _ => String::new(),
@@ -464,8 +495,8 @@ impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize>
         self.write_outputs(&fresh, &mut params);
         if let Some((vr, x)) = params.first_non_finite_real() {
             return Err(format!(
-                "its parameters start the plant with a non-finite output (value reference {vr} = {x})"
-            ));
+                "its parameters start the plant with a non-finite output (value reference {vr} = {})",
+            Short(x)));
         }
         let (sim, start) = (&run.sim, &fresh.sim);
         for (what, difference) in [
@@ -503,22 +534,26 @@ impl<P: Plant<NY, NC, NU>, const NY: usize, const NC: usize, const NU: usize>
         let t = restored.time;
         if (sim.t - t).abs() > 1e-9 * t.abs().max(1.0) {
             return Err(format!(
-                "the simulator is at t = {} s, the instance at t = {t} s",
-                sim.t
+                "the simulator is at t = {} s, the instance at t = {} s",
+                Short(sim.t),
+                Short(t)
             ));
         }
         let h = sim.integrator.h_next;
         if !(0.0..=sim.settings.tol.h_max).contains(&h) {
             return Err(format!(
-                "the integrator's next step {h} s is outside [0, max_step = {} s]",
-                sim.settings.tol.h_max
+                "the integrator's next step {} s is outside [0, max_step = {} s]",
+                Short(h),
+                Short(sim.settings.tol.h_max)
             ));
         }
         let scale = |v: &SVector<f64, NY>| RESTORED_RESIDUAL * v.amax().max(1.0);
         let (c, cv) = (sim.constraint_residual(), sim.velocity_residual());
         if !(c <= scale(&sim.y) && cv <= scale(&sim.yd)) {
             return Err(format!(
-                "the coordinates are off the constraints (residual {c:.3e} m, {cv:.3e} m/s on velocity level)"
+                "the coordinates are off the constraints (residual {} m, {} m/s on velocity level)",
+                Short(c),
+                Short(cv)
             ));
         }
         Ok(())

@@ -6,6 +6,7 @@
 use nalgebra::SVector;
 use num_dual::DualSVec64;
 use serde::{Deserialize, Serialize};
+use short_float::Short;
 
 use super::bdf;
 use super::newton::{flat, flat_mut, flat_square_mut, NewtonMatrix, Square, Vector};
@@ -220,9 +221,8 @@ impl<const NY: usize, const NC: usize, const NU: usize> InverseMarcher<NY, NC, N
             Ok(())
         } else {
             Err(format!(
-                "the inverse model's steps (h = {:e} s, {} of them from t = {:e} s) do not lead to its last point at t = {:e} s",
-                self.h, self.n, self.t_begin, self.sample.t
-            ))
+                "the inverse model's steps (h = {} s, {} of them from t = {} s) do not lead to its last point at t = {} s",
+                Short(self.h), self.n, Short(self.t_begin), Short(self.sample.t)))
         }
     }
 

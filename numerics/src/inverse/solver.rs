@@ -2,6 +2,7 @@
 //! controller's grid, a loop over [`InverseMarcher`].
 
 use nalgebra::SVector;
+use short_float::Short;
 
 use super::bdf;
 use super::marcher::InverseMarcher;
@@ -73,7 +74,8 @@ impl std::fmt::Display for InverseError {
             InverseError::NotConverged { t, correction } => write!(
                 f,
                 "the inverse model's Newton iteration did not converge at t = {t} s \
-                 (last relative correction {correction:e})"
+                 (last relative correction {})",
+                Short(*correction)
             ),
         }
     }

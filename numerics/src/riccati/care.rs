@@ -70,6 +70,7 @@
 
 use nalgebra::allocator::Allocator;
 use nalgebra::{Complex, DefaultAllocator, Dim, Dyn, OMatrix, OVector};
+use short_float::Short;
 
 use super::dense::{
     check_finite, check_nonempty, check_shape, check_symmetric, eigenvalues, exceeds_shift,
@@ -650,7 +651,10 @@ where
         let maxre = max_real(eigs.as_slice());
         if maxre.is_nan() || maxre >= -margin {
             return Err(RiccatiError::NoStabilisingSolution {
-                detail: format!("closed loop A - B K has an eigenvalue with real part {maxre:.3e}"),
+                detail: format!(
+                    "closed loop A - B K has an eigenvalue with real part {}",
+                    Short(maxre)
+                ),
             });
         }
     }

@@ -48,6 +48,7 @@
 
 use nalgebra::allocator::Allocator;
 use nalgebra::{DefaultAllocator, Dim, Dyn, OMatrix};
+use short_float::Short;
 
 use super::dense::{
     check_finite, check_nonempty, check_shape, check_symmetric, is_finite,
@@ -139,7 +140,8 @@ where
         if pmin < p_floor {
             return Err(RiccatiError::InvalidArgument {
                 detail: format!(
-                    "P_f must be positive semidefinite (smallest eigenvalue {pmin:.3e})"
+                    "P_f must be positive semidefinite (smallest eigenvalue {})",
+                    Short(pmin)
                 ),
             });
         }
@@ -219,8 +221,8 @@ where
     if !(auto <= MAX_DRE_SUBSTEPS as f64) {
         return Err(RiccatiError::InvalidArgument {
             detail: format!(
-                "a step of dt = {dt} over a Hamiltonian of norm {hnorm:.3e} needs {auto:.3e} substeps, at most {MAX_DRE_SUBSTEPS} are taken (a shorter step or smaller weights)"
-            ),
+                "a step of dt = {dt} over a Hamiltonian of norm {} needs {} substeps, at most {MAX_DRE_SUBSTEPS} are taken (a shorter step or smaller weights)",
+            Short(hnorm), Short(auto)),
         });
     }
     let ns = substeps.max(auto as usize).max(1);

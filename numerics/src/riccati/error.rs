@@ -1,5 +1,6 @@
 //! Error type shared by all Riccati solvers.
 
+use short_float::Short;
 use std::fmt;
 
 /// Why a Riccati solver refused to return a gain.
@@ -123,24 +124,24 @@ impl fmt::Display for RiccatiError {
             NonFinite { what } => write!(f, "{what} contains NaN or infinite entries"),
             NotSymmetric { what, asymmetry } => write!(
                 f,
-                "{what} is not symmetric (relative asymmetry {asymmetry:.3e})"
-            ),
+                "{what} is not symmetric (relative asymmetry {})",
+            Short(*asymmetry)),
             RNotPositiveDefinite { min_eigenvalue } => write!(
                 f,
-                "R is not symmetric positive definite (smallest eigenvalue {min_eigenvalue:.3e})"
-            ),
+                "R is not symmetric positive definite (smallest eigenvalue {})",
+            Short(*min_eigenvalue)),
             QNotPositiveSemidefinite { min_eigenvalue } => write!(
                 f,
-                "Q - S R^-1 S^T is not positive semidefinite (smallest eigenvalue {min_eigenvalue:.3e})"
-            ),
+                "Q - S R^-1 S^T is not positive semidefinite (smallest eigenvalue {})",
+            Short(*min_eigenvalue)),
             Singular { what } => write!(f, "{what} is numerically singular"),
             HamiltonianImaginaryAxis { min_abs_real_rel } => write!(
                 f,
                 "the Hamiltonian matrix has eigenvalues on or near the imaginary axis \
-                 (min |Re| / ||H|| = {min_abs_real_rel:.3e}): no stabilising solution; \
+                 (min |Re| / ||H|| = {}): no stabilising solution; \
                  (A, B) is not stabilisable or (A, Q) is not detectable \
-                 (an uncontrollable or unobservable mode lies on the imaginary axis)"
-            ),
+                 (an uncontrollable or unobservable mode lies on the imaginary axis)",
+            Short(*min_abs_real_rel)),
             NoStabilisingSolution { detail } => write!(
                 f,
                 "no stabilising solution: (A, B) not stabilisable or (A, Q) not detectable ({detail})"
@@ -148,23 +149,23 @@ impl fmt::Display for RiccatiError {
             SolutionNotPositiveSemidefinite { min_eigenvalue_rel } => write!(
                 f,
                 "computed Riccati solution is not positive semidefinite \
-                 (smallest eigenvalue / ||P|| = {min_eigenvalue_rel:.3e})"
-            ),
+                 (smallest eigenvalue / ||P|| = {})",
+            Short(*min_eigenvalue_rel)),
             SignNotConverged {
                 iterations,
                 last_change,
             } => write!(
                 f,
                 "matrix sign iteration did not converge in {iterations} iterations \
-                 (last relative change {last_change:.3e})"
-            ),
+                 (last relative change {})",
+            Short(*last_change)),
             ResidualTooLarge {
                 residual_rel,
                 bound,
             } => write!(
                 f,
-                "Riccati residual too large: relative residual {residual_rel:.3e} exceeds {bound:.1e}"
-            ),
+                "Riccati residual too large: relative residual {} exceeds {}",
+            Short(*residual_rel), Short(*bound)),
             EigenvalueFailure { what } => {
                 write!(f, "eigenvalue computation for {what} did not converge")
             }
@@ -181,9 +182,9 @@ impl fmt::Display for RiccatiError {
             ImpulsiveInput { relative_size } => write!(
                 f,
                 "the descriptor system's algebraic part depends on derivatives of u \
-                 (impulsive modes excited by the input, relative size {relative_size:.3e}); \
-                 this LQR needs an impulse-free input-to-state map"
-            ),
+                 (impulsive modes excited by the input, relative size {}); \
+                 this LQR needs an impulse-free input-to-state map",
+            Short(*relative_size)),
             InvalidArgument { detail } => write!(f, "invalid argument: {detail}"),
         }
     }

@@ -1,6 +1,7 @@
 //! Why a filter step failed.
 
 use crate::maggi::ProjectionError;
+use short_float::Short;
 
 /// Failure of a prediction or an update.
 #[derive(Clone, Debug, PartialEq)]
@@ -35,8 +36,8 @@ impl std::fmt::Display for UkfError {
             UkfError::NotSymmetric { what } => write!(f, "the {what} is not symmetric"),
             UkfError::OffConstraints { position, velocity } => write!(
                 f,
-                "the estimate is off the constraints (residual {position:.3e} on position, {velocity:.3e} on velocity level)"
-            ),
+                "the estimate is off the constraints (residual {} on position, {} on velocity level)",
+            Short(*position), Short(*velocity)),
             UkfError::Projection(e) => e.fmt(f),
             UkfError::NonFinite { what } => write!(f, "the {what} is not finite"),
             UkfError::Dimension {

@@ -12,6 +12,7 @@
 
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
+use short_float::Short;
 
 use mbs_numerics::inverse::InverseMarcher;
 use mbs_numerics::lqr::{GainTable, LtvSweep};
@@ -253,7 +254,7 @@ impl_plan! {
         if on.at != *d {
             match on.design.update(&self.model, &d.0, &d.1, &d.2, &self.q, &self.r) {
                 Ok(_) => on.at = *d,
-                Err(e) => failed = Some(format!("the online design failed at t = {t} s: {e}")),
+                Err(e) => failed = Some(format!("the online design failed at t = {} s: {e}", Short(t))),
             }
         }
         let k = match (weight, &self.gain) {

@@ -14,11 +14,13 @@
 use nalgebra::{SMatrix, SVector};
 
 use mbs_numerics::lqr::maggi_lti;
-use mbs_numerics::params::{FieldId, Fields, Slot, Value};
+use mbs_numerics::params::FieldId;
 
 use super::reach::reach;
 use super::{FixedPlan, FullPlan, SyncPlan};
-use crate::controller::config::{ControllerConfig, Mode, ReferenceSource, ReferenceSpec};
+use crate::controller::config::{
+    CommandLimits, ControllerConfig, Mode, ReferenceSource, ReferenceSpec,
+};
 use crate::controller::error::{ConfigError, ModelCheck, ModelFault, Problem};
 use crate::model::{
     CableRobot, CableRobotParams, FixedTrolley, StartPose, SynchronousCables, Variant,
@@ -27,10 +29,27 @@ use crate::model::{
 type C = ControllerConfig;
 
 impl_plan! {
-    /// The equilibrium of `model` at the pose `z` and, with `feedback`, the
-    /// weight-independent CARE of its linearisation there.
-    pub(super) fn model_fault(model: &M, z: &[f64; 3], feedback: bool) -> Result<(), ModelFault> {
+    /// The equilibrium of `model` at the pose `z` with commands within
+    /// `limits` and, with `feedback`, the weight-independent CARE of its
+    /// linearisation there.
+    pub(super) fn model_fault(
+        model: &M,
+        z: &[f64; 3],
+        limits: &CommandLimits,
+        feedback: bool,
+    ) -> Result<(), ModelFault> {
         let eq = reach(model, z).map_err(ModelFault::Hold)?;
+        // The drives hold the platform at rest with u = F / k: within the
+        // commands' limits or not at all.
+        let u = model.expand_input(&eq.u);
+        let limit = [limits.u_s_max, limits.u_l_max, limits.u_l_max];
+        if let Some(i) = (0..3).find(|&i| !(u[i].abs() <= limit[i])) {
+            return Err(ModelFault::Drive {
+                input: i,
+                command: u[i],
+                limit: limit[i],
+            });
+        }
         if feedback {
             let rest = SVector::<f64, NY>::zeros();
             let (q, r) = (SMatrix::<f64, NX, NX>::identity(), SMatrix::<f64, NU, NU>::identity());
@@ -50,49 +69,16 @@ fn fault(
     z: &[f64; 3],
     feedback: bool,
 ) -> Result<(), ModelFault> {
+    let limits = &cfg.limits;
     match (cfg.variant, cfg.mode) {
         (_, Mode::OdeMinimal) | (Variant::Synchronous, _) => {
-            SyncPlan::model_fault(&SynchronousCables::new(params), z, feedback)
+            SyncPlan::model_fault(&SynchronousCables::new(params), z, limits, feedback)
         }
-        (Variant::Full, _) => FullPlan::model_fault(&CableRobot::new(params), z, feedback),
+        (Variant::Full, _) => FullPlan::model_fault(&CableRobot::new(params), z, limits, feedback),
         (Variant::FixedTrolley, _) => {
-            FixedPlan::model_fault(&FixedTrolley::new(params, cfg.start.s), z, feedback)
+            FixedPlan::model_fault(&FixedTrolley::new(params, cfg.start.s), z, limits, feedback)
         }
     }
-}
-
-/// The model parameters to blame for a check that `params` fails, when
-/// the defaults pass it (`None`: they fail too, the model is not the cause).
-fn culprits(
-    params: &CableRobotParams,
-    passes: impl Fn(CableRobotParams) -> bool,
-) -> Option<Vec<FieldId>> {
-    let default = CableRobotParams::default();
-    if !passes(default) {
-        return None;
-    }
-    let real = |p: &CableRobotParams, id| match p.get(id) {
-        Some(Value::Real(x)) => x,
-        _ => f64::NAN,
-    };
-    let differing: Vec<FieldId> = CableRobotParams::leaves()
-        .into_iter()
-        .map(|l| l.id)
-        .filter(|&id| real(params, id).to_bits() != real(&default, id).to_bits())
-        .collect();
-    let alone: Vec<FieldId> = differing
-        .iter()
-        .copied()
-        .filter(|&id| {
-            let mut p = *params;
-            if let Some(Slot::Real(x)) = p.slot(id) {
-                *x = real(&default, id);
-            }
-            passes(p)
-        })
-        .collect();
-    let fields = if alone.is_empty() { differing } else { alone };
-    Some(fields.into_iter().map(|f| C::params.then(f)).collect())
 }
 
 /// The poses the design of `cfg` uses, with the fields that set them and
@@ -149,11 +135,21 @@ pub(crate) fn check_model(
         let Err(f) = fault(cfg, p, &z, feedback) else {
             continue;
         };
-        let at = |p: CableRobotParams| match &f {
-            ModelFault::Hold(_) => fault(cfg, p, &z, false).is_ok(),
-            ModelFault::Stabilise(_) => fault(cfg, p, &z, true).is_ok(),
-        };
-        let (check, model) = match (culprits(&p, at), f) {
+        let at =
+            |p: CableRobotParams| fault(cfg, p, &z, matches!(f, ModelFault::Stabilise(_))).is_ok();
+        let culprits: Option<Vec<FieldId>> = p
+            .culprits(at)
+            .map(|fields| fields.into_iter().map(|f| C::params.then(f)).collect());
+        let (check, model): (_, Vec<FieldId>) = match (culprits, f) {
+            // A command beyond its limit: the model and the limit.
+            (Some(mut fields), f @ ModelFault::Drive { input, .. }) => {
+                fields.push(C::limits.then(if input == 0 {
+                    CommandLimits::u_s_max
+                } else {
+                    CommandLimits::u_l_max
+                }));
+                (ModelCheck::new(f, z, what, true), fields)
+            }
             (Some(fields), f) => (ModelCheck::new(f, z, what, true), fields),
             (None, ModelFault::Hold(e)) => {
                 return Err(ConfigError::new(pose_fields, Problem::Unreachable(e)))
@@ -169,8 +165,6 @@ pub(crate) fn check_model(
 mod tests {
     use super::*;
     use crate::controller::TwoDofController;
-
-    type P = CableRobotParams;
 
     fn refusal(cfg: ControllerConfig) -> ConfigError {
         TwoDofController::new(cfg).expect_err("refused")
@@ -249,6 +243,29 @@ mod tests {
     }
 
     #[test]
+    fn a_model_whose_drives_cannot_hold_the_platform_names_it_and_the_limit() {
+        // 10 t on two winches of 2e4 N s/m: holding it needs 2.45 m/s.
+        let e = refusal(with(|c| c.params.m_p = 1e4));
+        assert_eq!(e.name, "m_p, u_l_max", "{e}");
+        let Problem::ModelCheck(c) = &e.problem else {
+            panic!("{e}")
+        };
+        let ModelFault::Drive {
+            input,
+            command,
+            limit,
+        } = c.fault
+        else {
+            panic!("{e}")
+        };
+        assert_eq!((input, limit), (1, 1.0));
+        assert!((command.abs() - 1e4 * 9.81 / 2.0 / 2e4).abs() < 0.05, "{e}");
+        // Within a larger limit the same model holds it.
+        let cfg = with(|c| (c.params.m_p, c.limits.u_l_max) = (1e4, 3.0));
+        assert_eq!(check_model(&cfg, None), Ok(()));
+    }
+
+    #[test]
     fn derived_quantities_name_what_they_derive_from() {
         let cfg = with(|c| (c.params.m_p, c.params.g) = (1e300, 1e300));
         let e = check_model(&cfg, None).unwrap_err();
@@ -263,22 +280,5 @@ mod tests {
         let e = refusal(cfg);
         assert_eq!(e.name, "Q_LQR, R_LQR", "{e}");
         assert!(matches!(e.problem, Problem::NoGain(_)), "{e}");
-    }
-
-    #[test]
-    fn culprits_are_the_parameters_whose_default_alone_passes() {
-        let bad = |p: P| p.h <= 1.0 && p.a <= 1.0;
-        let p = P {
-            h: 5.0,
-            a: 5.0,
-            b: 0.7,
-            ..P::default()
-        };
-        // Neither alone passes: every differing one is named.
-        let all = culprits(&p, |q| bad(q)).unwrap();
-        assert_eq!(all, [P::a, P::b, P::h].map(|f| C::params.then(f)));
-        let p = P { a: 0.7, ..p };
-        assert_eq!(culprits(&p, |q| bad(q)), Some(vec![C::params.then(P::h)]));
-        assert_eq!(culprits(&p, |_| false), None);
     }
 }

@@ -6,6 +6,7 @@
 
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
+use short_float::Short;
 
 use mbs_numerics::equilibrium::Equilibrium;
 use mbs_numerics::inverse::{solve_inverse, InverseSettings};
@@ -347,7 +348,7 @@ impl_plan! {
                     {
                         Ok(_) => on.at = (y_d, yd_d, u_d),
                         Err(e) => {
-                            failed = Some(format!("the online design failed at t = {t} s: {e}"))
+                            failed = Some(format!("the online design failed at t = {} s: {e}", Short(t)))
                         }
                     }
                 }

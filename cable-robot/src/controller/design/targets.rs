@@ -3,6 +3,7 @@
 //! target with the gain of the mode designed for the move.
 
 use nalgebra::SVector;
+use short_float::Short;
 
 use mbs_numerics::equilibrium::{static_equilibrium, Equilibrium};
 use mbs_numerics::inverse::InverseMarcher;
@@ -113,15 +114,15 @@ impl_plan! {
                     let Some((eq, m)) = stop else {
                         march.marcher = before;
                         return Some(other(format!(
-                            "the inverse model failed at t = {t} s ({e}); the desired state is held"
-                        )));
+                            "the inverse model failed at t = {} s ({e}); the desired state is held",
+                        Short(t))));
                     };
                     march.marcher = m;
                     march.mv = Move::constant(z);
                     self.end = eq;
                     return Some(other(format!(
-                        "the inverse model failed at t = {t} s ({e}); the reference stops at rest at the desired output reached"
-                    )));
+                        "the inverse model failed at t = {} s ({e}); the reference stops at rest at the desired output reached",
+                    Short(t))));
                 }
             }
         }
