@@ -1,8 +1,10 @@
 //! One case of the parameter fuzz (tests/test_fuzz.py runs every case in
 //! a process of its own, with a time and a memory limit): one parameter set
 //! to one value in initialisation mode, then, if the FMU accepts it, the
-//! FMU alone for 2 s and, for the controller, in closed loop with a plant
-//! for 2 s. The result is a list of lines `key<TAB>value`:
+//! FMU alone for 2 s and, with a partner, in closed loop for 2 s: the
+//! controller with a plant (at its defaults, or with the same parameter:
+//! the robot its model describes), the plant with a controller at its
+//! defaults. The result is a list of lines `key<TAB>value`:
 //!
 //! * `set`, `exit`: the statuses of the set call and of
 //!   fmi2ExitInitializationMode (`exit` only after an accepted set);
@@ -12,8 +14,11 @@
 //!   the steps taken alone, the status of a failed one, the longest step's
 //!   CPU time, the number of non-finite Real outputs read;
 //! * `loop_steps`, `loop_failed`, `loop_step_cpu_s`, `loop_nonfinite`,
-//!   `valid_at`: the same in closed loop, and the first time the
-//!   controller's estimate was valid (`none`);
+//!   `valid_at`: the same in closed loop (a failed step of either FMU, the
+//!   longest step of either, the non-finite outputs of both), and the
+//!   first time the controller's estimate was valid (`none`);
+//! * `plant_refused`: the plant refused the controller's value of a shared
+//!   parameter (the loop ran with the default plant instead);
 //! * `log`: every message the instances logged (status, message).
 //!
 //! Times are CPU times of this process, which a loaded machine disturbs
@@ -141,7 +146,7 @@ fn alone(inst: &Instance) -> Result<Run, String> {
 
 /// The controller and the plant as the scenarios couple them: at each
 /// point the controller steps on the plant's sensors, then the plant on
-/// the controller's commands.
+/// the controller's commands. A failed step of either ends the run.
 fn closed_loop(controller: &Instance, plant: &Instance) -> Result<Run, String> {
     let (meas_p, meas_c) = (plant.real_refs(&SENSORS)?, controller.real_refs(&SENSORS)?);
     let (cmd_c, cmd_p) = (
@@ -164,7 +169,7 @@ fn closed_loop(controller: &Instance, plant: &Instance) -> Result<Run, String> {
         controller.set_reals(&meas_c, &meas)?;
         let c0 = cpu_time();
         let s = controller.do_step_status(t, H);
-        run.step_cpu = run.step_cpu.max(cpu_time() - c0);
+        let mut cpu = cpu_time() - c0;
         if s > WARNING {
             run.failed = Some(s);
             break;
@@ -174,15 +179,17 @@ fn closed_loop(controller: &Instance, plant: &Instance) -> Result<Run, String> {
         }
         controller.get_reals(&cmd_c, &mut cmd)?;
         plant.set_reals(&cmd_p, &cmd)?;
-        if plant.do_step_status(t, H) > WARNING {
-            return Err(format!(
-                "the default plant failed at t = {t}: {:?}",
-                plant.log()
-            ));
+        let c0 = cpu_time();
+        let s = plant.do_step_status(t, H);
+        cpu = cpu.max(cpu_time() - c0);
+        run.step_cpu = run.step_cpu.max(cpu);
+        if s > WARNING {
+            run.failed = Some(s);
+            break;
         }
         run.steps += 1;
         run.nonfinite += count_nonfinite(controller, &c_refs, &mut c_buf)?;
-        count_nonfinite(plant, &p_refs, &mut p_buf)?;
+        run.nonfinite += count_nonfinite(plant, &p_refs, &mut p_buf)?;
     }
     Ok(run)
 }
@@ -194,14 +201,24 @@ fn log_lines(inst: &Instance, out: &mut Vec<String>) {
     }
 }
 
-/// The case `name = value` of the FMU `target`; with `plant`, the target
-/// is the controller and also runs in closed loop with that plant at its
-/// defaults.
+/// The other FMU of the closed loop of a case.
+#[derive(Clone, Copy)]
+pub enum Partner<'a> {
+    /// The target is the controller; the plant at its defaults, or
+    /// (`shared`) with the same parameter set: the robot the controller's
+    /// model describes.
+    Plant { fmu: &'a Fmu, shared: bool },
+    /// The target is the plant; the controller at its defaults.
+    Controller(&'a Fmu),
+}
+
+/// The case `name = value` of the FMU `target` alone and, with a
+/// partner, in closed loop with it.
 pub fn case(
     target: &Fmu,
     name: &str,
     value: f64,
-    plant: Option<&Fmu>,
+    partner: Option<Partner>,
 ) -> Result<Vec<String>, String> {
     let mut out = Vec::new();
     let ty = target.md.variable(name)?.ty;
@@ -230,18 +247,44 @@ pub fn case(
     alone(&inst)?.lines("alone", &mut out);
     log_lines(&inst, &mut out);
     drop(inst);
-    if let Some(plant_fmu) = plant {
-        let controller = target.instantiate("fuzz_loop")?;
-        controller.initialize(&[(name, value)])?;
-        let plant = plant_fmu.instantiate("plant")?;
-        plant.initialize(&[])?;
-        let run = closed_loop(&controller, &plant)?;
-        run.lines("loop", &mut out);
-        out.push(match run.valid_at {
-            Some(t) => format!("valid_at\t{t}"),
-            None => "valid_at\tnone".to_owned(),
-        });
-        log_lines(&controller, &mut out);
-    }
+    let Some(partner) = partner else {
+        return Ok(out);
+    };
+    let set = [(name, value)];
+    let (controller, plant) = match partner {
+        Partner::Plant { fmu, shared } => {
+            let controller = target.instantiate("fuzz_loop")?;
+            controller.initialize(&set)?;
+            let mut plant = fmu.instantiate("plant")?;
+            let refused = if shared {
+                plant.initialize(&set).err()
+            } else {
+                plant.initialize(&[])?;
+                None
+            };
+            // A robot the plant refuses: the default plant instead.
+            if let Some(why) = refused {
+                out.push(format!("plant_refused\t{}", why.replace(['\n', '\t'], " ")));
+                plant = fmu.instantiate("plant_default")?;
+                plant.initialize(&[])?;
+            }
+            (controller, plant)
+        }
+        Partner::Controller(fmu) => {
+            let plant = target.instantiate("fuzz_loop")?;
+            plant.initialize(&set)?;
+            let controller = fmu.instantiate("controller")?;
+            controller.initialize(&[])?;
+            (controller, plant)
+        }
+    };
+    let run = closed_loop(&controller, &plant)?;
+    run.lines("loop", &mut out);
+    out.push(match run.valid_at {
+        Some(t) => format!("valid_at\t{t}"),
+        None => "valid_at\tnone".to_owned(),
+    });
+    log_lines(&controller, &mut out);
+    log_lines(&plant, &mut out);
     Ok(out)
 }

@@ -6,20 +6,21 @@
 //! * `step <fmu dir> <input> <value>`: one step with that input, statuses
 //!   and log lines, then a step of a new instance;
 //! * `version <fmu dir>`: `fmi2GetVersion`;
-//! * `fuzz <fmu dir> <parameter> <value> [<plant dir>]`: one case of the
-//!   parameter fuzz (`fuzz` module), with the plant: the controller in
-//!   closed loop too.
+//! * `fuzz <fmu dir> <parameter> <value> [plant|shared-plant|controller
+//!   <dir>]`: one case of the parameter fuzz (`fuzz` module), with a
+//!   partner in closed loop too: the controller with that plant (at its
+//!   defaults, or with the same parameter), the plant with that controller.
 
 use std::io::Write;
 use std::path::Path;
 use std::process::ExitCode;
 
 use fmu_test_master::fmu::Fmu;
-use fmu_test_master::fuzz;
+use fmu_test_master::fuzz::{self, Partner};
 use fmu_test_master::scenarios;
 use fmu_test_master::table::Table;
 
-const USAGE: &str = "usage: fmu-test-master <s1 <plant dir> <controller dir> <t_end> | accuracy <plant dir> <inputs.csv> | refuse <fmu dir> <parameter> <value> | step <fmu dir> <input> <value> | version <fmu dir> | fuzz <fmu dir> <parameter> <value> [<plant dir>]>";
+const USAGE: &str = "usage: fmu-test-master <s1 <plant dir> <controller dir> <t_end> | accuracy <plant dir> <inputs.csv> | refuse <fmu dir> <parameter> <value> | step <fmu dir> <input> <value> | version <fmu dir> | fuzz <fmu dir> <parameter> <value> [plant|shared-plant|controller <dir>]>";
 
 fn number(s: &str) -> Result<f64, String> {
     s.parse().map_err(|e| format!("'{s}': {e}"))
@@ -57,10 +58,20 @@ fn run(args: &[String]) -> Result<String, String> {
                 writeln!(out, "{line}").map_err(|e| e.to_string())?;
             }
         }
-        ["fuzz", dir, name, value, plant @ ..] if plant.len() <= 1 => {
+        ["fuzz", dir, name, value, partner @ ..] if matches!(partner.len(), 0 | 2) => {
             let f = Fmu::load(Path::new(dir))?;
-            let p = plant.first().map(|d| Fmu::load(Path::new(d))).transpose()?;
-            for line in fuzz::case(&f, name, number(value)?, p.as_ref())? {
+            let other = partner
+                .get(1)
+                .map(|d| Fmu::load(Path::new(d)))
+                .transpose()?;
+            let partner = match (partner.first(), other.as_ref()) {
+                (None, _) => None,
+                (Some(&"plant"), Some(fmu)) => Some(Partner::Plant { fmu, shared: false }),
+                (Some(&"shared-plant"), Some(fmu)) => Some(Partner::Plant { fmu, shared: true }),
+                (Some(&"controller"), Some(fmu)) => Some(Partner::Controller(fmu)),
+                _ => return Err(USAGE.to_owned()),
+            };
+            for line in fuzz::case(&f, name, number(value)?, partner)? {
                 writeln!(out, "{line}").map_err(|e| e.to_string())?;
             }
         }
