@@ -332,7 +332,7 @@ impl ControllerConfig {
         let model = |fields: [FieldId; 2]| fields.map(|f| Self::params.then(f));
         self.params
             .check_rates()
-            .or_else(|(fields, why)| Err(ConfigError::new(model(fields), Problem::Model(why))))?;
+            .map_err(|(fields, why)| ConfigError::new(model(fields), Problem::Model(why)))?;
         // The observer's RK4 prediction is stable for rate * step < 2.78:
         // the substeps, or the model's gain and mass that set the rate.
         let (fields, rate) = self.params.stiffest_rate();

@@ -134,8 +134,9 @@ pub enum Problem {
     Observer(UkfError),
     /// The model of the field cannot work (why).
     Model(String),
-    /// A check of the controller's model at a pose failed.
-    ModelCheck(ModelCheck),
+    /// A check of the controller's model at a pose failed (boxed: it
+    /// holds the solver's diagnosis).
+    ModelCheck(Box<ModelCheck>),
     /// The observer's prediction is unstable at this rate (1/s); `needed`
     /// substeps would make it stable.
     Prediction { rate: f64, needed: f64, ts: f64 },

@@ -156,7 +156,10 @@ pub(crate) fn check_model(
             }
             (None, f) => (ModelCheck::new(f, z, what, false), pose_fields),
         };
-        return Err(ConfigError::new(model, Problem::ModelCheck(check)));
+        return Err(ConfigError::new(
+            model,
+            Problem::ModelCheck(Box::new(check)),
+        ));
     }
     Ok(())
 }
