@@ -6,6 +6,7 @@
 
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
+use short_float::Short;
 
 use mbs_numerics::equilibrium::Equilibrium;
 use mbs_numerics::inverse::{solve_inverse, InverseSettings};
@@ -34,9 +35,10 @@ fn reference_pose(fields: [FieldId; 3]) -> [FieldId; 3] {
     fields.map(|f| C::reference.then(f))
 }
 
-/// A design without a stabilising gain blames the weights.
+/// A design without a stabilising gain on a checked model
+/// ([`check_model`](super::model_check::check_model)) blames the weights.
 pub(super) fn no_gain(e: LqrError) -> ConfigError {
-    ConfigError::new([C::q], Problem::NoGain(e))
+    ConfigError::new([C::q, C::r], Problem::NoGain(e))
 }
 
 /// Feedforward and gain of one variant model with `NY` coordinates, `NC`
@@ -346,7 +348,7 @@ impl_plan! {
                     {
                         Ok(_) => on.at = (y_d, yd_d, u_d),
                         Err(e) => {
-                            failed = Some(format!("the online design failed at t = {t} s: {e}"))
+                            failed = Some(format!("the online design failed at t = {} s: {e}", Short(t)))
                         }
                     }
                 }
