@@ -212,6 +212,97 @@ fn descriptor_and_maggi_gains_agree_around_s1() {
     assert!(worst < 1e-9, "{worst:e}");
 }
 
+/// The descriptor LQR on stack matrices of the pencil's size (as the
+/// controller makes it) against the run-time sized one: the same method
+/// with other factorisations (pivoted QR for the rank decisions and bases,
+/// the cross term folded into a standard CARE), so the same gain to
+/// round-off, around S1 and for the full and synchronous variants.
+#[test]
+fn descriptor_on_stack_matrices_agrees_with_the_run_time_sized_one() {
+    use mbs_numerics::linearise::linearise_dae;
+    use mbs_numerics::lqr::pencil::linearise_pencil;
+    use mbs_numerics::lqr::PencilLqr;
+    let p = CableRobotParams::default();
+    let mut worst: f64 = 0.0;
+    let rel = |kf: &[f64], kd: &[f64]| {
+        let amax = kd.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        let diff = kf
+            .iter()
+            .zip(kd)
+            .fold(0.0f64, |a, (f, d)| a.max((f - d).abs()));
+        diff / amax
+    };
+    let m = FixedTrolley::new(p, 16.0);
+    let q = diag([1.87, 7.95, 6.03, 2.58, 2.03, 0.20, 1.59, 6.15, 2.68, 1.23]);
+    let r = diag([8000.0, 8000.0]);
+    let rest = SVector::<f64, 5>::zeros();
+    for i in 0..11 {
+        for (z_p, tilt) in [(5.0, 5.0), (5.53, 0.0), (5.8, -3.0)] {
+            let d = (-10.0 + 2.0 * i as f64).to_radians();
+            let guess = SVector::<f64, 5>::new(5.35, 5.35, 16.0, 5.53, d);
+            let z = SVector::<f64, 2>::new(z_p, f64::to_radians(tilt));
+            let eq = static_equilibrium(&m, &z, &guess).unwrap();
+            let kd = descriptor_lti(&m, &eq.y, &rest, &rest, &eq.lambda, &eq.u, &q, &r).unwrap();
+            let kf = m
+                .descriptor(&eq.y, &rest, &rest, &eq.lambda, &eq.u, &q, &r)
+                .unwrap();
+            worst = worst.max(rel(kf.as_slice(), kd.as_slice()));
+            // The pencil itself: the same dual-number derivatives.
+            let sys = linearise_dae(&m, &eq.y, &rest, &rest, &eq.lambda, &eq.u);
+            let (e, a, b) =
+                linearise_pencil::<_, 5, 2, 2, 12>(&m, &eq.y, &rest, &rest, &eq.lambda, &eq.u);
+            assert_eq!(e.as_slice(), sys.e.as_slice());
+            assert_eq!(a.as_slice(), sys.a.as_slice());
+            assert_eq!(b.as_slice(), sys.b.as_slice());
+        }
+    }
+    println!("around S1, largest relative difference {worst:e}");
+    assert!(worst < 1e-11, "{worst:e}");
+    // The full robot's default weights make a worse conditioned CARE: both
+    // designs are as far from the Maggi/QR gain as from each other.
+    let full = CableRobot::new(p);
+    let (y0, _) = consistent_state(&full, &StartPose::default()).unwrap();
+    let q = diag([
+        1.0, 1.0, 1.0, 10.0, 10.0, 10.0, 0.1, 0.1, 0.1, 1.0, 1.0, 1.0,
+    ]);
+    let r = diag([1e-3, 1e-3, 1e-3]);
+    let rest = SVector::<f64, 6>::zeros();
+    for z in [
+        [16.0, 5.53, 0.0],
+        [6.0, 6.0, 0.0],
+        [5.0, 4.5, 0.05],
+        [4.5, 5.5, -0.05],
+    ] {
+        let eq = static_equilibrium(&full, &SVector::from(z), &y0).unwrap();
+        let kd = descriptor_lti(&full, &eq.y, &rest, &rest, &eq.lambda, &eq.u, &q, &r).unwrap();
+        let kf = full
+            .descriptor(&eq.y, &rest, &rest, &eq.lambda, &eq.u, &q, &r)
+            .unwrap();
+        worst = worst.max(rel(kf.as_slice(), kd.as_slice()));
+        let km = maggi_lti::<_, 6, 2, 3, 4, 12, 8, 15>(&full, &eq.y, &rest, &eq.u, &q, &r).unwrap();
+        let (dm, fm) = ((kd - km).amax() / km.amax(), (kf - km).amax() / km.amax());
+        println!(
+            "full robot at {z:?}: run-time sized {dm:.1e}, stack {fm:.1e} from the Maggi/QR gain"
+        );
+        assert!(fm < 3.0 * dm + 1e-11, "{fm:e} against {dm:e}");
+    }
+    let sync = SynchronousCables::new(p);
+    let q = diag([1.0, 1.0, 10.0, 10.0, 0.1, 0.1, 1.0, 1.0]);
+    let r = diag([1e-3, 1e-3]);
+    let rest = SVector::<f64, 4>::zeros();
+    for z in [[16.0, 5.53], [6.0, 6.0], [5.0, 4.5]] {
+        let guess = sync.guess(&[z[0], z[1], 0.0]);
+        let eq = static_equilibrium(&sync, &SVector::from(z), &guess).unwrap();
+        let kd = descriptor_lti(&sync, &eq.y, &rest, &rest, &eq.lambda, &eq.u, &q, &r).unwrap();
+        let kf = sync
+            .descriptor(&eq.y, &rest, &rest, &eq.lambda, &eq.u, &q, &r)
+            .unwrap();
+        worst = worst.max(rel(kf.as_slice(), kd.as_slice()));
+    }
+    println!("all variants, largest relative difference {worst:e}");
+    assert!(worst < 5e-9, "{worst:e}");
+}
+
 #[test]
 fn s2_sway_damping_dae_against_ode_matches_the_reference() {
     let (sway_dae, eu_dae, ephi_dae) = s2_run(false);

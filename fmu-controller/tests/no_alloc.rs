@@ -134,15 +134,24 @@ fn after_the_start_from_the_readings_nothing_is_allocated() {
 }
 
 #[test]
-fn with_targets_from_the_inputs_only_descriptor_targets_allocate() {
+fn with_targets_from_the_inputs_nothing_is_allocated() {
     // The first sample starts the reference (the hanging equilibrium) and
     // the move to (6, 6, 0); a new target mid-move at 6 s. At the new target
-    // the equilibrium there and the LTI and online designs are made on the
-    // stack; the LTV table is made over the following samples in buffers
-    // reserved at initialisation; the descriptor design works on its
-    // run-time sized pencil. The inverse model's march and every other
-    // sample allocate nothing.
-    for (mode, variant) in [(0, 0), (1, 0), (2, 0), (3, 0), (5, 0), (1, 1), (4, 2)] {
+    // the equilibrium there and the LTI, descriptor and online designs are
+    // made on the stack; the LTV table is made over the following samples
+    // in buffers reserved at initialisation. The inverse model's march and
+    // every other sample allocate nothing either.
+    for (mode, variant) in [
+        (0, 0),
+        (1, 0),
+        (2, 0),
+        (3, 0),
+        (3, 1),
+        (3, 2),
+        (5, 0),
+        (1, 1),
+        (4, 2),
+    ] {
         let c = s3_controller_from_inputs(mode, variant);
         let (sites, worst, at_target) =
             closed_loop_with_target(&c, 1001, 1, Some((600, [5.0, 4.5, 0.0])));
@@ -157,13 +166,9 @@ fn with_targets_from_the_inputs_only_descriptor_targets_allocate() {
             sites.len(),
             sites[0]
         );
-        if mode == 3 {
-            assert!(
-                at_target > 0,
-                "controller {mode}: the design at the target was not made"
-            );
-        } else {
-            assert_eq!(at_target, 0, "controller {mode}: the new target allocates");
-        }
+        assert_eq!(
+            at_target, 0,
+            "controller {mode}, variant {variant}: the new target allocates"
+        );
     }
 }

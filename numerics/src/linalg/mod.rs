@@ -7,6 +7,8 @@
 //!   orthogonal `Q = [Q1 Q2]` and the solves with `R1`, `R1^T`;
 //! * [`RealSchur`]: `A = U T U^T`, nalgebra's real Schur form with the
 //!   `1 x 1` / `2 x 2` block structure of `T` and the eigenvalues;
+//! * [`PivotedQr`]: `M P = Q R` with column pivoting, rank-revealing,
+//!   on stack matrices of any const size;
 //! * [`invert_in_place`]: Gauss-Jordan inverse with `ln |det|`;
 //! * [`dims`]: the dimension and allocator bounds the kernels share.
 
@@ -14,6 +16,7 @@ pub mod cholesky;
 pub mod dims;
 pub mod gauss_jordan;
 pub mod householder_qr;
+pub mod pivoted_qr;
 pub mod real_schur;
 mod schur_fixed;
 
@@ -21,4 +24,5 @@ pub use cholesky::CholeskyFactor;
 pub use dims::{QrAllocator, SquareAllocator, SquareDim};
 pub use gauss_jordan::invert_in_place;
 pub use householder_qr::HouseholderQr;
+pub use pivoted_qr::PivotedQr;
 pub use real_schur::RealSchur;

@@ -15,7 +15,9 @@
 //!   continuous along the trajectory (`linearise::align_basis`); the basis'
 //!   rate enters the tangent dynamics as `T'^T T`;
 //! * [`descriptor_lti`] ([`descriptor`]): Bender and Laub (1987) on the
-//!   linearised DAE of Eq. 5, `E x' = A x + B u` with `x = [y, y', lambda]`.
+//!   linearised DAE of Eq. 5, `E x' = A x + B u` with `x = [y, y', lambda]`;
+//!   [`pencil`]: the same on stack matrices of the pencil's size (no
+//!   allocation), as the controller makes it.
 //!
 //! Sizes ([`sizes`]): the model's `NY`, `NC`, `NU`; `N = NY - NC`,
 //! `NX = 2 NY`, `NT = 2 N`, `NW = NX + NU`, always in this order, declared
@@ -26,13 +28,14 @@
 pub mod descriptor;
 pub mod ltv;
 pub mod online;
+pub mod pencil;
 pub mod sizes;
 pub mod tangent;
 
 pub use descriptor::descriptor_lti;
 pub use ltv::{maggi_ltv, GainTable, LtvSweep};
 pub use online::OnlineDesign;
-pub use sizes::{CareOut, ModelSizes, TangentRiccati};
+pub use sizes::{CareOut, ModelSizes, PencilLqr, TangentRiccati};
 pub use tangent::maggi_lti;
 
 use crate::riccati::RiccatiError;

@@ -12,7 +12,7 @@
 //! `model_sizes!` emits as the model's [`TangentRiccati`]: the generic
 //! numerics admit any size without being edited.
 
-use nalgebra::{Const, SMatrix};
+use nalgebra::{Const, SMatrix, SVector};
 
 use crate::linalg::CholeskyFactor;
 use crate::riccati::RiccatiError;
@@ -64,16 +64,36 @@ pub trait TangentRiccati<const NT: usize, const NU: usize> {
     ) -> Result<SMatrix<f64, NT, NT>, RiccatiError>;
 }
 
+/// The descriptor LQR of a model on stack matrices of its pencil's size
+/// `2 NY + NC` (emitted by [`model_sizes!`](crate::model_sizes), which
+/// knows that size; see [`super::pencil::descriptor_fixed`]).
+pub trait PencilLqr<const NY: usize, const NC: usize, const NU: usize, const NX: usize> {
+    /// The gain on `[y, y']` at `(y, y', y'', lambda, u)` for the weights
+    /// `q` on `[y, y']` and `r`.
+    #[allow(clippy::too_many_arguments)] // the reference point is five vectors
+    fn descriptor(
+        &self,
+        y: &SVector<f64, NY>,
+        yd: &SVector<f64, NY>,
+        ydd: &SVector<f64, NY>,
+        lambda: &SVector<f64, NC>,
+        u: &SVector<f64, NU>,
+        q: &SMatrix<f64, NX, NX>,
+        r: &SMatrix<f64, NU, NU>,
+    ) -> Result<SMatrix<f64, NU, NX>, super::LqrError>;
+}
+
 #[doc(hidden)]
 pub mod __private {
     pub use crate::linalg::CholeskyFactor;
     pub use crate::riccati::{self, CareOptions, CareStart, RiccatiError};
-    pub use nalgebra::{Const, SMatrix};
+    pub use nalgebra::{Const, SMatrix, SVector};
 }
 
 /// Declares the sizes of a model type once, `model_sizes!(Model: NY = 6,
-/// NC = 2, NU = 3);`: its [`ModelSizes`] and the Riccati solvers of its
-/// tangent size ([`TangentRiccati`]).
+/// NC = 2, NU = 3);`: its [`ModelSizes`], the Riccati solvers of its
+/// tangent size ([`TangentRiccati`]) and the descriptor LQR of its pencil's
+/// size ([`PencilLqr`]).
 #[macro_export]
 macro_rules! model_sizes {
     ($model:ty: NY = $ny:literal, NC = $nc:literal, NU = $nu:literal) => {
@@ -83,6 +103,32 @@ macro_rules! model_sizes {
             const NU: usize = $nu;
         }
         $crate::__tangent_riccati!($model, { 2 * ($ny - $nc) }, $nu);
+        impl $crate::lqr::PencilLqr<$ny, $nc, $nu, { 2 * $ny }> for $model {
+            fn descriptor(
+                &self,
+                y: &$crate::lqr::sizes::__private::SVector<f64, $ny>,
+                yd: &$crate::lqr::sizes::__private::SVector<f64, $ny>,
+                ydd: &$crate::lqr::sizes::__private::SVector<f64, $ny>,
+                lambda: &$crate::lqr::sizes::__private::SVector<f64, $nc>,
+                u: &$crate::lqr::sizes::__private::SVector<f64, $nu>,
+                q: &$crate::lqr::sizes::__private::SMatrix<f64, { 2 * $ny }, { 2 * $ny }>,
+                r: &$crate::lqr::sizes::__private::SMatrix<f64, $nu, $nu>,
+            ) -> Result<
+                $crate::lqr::sizes::__private::SMatrix<f64, $nu, { 2 * $ny }>,
+                $crate::lqr::LqrError,
+            > {
+                $crate::lqr::pencil::descriptor_fixed::<
+                    Self,
+                    $ny,
+                    $nc,
+                    $nu,
+                    { 2 * $ny },
+                    { 2 * ($ny - $nc) },
+                    { 2 * $ny + $nc },
+                    { 3 * $nc },
+                >(self, y, yd, ydd, lambda, u, q, r)
+            }
+        }
     };
 }
 

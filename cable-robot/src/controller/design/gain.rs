@@ -6,7 +6,7 @@ use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 use mbs_numerics::equilibrium::Equilibrium;
-use mbs_numerics::lqr::{descriptor_lti, maggi_lti, maggi_ltv, GainTable, LqrError, OnlineDesign};
+use mbs_numerics::lqr::{maggi_lti, maggi_ltv, GainTable, LqrError, OnlineDesign};
 
 use super::feedforward::Desired;
 use crate::controller::config::Mode;
@@ -91,9 +91,11 @@ impl_plan! {
                     model, &eq.y, &rest, &eq.u, q, r,
                 )?)
             }
-            Mode::Descriptor => Gain::Constant(descriptor_lti(
-                model, &eq.y, &rest, &rest, &eq.lambda, &eq.u, q, r,
-            )?),
+            // On stack matrices of the pencil's size: a target's design
+            // allocates nothing.
+            Mode::Descriptor => Gain::Constant(
+                model.descriptor(&eq.y, &rest, &rest, &eq.lambda, &eq.u, q, r)?,
+            ),
             Mode::MaggiOnline => self.online_at((eq.y, rest, eq.u))?,
         })
     }

@@ -13,7 +13,8 @@ macro_rules! impl_plan {
     ($($body:tt)*) => {
         impl<
                 M: crate::model::DesignModel<NY, NC, NU>
-                    + mbs_numerics::lqr::TangentRiccati<NT, NU>,
+                    + mbs_numerics::lqr::TangentRiccati<NT, NU>
+                    + mbs_numerics::lqr::PencilLqr<NY, NC, NU, NX>,
                 const NY: usize,
                 const NC: usize,
                 const NU: usize,
