@@ -50,9 +50,10 @@ def test_s3_through_the_inputs_matches_s3_through_the_parameters(new_pair, contr
     dd = np.hypot(a["x_p_d"] - b["x_p_d"], a["z_p_d"] - b["z_p_d"])
     # LTV: through the inputs the table of the move is made over the samples
     # after the target's arrival, the online design at the desired state
-    # commanding until it is handed over (before 3 s); from then on both
-    # follow the same table.
-    late = a["t"] >= 3.0 if controller == 2 else a["t"] >= 0.0
+    # commanding until it is handed over (before 5.5 s); from then on both
+    # follow the same table (to round-off: through the inputs it ends with
+    # the move, where the other is carried on at rest to the LTV horizon).
+    late = a["t"] >= 5.5 if controller == 2 else a["t"] >= 0.0
     print(
         f"controller {controller}: platforms apart by at most {1e3 * d.max():.3f} mm "
         f"({1e3 * d[late].max():.3f} mm from {a['t'][late][0]:.0f} s), desired outputs by {1e3 * dd.max():.3f} mm"
@@ -197,14 +198,14 @@ def replay(c, meas, k0, outs, targets):
 
 @pytest.mark.parametrize(
     "controller, k0",
-    [(1, 550), (2, 550), (5, 550), (2, 50), (2, 200)],
+    [(1, 550), (2, 550), (5, 550), (2, 50), (2, 400)],
     ids=["LTI", "LTV", "online", "LTV-table-ahead", "LTV-table-backwards"],
 )
 def test_rollback_in_mid_move_across_a_target_change_is_bit_for_bit(new_pair, new_controller, controller, k0):
     # From 5.5 s, across the new target at 6 s; for LTV also from inside the
     # first target's table (spread over the samples after t = 0: at 0.5 s
-    # the inverse model runs ahead, at 2 s the Riccati equation backwards,
-    # handed over before 3 s).
+    # the inverse model runs ahead, at 4 s the Riccati equation backwards,
+    # handed over before 5.5 s).
     n = 100
     p, c = loop_until(new_pair, controller, k0)
     targets = {600: dict(zip(TARGET, (5.0, 4.5, 0.0)))}

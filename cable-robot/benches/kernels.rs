@@ -15,7 +15,9 @@
 //! `ukf_clone` is that copy alone), `maggi_rhs`, `qr`, `kinematics`,
 //! `solve_tangent`, `cold_design`, `warm_design`, `linearise` (the tangent
 //! system at a point of a move), `dre_step` (one backward interval of the
-//! DRE there), `ltv_table`.
+//! DRE there), `ltv_table`, `descriptor_design` (the descriptor LQR on
+//! stack matrices, as the controller makes it at a target) and
+//! `descriptor_dyn` (the run-time sized one).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -221,6 +223,29 @@ fn main() {
                             &j,
                         ));
                     }
+                },
+            );
+        }
+        "descriptor_design" | "descriptor_dyn" => {
+            // The descriptor LQR at rest at the S3 end pose: on stack
+            // matrices (the controller's) or run-time sized (the reference).
+            use mbs_numerics::lqr::{descriptor_lti, PencilLqr};
+            let z = SVector::<f64, 3>::new(6.0, 6.0, 0.0);
+            let guess = SVector::<f64, 6>::new(6.0, 5.82, 5.82, 6.0, 6.0, 0.0);
+            let eq = static_equilibrium(&m, &z, &guess).unwrap();
+            let rest = SVector::<f64, 6>::zeros();
+            run(
+                n,
+                time,
+                || (),
+                |_| {
+                    let y = black_box(&eq.y);
+                    black_box(if kernel == "descriptor_design" {
+                        m.descriptor(y, &rest, &rest, &eq.lambda, &eq.u, &q, &r)
+                            .unwrap()
+                    } else {
+                        descriptor_lti(&m, y, &rest, &rest, &eq.lambda, &eq.u, &q, &r).unwrap()
+                    });
                 },
             );
         }

@@ -21,10 +21,11 @@ use super::feedforward::{Desired, Feedforward};
 use super::gain::{Gain, Online};
 use crate::controller::error::ReferenceNote;
 
-/// Points of the run ahead (one inverse-model step and one linearisation)
-/// or intervals of the backward Riccati equation per sample (about 10 us
-/// each).
-pub const WORK_PER_SAMPLE: usize = 16;
+/// Points of the run ahead (one inverse-model step and one linearisation,
+/// about 68k instructions) or intervals of the backward Riccati equation
+/// (about 95k) per sample: with the bridging design (225k) and the filter
+/// (230k) a sample stays near 100 us; a table along a 10 s move takes 5 s.
+pub const WORK_PER_SAMPLE: usize = 4;
 
 /// What the algebraic Riccati equation at the end of the move costs, in
 /// the units of [`WORK_PER_SAMPLE`].
@@ -142,7 +143,11 @@ impl_plan! {
             return;
         };
         let dt = live.settings.dt;
-        let n = table_points(t, march.mv.t_end(), live.ltv_horizon, dt);
+        // The table ends with the move: from the algebraic solution at rest
+        // there the differential equation stays at it (the Riccati flow's
+        // fixed point), so a horizon further on would only add points of the
+        // same gain.
+        let n = table_points(t, march.mv.t_end(), 0.0, dt);
         job.sweep.start(t, dt);
         let s = march.marcher.sample();
         job.sweep.push::<M, NC, NW>(&self.model, &s.y, &s.yd, &s.u, &self.q);
