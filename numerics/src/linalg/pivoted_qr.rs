@@ -23,6 +23,17 @@ pub struct PivotedQr<const R: usize, const C: usize> {
 impl<const R: usize, const C: usize> PivotedQr<R, C> {
     /// Factorise `m`.
     pub fn new(m: &SMatrix<f64, R, C>) -> Self {
+        Self::factor(m, true)
+    }
+
+    /// `|R_min| / |R_00|` of `m` (see [`PivotedQr::rcond_estimate`])
+    /// without forming `Q`.
+    pub fn rcond_estimate_of(m: &SMatrix<f64, R, C>) -> f64 {
+        Self::factor(m, false).rcond_estimate()
+    }
+
+    /// The factors; `Q` stays the identity unless `with_q`.
+    fn factor(m: &SMatrix<f64, R, C>, with_q: bool) -> Self {
         let mut a = *m;
         let mut q = SMatrix::<f64, R, R>::identity();
         let mut perm = [0; C];
@@ -30,10 +41,14 @@ impl<const R: usize, const C: usize> PivotedQr<R, C> {
             *p = j;
         }
         let mut v = [0.0; R];
+        let mut w = [0.0; R];
         for k in 0..R.min(C) {
             // The column of largest remaining norm leads.
             let tail_norm2 = |a: &SMatrix<f64, R, C>, j: usize| {
-                (k..R).map(|i| a[(i, j)] * a[(i, j)]).sum::<f64>()
+                a.column(j).as_slice()[k..]
+                    .iter()
+                    .map(|x| x * x)
+                    .sum::<f64>()
             };
             let (mut best, mut best_n) = (k, tail_norm2(&a, k));
             for j in k + 1..C {
@@ -51,25 +66,33 @@ impl<const R: usize, const C: usize> PivotedQr<R, C> {
                 break; // the rest is zero
             }
             let alpha = if a[(k, k)] > 0.0 { -norm } else { norm };
-            for i in k..R {
-                v[i] = a[(i, k)];
-            }
+            v[k..].copy_from_slice(&a.column(k).as_slice()[k..]);
             v[k] -= alpha;
-            let vv: f64 = (k..R).map(|i| v[i] * v[i]).sum();
+            let vv: f64 = v[k..].iter().map(|x| x * x).sum();
             if vv == 0.0 {
                 continue;
             }
             let scale = 2.0 / vv;
-            for j in k..C {
-                let s: f64 = (k..R).map(|i| v[i] * a[(i, j)]).sum::<f64>() * scale;
-                for i in k..R {
-                    a[(i, j)] -= s * v[i];
-                }
+            // H = I - scale v v^T on the rows k.. of the columns k.. of A.
+            for j in k + 1..C {
+                let mut view = a.column_mut(j);
+                let col = &mut view.as_mut_slice()[k..];
+                let s = col.iter().zip(&v[k..]).map(|(x, y)| x * y).sum::<f64>() * scale;
+                col.iter_mut().zip(&v[k..]).for_each(|(x, y)| *x -= s * y);
             }
-            for i in 0..R {
-                let s: f64 = (k..R).map(|l| q[(i, l)] * v[l]).sum::<f64>() * scale;
+            if with_q {
+                // Q <- Q H: w = Q v, then Q -= scale w v^T, column by column.
+                w.fill(0.0);
                 for l in k..R {
-                    q[(i, l)] -= s * v[l];
+                    let col = q.column(l);
+                    w.iter_mut()
+                        .zip(col.iter())
+                        .for_each(|(x, c)| *x += c * v[l]);
+                }
+                for l in k..R {
+                    let f = scale * v[l];
+                    let mut col = q.column_mut(l);
+                    col.iter_mut().zip(&w).for_each(|(x, y)| *x -= f * y);
                 }
             }
             a[(k, k)] = alpha;

@@ -182,20 +182,17 @@ where
     // 1. The shift: the best conditioned s0 E - A among the candidates.
     let (en, an) = (e.norm(), a.norm());
     let scale = if en > 0.0 && an > 0.0 { an / en } else { 1.0 };
-    let mut best: Option<(f64, PivotedQr<NP, NP>)> = None;
-    let mut best_rc = -1.0;
+    let (mut s0, mut best_rc) = (0.0, -1.0);
     for c in SHIFTS {
-        let s0 = c * scale;
-        let f = PivotedQr::new(&(e * s0 - a));
-        let rc = f.rcond_estimate();
+        let rc = PivotedQr::rcond_estimate_of(&(e * (c * scale) - a));
         if rc > best_rc {
-            best_rc = rc;
-            best = Some((s0, f));
+            (s0, best_rc) = (c * scale, rc);
         }
     }
-    let Some((_, shifted)) = best.filter(|_| best_rc >= 1e3 * f64::EPSILON) else {
+    if best_rc < 1e3 * f64::EPSILON {
         return Err(LqrError::Riccati(RiccatiError::SingularPencil));
-    };
+    }
+    let shifted = PivotedQr::new(&(e * s0 - a));
     // 2. The finite deflating subspaces, right (W = (s0 E - A)^{-1} E) and
     // left (W_l = (s0 E - A)^{-T} E^T).
     let singular = || LqrError::Riccati(RiccatiError::SingularPencil);
