@@ -198,8 +198,8 @@ def replay(c, meas, k0, outs, targets):
 
 @pytest.mark.parametrize(
     "controller, k0",
-    [(1, 550), (2, 550), (5, 550), (2, 50), (2, 400)],
-    ids=["LTI", "LTV", "online", "LTV-table-ahead", "LTV-table-backwards"],
+    [(1, 550), (2, 550), (3, 550), (5, 550), (2, 50), (2, 400)],
+    ids=["LTI", "LTV", "descriptor", "online", "LTV-table-ahead", "LTV-table-backwards"],
 )
 def test_rollback_in_mid_move_across_a_target_change_is_bit_for_bit(new_pair, new_controller, controller, k0):
     # From 5.5 s, across the new target at 6 s; for LTV also from inside the

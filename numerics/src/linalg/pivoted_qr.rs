@@ -83,14 +83,12 @@ impl<const R: usize, const C: usize> PivotedQr<R, C> {
             if with_q {
                 // Q <- Q H: w = Q v, then Q -= scale w v^T, column by column.
                 w.fill(0.0);
-                for l in k..R {
+                for (l, &vl) in v.iter().enumerate().skip(k) {
                     let col = q.column(l);
-                    w.iter_mut()
-                        .zip(col.iter())
-                        .for_each(|(x, c)| *x += c * v[l]);
+                    w.iter_mut().zip(col.iter()).for_each(|(x, c)| *x += c * vl);
                 }
-                for l in k..R {
-                    let f = scale * v[l];
+                for (l, &vl) in v.iter().enumerate().skip(k) {
+                    let f = scale * vl;
                     let mut col = q.column_mut(l);
                     col.iter_mut().zip(&w).for_each(|(x, y)| *x -= f * y);
                 }

@@ -257,7 +257,7 @@ where
     let b_e = ef.solve(&b_f, SOLVE_TOL).ok_or_else(no_ef)?;
     let rinv_st = PivotedQr::new(&r_r)
         .solve(&s_r.transpose(), SOLVE_TOL)
-        .ok_or_else(|| LqrError::Riccati(RiccatiError::Singular { what: "R_r" }))?;
+        .ok_or(LqrError::Riccati(RiccatiError::Singular { what: "R_r" }))?;
     let a0 = a_e - b_e * rinv_st;
     let q0 = sym(q_r - s_r * rinv_st);
     let (k0, ..) = M::care(&a0, &b_e, &q0, &r_r, None)?;
