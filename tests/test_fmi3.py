@@ -10,6 +10,7 @@ from __future__ import annotations
 import io
 import math
 import shutil
+import xml.etree.ElementTree as ET
 import zipfile
 from ctypes import byref, c_bool, c_double, c_size_t, c_uint
 
@@ -287,6 +288,9 @@ def test_the_controller_alone_with_its_inputs_never_set(made):
     assert any("implausible" in w.message and "l1_meas = 0" in w.message for w in warnings), warnings
     assert all(w.status == FMI2_WARNING for w in warnings), "no error"
     assert all(w.category for w in c.logs()), "every message has a category"
+    # The model words its messages after FMI 2.0's calls; FMI 3.0 hosts read their own.
+    assert warnings[0].message.startswith("fmi3DoStep: "), warnings[0].message
+    assert not [w.message for w in c.logs() if "fmi2DoStep" in w.message or "fmi2Terminate" in w.message]
 
 
 @pytest.mark.parametrize("model", [paths.PLANT, paths.CONTROLLER])
@@ -305,6 +309,7 @@ def test_each_fmu_alone_runs_its_default_experiment_in_fmpy(model):
     else:
         assert len(warnings) == 2, warnings
         assert "implausible" in warnings[0][2] and "still present" in warnings[1][2]
+        assert warnings[0][2].startswith("fmi3DoStep: ") and warnings[1][2].startswith("fmi3Terminate: "), warnings
         assert np.all(result["u_s"] == 0.0)
 
 
@@ -328,13 +333,20 @@ def test_half_wired_controller_holds_its_drives(made):
 # --- S3 as an SSP file with the FMI 3.0 FMUs ------------------------------------
 
 
-def test_s3_ssp_with_the_fmi3_fmus_runs_in_ecos(tmp_path):
+def test_s3_ssp_with_the_fmi3_fmus_runs_in_ecos(tmp_path, capfd):
     """fmpy 0.3.32's SSP master instantiates FMI 2.0 FMUs only; Ecos
     (libcosim) reads FMI 3.0. The file validates against the SSP 1.0
-    schema and Ecos brings the platform to S3's target."""
+    schema and Ecos brings the platform to S3's target. Ecos 0.7 has no
+    FMI 3.0 Enumeration: it skips the selectors, saying so, and leaves the
+    file's `controller = 2` unapplied (it says that too): the controller
+    runs with its start values (controller = 1, the LTI LQR; model_variant
+    = 0, as the file asks). The Int32 `command_delay` is applied and read
+    back. README, "FMI 2.0 or FMI 3.0"."""
     from ecospy import EcosSimulation
+    from ecospy.lib import EcosLib
 
     from cablerobot import ssp as make_ssp
+    from cablerobot.interop import EXPECTED
 
     for model in (paths.PLANT, paths.CONTROLLER):
         _path(model)
@@ -342,12 +354,127 @@ def test_s3_ssp_with_the_fmi3_fmus_runs_in_ecos(tmp_path):
     with zipfile.ZipFile(path) as z:
         md = read_model_description(io.BytesIO(z.read(f"resources/{paths.PLANT}.fmu")))
         assert md.fmiVersion == "3.0"
+        ssd = z.read("SystemStructure.ssd").decode()
+    assert '<ssv:Parameter name="controller"><ssv:Integer value="2"/>' in ssd
     make_ssp.bound_parameters(path)  # parses and validates against the SSP 1.0 schema
+    EcosLib.set_log_level("warning")
+    c = make_ssp.CONTROLLER_COMPONENT
     with EcosSimulation(ssp_path=str(path), step_size=0.01) as sim:
         sim.init(parameter_set=make_ssp.PARAMETER_SET)
+        assert sim.get_integer(f"{c}::command_delay") == EXPECTED["command_delay"]
+        for selector in ("controller", "model_variant", "reference_source"):
+            with pytest.raises(Exception, match="No int property"):
+                sim.get_integer(f"{c}::{selector}")
         assert sim.get_real("plant::x_p") == pytest.approx(4.0)
-        assert sim.get_real(f"{make_ssp.CONTROLLER_COMPONENT}::x_p_d_end") == pytest.approx(6.0)
+        assert sim.get_real(f"{c}::x_p_d_end") == pytest.approx(6.0)
         sim.step_until(20.0)
         x, z = sim.get_real("plant::x_p"), sim.get_real("plant::z_p")
-    print(f"\nEcos, FMI 3.0: x_p = {x:.4f} m, z_p = {z:.4f} m at 20 s")
+    said = capfd.readouterr()
+    said = said.out + said.err
+    for selector in ("controller", "model_variant", "reference_source"):
+        assert f"Variable named '{selector}' is of unsupported type, skipping" in said, said
+    assert "No variable named 'controller' of type int registered for instance 'control'" in said, said
+    print(f"\nEcos, FMI 3.0 (controller at its start value 1): x_p = {x:.4f} m, z_p = {z:.4f} m at 20 s")
     assert abs(x - 6.0) < 0.02 and abs(z - 6.0) < 0.02
+
+
+# --- the noise seed: UInt64 in FMI 3.0, the same 32 bits as FMI 2.0's Integer ---
+
+
+def _readings(fmu, steps=20, k0=0):
+    rows = []
+    for k in range(k0, k0 + steps):
+        rows.append(fmu.get(["s_meas", "F1_meas", "acc_x_meas", "omega_meas"]))
+        fmu.step(k * H)
+    return np.array(rows)
+
+
+def test_the_seed_is_a_uint64_of_the_fmi2_integers_bits(made):
+    md = read_model_description(str(_path(paths.PLANT)))
+    assert next(v for v in md.modelVariables if v.name == "noise_seed").type == "UInt64"
+    # fmpy reads no bounds of a UInt64: the XML itself.
+    with zipfile.ZipFile(_path(paths.PLANT)) as z:
+        root = ET.fromstring(z.read("modelDescription.xml"))
+    seed = root.find("ModelVariables/UInt64[@name='noise_seed']")
+    assert (seed.get("min"), seed.get("max"), seed.get("start")) == ("0", "4294967295", "1")
+    p = made(paths.PLANT)
+    vr_seed = vr(p, "noise_seed")
+    p.slave.setUInt64([vr_seed], [2**32 - 1])
+    assert list(p.slave.getUInt64([vr_seed])) == [2**32 - 1]
+    # Past 32 bits: refused, named, nothing written.
+    with pytest.raises(FMICallException):
+        p.slave.setUInt64([vr_seed], [2**32])
+    assert any("'noise_seed' = 4294967296 is outside its range [0, 4294967295]" in m for m in errors(p)), errors(p)
+    p.reset()
+    p.slave.setUInt64([vr_seed], [2**32 - 1])
+    p.initialize({})
+    three = _readings(p)
+    # FMI 2.0's Integer -1 is the same bits: the same noise, bit for bit.
+    from cablerobot.fmu import Fmu
+
+    two = Fmu(paths.PLANT).initialize({"noise_seed": -1})
+    try:
+        assert np.array_equal(three, _readings(two))
+    finally:
+        two.free()
+    other = made(paths.PLANT).initialize({"noise_seed": 1})
+    assert not np.array_equal(three, _readings(other)), "the seed changes the noise"
+    # Through a serialized state the seed comes back with the run.
+    blob = p.slave.serializeFMUState(p.slave.getFMUState())
+    after = _readings(p, 5, k0=20)
+    q = made(paths.PLANT).initialize({})
+    q.slave.setFMUState(q.slave.deserializeFMUState(blob))
+    assert list(q.slave.getUInt64([vr_seed])) == [2**32 - 1]
+    assert np.array_equal(_readings(q, 5, k0=20), after)
+    # The wrong function for it is named.
+    with pytest.raises(FMICallException):
+        q.slave.getInt32([vr_seed])
+    assert any("'noise_seed'" in m and "fmi3GetUInt64" in m for m in errors(q)), errors(q)
+
+
+# --- terminalsAndIcons ------------------------------------------------------------
+
+
+def _terminals_schema():
+    from pathlib import Path
+
+    import fmpy
+    from lxml import etree
+
+    xsd = Path(fmpy.__file__).parent / "schema" / "fmi3" / "fmi3TerminalsAndIcons.xsd"
+    return etree.XMLSchema(etree.parse(str(xsd)))
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_terminals_are_packed_valid_and_name_existing_variables(model):
+    """The FMI 3.0 standard's schema (as fmpy ships it) accepts the file;
+    every member is a variable of the FMU with a causality a signal
+    allows; the FMI 2.0 archive carries none; the crane declares none."""
+    from lxml import etree
+
+    name = "terminalsAndIcons/terminalsAndIcons.xml"
+    with zipfile.ZipFile(_path(model)) as z:
+        names = z.namelist()
+        text = z.read(name) if name in names else None
+    with zipfile.ZipFile(paths.fmu_path(model)) as z2:
+        assert not any(n.startswith("terminalsAndIcons") for n in z2.namelist())
+    if model == paths.CRANE:
+        assert text is None
+        return
+    assert text is not None, names
+    doc = etree.fromstring(text)
+    schema = _terminals_schema()
+    assert schema.validate(doc), schema.error_log
+    md = read_model_description(str(_path(model)))
+    causality = {v.name: v.causality for v in md.modelVariables}
+    members = doc.findall("Terminals/Terminal/TerminalMemberVariable")
+    assert len(members) == 11
+    for m in members:
+        assert causality.get(m.get("variableName")) in ("input", "output"), m.get("variableName")
+        assert m.get("memberName") == m.get("variableName") and m.get("variableKind") == "signal"
+    kinds = {t.get("name"): t.get("terminalKind") for t in doc.findall("Terminals/Terminal")}
+    expected = {
+        paths.PLANT: {"drives": "_CableRobot.Drives", "sensors": "_CableRobot.Sensors"},
+        paths.CONTROLLER: {"commands": "_CableRobot.Drives", "measurements": "_CableRobot.Sensors"},
+    }[model]
+    assert kinds == expected

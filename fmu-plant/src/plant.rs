@@ -8,7 +8,7 @@ use cable_robot::model::{COORDINATES, INPUTS, TENSIONS};
 use cable_robot::sensors::{self, SensorNoise, SensorSigmas, SENSORS};
 use cable_robot::{consistent_state, CableRobot, CableRobotParams, StartPose};
 use fmi_export::inspect::first_difference;
-use fmi_export::{real, time_tolerance, ModelInfo, Real, Reals, Store, Table};
+use fmi_export::{real, time_tolerance, ModelInfo, Real, Reals, Store, Table, Terminal};
 use mbs_fmu::plant::{Coordinate, Plant, PlantView, Quantity, Start};
 use mbs_fmu::{model_info, quantity, FieldBlock};
 use mbs_numerics::params::{Fields, Names};
@@ -31,7 +31,7 @@ mbs_numerics::parameters! {
     #[derive(Copy)]
     pub struct SensorSampling {
         /// Any value; the bits are the seed.
-        seed: i32 = integer("noise_seed", 1, "Seed of the sensor noise: the same seed gives the same run");
+        seed: i32 = seed("noise_seed", 1, "Seed of the sensor noise: the same seed gives the same run");
         /// The sensors' sample period (s).
         period: "sensor_period", "s", Positive, 0.01, "Sample period of the sensors: the noise is drawn once per sample (from noise_seed and the sample's index) and held until the next, whatever the communication step", range(1e-4, 1.0);
     }
@@ -84,6 +84,23 @@ impl Plant<6, 2, 3> for CableRobotPlant {
              constraint Jacobian; cable tensions from the reaction forces; noisy encoders, force \
              sensors and IMU.",
             env!("CARGO_PKG_VERSION"),
+        )
+        // FMI 3.0 terminals, which plug into the controller's.
+        .terminal(
+            Terminal::new(
+                "drives",
+                "_CableRobot.Drives",
+                "The drive commands: setpoint velocities of trolley and winches",
+            )
+            .members(INPUTS.iter().map(|q| q.name)),
+        )
+        .terminal(
+            Terminal::new(
+                "sensors",
+                "_CableRobot.Sensors",
+                "The sensor signals: encoders, cable forces, IMU",
+            )
+            .members(SENSORS.iter().map(|s| s.name)),
         )
     }
 
