@@ -378,6 +378,31 @@ def test_s3_ssp_with_the_fmi3_fmus_runs_in_ecos(tmp_path, capfd):
     assert abs(x - 6.0) < 0.02 and abs(z - 6.0) < 0.02
 
 
+def test_s3_ssp_with_the_fmi3_fmus_runs_through_fmpys_fmi3_api(tmp_path):
+    """fmpy's SSP master reads FMI 2.0 FMUs only; `cablerobot.ssp.simulate_fmi3`
+    reads the same file (the SSD checked by fmpy against the SSP 1.0 schema)
+    and runs its FMI 3.0 FMUs through fmpy's FMI 3.0 API, with every bound
+    parameter applied, the selectors among them, and Jacobi coupling. The
+    platform ends within S3's band and no FMU warns."""
+    from cablerobot import ssp as make_ssp
+    from cablerobot.interop import EXPECTED, errors
+
+    for model in (paths.PLANT, paths.CONTROLLER):
+        _path(model)
+    path = make_ssp.build(tmp_path / "CableRobotS3-fmi3.ssp", fmi=3)
+    c = make_ssp.CONTROLLER_COMPONENT
+    run = make_ssp.simulate_fmi3(path, outputs=("plant.x_p", "plant.z_p", f"{c}.estimate_valid"))
+    read, rows = run["read"], run["rows"]
+    assert run["warnings"] == []
+    for name, value in EXPECTED.items():
+        assert read[f"{c}.{name}"] == value, (name, read[f"{c}.{name}"])
+    assert rows[-1, 0] == pytest.approx(make_ssp.T_END)
+    end, late = errors(rows[:, 0], rows[:, 1], rows[:, 2])
+    print(f"\nfmpy FMI 3.0 API, S3 .ssp: end error {end * 1e3:.3f} mm, largest 15-20 s {late * 1e3:.3f} mm")
+    assert end < 1e-3 and late < 3e-3, (end, late)
+    assert rows[100:, 3].all(), "the estimate was not valid from 1 s on"
+
+
 # --- the noise seed: UInt64 in FMI 3.0, the same 32 bits as FMI 2.0's Integer ---
 
 

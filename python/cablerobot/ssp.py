@@ -35,6 +35,7 @@ import zipfile
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
+import numpy as np
 from fmpy import read_model_description
 
 from cablerobot.cosim import COMMANDS, SENSORS
@@ -256,6 +257,60 @@ def simulate(path: Path = SSP_PATH, step_size: float = H, stop_time: float = T_E
 
     _, params = bound_parameters(path)
     return simulate_ssp(str(path), stop_time=stop_time, step_size=step_size, parameter_set=params)
+
+
+def simulate_fmi3(path: Path, step_size: float = H, stop_time: float = T_END, outputs=(), echo: bool = False):
+    """The SSP file run through fmpy's FMI 3.0 API, for FMI 3.0 FMUs (fmpy's
+    own SSP master instantiates FMI 2.0 FMUs only): the SSD read and checked
+    against the SSP 1.0 schema by fmpy, each component instantiated from its
+    resource with the bound parameters, and every connection passed on at
+    each communication point before all components step (Jacobi coupling,
+    as the file's `command_delay = 1` assumes). Returns "read", the bound
+    parameters as the instances hold them after initialisation
+    (`"<component>.<name>"`), "rows", the time and the `outputs`
+    (`"<component>.<name>"`) after each step, and "warnings", what the FMUs
+    logged as warnings or errors."""
+    import tempfile
+
+    from fmpy.ssp.ssd import find_components
+
+    from cablerobot.fmu3 import Fmu3
+    from cablerobot.logs import FMI2_WARNING
+
+    ssd, params = bound_parameters(path)
+    components = list(find_components(ssd.system))
+    bound: dict[str, dict] = {c.name: {} for c in components}
+    for p in params.parameters:
+        component, name = p.name.split(".", 1)
+        bound[component][name] = p.value
+    with tempfile.TemporaryDirectory() as tmp, zipfile.ZipFile(path) as z:
+        fmus = {}
+        try:
+            for c in components:
+                fmu = Path(tmp) / c.source.split("/")[-1]
+                fmu.write_bytes(z.read(c.source))
+                fmus[c.name] = Fmu3(path=fmu, instance=c.name, echo=echo)
+                fmus[c.name].initialize(bound[c.name], stop_time=stop_time)
+            read = {f"{c}.{n}": fmus[c].get([n])[0] for c, values in bound.items() for n in values}
+            links = [
+                (fmus[k.startElement], k.startConnector, fmus[k.endElement], k.endConnector)
+                for k in ssd.system.connections
+            ]
+            rows = []
+            n = int(round(stop_time / step_size))
+            for k in range(n):
+                t = k * step_size
+                values = [src.get([out])[0] for src, out, _, _ in links]
+                for (_, _, dst, inp), v in zip(links, values):
+                    dst.set({inp: v})
+                for fmu in fmus.values():
+                    fmu.step(t, step_size)
+                rows.append([t + step_size] + [fmus[o.split(".")[0]].get([o.split(".", 1)[1]])[0] for o in outputs])
+            warnings = [f"{c}: {r.message}" for c, fmu in fmus.items() for r in fmu.logs(FMI2_WARNING)]
+        finally:
+            for fmu in fmus.values():
+                fmu.free()
+    return {"read": read, "rows": np.array(rows), "warnings": warnings}
 
 
 def check(path: Path = SSP_PATH) -> dict:
