@@ -403,6 +403,11 @@ def test_s3_ssp_with_the_fmi3_fmus_runs_through_fmpys_fmi3_api(tmp_path):
     print(f"\nfmpy FMI 3.0 API, S3 .ssp: end error {end * 1e3:.3f} mm, largest 15-20 s {late * 1e3:.3f} mm")
     assert end < 1e-3 and late < 3e-3, (end, late)
     assert rows[100:, 3].all(), "the estimate was not valid from 1 s on"
+    # The FMI 2.0 file in fmpy's own SSP master: the same run, up to the
+    # last digits that the two standards' value passing may round.
+    two = make_ssp.simulate(make_ssp.build(tmp_path / "CableRobotS3.ssp"))
+    end2, late2 = errors(two["time"], two["plant.x_p"], two["plant.z_p"])
+    assert abs(end - end2) < 1e-9 and abs(late - late2) < 1e-9, (end, end2, late, late2)
 
 
 # --- the noise seed: UInt64 in FMI 3.0, the same 32 bits as FMI 2.0's Integer ---
