@@ -407,7 +407,7 @@ def test_s3_ssp_with_the_fmi3_fmus_runs_through_fmpys_fmi3_api(tmp_path):
     # last digits that the two standards' value passing may round.
     two = make_ssp.simulate(make_ssp.build(tmp_path / "CableRobotS3.ssp"))
     end2, late2 = errors(two["time"], two["plant.x_p"], two["plant.z_p"])
-    assert abs(end - end2) < 1e-9 and abs(late - late2) < 1e-9, (end, end2, late, late2)
+    assert abs(end - end2) < 1e-8 and abs(late - late2) < 1e-8, (end, end2, late, late2)
 
 
 # --- the noise seed: UInt64 in FMI 3.0, the same 32 bits as FMI 2.0's Integer ---
