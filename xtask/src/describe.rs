@@ -7,7 +7,7 @@
 //! dependencies serves both, where a plain `cargo build` would compile them
 //! a second time for the host triple.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use fmi_export::describe::{
@@ -38,19 +38,23 @@ fn shared_platform(ws: &Workspace) -> Option<Platform> {
         .filter(|p| matches!(p.toolchain(), Ok(Toolchain::Zig(_))) && zigbuild::available(&ws.root))
 }
 
-/// Builds every describe binary of `set` (release, one cargo run).
-pub fn build(ws: &Workspace, set: &FmuSet) -> Result<(), String> {
-    if set.fmus.is_empty() {
-        return Ok(());
-    }
-    let mut cmd = match shared_platform(ws) {
-        Some(p) => p.toolchain()?.cargo(ws, "build")?,
+/// Builds every describe binary of `set` (release, one cargo run) and
+/// returns the folder they are in.
+pub fn build(ws: &Workspace, set: &FmuSet) -> Result<PathBuf, String> {
+    let (mut cmd, dir) = match shared_platform(ws) {
+        Some(p) => (
+            p.toolchain()?.cargo(ws, "build")?,
+            p.release_dir(&ws.target)?,
+        ),
         None => {
             let mut c = cargo();
             c.current_dir(&ws.root).arg("build");
-            c
+            (c, ws.target.join("release"))
         }
     };
+    if set.fmus.is_empty() {
+        return Ok(dir);
+    }
     cmd.args(["--release", "--manifest-path"])
         .arg(&set.manifest)
         .arg("--target-dir")
@@ -58,23 +62,20 @@ pub fn build(ws: &Workspace, set: &FmuSet) -> Result<(), String> {
     for fmu in &set.fmus {
         cmd.args(["-p", &fmu.package, "--bin", &fmu.describe_bin]);
     }
-    run(cmd, "building the describe binaries (release)")
+    run(cmd, "building the describe binaries (release)")?;
+    Ok(dir)
 }
 
-fn binary(ws: &Workspace, fmu: &FmuCrate) -> Result<PathBuf, String> {
-    let dir = match shared_platform(ws) {
-        Some(p) => p.release_dir(&ws.target)?,
-        None => ws.target.join("release"),
-    };
-    Ok(dir.join(format!(
+fn binary(dir: &Path, fmu: &FmuCrate) -> PathBuf {
+    dir.join(format!(
         "{}{}",
         fmu.describe_bin,
         std::env::consts::EXE_SUFFIX
-    )))
+    ))
 }
 
-fn print(ws: &Workspace, fmu: &FmuCrate, what: &str) -> Result<String, String> {
-    let bin = binary(ws, fmu)?;
+fn print(dir: &Path, fmu: &FmuCrate, what: &str) -> Result<String, String> {
+    let bin = binary(dir, fmu);
     let out = Command::new(&bin)
         .arg(what)
         .output()
@@ -92,8 +93,8 @@ fn print(ws: &Workspace, fmu: &FmuCrate, what: &str) -> Result<String, String> {
 
 /// Runs the (built) describe binary of `fmu`; checks that its XML names
 /// the model identifier its metadata declares.
-pub fn describe(ws: &Workspace, fmu: &FmuCrate) -> Result<Description, String> {
-    let xml = print(ws, fmu, MODEL_DESCRIPTION)?;
+pub fn describe(dir: &Path, fmu: &FmuCrate) -> Result<Description, String> {
+    let xml = print(dir, fmu, MODEL_DESCRIPTION)?;
     let declared = model_identifier(&xml)
         .map_err(|e| format!("{}: its modelDescription.xml: {e}", fmu.package))?;
     if declared != fmu.model_identifier {
@@ -102,15 +103,15 @@ pub fn describe(ws: &Workspace, fmu: &FmuCrate) -> Result<Description, String> {
             fmu.package, fmu.model_identifier
         ));
     }
-    let xml3 = print(ws, fmu, MODEL_DESCRIPTION_FMI3)?;
+    let xml3 = print(dir, fmu, MODEL_DESCRIPTION_FMI3)?;
     if model_identifier(&xml3).ok().as_deref() != Some(fmu.model_identifier.as_str()) {
         return Err(format!(
             "{}: its FMI 3.0 modelDescription.xml does not name {}",
             fmu.package, fmu.model_identifier
         ));
     }
-    let terminals = print(ws, fmu, TERMINALS_AND_ICONS)?;
-    let docs = print(ws, fmu, DOCUMENTATION)?;
+    let terminals = print(dir, fmu, TERMINALS_AND_ICONS)?;
+    let docs = print(dir, fmu, DOCUMENTATION)?;
     Ok(Description {
         xml,
         xml3,

@@ -73,8 +73,11 @@ fn fmu_options(args: &[&str]) -> Result<FmuOptions, String> {
 
 /// Builds and runs the describe binaries of `set`.
 fn describe_all(ws: &Workspace, set: &FmuSet) -> Result<Vec<describe::Description>, String> {
-    describe::build(ws, set)?;
-    set.fmus.iter().map(|f| describe::describe(ws, f)).collect()
+    let dir = describe::build(ws, set)?;
+    set.fmus
+        .iter()
+        .map(|f| describe::describe(&dir, f))
+        .collect()
 }
 
 /// `cargo xtask fmu`: returns the archives written.
