@@ -259,11 +259,6 @@ def simulate(path: Path = SSP_PATH, step_size: float = H, stop_time: float = T_E
     return simulate_ssp(str(path), stop_time=stop_time, step_size=step_size, parameter_set=params)
 
 
-def _value(fmus: dict, output: str):
-    component, name = output.split(".", 1)
-    return fmus[component].values([name])[name]
-
-
 def simulate_fmi3(path: Path, step_size: float = H, stop_time: float = T_END, outputs=(), echo: bool = False):
     """The SSP file run through fmpy's FMI 3.0 API, for FMI 3.0 FMUs (fmpy's
     own SSP master instantiates FMI 2.0 FMUs only): the SSD read and checked
@@ -301,16 +296,17 @@ def simulate_fmi3(path: Path, step_size: float = H, stop_time: float = T_END, ou
                 (fmus[k.startElement], k.startConnector, fmus[k.endElement], k.endConnector)
                 for k in ssd.system.connections
             ]
+            recorded = [o.split(".", 1) for o in outputs]
             rows = []
             n = int(round(stop_time / step_size))
             for k in range(n):
                 t = k * step_size
-                values = [src.values([out])[out] for src, out, _, _ in links]
+                values = [src.get1(out) for src, out, _, _ in links]
                 for (_, _, dst, inp), v in zip(links, values):
                     dst.set({inp: v})
                 for fmu in fmus.values():
                     fmu.step(t, step_size)
-                rows.append([t + step_size] + [_value(fmus, o) for o in outputs])
+                rows.append([t + step_size] + [fmus[comp].get1(name) for comp, name in recorded])
             warnings = [f"{c}: {r.message}" for c, fmu in fmus.items() for r in fmu.logs(FMI2_WARNING)]
         finally:
             for fmu in fmus.values():
