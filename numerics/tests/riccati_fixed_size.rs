@@ -280,16 +280,31 @@ where
     let e = fixed::<Const<N>, Const<N>>(&XorShift(seed + 1).matrix(N, N));
     let cold = care(&a, &b, &q, &r, None).unwrap();
     let nearby = care(&(&a + e * delta), &b, &q, &r, None).unwrap();
-    let warm = care_warm(&a, &b, &q, &r, None, &nearby.p, &CareOptions::default()).unwrap();
+    // To working precision (no tolerance on the predicted error).
+    let full = CareOptions {
+        warm_tol: 0.0,
+        ..CareOptions::default()
+    };
+    let warm = care_warm(&a, &b, &q, &r, None, &nearby.p, &full).unwrap();
     println!(
-        "{N} x {M}, delta {delta:.0e}: {} Newton steps, residual {:.2e} (cold {:.2e}, {} sign steps)",
-        warm.newton_steps, warm.residual_rel, cold.residual_rel, cold.sign_iterations
+        "{N} x {M}, delta {delta:.0e}: {} Newton steps on {} Schur forms, residual {:.2e} (cold {:.2e}, {} sign steps)",
+        warm.newton_steps, warm.schur_forms, warm.residual_rel, cold.residual_rel, cold.sign_iterations
     );
     assert_eq!(warm.start, CareStart::Warm);
     assert_eq!(warm.sign_iterations, 0);
-    assert!(warm.newton_steps <= 3, "{} steps", warm.newton_steps);
+    assert!(warm.newton_steps <= 6, "{} steps", warm.newton_steps);
+    assert!(warm.schur_forms <= 2, "{} Schur forms", warm.schur_forms);
     assert!(warm.residual_rel <= 4.0 * cold.residual_rel.max(f64::EPSILON));
     assert!((&warm.p - &cold.p).norm() <= 1e-13 * cold.p.norm());
+    // The default stops once the next step is predicted below 1e-11 ||P||.
+    let quick = care_warm(&a, &b, &q, &r, None, &nearby.p, &CareOptions::default()).unwrap();
+    let err = (&quick.p - &cold.p).norm() / cold.p.norm();
+    println!(
+        "  default: {} steps on {} Schur forms, error of P {err:.1e}",
+        quick.newton_steps, quick.schur_forms
+    );
+    assert!(quick.newton_steps <= warm.newton_steps);
+    assert!(err <= 1e-10, "{err:.2e}");
 }
 
 #[test]

@@ -43,7 +43,8 @@ fn fixed_size_kernels_do_not_allocate() {
     assert_eq!(n, 0, "CARE, warm start");
     assert_eq!(warm.start, CareStart::Warm);
     assert!(warm.newton_steps >= 1);
-    assert!((warm.p - cold.p).norm() < 1e-12 * cold.p.norm());
+    // The warm refinement stops at a predicted error of 1e-11 ||P||.
+    assert!((warm.p - cold.p).norm() < 1e-10 * cold.p.norm());
 
     let (x, n) = allocations(|| solve_lyapunov(&cold.closed_loop, &q).unwrap());
     assert_eq!(n, 0, "Lyapunov");

@@ -78,7 +78,7 @@ use super::dense::{
 };
 use super::dims::{RiccatiAllocator, StateDim};
 use super::error::RiccatiError;
-use super::lyapunov::lyapunov_from_schur;
+use super::lyapunov::{check_separation, lyapunov_from_schur, solve_in_schur_basis};
 use super::sign::{matrix_sign, SignOptions};
 use crate::linalg::{CholeskyFactor, HouseholderQr, RealSchur, SquareAllocator, SquareDim};
 
@@ -89,6 +89,11 @@ pub struct CareOptions {
     pub sign: SignOptions,
     /// Maximum number of Newton-Kleinman refinement steps.
     pub max_newton_steps: usize,
+    /// The warm refinement ([`care_warm`]) stops once the next step is
+    /// predicted to change `P` by less than this, relative to `||P||_F`
+    /// (the error left in `P` is about that size). The cold start
+    /// refines to working precision.
+    pub warm_tol: f64,
     /// Accept an indefinite `Q - S R^{-1} S^T` (then `P` need not be
     /// positive semidefinite and that check is skipped). Default `false`.
     pub allow_indefinite_q: bool,
@@ -106,6 +111,7 @@ impl Default for CareOptions {
         CareOptions {
             sign: SignOptions::default(),
             max_newton_steps: 30,
+            warm_tol: 1e-11,
             allow_indefinite_q: false,
             max_residual_rel: 1e-6,
             stability_margin_rel: 0.0,
@@ -139,8 +145,11 @@ where
     pub residual_rel: f64,
     /// Sign iteration steps (0 after a successful warm start).
     pub sign_iterations: usize,
-    /// Newton-Kleinman steps accepted.
+    /// Newton-Kleinman steps accepted (chord steps on an earlier step's
+    /// Schur form included).
     pub newton_steps: usize,
+    /// Real Schur forms of a closed loop the refinement took.
+    pub schur_forms: usize,
     /// Where the iteration started.
     pub start: CareStart,
 }
@@ -351,18 +360,9 @@ where
     let n = a.nrows();
     check_shape("P0", p0, n, n)?;
     check_finite("P0", p0)?;
-    let refined = newton_kleinman(&pr, sym(p0), opts.max_newton_steps, true);
+    let refined = refine_warm(b, &pr, sym(p0), opts);
     if !refined.unstable_start {
-        let warm = finish(
-            a,
-            b,
-            &pr,
-            refined.p,
-            opts,
-            0,
-            refined.steps,
-            CareStart::Warm,
-        );
+        let warm = finish(a, b, &pr, refined, opts, 0, CareStart::Warm);
         if warm.is_ok() {
             return warm;
         }
@@ -381,15 +381,14 @@ where
     DefaultAllocator: RiccatiAllocator<N, M>,
 {
     let (p0, sign_iterations) = sign_start(pr, &opts.sign)?;
-    let refined = newton_kleinman(pr, p0, opts.max_newton_steps, false);
+    let refined = newton_kleinman(pr, p0, opts.max_newton_steps);
     finish(
         a,
         b,
         pr,
-        refined.p,
+        refined,
         opts,
         sign_iterations,
-        refined.steps,
         CareStart::SignFunction,
     )
 }
@@ -507,13 +506,14 @@ where
     p: OMatrix<f64, N, N>,
     /// Accepted steps.
     steps: usize,
+    /// Real Schur forms taken.
+    schur_forms: usize,
     /// The start was refused: its closed loop is not Hurwitz.
     unstable_start: bool,
 }
 
-/// Newton-Kleinman refinement (defect correction) from `p`. With
-/// `require_stable_start`, a start whose closed loop is not Hurwitz is
-/// refused before any step.
+/// Newton-Kleinman refinement (defect correction) from `p` (the cold
+/// start's), to working precision.
 ///
 /// Each step takes the real Schur form of the current closed loop, except
 /// that a step whose residual ratio `rho` predicts the next one to finish
@@ -527,7 +527,6 @@ fn newton_kleinman<N: StateDim, M: SquareDim>(
     pr: &Prepared<N, M>,
     mut p: OMatrix<f64, N, N>,
     max_steps: usize,
-    require_stable_start: bool,
 ) -> Refined<N>
 where
     DefaultAllocator: RiccatiAllocator<N, M>,
@@ -536,6 +535,7 @@ where
     let converged = 4.0 * p.nrows() as f64 * f64::EPSILON;
     let (mut res, mut res_rel) = reduced_residual(pr, &p);
     let mut steps = 0;
+    let mut schur_forms = 0;
     let mut schur: Option<RealSchur<N>> = None;
     let mut reuse = false;
     for _ in 0..max_steps {
@@ -548,13 +548,7 @@ where
             let Some(s) = RealSchur::new(&acl) else {
                 break;
             };
-            if require_stable_start && steps == 0 && !(s.max_real_eigenvalue() < 0.0) {
-                return Refined {
-                    p,
-                    steps,
-                    unstable_start: true,
-                };
-            }
+            schur_forms += 1;
             schur = Some(s);
         }
         let Some(current) = schur.as_ref() else {
@@ -581,6 +575,151 @@ where
     Refined {
         p,
         steps,
+        schur_forms,
+        unstable_start: false,
+    }
+}
+
+/// Largest residual ratio `||F(P_{k+1})|| / ||F(P_k)||` of a chord step
+/// on which [`refine_warm`] keeps the Schur form: a step that gains fewer
+/// than 1.3 digits costs less than a fresh Schur form only while few are
+/// left to gain.
+const CHORD_RATIO: f64 = 0.05;
+
+/// How a run of steps on one Schur form ended (`None`: no step reduced
+/// the residual, or a solve failed, and the refinement stops there).
+enum Chord {
+    /// The predicted error is below the tolerance (or the residual at
+    /// rounding level).
+    Converged,
+    /// The steps contract too slowly: take a fresh Schur form.
+    Refresh,
+}
+
+/// The cross-term-free CARE in the Schur basis `U` of a closed loop:
+/// `A_s`, `Q_s` and `R^{-1} B^T` transformed, and `U^T B`.
+struct SchurBasis<N: StateDim, M: SquareDim>
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
+    a: OMatrix<f64, N, N>,
+    q: OMatrix<f64, N, N>,
+    b: OMatrix<f64, N, M>,
+    rinv_bt: OMatrix<f64, M, N>,
+}
+
+impl<N: StateDim, M: SquareDim> SchurBasis<N, M>
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
+    fn new(b: &OMatrix<f64, N, M>, pr: &Prepared<N, M>, u: &OMatrix<f64, N, N>) -> Self {
+        SchurBasis {
+            a: u.tr_mul(&(&pr.a_s * u)),
+            q: sym(&u.tr_mul(&(&pr.q_s * u))),
+            b: u.tr_mul(b),
+            rinv_bt: &pr.rinv_bt * u,
+        }
+    }
+
+    /// `A^T P + P A - P G P + Q` with `P G P = (P B) (R^{-1} B^T P)`, its
+    /// norm and its norm relative to the terms' (see [`reduced_residual`]).
+    fn residual(&self, p: &OMatrix<f64, N, N>) -> (OMatrix<f64, N, N>, f64, f64) {
+        let pa = p * &self.a;
+        let pgp = sym(&((p * &self.b) * (&self.rinv_bt * p)));
+        let res = &pa + pa.transpose() - &pgp + &self.q;
+        let norm = res.norm();
+        let scale = 2.0 * pa.norm() + pgp.norm() + self.q.norm();
+        let rel = if scale > 0.0 { norm / scale } else { norm };
+        (res, norm, rel)
+    }
+}
+
+/// Newton-Kleinman from a nearby solution `p` (the warm start): a Newton
+/// step on the real Schur form `U T U^T` of the start's closed loop
+/// `A_s - G P` (whose eigenvalues also decide whether the start
+/// stabilises), then chord steps on the same form, all in the basis `U`
+/// (each step a residual and the triangular solve `T^T D + D T = -F`,
+/// no change of basis). From a start `delta` away the Newton step leaves
+/// an error of order `delta^2` and each chord step multiplies it by the
+/// distance of the current closed loop from `U T U^T`, of order `delta`.
+///
+/// Stopping test: the next step would solve with the residual `F_k`, so
+/// its size is predicted as `||D_k|| ||F_k|| / ||F_{k-1}||` (the last
+/// step scaled by the residual's reduction); the refinement stops once
+/// that is below `opts.warm_tol ||P||`, or the residual at rounding level.
+/// Steps that contract by less than [`CHORD_RATIO`] take a fresh Schur
+/// form (a full Newton step) next.
+fn refine_warm<N: StateDim, M: SquareDim>(
+    b: &OMatrix<f64, N, M>,
+    pr: &Prepared<N, M>,
+    mut p: OMatrix<f64, N, N>,
+    opts: &CareOptions,
+) -> Refined<N>
+where
+    DefaultAllocator: RiccatiAllocator<N, M>,
+{
+    let rounding = 4.0 * p.nrows() as f64 * f64::EPSILON;
+    let mut steps = 0;
+    let mut schur_forms = 0;
+    while steps < opts.max_newton_steps {
+        let acl = &pr.a_s - &pr.g * &p;
+        let Some(schur) = RealSchur::new(&acl) else {
+            break;
+        };
+        if schur_forms == 0 && !(schur.max_real_eigenvalue() < 0.0) {
+            return Refined {
+                p,
+                steps,
+                schur_forms,
+                unstable_start: true,
+            };
+        }
+        schur_forms += 1;
+        if check_separation(&schur).is_err() {
+            break;
+        }
+        let u = schur.u();
+        let basis = SchurBasis::new(b, pr, u);
+        let mut pt = sym(&u.tr_mul(&(&p * u)));
+        let (mut res, mut res_norm, rel) = basis.residual(&pt);
+        let mut end = (rel <= rounding).then_some(Chord::Converged);
+        let mut taken = 0;
+        while end.is_none() && steps < opts.max_newton_steps {
+            let mut d = -&res;
+            if solve_in_schur_basis(&schur, &mut d).is_err() {
+                break;
+            }
+            let next = &pt + &d;
+            let (next_res, next_norm, next_rel) = basis.residual(&next);
+            if !(next_norm < res_norm) {
+                // A stale form: try a fresh one, unless this one was fresh.
+                if taken > 0 {
+                    end = Some(Chord::Refresh);
+                }
+                break;
+            }
+            let ratio = next_norm / res_norm;
+            let predicted = d.norm() * ratio;
+            pt = next;
+            res = next_res;
+            res_norm = next_norm;
+            steps += 1;
+            taken += 1;
+            if next_rel <= rounding || predicted <= opts.warm_tol * pt.norm() {
+                end = Some(Chord::Converged);
+            } else if ratio > CHORD_RATIO {
+                end = Some(Chord::Refresh);
+            }
+        }
+        p = sym(&(u * pt * u.transpose()));
+        if !matches!(end, Some(Chord::Refresh)) {
+            break;
+        }
+    }
+    Refined {
+        p,
+        steps,
+        schur_forms,
         unstable_start: false,
     }
 }
@@ -617,15 +756,20 @@ fn finish<N: StateDim, M: SquareDim>(
     a: &OMatrix<f64, N, N>,
     b: &OMatrix<f64, N, M>,
     pr: &Prepared<N, M>,
-    p: OMatrix<f64, N, N>,
+    refined: Refined<N>,
     opts: &CareOptions,
     sign_iterations: usize,
-    newton_steps: usize,
     start: CareStart,
 ) -> Result<CareSolution<N, M>, RiccatiError>
 where
     DefaultAllocator: RiccatiAllocator<N, M>,
 {
+    let Refined {
+        p,
+        steps: newton_steps,
+        schur_forms,
+        ..
+    } = refined;
     let n = p.nrows();
     // K = R^{-1} (B^T P + S^T) = R^{-1} B^T P + R^{-1} S^T
     let mut k = &pr.rinv_bt * &p;
@@ -676,6 +820,7 @@ where
         residual_rel,
         sign_iterations,
         newton_steps,
+        schur_forms,
         start,
     })
 }

@@ -68,10 +68,32 @@ where
     Ok(if symmetric { sym(&x) } else { x })
 }
 
+/// Solve `T^T Y + Y T = C` in the Schur basis of `A` (`C = U^T (-Q) U`
+/// given, overwritten with `Y`; `X = U Y U^T`): the step of
+/// [`lyapunov_from_schur`] without its two changes of basis, for callers
+/// that iterate in that basis (the chord steps of the CARE solver).
+/// `C` must be symmetric; the caller checks the separation of the
+/// eigenvalues once per Schur form ([`check_separation`]).
+pub(crate) fn solve_in_schur_basis<D: SquareDim>(
+    schur: &RealSchur<D>,
+    c: &mut OMatrix<f64, D, D>,
+) -> Result<(), RiccatiError>
+where
+    DefaultAllocator: SquareAllocator<D>,
+{
+    solve_quasi_triangular(schur, c, true).ok_or(RiccatiError::LyapunovSingular)?;
+    if !is_finite(c) {
+        return Err(RiccatiError::LyapunovSingular);
+    }
+    Ok(())
+}
+
 /// Overwrite `C` (in `y`) with the solution `Y` of `T^T Y + Y T = C`, block
 /// by block (see module docs). For symmetric `C` only the blocks on and
 /// below the diagonal are solved for and mirrored, which halves the work.
-/// `None` on a singular block system.
+/// `None` on a singular block system. On raw column-major slices: at the
+/// sizes of the designs (8 x 8) index checks and iterator adaptors would
+/// cost more than the arithmetic.
 fn solve_quasi_triangular<D: SquareDim>(
     schur: &RealSchur<D>,
     y: &mut OMatrix<f64, D, D>,
@@ -82,30 +104,62 @@ where
 {
     let t = schur.t();
     let n = t.nrows();
-    let ts = t.as_slice();
-    for (j0, qj) in schur.blocks() {
-        for (i0, pi) in schur.blocks().skip_while(|&(i0, _)| symmetric && i0 < j0) {
-            let ys = y.as_slice();
+    let (ts, ys) = (t.as_slice(), y.as_mut_slice());
+    // The sizes of the designs with `n` a constant: the loops unrolled,
+    // the index checks gone.
+    macro_rules! sizes {
+        ($($k:literal),*) => {
+            match n {
+                $($k => quasi_triangular_core(ts, ys, $k, symmetric),)*
+                _ => quasi_triangular_core(ts, ys, n, symmetric),
+            }
+        };
+    }
+    sizes!(4, 6, 8, 12)
+}
+
+/// [`solve_quasi_triangular`] on the column-major `n x n` slices of `T`
+/// and `Y`.
+#[inline(always)]
+fn quasi_triangular_core(ts: &[f64], ys: &mut [f64], n: usize, symmetric: bool) -> Option<()> {
+    let (ts, ys) = (&ts[..n * n], &mut ys[..n * n]);
+    // A nonzero subdiagonal entry `t[k+1, k]` starts a 2 x 2 block.
+    let block = |k: usize| if k + 1 < n && ts[k * n + k + 1] != 0.0 { 2 } else { 1 };
+    let mut j0 = 0;
+    while j0 < n {
+        let qj = block(j0);
+        let mut i0 = if symmetric { j0 } else { 0 };
+        while i0 < n {
+            let pi = block(i0);
             let mut rhs = [0.0; 4];
             for c in 0..qj {
+                let col = j0 + c;
+                let y_col = &ys[col * n..col * n + i0];
+                let t_col = &ts[col * n..col * n + j0];
                 for r in 0..pi {
-                    let (row, col) = (i0 + r, j0 + c);
+                    let row = i0 + r;
                     // Column-major storage: column `row` of T, column `col` of Y.
                     let t_row = &ts[row * n..row * n + i0];
-                    let y_col = &ys[col * n..col * n + i0];
-                    let above: f64 = t_row.iter().zip(y_col).map(|(a, b)| a * b).sum();
-                    let t_col = &ts[col * n..col * n + j0];
-                    // Row `row` of Y; for symmetric Y its (mirrored) column.
-                    let left: f64 = if symmetric {
+                    let mut above = 0.0;
+                    for (a, b) in t_row.iter().zip(y_col) {
+                        above += a * b;
+                    }
+                    let mut left = 0.0;
+                    if symmetric {
+                        // Row `row` of Y is its (mirrored) column.
                         let y_row = &ys[row * n..row * n + j0];
-                        y_row.iter().zip(t_col).map(|(a, b)| a * b).sum()
+                        for (a, b) in y_row.iter().zip(t_col) {
+                            left += a * b;
+                        }
                     } else {
-                        (0..j0).map(|l| ys[row + l * n] * t_col[l]).sum()
-                    };
+                        for (l, b) in t_col.iter().enumerate() {
+                            left += ys[row + l * n] * b;
+                        }
+                    }
                     rhs[r + pi * c] = ys[row + col * n] - above - left;
                 }
             }
-            let mut block = solve_small_sylvester(t, (i0, pi), (j0, qj), rhs)?;
+            let mut block = solve_small_sylvester(ts, n, (i0, pi), (j0, qj), rhs)?;
             if symmetric && i0 == j0 && pi == 2 {
                 let off = 0.5 * (block[1] + block[2]);
                 block[1] = off;
@@ -113,13 +167,16 @@ where
             }
             for c in 0..qj {
                 for r in 0..pi {
-                    y[(i0 + r, j0 + c)] = block[r + pi * c];
+                    let (row, col) = (i0 + r, j0 + c);
+                    ys[row + col * n] = block[r + pi * c];
                     if symmetric {
-                        y[(j0 + c, i0 + r)] = block[r + pi * c];
+                        ys[col + row * n] = block[r + pi * c];
                     }
                 }
             }
+            i0 += pi;
         }
+        j0 += qj;
     }
     Some(())
 }
@@ -127,7 +184,7 @@ where
 /// Refuse `A` with an eigenvalue pair `lambda_i + lambda_j` within
 /// rounding of zero (relative to `||A||_F`, the accuracy of the computed
 /// eigenvalues).
-fn check_separation<D: SquareDim>(schur: &RealSchur<D>) -> Result<(), RiccatiError>
+pub(crate) fn check_separation<D: SquareDim>(schur: &RealSchur<D>) -> Result<(), RiccatiError>
 where
     DefaultAllocator: SquareAllocator<D>,
 {
@@ -149,18 +206,19 @@ where
 /// and `C` stored column-major in `[f64; 4]`: the Kronecker system
 /// `(I ⊗ T_ii^T + T_jj^T ⊗ I) vec Y = vec C` of order `p q`, by Gaussian
 /// elimination with partial pivoting. `None` on a zero pivot.
-fn solve_small_sylvester<D: SquareDim>(
-    t: &OMatrix<f64, D, D>,
+#[inline(always)]
+fn solve_small_sylvester(
+    ts: &[f64],
+    n: usize,
     (i0, p): (usize, usize),
     (j0, q): (usize, usize),
     mut rhs: [f64; 4],
-) -> Option<[f64; 4]>
-where
-    DefaultAllocator: SquareAllocator<D>,
-{
+) -> Option<[f64; 4]> {
+    // Column-major `n x n` T.
+    let t = |i: usize, j: usize| ts[i + j * n];
     let m = p * q;
     if m == 1 {
-        let d = t[(i0, i0)] + t[(j0, j0)];
+        let d = t(i0, i0) + t(j0, j0);
         return (d != 0.0).then(|| [rhs[0] / d, 0.0, 0.0, 0.0]);
     }
     let mut k = [[0.0; 4]; 4];
@@ -168,10 +226,10 @@ where
         for r in 0..p {
             let row = r + p * c;
             for r2 in 0..p {
-                k[row][r2 + p * c] += t[(i0 + r2, i0 + r)];
+                k[row][r2 + p * c] += t(i0 + r2, i0 + r);
             }
             for c2 in 0..q {
-                k[row][r + p * c2] += t[(j0 + c2, j0 + c)];
+                k[row][r + p * c2] += t(j0 + c2, j0 + c);
             }
         }
     }
