@@ -408,3 +408,57 @@ fn riccati_on_the_redundant_coordinates_has_no_stabilising_solution() {
     // On the tangent coordinates the same weights work.
     assert!(maggi_lti::<_, 6, 2, 3, 4, 12, 8, 15>(&m, &eq.y, &rest, &eq.u, &q, &r).is_ok());
 }
+
+/// The online design (mode 5) along S4's first move, (4, 4) to (6, 6) in
+/// 10 s (the S3 move, which S4 follows until its second target at 6 s),
+/// every 10 ms sample and 2 s at rest after it: warm-started from the
+/// previous sample, it stops once Newton-Kleinman predicts the error of
+/// `P` below 1e-11; its gain agrees with the cold design at the same
+/// point (sign function and Newton-Kleinman to working precision, the
+/// solver checked against SciPy in `numerics/tests/riccati_care.rs`) to
+/// 1e-10 relative, in at most three steps.
+#[test]
+fn online_design_along_the_s4_move_agrees_with_the_cold_design() {
+    use mbs_numerics::inverse::{solve_inverse, InverseSettings};
+    use mbs_numerics::lqr::OnlineDesign;
+    use mbs_numerics::reference::RestToRest;
+    let m = CableRobot::new(CableRobotParams::default());
+    let q = diag([
+        1.0, 1.0, 1.0, 10.0, 10.0, 10.0, 0.1, 0.1, 0.1, 1.0, 1.0, 1.0,
+    ]);
+    let r = diag([1.0, 1.0, 1.0]);
+    let (z0, zf) = (
+        SVector::<f64, 3>::new(4.0, 4.0, 0.0),
+        SVector::<f64, 3>::new(6.0, 6.0, 0.0),
+    );
+    let guess = SVector::<f64, 6>::new(4.0, 3.82, 3.82, 4.0, 4.0, 0.0);
+    let eq = static_equilibrium(&m, &z0, &guess).unwrap();
+    let path = solve_inverse(
+        &m,
+        &RestToRest::new(z0, zf, 0.0, 10.0),
+        &eq.y,
+        0.0,
+        12.0,
+        &InverseSettings::default(),
+    )
+    .unwrap();
+    let mut online = OnlineDesign::<6, 2, 3, 4, 12, 8, 15>::default();
+    let (mut worst, mut most_steps): (f64, usize) = (0.0, 0);
+    for k in 0..path.len() {
+        let (y, yd, u) = (&path.y[k], &path.yd[k], &path.u[k]);
+        let warm = *online.update(&m, y, yd, u, &q, &r).unwrap();
+        let cold = maggi_lti::<_, 6, 2, 3, 4, 12, 8, 15>(&m, y, yd, u, &q, &r).unwrap();
+        worst = worst.max((warm - cold).norm() / cold.norm());
+        if k > 0 {
+            most_steps = most_steps.max(online.newton_steps);
+        }
+    }
+    println!(
+        "{} samples: warm gain within {worst:.1e} of the cold one, at most {most_steps} steps",
+        path.len()
+    );
+    assert!(path.len() >= 1200);
+    assert!(worst <= 1e-10, "warm gain off by {worst:.2e}");
+    assert!(most_steps <= 3, "{most_steps} Newton-Kleinman steps");
+    assert_eq!(online.cold_starts, 1, "only the first design starts cold");
+}
