@@ -119,58 +119,78 @@ where
 }
 
 /// [`solve_quasi_triangular`] on the column-major `n x n` slices of `T`
-/// and `Y`.
+/// and `Y`, column block by column block: the right-hand sides of a
+/// column are updated in place with the finished columns (`Y_il T_lj`,
+/// `l < j`) and, for symmetric `Y`, with the rows above the diagonal block
+/// known by symmetry; then the blocks are solved top to bottom, each
+/// subtracting `T_ki^T Y_kj` from the rows below it (forward
+/// substitution on contiguous columns).
 #[inline(always)]
 fn quasi_triangular_core(ts: &[f64], ys: &mut [f64], n: usize, symmetric: bool) -> Option<()> {
     let (ts, ys) = (&ts[..n * n], &mut ys[..n * n]);
     // A nonzero subdiagonal entry `t[k+1, k]` starts a 2 x 2 block.
-    let block = |k: usize| if k + 1 < n && ts[k * n + k + 1] != 0.0 { 2 } else { 1 };
+    let block = |k: usize| {
+        if k + 1 < n && ts[k * n + k + 1] != 0.0 {
+            2
+        } else {
+            1
+        }
+    };
     let mut j0 = 0;
     while j0 < n {
         let qj = block(j0);
-        let mut i0 = if symmetric { j0 } else { 0 };
+        // For symmetric Y the rows above the column block are known.
+        let first = if symmetric { j0 } else { 0 };
+        for col in j0..j0 + qj {
+            let (done, rest) = ys.split_at_mut(col * n);
+            let w = &mut rest[first..n];
+            for l in 0..j0 {
+                let s = ts[l + col * n];
+                if s != 0.0 {
+                    for (wi, y) in w.iter_mut().zip(&done[l * n + first..l * n + n]) {
+                        *wi -= y * s;
+                    }
+                }
+            }
+            if symmetric {
+                for k in 0..j0 {
+                    let yk = done[col + k * n];
+                    if yk != 0.0 {
+                        for (r, wi) in w.iter_mut().enumerate() {
+                            *wi -= ts[k + (first + r) * n] * yk;
+                        }
+                    }
+                }
+            }
+        }
+        let mut i0 = first;
         while i0 < n {
             let pi = block(i0);
             let mut rhs = [0.0; 4];
             for c in 0..qj {
-                let col = j0 + c;
-                let y_col = &ys[col * n..col * n + i0];
-                let t_col = &ts[col * n..col * n + j0];
                 for r in 0..pi {
-                    let row = i0 + r;
-                    // Column-major storage: column `row` of T, column `col` of Y.
-                    let t_row = &ts[row * n..row * n + i0];
-                    let mut above = 0.0;
-                    for (a, b) in t_row.iter().zip(y_col) {
-                        above += a * b;
-                    }
-                    let mut left = 0.0;
-                    if symmetric {
-                        // Row `row` of Y is its (mirrored) column.
-                        let y_row = &ys[row * n..row * n + j0];
-                        for (a, b) in y_row.iter().zip(t_col) {
-                            left += a * b;
-                        }
-                    } else {
-                        for (l, b) in t_col.iter().enumerate() {
-                            left += ys[row + l * n] * b;
-                        }
-                    }
-                    rhs[r + pi * c] = ys[row + col * n] - above - left;
+                    rhs[r + pi * c] = ys[i0 + r + (j0 + c) * n];
                 }
             }
-            let mut block = solve_small_sylvester(ts, n, (i0, pi), (j0, qj), rhs)?;
+            let mut block_y = solve_small_sylvester(ts, n, (i0, pi), (j0, qj), rhs)?;
             if symmetric && i0 == j0 && pi == 2 {
-                let off = 0.5 * (block[1] + block[2]);
-                block[1] = off;
-                block[2] = off;
+                let off = 0.5 * (block_y[1] + block_y[2]);
+                block_y[1] = off;
+                block_y[2] = off;
             }
             for c in 0..qj {
+                let col = j0 + c;
                 for r in 0..pi {
-                    let (row, col) = (i0 + r, j0 + c);
-                    ys[row + col * n] = block[r + pi * c];
+                    let (row, y) = (i0 + r, block_y[r + pi * c]);
+                    ys[row + col * n] = y;
                     if symmetric {
-                        ys[col + row * n] = block[r + pi * c];
+                        ys[col + row * n] = y;
+                    }
+                    // The rows below: T(row, k) y for k > the block.
+                    if y != 0.0 {
+                        for k in i0 + pi..n {
+                            ys[k + col * n] -= ts[row + k * n] * y;
+                        }
                     }
                 }
             }

@@ -16,8 +16,8 @@ mod bartels_stewart;
 mod kronecker;
 mod sign_iteration;
 
-pub use bartels_stewart::{lyapunov_from_schur, solve_lyapunov};
 pub(crate) use bartels_stewart::{check_separation, solve_in_schur_basis};
+pub use bartels_stewart::{lyapunov_from_schur, solve_lyapunov};
 pub use kronecker::lyapunov_kronecker;
 pub use sign_iteration::lyapunov_sign;
 
