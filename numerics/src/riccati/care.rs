@@ -33,15 +33,20 @@
 //! 3. **Newton-Kleinman refinement** in defect-correction form: with the
 //!    residual `F(P)` and the closed loop `A_c = A_s - G P`, solve the
 //!    Lyapunov equation `A_c^T D + D A_c + F(P) = 0` and set `P <- P + D`
-//!    (Kleinman 1968; Benner and Byers 1998). Each step is one real Schur
-//!    form of `A_c` and a Bartels-Stewart solve
-//!    ([`super::lyapunov::lyapunov_from_schur`]); the Schur form of the first
-//!    step also tells whether a warm start stabilises, and a last step that
-//!    quadratic convergence predicts to reach rounding level reuses the
-//!    previous step's Schur form. Steps are taken while the residual
-//!    decreases. From a stabilising start the iterates stay
-//!    stabilising and converge quadratically, so a start from a nearby
-//!    problem needs one to three steps.
+//!    (Kleinman 1968; Benner and Byers 1998). After the cold start each
+//!    step is one real Schur form of `A_c` and a Bartels-Stewart solve
+//!    ([`super::lyapunov::lyapunov_from_schur`]), to working precision (a
+//!    last step that quadratic convergence predicts to reach rounding
+//!    level reuses the previous step's Schur form). From a warm start
+//!    (`refine_warm`) the Schur form of the start's closed loop also tells
+//!    whether it stabilises; one Newton step and then chord steps (the
+//!    same Schur form, a simplified Newton method) run in its basis, until
+//!    the next step is predicted below [`CareOptions::warm_tol`]; steps
+//!    that contract slowly take a fresh form. Steps are taken while the
+//!    residual decreases. From a stabilising start the iterates stay
+//!    stabilising and converge quadratically (the chord steps linearly,
+//!    at a rate of the distance of the closed loop from the Schur form's),
+//!    so a start from a nearby problem needs two to four steps.
 //!
 //! The sign function is not backward stable in the strict sense, but with
 //! determinant scaling it is accurate to roughly `eps * cond(sign(H))`
