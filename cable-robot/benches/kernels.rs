@@ -250,6 +250,9 @@ fn main() {
             );
         }
         "ltv_table" => {
+            // S3's table as the controller makes it at initialisation: the
+            // feedforward tabulated to one sample after the 10 s move and
+            // held from there to `ltv_horizon` (20 s), 2001 points.
             let z0 = SVector::<f64, 3>::new(4.0, 4.0, 0.0);
             let zf = SVector::<f64, 3>::new(6.0, 6.0, 0.0);
             let guess = SVector::<f64, 6>::new(4.0, 3.82, 3.82, 4.0, 4.0, 0.0);
@@ -259,11 +262,12 @@ fn main() {
                 &RestToRest::new(z0, zf, 0.0, 10.0),
                 &eq.y,
                 0.0,
-                20.0,
+                10.0 + 0.01,
                 &InverseSettings::default(),
             )
             .unwrap();
-            let traj: Vec<_> = (0..table.len())
+            let traj: Vec<_> = (0..2001)
+                .map(|k| k.min(table.len() - 1))
                 .map(|k| (table.y[k], table.yd[k], table.u[k]))
                 .collect();
             run(

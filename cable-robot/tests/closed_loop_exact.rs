@@ -337,7 +337,7 @@ fn ltv_design_on_a_constant_trajectory_is_the_lti_design() {
     let table = maggi_ltv::<_, 6, 2, 3, 4, 12, 8, 15>(&m, &traj, 0.0, TS, &q, &r).unwrap();
     for (k, g) in table.k.iter().enumerate() {
         let rel = (g - k_lti).amax() / k_lti.amax();
-        assert!(rel < 1e-6, "K({k}) differs from the LTI gain by {rel:e}");
+        assert!(rel < 1e-12, "K({k}) differs from the LTI gain by {rel:e}");
     }
     // Along a moving trajectory the gains vary smoothly (continuous basis).
     let traj: Vec<_> = (0..201)
@@ -386,6 +386,151 @@ fn ltv_design_on_a_constant_trajectory_is_the_lti_design() {
         assert_eq!(sliced.k, table.k, "the sliced sweep differs");
         assert!(sliced.k.capacity() == traj.len());
     }
+}
+
+/// A point of an LTV trajectory `(y, y', u)`.
+type Point = (SVector<f64, 6>, SVector<f64, 6>, SVector<f64, 3>);
+
+/// A 1 s move of the platform by 0.5 m, 0.5 m from S3's start, from the
+/// inverse model to one sample after its end as the controller tabulates
+/// it.
+fn short_move() -> Vec<Point> {
+    use mbs_numerics::inverse::{solve_inverse, InverseSettings};
+    use mbs_numerics::reference::RestToRest;
+    let m = CableRobot::new(CableRobotParams::default());
+    let z0 = SVector::<f64, 3>::new(4.0, 4.0, 0.0);
+    let zf = SVector::<f64, 3>::new(4.5, 4.5, 0.0);
+    let guess = SVector::<f64, 6>::new(4.0, 3.82, 3.82, 4.0, 4.0, 0.0);
+    let eq = static_equilibrium(&m, &z0, &guess).unwrap();
+    let law = RestToRest::new(z0, zf, 0.0, 1.0);
+    let tab = solve_inverse(&m, &law, &eq.y, 0.0, 1.0 + TS, &InverseSettings::default()).unwrap();
+    (0..tab.len())
+        .map(|k| (tab.y[k], tab.yd[k], tab.u[k]))
+        .collect()
+}
+
+fn ltv_weights() -> (SMatrix<f64, 12, 12>, SMatrix<f64, 3, 3>) {
+    let q = diag([
+        1.0, 1.0, 1.0, 10.0, 10.0, 10.0, 0.1, 0.1, 0.1, 1.0, 1.0, 1.0,
+    ]);
+    (q, diag([1.0, 1.0, 1.0]))
+}
+
+fn rel(a: &SMatrix<f64, 3, 12>, b: &SMatrix<f64, 3, 12>) -> f64 {
+    (a - b).amax() / b.amax()
+}
+
+#[test]
+fn ltv_design_holds_the_algebraic_gain_on_a_trailing_hold() {
+    use mbs_numerics::lqr::{maggi_ltv, GainTable, LtvSweep};
+    let m = CableRobot::new(CableRobotParams::default());
+    let (q, r) = ltv_weights();
+    let mv = short_move();
+    let hold = mv.len() - 1;
+    // Held after the move to 2 s, as the controller's table to
+    // `ltv_horizon`.
+    let traj: Vec<Point> = (0..201).map(|k| mv[k.min(hold)]).collect();
+    let ltv =
+        |traj: &[Point]| maggi_ltv::<_, 6, 2, 3, 4, 12, 8, 15>(&m, traj, 0.0, TS, &q, &r).unwrap();
+    let table = ltv(&traj);
+    assert_eq!(table.k.len(), traj.len(), "the table keeps its grid");
+    // Up to the hold it is the table of the move alone, bit for bit; on
+    // the hold, the algebraic design's gain at the end point.
+    let moving = ltv(&traj[..=hold]);
+    assert_eq!(table.k[..=hold], moving.k[..], "the moving part differs");
+    let (y, yd, u) = traj[hold];
+    let k_lti = maggi_lti::<_, 6, 2, 3, 4, 12, 8, 15>(&m, &y, &yd, &u, &q, &r).unwrap();
+    assert!(table.k[hold..].iter().all(|k| *k == table.k[hold]));
+    let e = rel(&table.k[hold], &k_lti);
+    assert!(
+        e < 1e-12,
+        "the hold's gain differs from the LTI design by {e:e}"
+    );
+    // The differential equation stepped along the hold (a 1-ulp change of
+    // the drive commands at every other point makes each point a new one)
+    // stays at the algebraic solution to rounding.
+    let stepped: Vec<Point> = traj
+        .iter()
+        .enumerate()
+        .map(|(k, &(y, yd, u))| match k > hold && k % 2 == 1 {
+            true => (y, yd, u.map(|v| f64::from_bits(v.to_bits() + 1))),
+            false => (y, yd, u),
+        })
+        .collect();
+    let stepped = ltv(&stepped);
+    let worst = (0..traj.len())
+        .map(|k| rel(&table.k[k], &stepped.k[k]))
+        .fold(0.0, f64::max);
+    println!("held against stepped: {worst:e}");
+    assert!(
+        worst < 1e-11,
+        "the held table departs from the stepped one by {worst:e}"
+    );
+    assert!(worst > 0.0, "the perturbed hold was not stepped");
+    // The sliced sweep gives the same table bit for bit.
+    let mut sweep = LtvSweep::<6, 4, 12, 8, 3>::with_capacity(traj.len());
+    let mut sliced = GainTable {
+        t0: 0.0,
+        dt: 1.0,
+        k: Vec::new(),
+    };
+    sweep.start(0.0, TS);
+    for (y, yd, u) in &traj {
+        sweep.push::<_, 2, 15>(&m, y, yd, u, &q);
+    }
+    assert_eq!(sweep.len(), traj.len());
+    sweep.begin_back::<CableRobot>(&r).unwrap();
+    assert_eq!(sweep.left(), hold, "intervals to step");
+    while !sweep.step_back::<CableRobot>(&r, 3).unwrap() {}
+    sweep.hand_over(&mut sliced);
+    assert_eq!(sliced, table, "the sliced sweep differs");
+}
+
+#[test]
+fn ltv_design_steps_through_a_hold_in_the_middle() {
+    use mbs_numerics::lqr::{maggi_ltv, GainTable, LtvSweep};
+    let m = CableRobot::new(CableRobotParams::default());
+    let (q, r) = ltv_weights();
+    let mv = short_move();
+    let hold = mv.len() - 1;
+    // The move, 0.3 s at its end, and the same path back.
+    let back = mv.iter().rev().map(|&(y, yd, u)| (y, -yd, u));
+    let traj: Vec<Point> = mv
+        .iter()
+        .copied()
+        .chain(std::iter::repeat_n(mv[hold], 30))
+        .chain(back)
+        .collect();
+    let table = maggi_ltv::<_, 6, 2, 3, 4, 12, 8, 15>(&m, &traj, 0.0, TS, &q, &r).unwrap();
+    assert_eq!(table.k.len(), traj.len());
+    // Along the hold the gain anticipates the way back: not the algebraic
+    // design's, and not constant.
+    let (y, yd, u) = traj[hold];
+    let k_lti = maggi_lti::<_, 6, 2, 3, 4, 12, 8, 15>(&m, &y, &yd, &u, &q, &r).unwrap();
+    let late = rel(&table.k[hold + 30], &k_lti);
+    let early = rel(&table.k[hold], &k_lti);
+    println!("mid hold against the LTI gain: {early:e} at its start, {late:e} at its end");
+    assert!(
+        late > 1e-4,
+        "the hold's last gain is the LTI one ({late:e})"
+    );
+    assert!(late > early, "the gain does not vary along the hold");
+    // The sliced sweep, slices ending inside the hold, agrees bit for bit.
+    let mut sweep = LtvSweep::<6, 4, 12, 8, 3>::with_capacity(traj.len());
+    let mut sliced = GainTable {
+        t0: 0.0,
+        dt: 1.0,
+        k: Vec::new(),
+    };
+    sweep.start(0.0, TS);
+    for (y, yd, u) in &traj {
+        sweep.push::<_, 2, 15>(&m, y, yd, u, &q);
+    }
+    sweep.begin_back::<CableRobot>(&r).unwrap();
+    assert_eq!(sweep.left(), traj.len() - 1, "every interval is stepped");
+    while !sweep.step_back::<CableRobot>(&r, 7).unwrap() {}
+    sweep.hand_over(&mut sliced);
+    assert_eq!(sliced, table, "the sliced sweep differs");
 }
 
 #[test]

@@ -33,7 +33,10 @@ impl<const NU: usize, const NX: usize> GainTable<NU, NX> {
 }
 
 /// LTV LQR along `(y_k, y'_k, u_k)` on the grid `t0 + k dt`; the terminal
-/// weight is the algebraic solution at the last point.
+/// weight is the algebraic solution at the last point. A trajectory held
+/// at its end (trailing points that repeat the last one) takes the
+/// algebraic solution's gain on the hold and the differential equation
+/// from where the hold begins (see [`LtvSweep`]).
 #[allow(clippy::too_many_arguments, clippy::type_complexity)]
 pub fn maggi_ltv<
     M,
@@ -90,6 +93,20 @@ struct Backward<const NT: usize> {
 /// the same operations in the same order as one call, so the table is the
 /// same bit for bit. The buffers are kept from one sweep to the next (no
 /// allocation within the capacity reserved).
+///
+/// A hold at the end: points that repeat the one before them bit for bit
+/// (`y`, `y'`, `u`) have the same tangent system, so along a trailing run
+/// of them the coefficients of the differential equation are constant and
+/// its solution from the terminal weight, the algebraic solution there, is
+/// that solution at every point of the run (the equation's fixed point).
+/// Such a run is linearised once (the tangent point of its first point),
+/// its points all take the algebraic solution's gain, and the differential
+/// equation starts at the run's first point: the table is that of the
+/// trajectory up to there, bit for bit, with its last gain held on to the
+/// end of the grid (the table keeps its length). A held run that moving
+/// points follow is linearised point by point when they arrive, as any
+/// other (the differential equation there does not start at an algebraic
+/// solution).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct LtvSweep<
     const NY: usize,
@@ -100,9 +117,26 @@ pub struct LtvSweep<
 > {
     t0: f64,
     dt: f64,
+    /// The tangent points up to the first point of the trailing hold.
     pts: Vec<TangentPoint<NY, N, NX, NT, NU>>,
+    /// The last point pushed, to recognise a repetition of it.
+    last: Option<Point<NY, NU>>,
+    /// Points pushed after the last tangent point that repeat it.
+    held: usize,
     k: Vec<SMatrix<f64, NU, NX>>,
     back: Option<Backward<NT>>,
+}
+
+/// A trajectory point `(y, y', u)`.
+type Point<const NY: usize, const NU: usize> =
+    (SVector<f64, NY>, SVector<f64, NY>, SVector<f64, NU>);
+
+/// The same bits (a repeated point has the same tangent system; `0.0` and
+/// `-0.0` count as different, like anything that could tell them apart).
+fn same_bits<const R: usize>(a: &SVector<f64, R>, b: &SVector<f64, R>) -> bool {
+    a.iter()
+        .zip(b.iter())
+        .all(|(x, y)| x.to_bits() == y.to_bits())
 }
 
 impl<const NY: usize, const N: usize, const NX: usize, const NT: usize, const NU: usize>
@@ -114,6 +148,8 @@ impl<const NY: usize, const N: usize, const NX: usize, const NT: usize, const NU
             t0: 0.0,
             dt: 1.0,
             pts: Vec::with_capacity(n),
+            last: None,
+            held: 0,
             k: Vec::with_capacity(n),
             back: None,
         }
@@ -129,18 +165,19 @@ impl<const NY: usize, const N: usize, const NX: usize, const NT: usize, const NU
     pub fn start(&mut self, t0: f64, dt: f64) {
         (self.t0, self.dt) = (t0, dt);
         self.pts.clear();
+        (self.last, self.held) = (None, 0);
         self.k.clear();
         self.back = None;
     }
 
     /// Points pushed so far.
     pub fn len(&self) -> usize {
-        self.pts.len()
+        self.pts.len() + self.held
     }
 
     /// No point pushed yet.
     pub fn is_empty(&self) -> bool {
-        self.pts.is_empty()
+        self.len() == 0
     }
 
     /// Gains still to compute backwards (0 once done, or before
@@ -150,8 +187,37 @@ impl<const NY: usize, const N: usize, const NX: usize, const NT: usize, const NU
     }
 
     /// The next point of the trajectory: its tangent system, on a basis
-    /// aligned with the previous point's.
+    /// aligned with the previous point's. A repetition of the previous
+    /// point is only counted (a hold, linearised when moving points follow
+    /// it: then this call linearises the held points first).
     pub fn push<M, const NC: usize, const NW: usize>(
+        &mut self,
+        model: &M,
+        y: &SVector<f64, NY>,
+        yd: &SVector<f64, NY>,
+        u: &SVector<f64, NU>,
+        q: &SMatrix<f64, NX, NX>,
+    ) where
+        M: MultibodyModel<NY, NC, NU>,
+    {
+        if let Some((ly, lyd, lu)) = &self.last {
+            if same_bits(ly, y) && same_bits(lyd, yd) && same_bits(lu, u) {
+                self.held += 1;
+                return;
+            }
+        }
+        let held = std::mem::take(&mut self.held);
+        if let Some((ly, lyd, lu)) = self.last {
+            for _ in 0..held {
+                self.linearise::<M, NC, NW>(model, &ly, &lyd, &lu, q);
+            }
+        }
+        self.linearise::<M, NC, NW>(model, y, yd, u, q);
+        self.last = Some((*y, *yd, *u));
+    }
+
+    /// The tangent point at `(y, y', u)` after the last one.
+    fn linearise<M, const NC: usize, const NW: usize>(
         &mut self,
         model: &M,
         y: &SVector<f64, NY>,
@@ -191,27 +257,29 @@ impl<const NY: usize, const N: usize, const NX: usize, const NT: usize, const NU
     }
 
     /// After the last point: the terminal weight, the algebraic solution
-    /// there, and its gain.
+    /// there, and its gain (on the trailing hold too, whose first point
+    /// the differential equation starts from).
     pub fn begin_back<M: TangentRiccati<NT, NU>>(
         &mut self,
         r: &SMatrix<f64, NU, NU>,
     ) -> Result<(), LqrError> {
-        let n = self.pts.len();
-        if n < 2 {
+        let (m, n) = (self.pts.len(), self.len());
+        if m == 0 || n < 2 {
             return Err(LqrError::ShortTrajectory);
         }
         let r_chol = Self::r_chol(r)?;
-        let last = &self.pts[n - 1];
+        let last = &self.pts[m - 1];
         let (_, p, _, _) = M::care(&last.a, &last.b, &last.q, r, None)?;
         let k_last = r_chol.solve(&last.b.tr_mul(&p)) * last.t.transpose();
         self.k.clear();
-        self.k.resize(n, SMatrix::zeros());
-        self.k[n - 1] = k_last;
-        let a_hi = self.a(n - 1);
+        self.k.resize(m - 1, SMatrix::zeros());
+        self.k.resize(n, k_last);
+        // A single tangent point (all of it a hold) has no interval.
+        let a_hi = if m > 1 { self.a(m - 1) } else { last.a };
         self.back = Some(Backward {
             p,
             a_hi,
-            next: n - 1,
+            next: m - 1,
         });
         Ok(())
     }

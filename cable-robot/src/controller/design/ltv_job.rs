@@ -112,8 +112,20 @@ impl<
     }
 
     /// Puts back a saved job, keeping this one's room (a restored copy
-    /// continues without allocating).
-    pub(super) fn restore(&mut self, saved: &Self, gain: &mut Gain<NY, NC, NU, N, NX, NT, NW>) {
+    /// continues without allocating); refused if its sweep has more points
+    /// than a table of this configuration.
+    pub(super) fn restore(
+        &mut self,
+        saved: &Self,
+        gain: &mut Gain<NY, NC, NU, N, NX, NT, NW>,
+    ) -> Result<(), String> {
+        if saved.sweep.len() > self.capacity {
+            return Err(format!(
+                "the saved LTV table under way has {} points, more than this configuration's tables ({})",
+                saved.sweep.len(),
+                self.capacity
+            ));
+        }
         self.phase = saved.phase.clone();
         self.sweep = saved.sweep.clone();
         self.sweep.reserve(self.capacity);
@@ -122,6 +134,7 @@ impl<
             Gain::Table(tab) => tab.k.reserve(self.capacity.saturating_sub(tab.k.len())),
             _ => self.spare.reserve(self.capacity),
         }
+        Ok(())
     }
 }
 

@@ -303,7 +303,7 @@ impl_plan! {
             self.gain = g.clone();
         }
         match (self.ltv.as_deref_mut(), &s.ltv) {
-            (Some(job), Some(saved)) => job.restore(saved, &mut self.gain),
+            (Some(job), Some(saved)) => job.restore(saved, &mut self.gain)?,
             (None, None) => {}
             _ => return Err("the saved LTV table does not belong to this configuration".into()),
         }
