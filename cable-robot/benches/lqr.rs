@@ -109,11 +109,14 @@ fn ltv_table_s3(c: &mut Criterion) {
         &RestToRest::new(z0, zf, 0.0, 10.0),
         &eq.y,
         0.0,
-        20.0,
+        10.0 + 0.01,
         &InverseSettings::default(),
     )
     .unwrap();
-    let traj: Vec<_> = (0..table.len())
+    // As the controller makes it at initialisation: the feedforward to one
+    // sample after the move, held from there to `ltv_horizon`.
+    let traj: Vec<_> = (0..2001)
+        .map(|k| k.min(table.len() - 1))
         .map(|k| (table.y[k], table.yd[k], table.u[k]))
         .collect();
     let mut group = c.benchmark_group("S3");
