@@ -282,3 +282,32 @@ impl_plan! {
         Some((k, failed))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{consistent_state, CableRobot, CableRobotParams, StartPose};
+
+    #[test]
+    fn a_saved_sweep_longer_than_the_configurations_tables_is_refused() {
+        // A hold is only counted, so a forged count would cost nothing to
+        // store and that many linearisations at the next push.
+        let m = CableRobot::new(CableRobotParams::default());
+        let (y, yd) = consistent_state(&m, &StartPose::default()).unwrap();
+        let (u, q) = (
+            SVector::<f64, 3>::zeros(),
+            SMatrix::<f64, 12, 12>::identity(),
+        );
+        let mut saved = LtvJob::<6, 2, 3, 4, 12, 8, 15>::new(10);
+        saved.sweep.start(0.0, 0.01);
+        for _ in 0..10 {
+            saved.sweep.push::<CableRobot, 2, 15>(&m, &y, &yd, &u, &q);
+        }
+        let (mut job, mut gain) = (LtvJob::new(10), Gain::None);
+        assert_eq!(job.restore(&saved, &mut gain), Ok(()));
+        assert_eq!(job.sweep, saved.sweep);
+        saved.sweep.push::<CableRobot, 2, 15>(&m, &y, &yd, &u, &q);
+        let e = job.restore(&saved, &mut gain).unwrap_err();
+        assert!(e.contains("11 points"), "{e}");
+    }
+}
