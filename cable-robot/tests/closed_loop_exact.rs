@@ -420,9 +420,33 @@ fn rel(a: &SMatrix<f64, 3, 12>, b: &SMatrix<f64, 3, 12>) -> f64 {
     (a - b).amax() / b.amax()
 }
 
+/// The LTV table along `traj` by an `LtvSweep`, `per` intervals at a time,
+/// and the number of intervals it had to step.
+fn sliced_sweep(traj: &[Point], per: usize) -> (mbs_numerics::lqr::GainTable<3, 12>, usize) {
+    use mbs_numerics::lqr::{GainTable, LtvSweep};
+    let m = CableRobot::new(CableRobotParams::default());
+    let (q, r) = ltv_weights();
+    let mut sweep = LtvSweep::<6, 4, 12, 8, 3>::with_capacity(traj.len());
+    sweep.start(0.0, TS);
+    for (y, yd, u) in traj {
+        sweep.push::<_, 2, 15>(&m, y, yd, u, &q);
+    }
+    assert_eq!(sweep.len(), traj.len());
+    sweep.begin_back::<CableRobot>(&r).unwrap();
+    let intervals = sweep.left();
+    while !sweep.step_back::<CableRobot>(&r, per).unwrap() {}
+    let mut table = GainTable {
+        t0: 0.0,
+        dt: 1.0,
+        k: Vec::new(),
+    };
+    sweep.hand_over(&mut table);
+    (table, intervals)
+}
+
 #[test]
 fn ltv_design_holds_the_algebraic_gain_on_a_trailing_hold() {
-    use mbs_numerics::lqr::{maggi_ltv, GainTable, LtvSweep};
+    use mbs_numerics::lqr::maggi_ltv;
     let m = CableRobot::new(CableRobotParams::default());
     let (q, r) = ltv_weights();
     let mv = short_move();
@@ -468,27 +492,14 @@ fn ltv_design_holds_the_algebraic_gain_on_a_trailing_hold() {
     );
     assert!(worst > 0.0, "the perturbed hold was not stepped");
     // The sliced sweep gives the same table bit for bit.
-    let mut sweep = LtvSweep::<6, 4, 12, 8, 3>::with_capacity(traj.len());
-    let mut sliced = GainTable {
-        t0: 0.0,
-        dt: 1.0,
-        k: Vec::new(),
-    };
-    sweep.start(0.0, TS);
-    for (y, yd, u) in &traj {
-        sweep.push::<_, 2, 15>(&m, y, yd, u, &q);
-    }
-    assert_eq!(sweep.len(), traj.len());
-    sweep.begin_back::<CableRobot>(&r).unwrap();
-    assert_eq!(sweep.left(), hold, "intervals to step");
-    while !sweep.step_back::<CableRobot>(&r, 3).unwrap() {}
-    sweep.hand_over(&mut sliced);
+    let (sliced, intervals) = sliced_sweep(&traj, 3);
+    assert_eq!(intervals, hold, "intervals to step");
     assert_eq!(sliced, table, "the sliced sweep differs");
 }
 
 #[test]
 fn ltv_design_steps_through_a_hold_in_the_middle() {
-    use mbs_numerics::lqr::{maggi_ltv, GainTable, LtvSweep};
+    use mbs_numerics::lqr::maggi_ltv;
     let m = CableRobot::new(CableRobotParams::default());
     let (q, r) = ltv_weights();
     let mv = short_move();
@@ -515,21 +526,9 @@ fn ltv_design_steps_through_a_hold_in_the_middle() {
         "the hold's last gain is the LTI one ({late:e})"
     );
     assert!(late > early, "the gain does not vary along the hold");
-    // The sliced sweep, slices ending inside the hold, agrees bit for bit.
-    let mut sweep = LtvSweep::<6, 4, 12, 8, 3>::with_capacity(traj.len());
-    let mut sliced = GainTable {
-        t0: 0.0,
-        dt: 1.0,
-        k: Vec::new(),
-    };
-    sweep.start(0.0, TS);
-    for (y, yd, u) in &traj {
-        sweep.push::<_, 2, 15>(&m, y, yd, u, &q);
-    }
-    sweep.begin_back::<CableRobot>(&r).unwrap();
-    assert_eq!(sweep.left(), traj.len() - 1, "every interval is stepped");
-    while !sweep.step_back::<CableRobot>(&r, 7).unwrap() {}
-    sweep.hand_over(&mut sliced);
+    // The sliced sweep agrees bit for bit, stepping every interval.
+    let (sliced, intervals) = sliced_sweep(&traj, 7);
+    assert_eq!(intervals, traj.len() - 1, "intervals to step");
     assert_eq!(sliced, table, "the sliced sweep differs");
 }
 

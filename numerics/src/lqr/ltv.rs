@@ -206,36 +206,24 @@ impl<const NY: usize, const N: usize, const NX: usize, const NT: usize, const NU
                 return;
             }
         }
+        // A hold that a moving point ends: its points first, one by one.
         let held = std::mem::take(&mut self.held);
-        if let Some((ly, lyd, lu)) = self.last {
-            for _ in 0..held {
-                self.linearise::<M, NC, NW>(model, &ly, &lyd, &lu, q);
-            }
+        let repeats = self
+            .last
+            .into_iter()
+            .flat_map(|p| std::iter::repeat_n(p, held));
+        for (y, yd, u) in repeats.chain(std::iter::once((*y, *yd, *u))) {
+            let j_ref = self.pts.last().map(|p| p.j);
+            self.pts.push(tangent_point::<M, NY, NC, NU, N, NX, NT, NW>(
+                model,
+                &y,
+                &yd,
+                &u,
+                q,
+                j_ref.as_ref(),
+            ));
         }
-        self.linearise::<M, NC, NW>(model, y, yd, u, q);
         self.last = Some((*y, *yd, *u));
-    }
-
-    /// The tangent point at `(y, y', u)` after the last one.
-    fn linearise<M, const NC: usize, const NW: usize>(
-        &mut self,
-        model: &M,
-        y: &SVector<f64, NY>,
-        yd: &SVector<f64, NY>,
-        u: &SVector<f64, NU>,
-        q: &SMatrix<f64, NX, NX>,
-    ) where
-        M: MultibodyModel<NY, NC, NU>,
-    {
-        let j_ref = self.pts.last().map(|p| p.j);
-        self.pts.push(tangent_point::<M, NY, NC, NU, N, NX, NT, NW>(
-            model,
-            y,
-            yd,
-            u,
-            q,
-            j_ref.as_ref(),
-        ));
     }
 
     /// `xi = T^T x`, so `xi' = (T^T A T + T'^T T) xi + T^T B u` at point `k`.
