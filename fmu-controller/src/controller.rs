@@ -35,8 +35,9 @@ struct Saved {
 
 impl CoSimModel for Controller {
     type Vars = Vars;
-    /// 4: command_delay in the configuration, the command in the plant in the state.
-    const STATE_LAYOUT: u32 = 4;
+    /// 4: command_delay in the configuration, the command in the plant in the state;
+    /// 5: the LTV sweep under way keeps its last point and its trailing hold.
+    const STATE_LAYOUT: u32 = 5;
 
     fn info() -> ModelInfo {
         let info = mbs_fmu::model_info(
