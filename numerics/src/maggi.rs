@@ -648,6 +648,21 @@ pub fn project_onto_manifold<M, const NY: usize, const NC: usize, const NU: usiz
 where
     M: MultibodyModel<NY, NC, NU>,
 {
+    project_onto_manifold_factors(model, y, yd, tol).map(|_| ())
+}
+
+/// [`project_onto_manifold`], returning `C(y)` and its QR split at the
+/// projected positions (the factors the velocities were projected with),
+/// for a caller that evaluates Eq. 9 there or needs `J` (Eq. 6).
+pub fn project_onto_manifold_factors<M, const NY: usize, const NC: usize, const NU: usize>(
+    model: &M,
+    y: &mut SVector<f64, NY>,
+    yd: &mut SVector<f64, NY>,
+    tol: f64,
+) -> Result<(SMatrix<f64, NC, NY>, QrProjection<f64, NY, NC>), ProjectionError>
+where
+    M: MultibodyModel<NY, NC, NU>,
+{
     let mut res = f64::INFINITY;
     for _ in 0..20 {
         let (c, jac) = model.constraints_and_jacobian(y);
@@ -659,7 +674,7 @@ where
         // Relative to the coordinates' size: round-off limits |c| to that.
         if res <= tol * (1.0 + y.amax()) {
             *yd = qr.tangent_part(yd);
-            return Ok(());
+            return Ok((jac, qr));
         }
         *y += qr.min_norm(&c);
     }

@@ -23,7 +23,7 @@ use super::filter::{Innovation, MeasurementPrediction, Ukf};
 use super::fixed_step::rk4;
 use super::manifold::ConstraintManifold;
 use super::unscented::SigmaParams;
-use crate::maggi::{self, project_onto_manifold, QrProjection};
+use crate::maggi::{self, project_onto_manifold, project_onto_manifold_factors, QrProjection};
 use crate::model::{check_sizes, MultibodyModel};
 
 /// A restored mean may be off the constraints by this much of its
@@ -242,17 +242,25 @@ impl<
         x: &SVector<f64, NX>,
         u: &SVector<f64, NU>,
     ) -> Result<SVector<f64, NX>, UkfError> {
-        propagate(&self.model, &self.settings, x, u, None)
+        propagate(&self.model, &self.settings, x, u, None).map(|(x1, ..)| x1)
     }
 
     /// Prediction over one sample with the command `u` that is actually
     /// applied during it.
     pub fn predict(&mut self, u: &SVector<f64, NU>) -> Result<(), UkfError> {
         let (model, settings) = (&self.model, &self.settings);
+        let mean = *self.ukf.mean();
         self.ukf.predict_on(
             |space, x| {
                 let y = x.fixed_rows::<NY>(0).into_owned();
-                propagate(model, settings, x, u, space.retracted_factors(&y))
+                let (x1, c, qr) =
+                    space.with_retracted(&y, |f| propagate(model, settings, x, u, f))?;
+                if x == &mean {
+                    // The propagated mean is where the predicted mean's
+                    // iteration starts (its tangent basis is asked first).
+                    space.remember(&x1.fixed_rows::<NY>(0).into_owned(), &c, &qr);
+                }
+                Ok(x1)
             },
             &self.q,
         )
@@ -292,13 +300,13 @@ impl<
         self.ukf.predict_measurement_on(
             |space, x| {
                 let (y, yd) = maggi::split::<f64, NY, NX>(x);
-                let r = match space.retracted_factors(&y) {
+                let r = space.with_retracted(&y, |f| match f {
                     Some((c, qr)) => {
                         let ctt = model.convective(&y, &yd);
-                        maggi::rhs_with(model, &y, &yd, u, 0.0, &c, &qr, ctt)
+                        maggi::rhs_with(model, &y, &yd, u, 0.0, c, qr, ctt)
                     }
                     None => maggi::rhs(model, &y, &yd, u, 0.0),
-                };
+                });
                 Ok(h(&MeasurementPoint {
                     y: &y,
                     yd: &yd,
@@ -335,8 +343,15 @@ fn propagate<
     settings: &DaeObserverSettings<NT>,
     x: &SVector<f64, NX>,
     u: &SVector<f64, NU>,
-    factors: Option<(SMatrix<f64, NC, NY>, QrProjection<f64, NY, NC>)>,
-) -> Result<SVector<f64, NX>, UkfError>
+    factors: Option<(&SMatrix<f64, NC, NY>, &QrProjection<f64, NY, NC>)>,
+) -> Result<
+    (
+        SVector<f64, NX>,
+        SMatrix<f64, NC, NY>,
+        QrProjection<f64, NY, NC>,
+    ),
+    UkfError,
+>
 where
     M: MultibodyModel<NY, NC, NU>,
 {
@@ -347,7 +362,7 @@ where
             Some((c, qr)) => {
                 let (y, yd) = maggi::split::<f64, NY, NX>(xs);
                 let ctt = model.convective(&y, &yd);
-                maggi::state_derivative_with(model, &y, &yd, u, 0.0, &c, &qr, ctt)
+                maggi::state_derivative_with(model, &y, &yd, u, 0.0, c, qr, ctt)
             }
             None => maggi::state_derivative(model, xs, u, 0.0),
         },
@@ -361,6 +376,6 @@ where
         });
     }
     let (mut y, mut yd) = maggi::split::<f64, NY, NX>(&x1);
-    project_onto_manifold(model, &mut y, &mut yd, settings.projection_tol)?;
-    Ok(maggi::join(&y, &yd))
+    let (c, qr) = project_onto_manifold_factors(model, &mut y, &mut yd, settings.projection_tol)?;
+    Ok((maggi::join(&y, &yd), c, qr))
 }

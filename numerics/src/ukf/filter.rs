@@ -22,7 +22,7 @@ use nalgebra::{SMatrix, SVector};
 
 use super::error::UkfError;
 use super::state_space::StateSpace;
-use super::unscented::{cholesky_lower, symmetrise, SigmaParams, SigmaWeights};
+use super::unscented::{cholesky_lower, cholesky_solve, symmetrise, SigmaParams, SigmaWeights};
 
 /// Innovation of one correction, for consistency checks (NIS).
 #[derive(Clone, Debug, PartialEq)]
@@ -330,11 +330,11 @@ impl<S: StateSpace<NP, NT>, const NP: usize, const NT: usize, const NS: usize> U
                 nu[i] = 0.0;
             }
         }
-        let chol = crate::linalg::CholeskyFactor::new(&s).ok_or(UkfError::NotPositiveDefinite {
+        let l = cholesky_lower(&s).ok_or(UkfError::NotPositiveDefinite {
             what: "innovation covariance",
         })?;
         // K = P_xz S^{-1}, i.e. K^T = S^{-1} P_xz^T (Eq. 15).
-        let k = chol.solve(&pxz.transpose()).transpose();
+        let k = cholesky_solve(&l, &pxz.transpose()).transpose();
         let dx = k * nu;
         let x_new = self.space.retract(&self.x, &dx)?;
         // Eq. 17 in the form Sigma - K S K^T = Sigma - K P_xz^T.

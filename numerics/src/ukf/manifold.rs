@@ -28,7 +28,7 @@
 //! The covariance is `2n x 2n` and positive definite, and every point the
 //! filter produces satisfies the constraints to the projection tolerance.
 
-use std::cell::RefCell;
+use std::cell::{Cell, Ref, RefCell};
 use std::marker::PhantomData;
 
 use nalgebra::{SMatrix, SVector};
@@ -62,21 +62,52 @@ type RetractedEntry<const NY: usize, const NC: usize> = (
     QrProjection<f64, NY, NC>,
 );
 
+/// A key no position equals (NaN compares unequal to everything), for the
+/// slots not filled yet.
+fn no_position<const NY: usize>() -> SVector<f64, NY> {
+    SVector::from_element(f64::NAN)
+}
+
 /// The factors of the last retracted points, in the order they were made.
 #[derive(Clone, Debug)]
 struct RetractedCache<const NY: usize, const NC: usize> {
-    entries: [Option<RetractedEntry<NY, NC>>; RETRACTED],
+    entries: [RetractedEntry<NY, NC>; RETRACTED],
     /// Slot written next.
     next: usize,
     /// Slot looked at first (after the last hit: points are usually asked
     /// for in the order they were made).
-    cursor: usize,
+    cursor: Cell<usize>,
+}
+
+impl<const NY: usize, const NC: usize> RetractedCache<NY, NC> {
+    fn new() -> Self {
+        let empty = (
+            no_position(),
+            SMatrix::zeros(),
+            QrProjection::new(&SMatrix::zeros()),
+        );
+        Self {
+            entries: std::array::from_fn(|_| empty.clone()),
+            next: 0,
+            cursor: Cell::new(0),
+        }
+    }
+
+    /// The slot holding `y`, searched from the cursor on.
+    fn find(&self, y: &SVector<f64, NY>) -> Option<usize> {
+        let start = self.cursor.get();
+        let slot = (0..RETRACTED)
+            .map(|k| (start + k) % RETRACTED)
+            .find(|&slot| &self.entries[slot].0 == y)?;
+        self.cursor.set((slot + 1) % RETRACTED);
+        Some(slot)
+    }
 }
 
 /// Recently used positions with their QR factors, newest last.
 #[derive(Clone, Debug)]
 struct QrCache<const NY: usize, const NC: usize, const N: usize> {
-    entries: [Option<CacheEntry<NY, NC, N>>; CACHE],
+    entries: [CacheEntry<NY, NC, N>; CACHE],
     /// Slot written next.
     next: usize,
 }
@@ -116,18 +147,19 @@ impl<
     /// The manifold of `model`, projecting to `projection_tol`.
     pub fn new(model: M, projection_tol: f64) -> Self {
         const { check_sizes(NY, NC, N, NX, NT) };
+        let empty = (
+            no_position(),
+            QrProjection::new(&SMatrix::zeros()),
+            SMatrix::zeros(),
+        );
         Self {
             model,
             projection_tol,
             cache: RefCell::new(QrCache {
-                entries: std::array::from_fn(|_| None),
+                entries: std::array::from_fn(|_| empty.clone()),
                 next: 0,
             }),
-            retracted: RefCell::new(RetractedCache {
-                entries: std::array::from_fn(|_| None),
-                next: 0,
-                cursor: 0,
-            }),
+            retracted: RefCell::new(RetractedCache::new()),
             sizes: PhantomData,
         }
     }
@@ -140,22 +172,29 @@ impl<
         &self,
         y: &SVector<f64, NY>,
     ) -> Option<(SMatrix<f64, NC, NY>, QrProjection<f64, NY, NC>)> {
-        let mut cache = self.retracted.borrow_mut();
-        let start = cache.cursor;
-        for k in 0..RETRACTED {
-            let slot = (start + k) % RETRACTED;
-            if let Some((p, c, qr)) = &cache.entries[slot] {
-                if p == y {
-                    let hit = (*c, qr.clone());
-                    cache.cursor = (slot + 1) % RETRACTED;
-                    return Some(hit);
-                }
-            }
-        }
-        None
+        self.with_retracted(y, |f| f.map(|(c, qr)| (*c, qr.clone())))
     }
 
-    fn remember_retracted(
+    /// `f` of the factors [`ConstraintManifold::retracted_factors`] finds
+    /// at `y`, lent rather than copied. `f` must not make points on this
+    /// space (the factors are borrowed from its cache meanwhile).
+    pub fn with_retracted<R>(
+        &self,
+        y: &SVector<f64, NY>,
+        f: impl FnOnce(Option<(&SMatrix<f64, NC, NY>, &QrProjection<f64, NY, NC>)>) -> R,
+    ) -> R {
+        let cache = self.retracted.borrow();
+        let hit = cache.find(y).map(|slot| {
+            let (_, c, qr) = &cache.entries[slot];
+            (c, qr)
+        });
+        f(hit)
+    }
+
+    /// Keep `C(y)` and its QR split at a point on the constraints that
+    /// will be asked for (as [`StateSpace::retract`] does for its
+    /// results); `c` must be `C(y)` as the model computes it.
+    pub fn remember(
         &self,
         y: &SVector<f64, NY>,
         c: &SMatrix<f64, NC, NY>,
@@ -163,35 +202,50 @@ impl<
     ) {
         let mut cache = self.retracted.borrow_mut();
         let slot = cache.next;
-        cache.entries[slot] = Some((*y, *c, qr.clone()));
+        let e = &mut cache.entries[slot];
+        e.0.copy_from(y);
+        e.1.copy_from(c);
+        e.2.clone_from(qr);
         cache.next = (slot + 1) % RETRACTED;
     }
 
     /// The QR split of `C(y)^T` (Eq. 6) with its `J = Q_2`, from the cache
     /// when `y` was seen recently (bit-identical positions give
-    /// bit-identical factors).
-    fn factors_at(&self, y: &SVector<f64, NY>) -> (QrProjection<f64, NY, NC>, SMatrix<f64, NY, N>) {
-        let mut cache = self.cache.borrow_mut();
-        if let Some((_, qr, j)) = cache.entries.iter().flatten().find(|(k, ..)| k == y) {
-            return (qr.clone(), *j);
-        }
-        let qr = QrProjection::new(&self.model.constraint_jacobian(y));
-        let j = qr.j::<N>();
-        let slot = cache.next;
-        cache.entries[slot] = Some((*y, qr.clone(), j));
-        cache.next = (slot + 1) % CACHE;
-        (qr, j)
+    /// bit-identical factors), else from the factors of a retracted point
+    /// there, else computed.
+    fn factors_at(&self, y: &SVector<f64, NY>) -> Ref<'_, CacheEntry<NY, NC, N>> {
+        let found = self
+            .cache
+            .borrow()
+            .entries
+            .iter()
+            .position(|(k, ..)| k == y);
+        let slot = match found {
+            Some(slot) => slot,
+            None => {
+                let qr = self
+                    .with_retracted(y, |f| f.map(|(_, qr)| qr.clone()))
+                    .unwrap_or_else(|| QrProjection::new(&self.model.constraint_jacobian(y)));
+                let j = qr.j::<N>();
+                let mut cache = self.cache.borrow_mut();
+                let slot = cache.next;
+                cache.entries[slot] = (*y, qr, j);
+                cache.next = (slot + 1) % CACHE;
+                slot
+            }
+        };
+        Ref::map(self.cache.borrow(), |c| &c.entries[slot])
     }
 
     /// The QR split of `C(y)^T` (Eq. 6), from the cache when `y` was seen
     /// recently (bit-identical positions give bit-identical factors).
     pub fn qr_at(&self, y: &SVector<f64, NY>) -> QrProjection<f64, NY, NC> {
-        self.factors_at(y).0
+        self.factors_at(y).1.clone()
     }
 
     /// `J = Q_2` at the positions `y` (Eq. 6).
     pub fn tangent_basis(&self, y: &SVector<f64, NY>) -> SMatrix<f64, NY, N> {
-        self.factors_at(y).1
+        self.factors_at(y).2
     }
 
     /// Tangent vector at `x_ref` (basis `j`) towards `x`.
@@ -230,31 +284,35 @@ impl<
     ) -> Result<SVector<f64, NX>, UkfError> {
         let mut y = Self::positions(x);
         let mut yd = x.fixed_rows::<NY>(NY).into_owned();
-        let (qr, j) = self.factors_at(&y);
-        y += j * delta.fixed_rows::<N>(0);
-        yd += j * delta.fixed_rows::<N>(N);
-        // Chord iterations: Newton's minimum-norm step with the factors of
-        // the base point.
-        let mut converged = None;
-        for _ in 0..CHORD_ITERATIONS {
-            let (c, jac) = self.model.constraints_and_jacobian(&y);
-            let res = c.amax();
-            if res <= self.projection_tol {
-                converged = Some(jac);
-                break;
+        let converged = {
+            let base = self.factors_at(&y);
+            let (qr, j) = (&base.1, &base.2);
+            y += j * delta.fixed_rows::<N>(0);
+            yd += j * delta.fixed_rows::<N>(N);
+            // Chord iterations: Newton's minimum-norm step with the factors
+            // of the base point.
+            let mut converged = None;
+            for _ in 0..CHORD_ITERATIONS {
+                let (c, jac) = self.model.constraints_and_jacobian(&y);
+                let res = c.amax();
+                if res <= self.projection_tol {
+                    converged = Some(jac);
+                    break;
+                }
+                if !res.is_finite() {
+                    break;
+                }
+                y += qr.min_norm(&c);
             }
-            if !res.is_finite() {
-                break;
-            }
-            y += qr.min_norm(&c);
-        }
+            converged
+        };
         if let Some(jac) = converged {
             // What `project_onto_manifold` would do from here: the
             // positions already satisfy its (looser) test, so only the
             // velocities are projected.
             let qr = QrProjection::new(&jac);
             yd = qr.tangent_part(&yd);
-            self.remember_retracted(&y, &jac, &qr);
+            self.remember(&y, &jac, &qr);
         } else {
             project_onto_manifold(&self.model, &mut y, &mut yd, self.projection_tol)?;
         }

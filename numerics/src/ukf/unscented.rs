@@ -13,10 +13,9 @@
 //! The transform replaces the linear propagation of the paper's Eqs. 13-14
 //! and the covariances `H Sigma H^T`, `Sigma H^T` of Eq. 15.
 
-use nalgebra::{Const, SMatrix, SVector};
+use nalgebra::{SMatrix, SVector};
 
 use super::error::UkfError;
-use crate::linalg::CholeskyFactor;
 
 /// The scaling parameters of the sigma points.
 ///
@@ -140,9 +139,68 @@ pub fn symmetrise<const N: usize>(p: &mut SMatrix<f64, N, N>) {
 }
 
 /// Lower triangular Cholesky factor of a symmetric positive definite
-/// matrix, or `None`.
+/// matrix (its lower triangle is read), or `None`.
+///
+/// The operations of [`crate::linalg::CholeskyFactor::new`] in the same
+/// order (equal bit for bit), written for the fixed size so that the loops
+/// unroll: the filter factorises two covariances and one innovation
+/// covariance per step.
+#[inline]
 pub fn cholesky_lower<const N: usize>(p: &SMatrix<f64, N, N>) -> Option<SMatrix<f64, N, N>> {
-    CholeskyFactor::<Const<N>>::new(p).map(|c| c.unpack())
+    let mut l = SMatrix::<f64, N, N>::zeros();
+    for j in 0..N {
+        for i in j..N {
+            l[(i, j)] = p[(i, j)];
+        }
+    }
+    for j in 0..N {
+        let d = l[(j, j)];
+        // `!(d > 0)` also refuses NaN.
+        if !(d > 0.0 && d.is_finite()) {
+            return None;
+        }
+        let ljj = d.sqrt();
+        l[(j, j)] = ljj;
+        for i in j + 1..N {
+            l[(i, j)] /= ljj;
+        }
+        for k in j + 1..N {
+            let lkj = l[(k, j)];
+            for i in k..N {
+                let lij = l[(i, j)];
+                l[(i, k)] -= lij * lkj;
+            }
+        }
+    }
+    l.iter().all(|v| v.is_finite()).then_some(l)
+}
+
+/// `(L L^T)^{-1} B` for the factor `L` of [`cholesky_lower`]: the
+/// substitutions of [`crate::linalg::CholeskyFactor::solve`] in the same
+/// order, column by column.
+#[inline]
+pub fn cholesky_solve<const N: usize, const C: usize>(
+    l: &SMatrix<f64, N, N>,
+    b: &SMatrix<f64, N, C>,
+) -> SMatrix<f64, N, C> {
+    let mut x = *b;
+    for c in 0..C {
+        for j in 0..N {
+            let v = x[(j, c)] / l[(j, j)];
+            x[(j, c)] = v;
+            for i in j + 1..N {
+                x[(i, c)] -= l[(i, j)] * v;
+            }
+        }
+        for j in (0..N).rev() {
+            let mut v = x[(j, c)];
+            for i in j + 1..N {
+                v -= l[(i, j)] * x[(i, c)];
+            }
+            x[(j, c)] = v / l[(j, j)];
+        }
+    }
+    x
 }
 
 /// Moments from the unscented transform.
@@ -191,4 +249,36 @@ where
         covariance: pyy,
         cross_covariance: pxy,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::linalg::CholeskyFactor;
+
+    /// A symmetric positive definite 8 x 8 matrix with entries of very
+    /// different sizes (as a covariance of positions and velocities).
+    fn spd() -> SMatrix<f64, 8, 8> {
+        let a = SMatrix::<f64, 8, 8>::from_fn(|i, j| {
+            ((i * 7 + j * 3) as f64 * 0.37).sin() * 10f64.powi(i as i32 % 3 - 2)
+        });
+        a * a.transpose() + SMatrix::identity() * 1e-6
+    }
+
+    #[test]
+    fn fixed_size_cholesky_equals_the_generic_one_bit_for_bit() {
+        let p = spd();
+        let generic = CholeskyFactor::new(&p).unwrap();
+        let l = cholesky_lower(&p).unwrap();
+        assert_eq!(&l, generic.l());
+        assert!((l * l.transpose() - p).amax() <= 1e-14 * p.amax());
+        let b = SMatrix::<f64, 8, 3>::from_fn(|i, j| (i as f64 - 2.5) * (j as f64 + 0.5));
+        assert_eq!(cholesky_solve(&l, &b), generic.solve(&b));
+        // Not positive definite, or not finite: refused as by the generic one.
+        let mut bad = p;
+        bad[(3, 3)] = -1.0;
+        assert!(cholesky_lower(&bad).is_none() && CholeskyFactor::new(&bad).is_none());
+        bad[(3, 3)] = f64::NAN;
+        assert!(cholesky_lower(&bad).is_none());
+    }
 }
