@@ -648,20 +648,22 @@ pub fn project_onto_manifold<M, const NY: usize, const NC: usize, const NU: usiz
 where
     M: MultibodyModel<NY, NC, NU>,
 {
-    project_onto_manifold_factors(model, y, yd, tol).map(|_| ())
+    project_onto_manifold_with(model, y, yd, tol, |_, _| {})
 }
 
-/// [`project_onto_manifold`], returning `C(y)` and its QR split at the
-/// projected positions (the factors the velocities were projected with),
-/// for a caller that evaluates Eq. 9 there or needs `J` (Eq. 6).
-pub fn project_onto_manifold_factors<M, const NY: usize, const NC: usize, const NU: usize>(
+/// [`project_onto_manifold`], handing the projected positions and the QR
+/// split of `C(y)^T` there (the factors the velocities were projected with)
+/// to `at_end`, for a caller that needs `J` there (Eq. 6).
+pub fn project_onto_manifold_with<M, F, const NY: usize, const NC: usize, const NU: usize>(
     model: &M,
     y: &mut SVector<f64, NY>,
     yd: &mut SVector<f64, NY>,
     tol: f64,
-) -> Result<(SMatrix<f64, NC, NY>, QrProjection<f64, NY, NC>), ProjectionError>
+    at_end: F,
+) -> Result<(), ProjectionError>
 where
     M: MultibodyModel<NY, NC, NU>,
+    F: FnOnce(&SVector<f64, NY>, &QrProjection<f64, NY, NC>),
 {
     let mut res = f64::INFINITY;
     for _ in 0..20 {
@@ -674,7 +676,8 @@ where
         // Relative to the coordinates' size: round-off limits |c| to that.
         if res <= tol * (1.0 + y.amax()) {
             *yd = qr.tangent_part(yd);
-            return Ok((jac, qr));
+            at_end(y, &qr);
+            return Ok(());
         }
         *y += qr.min_norm(&c);
     }

@@ -23,7 +23,7 @@ use super::filter::{Innovation, MeasurementPrediction, Ukf};
 use super::fixed_step::rk4;
 use super::manifold::ConstraintManifold;
 use super::unscented::SigmaParams;
-use crate::maggi::{self, project_onto_manifold, project_onto_manifold_factors, QrProjection};
+use crate::maggi::{self, project_onto_manifold, project_onto_manifold_with, QrProjection};
 use crate::model::{check_sizes, MultibodyModel};
 
 /// A restored mean may be off the constraints by this much of its
@@ -242,7 +242,7 @@ impl<
         x: &SVector<f64, NX>,
         u: &SVector<f64, NU>,
     ) -> Result<SVector<f64, NX>, UkfError> {
-        propagate(&self.model, &self.settings, x, u, None).map(|(x1, ..)| x1)
+        propagate(&self.model, &self.settings, x, u, None, |_, _| {})
     }
 
     /// Prediction over one sample with the command `u` that is actually
@@ -253,14 +253,14 @@ impl<
         self.ukf.predict_on(
             |space, x| {
                 let y = x.fixed_rows::<NY>(0).into_owned();
-                let (x1, c, qr) =
-                    space.with_retracted(&y, |f| propagate(model, settings, x, u, f))?;
-                if x == &mean {
-                    // The propagated mean is where the predicted mean's
-                    // iteration starts (its tangent basis is asked first).
-                    space.remember(&x1.fixed_rows::<NY>(0).into_owned(), &c, &qr);
-                }
-                Ok(x1)
+                // The propagated mean is where the predicted mean's
+                // iteration starts: its tangent basis is asked for first.
+                let keep = |y1: &SVector<f64, NY>, qr: &QrProjection<f64, NY, NC>| {
+                    if x == &mean {
+                        space.keep_basis(y1, qr);
+                    }
+                };
+                space.with_retracted(&y, |f| propagate(model, settings, x, u, f, keep))
             },
             &self.q,
         )
@@ -344,14 +344,8 @@ fn propagate<
     x: &SVector<f64, NX>,
     u: &SVector<f64, NU>,
     factors: Option<(&SMatrix<f64, NC, NY>, &QrProjection<f64, NY, NC>)>,
-) -> Result<
-    (
-        SVector<f64, NX>,
-        SMatrix<f64, NC, NY>,
-        QrProjection<f64, NY, NC>,
-    ),
-    UkfError,
->
+    at_end: impl FnOnce(&SVector<f64, NY>, &QrProjection<f64, NY, NC>),
+) -> Result<SVector<f64, NX>, UkfError>
 where
     M: MultibodyModel<NY, NC, NU>,
 {
@@ -376,6 +370,6 @@ where
         });
     }
     let (mut y, mut yd) = maggi::split::<f64, NY, NX>(&x1);
-    let (c, qr) = project_onto_manifold_factors(model, &mut y, &mut yd, settings.projection_tol)?;
-    Ok((maggi::join(&y, &yd), c, qr))
+    project_onto_manifold_with(model, &mut y, &mut yd, settings.projection_tol, at_end)?;
+    Ok(maggi::join(&y, &yd))
 }

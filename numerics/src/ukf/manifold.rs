@@ -164,20 +164,11 @@ impl<
         }
     }
 
-    /// `C(y)` and its QR split (Eq. 6) if `y` is one of the last points
-    /// [`StateSpace::retract`] returned (bit-identical positions give
-    /// bit-identical factors), so that the first evaluation of Eq. 9 at a
-    /// fresh sigma point need not factorise again.
-    pub fn retracted_factors(
-        &self,
-        y: &SVector<f64, NY>,
-    ) -> Option<(SMatrix<f64, NC, NY>, QrProjection<f64, NY, NC>)> {
-        self.with_retracted(y, |f| f.map(|(c, qr)| (*c, qr.clone())))
-    }
-
-    /// `f` of the factors [`ConstraintManifold::retracted_factors`] finds
-    /// at `y`, lent rather than copied. `f` must not make points on this
-    /// space (the factors are borrowed from its cache meanwhile).
+    /// `f` of `C(y)` and its QR split (Eq. 6) if `y` is one of the last
+    /// points [`StateSpace::retract`] returned (bit-identical positions
+    /// give bit-identical factors), so that the first evaluation of Eq. 9
+    /// at a fresh sigma point need not factorise again. The factors are
+    /// lent from the cache, so `f` must not retract on this space.
     pub fn with_retracted<R>(
         &self,
         y: &SVector<f64, NY>,
@@ -191,10 +182,8 @@ impl<
         f(hit)
     }
 
-    /// Keep `C(y)` and its QR split at a point on the constraints that
-    /// will be asked for (as [`StateSpace::retract`] does for its
-    /// results); `c` must be `C(y)` as the model computes it.
-    pub fn remember(
+    /// Keep `C(y)` and its QR split at a retracted point.
+    fn remember(
         &self,
         y: &SVector<f64, NY>,
         c: &SMatrix<f64, NC, NY>,
@@ -207,6 +196,26 @@ impl<
         e.1.copy_from(c);
         e.2.clone_from(qr);
         cache.next = (slot + 1) % RETRACTED;
+    }
+
+    /// Keep the QR split `qr` of `C(y)^T` at a point whose tangent basis
+    /// will be asked for (`qr` must be the split of `C(y)^T` as the model
+    /// computes it, which the projections leave at their end).
+    pub fn keep_basis(&self, y: &SVector<f64, NY>, qr: &QrProjection<f64, NY, NC>) {
+        if self.cache.borrow().entries.iter().any(|(k, ..)| k == y) {
+            return;
+        }
+        self.insert(y, qr.clone());
+    }
+
+    /// Put `y` with its QR factors and tangent basis in the next slot.
+    fn insert(&self, y: &SVector<f64, NY>, qr: QrProjection<f64, NY, NC>) -> usize {
+        let j = qr.j::<N>();
+        let mut cache = self.cache.borrow_mut();
+        let slot = cache.next;
+        cache.entries[slot] = (*y, qr, j);
+        cache.next = (slot + 1) % CACHE;
+        slot
     }
 
     /// The QR split of `C(y)^T` (Eq. 6) with its `J = Q_2`, from the cache
@@ -226,12 +235,7 @@ impl<
                 let qr = self
                     .with_retracted(y, |f| f.map(|(_, qr)| qr.clone()))
                     .unwrap_or_else(|| QrProjection::new(&self.model.constraint_jacobian(y)));
-                let j = qr.j::<N>();
-                let mut cache = self.cache.borrow_mut();
-                let slot = cache.next;
-                cache.entries[slot] = (*y, qr, j);
-                cache.next = (slot + 1) % CACHE;
-                slot
+                self.insert(y, qr)
             }
         };
         Ref::map(self.cache.borrow(), |c| &c.entries[slot])
