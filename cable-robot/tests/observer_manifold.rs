@@ -103,3 +103,47 @@ fn ten_thousand_samples_of_the_cable_robot_stay_spd_and_consistent() {
     assert!(worst_rel_asym == 0.0);
     assert!(min_eig > 0.0);
 }
+
+/// The factors the filter keeps between its evaluations (the QR split of
+/// `C^T` at retracted points, the tangent bases at the means) change no
+/// bit: every sample taken by an observer restored into a fresh instance,
+/// whose caches are empty, equals the sample of the observer that has
+/// run all along.
+#[test]
+fn kept_factors_change_no_bit() {
+    let model = CableRobot::new(CableRobotParams::default());
+    let pose = StartPose {
+        x_p: 16.2,
+        v_x_p: 0.1,
+        ..StartPose::default()
+    };
+    let (y, yd) = consistent_state(&model, &pose).unwrap();
+    let mut sim = Simulator::new(model, SimSettings::default(), 0.0, y, yd);
+    let mut noise = SensorNoise::new(Default::default(), 21);
+    let y0 = y + SVector::<f64, 6>::new(0.0, 0.0, 0.0, 0.05, -0.03, 0.02);
+    let settings = ObserverSettings::default();
+    let mut warm = CableRobotObserver::new(model, &y0, &yd, settings).unwrap();
+    for k in 0..200 {
+        let t = k as f64 * 0.01;
+        let u = SVector::<f64, 3>::new(0.2 * (0.7 * t).sin(), 0.05 * (1.3 * t).cos(), -0.04);
+        sim.advance(&u, 0.01).unwrap();
+        let r = sim.evaluate(&u);
+        let z = sensors::noisy_readings(&model.p, &sim.y, &sim.yd, &r.ydd, &r.lambda, &mut noise);
+        let z = SensorReadings::from_array(z);
+        let mut cold = CableRobotObserver::new(model, &y0, &yd, settings).unwrap();
+        cold.restore_state(&warm.save_state()).unwrap();
+        warm.step(&u, &z).unwrap();
+        cold.step(&u, &z).unwrap();
+        let bits = |o: &CableRobotObserver| {
+            let s = o.save_state();
+            let v: Vec<u64> = s
+                .mean
+                .iter()
+                .chain(&s.covariance)
+                .map(|x| x.to_bits())
+                .collect();
+            v
+        };
+        assert_eq!(bits(&cold), bits(&warm), "sample {k}");
+    }
+}
