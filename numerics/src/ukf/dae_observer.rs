@@ -23,7 +23,7 @@ use super::filter::{Innovation, MeasurementPrediction, Ukf};
 use super::fixed_step::rk4;
 use super::manifold::ConstraintManifold;
 use super::unscented::SigmaParams;
-use crate::maggi::{self, project_onto_manifold, QrProjection};
+use crate::maggi::{self, project_onto_manifold, project_onto_manifold_with, QrProjection};
 use crate::model::{check_sizes, MultibodyModel};
 
 /// A restored mean may be off the constraints by this much of its
@@ -242,17 +242,25 @@ impl<
         x: &SVector<f64, NX>,
         u: &SVector<f64, NU>,
     ) -> Result<SVector<f64, NX>, UkfError> {
-        propagate(&self.model, &self.settings, x, u, None)
+        propagate(&self.model, &self.settings, x, u, None, |_, _| {})
     }
 
     /// Prediction over one sample with the command `u` that is actually
     /// applied during it.
     pub fn predict(&mut self, u: &SVector<f64, NU>) -> Result<(), UkfError> {
         let (model, settings) = (&self.model, &self.settings);
+        let mean = *self.ukf.mean();
         self.ukf.predict_on(
             |space, x| {
                 let y = x.fixed_rows::<NY>(0).into_owned();
-                propagate(model, settings, x, u, space.retracted_factors(&y))
+                // The propagated mean is where the predicted mean's
+                // iteration starts: its tangent basis is asked for first.
+                let keep = |y1: &SVector<f64, NY>, qr: &QrProjection<f64, NY, NC>| {
+                    if x == &mean {
+                        space.keep_basis(y1, qr);
+                    }
+                };
+                space.with_retracted(&y, |f| propagate(model, settings, x, u, f, keep))
             },
             &self.q,
         )
@@ -292,13 +300,13 @@ impl<
         self.ukf.predict_measurement_on(
             |space, x| {
                 let (y, yd) = maggi::split::<f64, NY, NX>(x);
-                let r = match space.retracted_factors(&y) {
+                let r = space.with_retracted(&y, |f| match f {
                     Some((c, qr)) => {
                         let ctt = model.convective(&y, &yd);
-                        maggi::rhs_with(model, &y, &yd, u, 0.0, &c, &qr, ctt)
+                        maggi::rhs_with(model, &y, &yd, u, 0.0, c, qr, ctt)
                     }
                     None => maggi::rhs(model, &y, &yd, u, 0.0),
-                };
+                });
                 Ok(h(&MeasurementPoint {
                     y: &y,
                     yd: &yd,
@@ -335,7 +343,8 @@ fn propagate<
     settings: &DaeObserverSettings<NT>,
     x: &SVector<f64, NX>,
     u: &SVector<f64, NU>,
-    factors: Option<(SMatrix<f64, NC, NY>, QrProjection<f64, NY, NC>)>,
+    factors: Option<(&SMatrix<f64, NC, NY>, &QrProjection<f64, NY, NC>)>,
+    at_end: impl FnOnce(&SVector<f64, NY>, &QrProjection<f64, NY, NC>),
 ) -> Result<SVector<f64, NX>, UkfError>
 where
     M: MultibodyModel<NY, NC, NU>,
@@ -347,7 +356,7 @@ where
             Some((c, qr)) => {
                 let (y, yd) = maggi::split::<f64, NY, NX>(xs);
                 let ctt = model.convective(&y, &yd);
-                maggi::state_derivative_with(model, &y, &yd, u, 0.0, &c, &qr, ctt)
+                maggi::state_derivative_with(model, &y, &yd, u, 0.0, c, qr, ctt)
             }
             None => maggi::state_derivative(model, xs, u, 0.0),
         },
@@ -361,6 +370,6 @@ where
         });
     }
     let (mut y, mut yd) = maggi::split::<f64, NY, NX>(&x1);
-    project_onto_manifold(model, &mut y, &mut yd, settings.projection_tol)?;
+    project_onto_manifold_with(model, &mut y, &mut yd, settings.projection_tol, at_end)?;
     Ok(maggi::join(&y, &yd))
 }
