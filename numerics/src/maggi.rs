@@ -648,6 +648,23 @@ pub fn project_onto_manifold<M, const NY: usize, const NC: usize, const NU: usiz
 where
     M: MultibodyModel<NY, NC, NU>,
 {
+    project_onto_manifold_with(model, y, yd, tol, |_, _| {})
+}
+
+/// [`project_onto_manifold`], handing the projected positions and the QR
+/// split of `C(y)^T` there (the factors the velocities were projected with)
+/// to `at_end`, for a caller that needs `J` there (Eq. 6).
+pub fn project_onto_manifold_with<M, F, const NY: usize, const NC: usize, const NU: usize>(
+    model: &M,
+    y: &mut SVector<f64, NY>,
+    yd: &mut SVector<f64, NY>,
+    tol: f64,
+    at_end: F,
+) -> Result<(), ProjectionError>
+where
+    M: MultibodyModel<NY, NC, NU>,
+    F: FnOnce(&SVector<f64, NY>, &QrProjection<f64, NY, NC>),
+{
     let mut res = f64::INFINITY;
     for _ in 0..20 {
         let (c, jac) = model.constraints_and_jacobian(y);
@@ -659,6 +676,7 @@ where
         // Relative to the coordinates' size: round-off limits |c| to that.
         if res <= tol * (1.0 + y.amax()) {
             *yd = qr.tangent_part(yd);
+            at_end(y, &qr);
             return Ok(());
         }
         *y += qr.min_norm(&c);

@@ -112,8 +112,20 @@ impl<
     }
 
     /// Puts back a saved job, keeping this one's room (a restored copy
-    /// continues without allocating).
-    pub(super) fn restore(&mut self, saved: &Self, gain: &mut Gain<NY, NC, NU, N, NX, NT, NW>) {
+    /// continues without allocating); refused if its sweep has more points
+    /// than a table of this configuration.
+    pub(super) fn restore(
+        &mut self,
+        saved: &Self,
+        gain: &mut Gain<NY, NC, NU, N, NX, NT, NW>,
+    ) -> Result<(), String> {
+        if saved.sweep.len() > self.capacity {
+            return Err(format!(
+                "the saved LTV table under way has {} points, more than this configuration's tables ({})",
+                saved.sweep.len(),
+                self.capacity
+            ));
+        }
         self.phase = saved.phase.clone();
         self.sweep = saved.sweep.clone();
         self.sweep.reserve(self.capacity);
@@ -122,6 +134,7 @@ impl<
             Gain::Table(tab) => tab.k.reserve(self.capacity.saturating_sub(tab.k.len())),
             _ => self.spare.reserve(self.capacity),
         }
+        Ok(())
     }
 }
 
@@ -267,5 +280,34 @@ impl_plan! {
             _ => on.design.k,
         };
         Some((k, failed))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{consistent_state, CableRobot, CableRobotParams, StartPose};
+
+    #[test]
+    fn a_saved_sweep_longer_than_the_configurations_tables_is_refused() {
+        // A hold is only counted, so a forged count would cost nothing to
+        // store and that many linearisations at the next push.
+        let m = CableRobot::new(CableRobotParams::default());
+        let (y, yd) = consistent_state(&m, &StartPose::default()).unwrap();
+        let (u, q) = (
+            SVector::<f64, 3>::zeros(),
+            SMatrix::<f64, 12, 12>::identity(),
+        );
+        let mut saved = LtvJob::<6, 2, 3, 4, 12, 8, 15>::new(10);
+        saved.sweep.start(0.0, 0.01);
+        for _ in 0..10 {
+            saved.sweep.push::<CableRobot, 2, 15>(&m, &y, &yd, &u, &q);
+        }
+        let (mut job, mut gain) = (LtvJob::new(10), Gain::None);
+        assert_eq!(job.restore(&saved, &mut gain), Ok(()));
+        assert_eq!(job.sweep, saved.sweep);
+        saved.sweep.push::<CableRobot, 2, 15>(&m, &y, &yd, &u, &q);
+        let e = job.restore(&saved, &mut gain).unwrap_err();
+        assert!(e.contains("11 points"), "{e}");
     }
 }
