@@ -2,8 +2,8 @@
 //! that follow its arrival (`Mode::MaggiLtv`, reference from the inputs):
 //! a copy of the inverse model runs ahead along the new move and the
 //! tangent system is taken at each of its points, then the differential
-//! Riccati equation runs backwards, [`WORK_PER_SAMPLE`] points or
-//! intervals per sample. Meanwhile the online design at the sample's
+//! Riccati equation runs backwards, 4 points or 3 intervals per sample
+//! ([`WORK_PER_SAMPLE`]). Meanwhile the online design at the sample's
 //! desired state commands (a gain that is valid for the new move from its
 //! first sample); once the table is complete the command blends from the
 //! bridging gain to the table's over [`HANDOVER_SAMPLES`] samples. Every
@@ -22,15 +22,25 @@ use super::feedforward::{Desired, Feedforward};
 use super::gain::{Gain, Online};
 use crate::controller::error::ReferenceNote;
 
-/// Points of the run ahead (one inverse-model step and one linearisation,
-/// about 68k instructions) or intervals of the backward Riccati equation
-/// (about 95k) per sample: with the bridging design (225k) and the filter
-/// (230k) a sample stays near 100 us; a table along a 10 s move takes 5 s.
-pub const WORK_PER_SAMPLE: usize = 4;
+/// Each sample's share of the table, in units of about 23k instructions:
+/// a point of the run ahead (one inverse-model step and one
+/// linearisation, about 68k instructions) costs [`AHEAD_COST`], an interval
+/// of the backward Riccati equation (about 91k) [`BACK_COST`]. With the
+/// bridging design (167k) and the filter (203k) a sample of either kind
+/// stays below 100 us; a table along a 10 s move (1000 points ahead, 1000
+/// intervals back) takes 5.8 s.
+pub const WORK_PER_SAMPLE: usize = 12;
 
-/// What the algebraic Riccati equation at the end of the move costs, in
-/// the units of [`WORK_PER_SAMPLE`].
-const CARE_WORK: usize = 4;
+/// A point of the run ahead: 4 a sample.
+const AHEAD_COST: usize = 3;
+
+/// An interval of the backward Riccati equation: 3 a sample (4 of them,
+/// 364k, made the slowest samples of the mode).
+const BACK_COST: usize = 4;
+
+/// What the algebraic Riccati equation at the end of the move costs: a
+/// sample of its own.
+const CARE_WORK: usize = WORK_PER_SAMPLE;
 
 /// Samples over which the command blends from the bridging gain to the
 /// table's.
@@ -189,7 +199,7 @@ impl_plan! {
             Some(note)
         };
         if let Phase::Ahead { ahead, mv, left } = &mut job.phase {
-            while work > 0 && *left > 0 {
+            while work >= AHEAD_COST && *left > 0 {
                 let s = match ahead.step(&self.model, &*mv) {
                     Ok(s) => s,
                     Err(e) => {
@@ -204,7 +214,7 @@ impl_plan! {
                 }
                 job.sweep.push::<M, NC, NW>(&self.model, &s.y, &s.yd, &s.u, &self.q);
                 *left -= 1;
-                work -= 1;
+                work -= AHEAD_COST;
             }
             if *left > 0 || work < CARE_WORK {
                 return None;
@@ -218,10 +228,10 @@ impl_plan! {
             work -= CARE_WORK;
             job.phase = Phase::Back;
         }
-        if !matches!(job.phase, Phase::Back) || work == 0 {
+        if !matches!(job.phase, Phase::Back) || work < BACK_COST {
             return None;
         }
-        match job.sweep.step_back::<M>(&self.r, work) {
+        match job.sweep.step_back::<M>(&self.r, work / BACK_COST) {
             Ok(false) => None,
             Ok(true) => {
                 match &mut self.gain {
