@@ -2,7 +2,7 @@
 //! that follow its arrival (`Mode::MaggiLtv`, reference from the inputs):
 //! a copy of the inverse model runs ahead along the new move and the
 //! tangent system is taken at each of its points, then the differential
-//! Riccati equation runs backwards, 4 points or 3 intervals per sample
+//! Riccati equation runs backwards, 3 points or 3 intervals per sample
 //! ([`WORK_PER_SAMPLE`]). Meanwhile the online design at the sample's
 //! desired state commands (a gain that is valid for the new move from its
 //! first sample); once the table is complete the command blends from the
@@ -22,20 +22,20 @@ use super::feedforward::{Desired, Feedforward};
 use super::gain::{Gain, Online};
 use crate::controller::error::ReferenceNote;
 
-/// Each sample's share of the table, in units of about 23k instructions:
-/// a point of the run ahead (one inverse-model step and one
-/// linearisation, about 68k instructions) costs [`AHEAD_COST`], an interval
-/// of the backward Riccati equation (about 91k) [`BACK_COST`]. With the
-/// bridging design (167k) and the filter (203k) a sample of either kind
-/// stays below 100 us; a table along a 10 s move (1000 points ahead, 1000
-/// intervals back) takes 5.8 s.
+/// Each sample's share of the table, in units of a quarter of a point
+/// of the run ahead: a point ahead (one inverse-model step and one
+/// linearisation, 68k instructions at rest, more in the fast part of a
+/// move) costs [`AHEAD_COST`], an interval of the backward Riccati equation (91k)
+/// [`BACK_COST`]. With the bridging design (167k) and the filter (203k) a
+/// sample of either kind stays near 90 us (with 4 points ahead the
+/// samples rose from 80 to 105 us along a move); a table along a 10 s move (1000 points ahead,
+/// 1000 intervals back) takes 6.7 s.
 pub const WORK_PER_SAMPLE: usize = 12;
 
-/// A point of the run ahead: 4 a sample.
-const AHEAD_COST: usize = 3;
+/// A point of the run ahead: 3 a sample.
+const AHEAD_COST: usize = 4;
 
-/// An interval of the backward Riccati equation: 3 a sample (4 of them,
-/// 364k, made the slowest samples of the mode).
+/// An interval of the backward Riccati equation: 3 a sample.
 const BACK_COST: usize = 4;
 
 /// What the algebraic Riccati equation at the end of the move costs: a
