@@ -91,7 +91,9 @@ fn online_at_next_point(c: &mut Criterion) {
                     d.update(&m, &points[*k], &SVector::zeros(), &u, &q, &r)
                         .unwrap();
                 },
-                criterion::BatchSize::SmallInput,
+                // One copy at a time, made just before: a batch of copies would be
+            // read from beyond the cache, which no sampled controller does.
+            criterion::BatchSize::PerIteration,
             )
         },
     );

@@ -27,14 +27,18 @@ fn bench(c: &mut Criterion) {
         b.iter_batched_ref(
             || obs.clone(),
             |o| o.step(black_box(&u), black_box(&z)).unwrap(),
-            criterion::BatchSize::SmallInput,
+            // One copy at a time, made just before: a batch of copies would be
+            // read from beyond the cache, which no sampled controller does.
+            criterion::BatchSize::PerIteration,
         )
     });
     group.bench_function("cable_robot_predict", |b| {
         b.iter_batched_ref(
             || obs.clone(),
             |o| o.predict(black_box(&u)).unwrap(),
-            criterion::BatchSize::SmallInput,
+            // One copy at a time, made just before: a batch of copies would be
+            // read from beyond the cache, which no sampled controller does.
+            criterion::BatchSize::PerIteration,
         )
     });
     let mut o = obs.clone();
