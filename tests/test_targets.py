@@ -198,14 +198,15 @@ def replay(c, meas, k0, outs, targets):
 
 @pytest.mark.parametrize(
     "controller, k0",
-    [(1, 550), (2, 550), (3, 550), (5, 550), (2, 50), (2, 400)],
-    ids=["LTI", "LTV", "descriptor", "online", "LTV-table-ahead", "LTV-table-backwards"],
+    [(1, 550), (2, 550), (3, 550), (5, 550), (2, 1), (2, 50), (2, 400)],
+    ids=["LTI", "LTV", "descriptor", "online", "LTV-first-sample", "LTV-table-ahead", "LTV-table-backwards"],
 )
 def test_rollback_in_mid_move_across_a_target_change_is_bit_for_bit(new_pair, new_controller, controller, k0):
     # From 5.5 s, across the new target at 6 s; for LTV also from inside the
-    # first target's table (spread over the samples after t = 0: at 0.5 s
-    # the inverse model runs ahead, at 4 s the Riccati equation backwards,
-    # handed over before 5.5 s).
+    # first target's table (spread over the samples after t = 0: after the
+    # first sample, before any bridging design is made; at 0.5 s the inverse
+    # model runs ahead, at 4 s the Riccati equation backwards, handed over
+    # at 5.8 s).
     n = 100
     p, c = loop_until(new_pair, controller, k0)
     targets = {600: dict(zip(TARGET, (5.0, 4.5, 0.0)))}

@@ -46,7 +46,9 @@ pub struct Online<
     const NW: usize,
 > {
     pub(super) design: OnlineDesign<NY, NC, NU, N, NX, NT, NW>,
-    pub(super) at: Desired<NY, NU>,
+    /// Where the last design was made (`None`: none yet). Part of the FMU
+    /// state, so it holds no NaN placeholder.
+    pub(super) at: Option<Desired<NY, NU>>,
 }
 
 impl<
@@ -73,7 +75,10 @@ impl_plan! {
     ) -> Result<Gain<NY, NC, NU, N, NX, NT, NW>, LqrError> {
         let mut design = OnlineDesign::default();
         design.update(&self.model, &at.0, &at.1, &at.2, &self.q, &self.r)?;
-        Ok(Gain::Online(Box::new(Online { design, at })))
+        Ok(Gain::Online(Box::new(Online {
+            design,
+            at: Some(at),
+        })))
     }
 
     /// The gain of the mode for a reference resting in `eq` (for the

@@ -2,7 +2,7 @@
 //! that follow its arrival (`Mode::MaggiLtv`, reference from the inputs):
 //! a copy of the inverse model runs ahead along the new move and the
 //! tangent system is taken at each of its points, then the differential
-//! Riccati equation runs backwards, 3 points or 3 intervals per sample
+//! Riccati equation runs backwards, 3 points or 4 intervals per sample
 //! ([`WORK_PER_SAMPLE`]). Meanwhile the online design at the sample's
 //! desired state commands (a gain that is valid for the new move from its
 //! first sample); once the table is complete the command blends from the
@@ -28,15 +28,15 @@ use crate::controller::error::ReferenceNote;
 /// move) costs [`AHEAD_COST`], an interval of the backward Riccati equation (91k)
 /// [`BACK_COST`]. With the bridging design (167k) and the filter (203k) a
 /// sample of either kind stays near 90 us (with 4 points ahead the
-/// samples rose from 80 to 105 us along a move); a table along a 10 s move (1000 points ahead,
-/// 1000 intervals back) takes 6.7 s.
+/// samples rose from 80 to 105 us along a move); a table along a 10 s
+/// move (1000 points ahead, 1000 intervals back) takes 5.8 s.
 pub const WORK_PER_SAMPLE: usize = 12;
 
 /// A point of the run ahead: 3 a sample.
 const AHEAD_COST: usize = 4;
 
-/// An interval of the backward Riccati equation: 3 a sample.
-const BACK_COST: usize = 4;
+/// An interval of the backward Riccati equation: 4 a sample.
+const BACK_COST: usize = 3;
 
 /// What the algebraic Riccati equation at the end of the move costs: a
 /// sample of its own.
@@ -87,16 +87,6 @@ pub struct LtvJob<
     spare: Vec<SMatrix<f64, NU, NX>>,
 }
 
-/// A desired state no sample has: the first bridging design is made at
-/// the first sample that needs it.
-fn never<const NY: usize, const NU: usize>() -> Desired<NY, NU> {
-    (
-        SVector::repeat(f64::NAN),
-        SVector::repeat(f64::NAN),
-        SVector::repeat(f64::NAN),
-    )
-}
-
 impl<
         const NY: usize,
         const NC: usize,
@@ -114,7 +104,9 @@ impl<
             sweep: LtvSweep::with_capacity(capacity),
             bridge: Online {
                 design: Default::default(),
-                at: never(),
+                // None: the first bridging design is made at the first
+                // sample that needs it.
+                at: None,
             },
             capacity,
             spare: Vec::with_capacity(capacity),
@@ -279,9 +271,9 @@ impl_plan! {
         };
         let mut failed = None;
         let on = &mut job.bridge;
-        if on.at != *d {
+        if on.at != Some(*d) {
             match on.design.update(&self.model, &d.0, &d.1, &d.2, &self.q, &self.r) {
-                Ok(_) => on.at = *d,
+                Ok(_) => on.at = Some(*d),
                 Err(e) => failed = Some(format!("the online design failed at t = {} s: {e}", Short(t))),
             }
         }

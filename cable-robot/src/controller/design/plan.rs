@@ -341,12 +341,12 @@ impl_plan! {
             Gain::Constant(k) => *k,
             Gain::Table(tab) => *tab.at(t),
             Gain::Online(on) => {
-                if on.at != (y_d, yd_d, u_d) {
+                if on.at != Some((y_d, yd_d, u_d)) {
                     match on
                         .design
                         .update(&self.model, &y_d, &yd_d, &u_d, &self.q, &self.r)
                     {
-                        Ok(_) => on.at = (y_d, yd_d, u_d),
+                        Ok(_) => on.at = Some((y_d, yd_d, u_d)),
                         Err(e) => {
                             failed = Some(format!("the online design failed at t = {} s: {e}", Short(t)))
                         }
