@@ -10,7 +10,7 @@
 //! buffer is reserved when the plan is made, and the work per sample is a
 //! count, not a time, so a rollback continues bit for bit.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::SMatrix;
 use serde::{Deserialize, Serialize};
 use short_float::Short;
 
@@ -289,6 +289,7 @@ impl_plan! {
 mod tests {
     use super::*;
     use crate::{consistent_state, CableRobot, CableRobotParams, StartPose};
+    use nalgebra::SVector;
 
     #[test]
     fn a_saved_sweep_longer_than_the_configurations_tables_is_refused() {
