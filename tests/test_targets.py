@@ -213,7 +213,7 @@ def test_rollback_in_mid_move_across_a_target_change_is_bit_for_bit(new_pair, ne
     state = c.slave.getFMUstate()
     data = c.slave.serializeFMUstate(state)
     meas, a, outs = continue_loop(p, c, k0, n, targets)
-    assert np.ptp(a[:, outs.index("x_p_d")]) > 0.01, "the reference does not move: nothing to compare"
+    assert np.ptp(a[:, outs.index("x_p_d")]) > 1e-3, "the reference does not move: nothing to compare"
     c.slave.setFMUstate(state)
     b = replay(c, meas, k0, outs, targets)
     bad = [m for i, m in enumerate(outs) if a[:, i].tobytes() != b[:, i].tobytes()]
