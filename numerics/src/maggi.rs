@@ -13,6 +13,7 @@
 use nalgebra::{SMatrix, SVector};
 use short_float::Short;
 
+use crate::linalg::cholesky::{factor_fixed, solve_fixed};
 use crate::model::{cst, MultibodyModel, Scalar};
 
 /// The QR split of `C^T` (Eq. 6), kept in compact form: the `NC`
@@ -318,41 +319,12 @@ impl<T: Scalar, const NY: usize, const NC: usize> QrProjection<T, NY, NC> {
     pub fn solve_tangent(&self, k: &SMatrix<T, NY, NY>, r: &SVector<T, NY>) -> SVector<T, NY> {
         let mut z = *k;
         self.congruence_trailing(&mut z);
-        for j in NC..NY {
-            let d = z[(j, j)];
-            // `!(d > 0)` also refuses NaN.
-            if !(d > T::zero() && d.is_finite()) {
-                return SVector::from_element(cst(f64::NAN));
-            }
-            let ljj = d.sqrt();
-            z[(j, j)] = ljj;
-            for i in j + 1..NY {
-                z[(i, j)] /= ljj;
-            }
-            for c in j + 1..NY {
-                let lcj = z[(c, j)];
-                for i in c..NY {
-                    let lij = z[(i, j)];
-                    z[(i, c)] -= lij * lcj;
-                }
-            }
+        if !factor_fixed(&mut z, NC) {
+            return SVector::from_element(cst(f64::NAN));
         }
         let mut w = *r;
         self.qt_mul(&mut w);
-        for j in NC..NY {
-            let x = w[j] / z[(j, j)];
-            w[j] = x;
-            for i in j + 1..NY {
-                w[i] -= z[(i, j)] * x;
-            }
-        }
-        for j in (NC..NY).rev() {
-            let mut x = w[j];
-            for i in j + 1..NY {
-                x -= z[(i, j)] * w[i];
-            }
-            w[j] = x / z[(j, j)];
-        }
+        solve_fixed(&z, NC, &mut w);
         for wi in w.iter_mut().take(NC) {
             *wi = T::zero();
         }

@@ -16,6 +16,7 @@
 use nalgebra::{SMatrix, SVector};
 
 use super::error::UkfError;
+use crate::linalg::cholesky::{factor_fixed, solve_fixed};
 
 /// The scaling parameters of the sigma points.
 ///
@@ -139,12 +140,10 @@ pub fn symmetrise<const N: usize>(p: &mut SMatrix<f64, N, N>) {
 }
 
 /// Lower triangular Cholesky factor of a symmetric positive definite
-/// matrix (its lower triangle is read), or `None`.
-///
-/// The operations of [`crate::linalg::CholeskyFactor::new`] in the same
-/// order (equal bit for bit), written for the fixed size so that the loops
-/// unroll: the filter factorises two covariances and one innovation
-/// covariance per step.
+/// matrix (its lower triangle is read), or `None`: the operations of
+/// [`crate::linalg::CholeskyFactor::new`] on stack storage
+/// ([`factor_fixed`]); the filter factorises two covariances and one
+/// innovation covariance per step.
 #[inline]
 pub fn cholesky_lower<const N: usize>(p: &SMatrix<f64, N, N>) -> Option<SMatrix<f64, N, N>> {
     let mut l = SMatrix::<f64, N, N>::zeros();
@@ -153,53 +152,19 @@ pub fn cholesky_lower<const N: usize>(p: &SMatrix<f64, N, N>) -> Option<SMatrix<
             l[(i, j)] = p[(i, j)];
         }
     }
-    for j in 0..N {
-        let d = l[(j, j)];
-        // `!(d > 0)` also refuses NaN.
-        if !(d > 0.0 && d.is_finite()) {
-            return None;
-        }
-        let ljj = d.sqrt();
-        l[(j, j)] = ljj;
-        for i in j + 1..N {
-            l[(i, j)] /= ljj;
-        }
-        for k in j + 1..N {
-            let lkj = l[(k, j)];
-            for i in k..N {
-                let lij = l[(i, j)];
-                l[(i, k)] -= lij * lkj;
-            }
-        }
-    }
-    l.iter().all(|v| v.is_finite()).then_some(l)
+    (factor_fixed(&mut l, 0) && l.iter().all(|v| v.is_finite())).then_some(l)
 }
 
 /// `(L L^T)^{-1} B` for the factor `L` of [`cholesky_lower`]: the
-/// substitutions of [`crate::linalg::CholeskyFactor::solve`] in the same
-/// order, column by column.
+/// substitutions of [`crate::linalg::CholeskyFactor::solve`]
+/// ([`solve_fixed`]).
 #[inline]
 pub fn cholesky_solve<const N: usize, const C: usize>(
     l: &SMatrix<f64, N, N>,
     b: &SMatrix<f64, N, C>,
 ) -> SMatrix<f64, N, C> {
     let mut x = *b;
-    for c in 0..C {
-        for j in 0..N {
-            let v = x[(j, c)] / l[(j, j)];
-            x[(j, c)] = v;
-            for i in j + 1..N {
-                x[(i, c)] -= l[(i, j)] * v;
-            }
-        }
-        for j in (0..N).rev() {
-            let mut v = x[(j, c)];
-            for i in j + 1..N {
-                v -= l[(i, j)] * x[(i, c)];
-            }
-            x[(j, c)] = v / l[(j, j)];
-        }
-    }
+    solve_fixed(l, 0, &mut x);
     x
 }
 
